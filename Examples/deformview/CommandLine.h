@@ -1,0 +1,57 @@
+// The deformview command line: options, usage errors and their exit status.
+#ifndef DeformViewCommandLine_h
+#define DeformViewCommandLine_h
+
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace deformview
+{
+/// Exit status for bad usage or bad input (SPEC "Command line").
+constexpr int ExitBadUsage = 2;
+
+/// Bad usage or bad input: main prints the message as one line, exits 2.
+class UsageError : public std::runtime_error
+{
+public:
+  using std::runtime_error::runtime_error;
+};
+
+/// One option a subcommand accepts.
+struct OptionSpec
+{
+  std::string Name;      ///< e.g. "--field"
+  std::string ValueName; ///< e.g. "FILE"; empty for a flag
+  std::string Help;
+};
+
+/// The options given on the command line, checked against the specs.
+class ParsedOptions
+{
+public:
+  ParsedOptions(const std::string& command, const std::vector<OptionSpec>& specs,
+    const std::vector<std::string>& arguments);
+
+  bool Has(const std::string& name) const;
+  std::string Get(const std::string& name, const std::string& fallback = "") const;
+  /// The value as a finite number; UsageError names the option otherwise.
+  double GetNumber(const std::string& name, double fallback) const;
+  /// The value as "x,y,z" (or one number for all three).
+  void GetTriple(const std::string& name, double value[3]) const;
+  /// The value as "r,g,b" in [0, 1].
+  void GetColor(const std::string& name, double rgb[3]) const;
+
+private:
+  std::string Command;
+  std::map<std::string, std::string> Values;
+};
+
+/// "  --field FILE   help" lines for a subcommand's --help.
+std::string DescribeOptions(const std::vector<OptionSpec>& specs);
+
+int RunRender(const std::vector<std::string>& arguments);
+}
+
+#endif

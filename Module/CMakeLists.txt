@@ -1,0 +1,41 @@
+set(classes)
+
+# Not vtkObjects: nothing for VTK's wrappers to parse (GLM templates would
+# cost them minutes).
+set(nowrap_classes
+  vtkDeformationShaderLibrary)
+set(nowrap_headers
+  DeformationMath.h)
+
+# Every file in Shaders/ is compiled into the library as a C string, and a
+# table maps file names to those strings: nothing is read from disk at run
+# time.
+file(GLOB shader_files CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/../Shaders/*.glsl")
+list(SORT shader_files)
+set(shader_sources)
+set(shader_table_includes "")
+set(shader_table_entries "")
+foreach (shader_file IN LISTS shader_files)
+  get_filename_component(shader_file_name "${shader_file}" NAME)
+  get_filename_component(shader_stem "${shader_file}" NAME_WE)
+  set(shader_symbol "deformview_shader_${shader_stem}")
+  vtk_encode_string(
+    INPUT         "${shader_file}"
+    NAME          "${shader_symbol}"
+    HEADER_OUTPUT shader_header
+    SOURCE_OUTPUT shader_source)
+  list(APPEND shader_sources "${shader_source}")
+  string(APPEND shader_table_includes "#include \"${shader_symbol}.h\"\n")
+  string(APPEND shader_table_entries "  { \"${shader_file_name}\", ${shader_symbol} },\n")
+endforeach ()
+configure_file(DeformationShaderTable.h.in
+  "${CMAKE_CURRENT_BINARY_DIR}/DeformationShaderTable.h" @ONLY)
+
+vtk_module_add_module(DeformView::DeformView
+  CLASSES ${classes}
+  NOWRAP_CLASSES ${nowrap_classes}
+  NOWRAP_HEADERS ${nowrap_headers}
+  SOURCES ${shader_sources})
+
+vtk_module_find_package(PACKAGE glm)
+vtk_module_link(DeformView::DeformView PUBLIC glm::glm)

@@ -1,0 +1,112 @@
+/**
+ * @file DeformationMath.h
+ * @brief The deformation measures as plain functions: the CPU reference.
+ *
+ * Every function here has a GLSL twin of the same name in Shaders/ (the file
+ * is named beside each function), written with GLM so the two read alike.
+ * The filters call these per voxel; the GPU shader calls the twins per
+ * sample; the tests hold the two to each other.
+ *
+ * Conventions (SPEC): u(x) is the displacement, T(x) = x + u(x), the
+ * Jacobian is J = I + A with A = grad u in physical coordinates; matrices are
+ * column-major as in GLSL, so A[k] is the column dU/dx_k.
+ *
+ * Accuracy of determinantMinusOne (documented bound, tested): in precision
+ * eps it returns det(I + A) - 1 with absolute error below 6 eps S(A), where
+ * S(A) sums the absolute values of every product in the expansion (the three
+ * diagonal entries, the six 2x2-minor products, the six determinant
+ * products). For a stretch or shrink along axes of one sign, S(A) equals
+ * |det J - 1|, so the relative error stays below 6 eps for |J| - 1 from
+ * round-off (1e-7 in float) up to 1e3 and beyond; growth adds one rounding.
+ * Where the terms cancel (a rotation: det J - 1 = 0 from terms of size
+ * |A|) only the absolute bound holds, which is the conditioning of the
+ * problem, not of the formula.
+ */
+#ifndef DeformationMath_h
+#define DeformationMath_h
+
+#include <glm/glm.hpp>
+
+#include <cmath>
+
+namespace deformview
+{
+template <typename T>
+using Vec3 = glm::vec<3, T, glm::defaultp>;
+template <typename T>
+using Mat3 = glm::mat<3, 3, T, glm::defaultp>;
+
+// ---------------------------------------------------------------- growth.glsl
+
+/**
+ * det(I + A) - 1 expanded as tr A + M2(A) + det A, so no 1 is ever added to a
+ * small number and subtracted again. M2(A), the sum of the principal 2x2
+ * minors, is the SPEC's 1/2 ((tr A)^2 - tr(A^2)), summed minor by minor so
+ * the two squares cannot cancel.
+ */
+template <typename T>
+T determinantMinusOne(const Mat3<T>& a)
+{
+  const T trace = a[0][0] + a[1][1] + a[2][2];
+  const T minors = (a[0][0] * a[1][1] - a[1][0] * a[0][1]) +
+    (a[0][0] * a[2][2] - a[2][0] * a[0][2]) + (a[1][1] * a[2][2] - a[2][1] * a[1][2]);
+  return trace + minors + glm::determinant(a);
+}
+
+/**
+ * Paper eq. 1 from d = det J - 1: g = |J| - 1 below |J| = 1, 1 - 1/|J| above,
+ * so g(|J|) = -g(1/|J|) and g lies in [-1, 1]. |J| is the absolute value of
+ * the determinant (a fold, det J <= 0, still yields a growth; isFolded flags
+ * it).
+ */
+template <typename T>
+T growthFromDeterminantMinusOne(T d)
+{
+  const T determinant = T(1) + d;
+  if (determinant >= T(0))
+  {
+    return d < T(0) ? d : d / determinant;
+  }
+  const T absoluteMinusOne = -determinant - T(1);
+  return absoluteMinusOne < T(0) ? absoluteMinusOne : absoluteMinusOne / -determinant;
+}
+
+template <typename T>
+T growth(const Mat3<T>& displacementGradient)
+{
+  return growthFromDeterminantMinusOne(determinantMinusOne(displacementGradient));
+}
+
+/** det J <= 0 (folding), or no determinant at all (NaN from bad input). */
+template <typename T>
+bool isFolded(T d)
+{
+  return !(d > T(-1));
+}
+
+// ------------------------------------------------- displacement_gradient.glsl
+
+/**
+ * Derivative from two samples @a distance index units apart. A distance of
+ * zero (a volume one voxel thick along that axis) has no derivative: zero.
+ */
+template <typename T>
+Vec3<T> centralDifference(const Vec3<T>& plus, const Vec3<T>& minus, T distance)
+{
+  return distance > T(0) ? (plus - minus) / distance : Vec3<T>(T(0));
+}
+
+/**
+ * Index-space derivatives (column k = dU/di_k) to physical ones:
+ * grad u = indexGradient * inverse(D diag(spacing)), the second factor being
+ * @a physicalToIndex, which the caller computes once per grid.
+ */
+template <typename T>
+Mat3<T> physicalGradient(const Mat3<T>& indexGradient, const Mat3<T>& physicalToIndex)
+{
+  return indexGradient * physicalToIndex;
+}
+
+} // namespace deformview
+
+#endif

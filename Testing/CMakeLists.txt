@@ -1,0 +1,16 @@
+# Test groups, selectable with ctest -L:
+#   unit    CPU-only checks of filters, math and the command line
+#   render  images through VTK's ray caster on Mesa llvmpipe (needs X: the
+#           test command runs ctest under xvfb-run)
+#   shader  glslang validation of Shaders/ and of every composed variant, and
+#           the OSMesa GLSL harness
+#   slow    builds outside this tree (install consumer, ParaView's VTK)
+# The README's test command runs them all.
+
+set(deformview_baseline_dir "${CMAKE_CURRENT_SOURCE_DIR}/Data/Baseline")
+set(deformview_test_output_dir "${CMAKE_CURRENT_BINARY_DIR}/Temporary")
+file(MAKE_DIRECTORY "${deformview_test_output_dir}")
+
+add_subdirectory(Cxx)
+add_subdirectory(Shaders)
+add_subdirectory(Install)

@@ -1,0 +1,39 @@
+# VTK-style C++ tests: each TestName.cxx defines int TestName(int, char*[]);
+# create_test_sourcelist gathers them into one driver, run as
+#   DeformViewCxxTests TestName [-V baseline.png] -T output_dir
+# Render tests compare with Data/Baseline/TestName.png through
+# vtkRegressionTestImage and VTK's default threshold.
+
+set(unit_tests
+  TestShaderLibrary.cxx)
+
+set(render_tests)
+
+create_test_sourcelist(test_sources DeformViewCxxTests.cxx ${unit_tests} ${render_tests})
+add_executable(DeformViewCxxTests ${test_sources})
+target_include_directories(DeformViewCxxTests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(DeformViewCxxTests PRIVATE
+  DeformView::DeformView
+  VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::CommonMath
+  VTK::FiltersGeneral VTK::FiltersSources VTK::IOImage VTK::IOXML VTK::ImagingCore
+  VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingVolume
+  VTK::RenderingVolumeOpenGL2 VTK::TestingRendering VTK::InteractionStyle)
+vtk_module_autoinit(TARGETS DeformViewCxxTests MODULES
+  VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::InteractionStyle)
+
+foreach (test_file IN LISTS unit_tests)
+  get_filename_component(test_name "${test_file}" NAME_WE)
+  add_test(NAME ${test_name}
+    COMMAND DeformViewCxxTests ${test_name} -T "${deformview_test_output_dir}")
+  set_tests_properties(${test_name} PROPERTIES LABELS "unit")
+endforeach ()
+
+foreach (test_file IN LISTS render_tests)
+  get_filename_component(test_name "${test_file}" NAME_WE)
+  add_test(NAME ${test_name}
+    COMMAND DeformViewCxxTests ${test_name}
+      -D "${PROJECT_SOURCE_DIR}/Testing/Data"
+      -T "${deformview_test_output_dir}"
+      -V "${deformview_baseline_dir}/${test_name}.png")
+  set_tests_properties(${test_name} PROPERTIES LABELS "render")
+endforeach ()

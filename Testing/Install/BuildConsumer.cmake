@@ -1,0 +1,19 @@
+# cmake -P script: install BUILD_DIR into PREFIX, build CONSUMER_SOURCE
+# against it in CONSUMER_BUILD and run the program it makes.
+function (run_step)
+  execute_process(COMMAND ${ARGN} RESULT_VARIABLE result)
+  if (NOT result EQUAL 0)
+    string(REPLACE ";" " " command "${ARGN}")
+    message(FATAL_ERROR "failed (${result}): ${command}")
+  endif ()
+endfunction ()
+
+file(REMOVE_RECURSE "${PREFIX}" "${CONSUMER_BUILD}")
+run_step("${CMAKE_COMMAND}" --install "${BUILD_DIR}" --prefix "${PREFIX}")
+run_step("${CMAKE_COMMAND}" -S "${CONSUMER_SOURCE}" -B "${CONSUMER_BUILD}" -G "${GENERATOR}"
+  "-DCMAKE_PREFIX_PATH=${PREFIX}" -DCMAKE_BUILD_TYPE=Release)
+run_step("${CMAKE_COMMAND}" --build "${CONSUMER_BUILD}")
+run_step("${CONSUMER_BUILD}/EmbedMapper" "${CONSUMER_BUILD}/embed.png")
+if (NOT EXISTS "${CONSUMER_BUILD}/embed.png")
+  message(FATAL_ERROR "EmbedMapper wrote no image")
+endif ()

@@ -1,0 +1,31 @@
+# glslang validates each file of Shaders/ as a fragment-shader translation
+# unit: the file with everything it requires, after a stub that declares the
+# names VTK's ray caster provides (RaycasterInterface.glsl).
+find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
+
+add_executable(deformview-shader-unit ShaderUnit.cxx)
+target_link_libraries(deformview-shader-unit PRIVATE DeformView::DeformView)
+
+function (deformview_add_glslang_test name expectation)
+  add_test(NAME ${name}
+    COMMAND "${CMAKE_COMMAND}"
+      -DUNIT_TOOL=$<TARGET_FILE:deformview-shader-unit>
+      -DVALIDATOR=${GLSLANG_VALIDATOR}
+      -DINTERFACE=${CMAKE_CURRENT_SOURCE_DIR}/RaycasterInterface.glsl
+      -DUNIT=${CMAKE_CURRENT_BINARY_DIR}/${name}.frag
+      -DEXPECT=${expectation}
+      ${ARGN}
+      -P "${CMAKE_CURRENT_SOURCE_DIR}/ValidateUnit.cmake")
+  set_tests_properties(${name} PROPERTIES LABELS "shader")
+endfunction ()
+
+file(GLOB shader_files CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/Shaders/*.glsl")
+foreach (shader_file IN LISTS shader_files)
+  get_filename_component(shader_name "${shader_file}" NAME)
+  get_filename_component(shader_stem "${shader_file}" NAME_WE)
+  deformview_add_glslang_test(Glslang.${shader_stem} pass -DSHADER=${shader_name})
+endforeach ()
+
+# The check must be able to fail: a snippet with a type error is rejected.
+deformview_add_glslang_test(Glslang.RejectsBrokenSnippet fail
+  -DSHADER=growth.glsl -DEXTRA=${CMAKE_CURRENT_SOURCE_DIR}/BrokenSnippet.glsl)

@@ -1,0 +1,13 @@
+// What VTK's raycasterfs.glsl and vtkVolumeShaderComposer.h declare before
+// DeformView's snippets, reduced to the names those snippets use. Keeping the
+// list here documents exactly which VTK internals DeformView depends on.
+out vec4 fragOutput0;
+vec3 g_dataPos;
+vec3 g_dirStep;
+vec4 g_fragColor;
+vec4 g_srcColor;
+bool g_skip;
+bool g_exit;
+uniform sampler3D in_volume[1];
+uniform vec4 in_volume_scale[1];
+uniform vec4 in_volume_bias[1];
