@@ -1,0 +1,135 @@
+/**
+ * @class vtkDeformationMeasures
+ * @brief Growth, Jacobian determinant, magnitude and fold mask of a
+ * displacement field: the CPU reference of DeformView's GPU measures.
+ *
+ * Input: a vtkImageData with a 3-component point array u(x) of any numeric
+ * type (the active vectors, or the array chosen with SetInputArrayToProcess),
+ * in physical units, x + u(x) being the point in the moving image (elastix /
+ * ITK). Spacing, origin and direction matrix are honoured: the Jacobian
+ * J = I + grad u is taken in physical coordinates.
+ *
+ * Output: the input's geometry and point data, plus point arrays
+ *   Magnitude    |u|
+ *   Determinant  det J
+ *   Growth       paper eq. 1 (negated with ReverseSemantics)
+ *   FoldMask     1 where det J <= 0 or not finite, else 0 (unsigned char)
+ *   Jacobian     J, 9 components, row-major (only with ComputeJacobian)
+ * in float or double (OutputPrecision).
+ *
+ * Derivatives:
+ * - CENTRAL_DIFFERENCES at scale h (Scale, voxels, h >= 1): samples at
+ *   i +- h along each index axis; a fractional h interpolates linearly
+ *   between voxels (trilinear interpolation restricted to one axis). Near a
+ *   boundary the sample positions are clamped into the grid and the
+ *   difference is divided by the distance actually spanned (one-sided,
+ *   first order at the very edge); an axis one voxel thick has zero
+ *   derivative.
+ * - GAUSSIAN: separable convolution with the derivative of a Gaussian along
+ *   one axis and the Gaussian along the other two, per-axis sigma (Sigma,
+ *   voxels; anisotropic allowed; sigma 0 along an axis means central
+ *   differences at h = 1 there). Kernels are truncated at
+ *   ceil(KernelRadiusFactor * sigma) voxels (default factor 3) and normalised
+ *   (the Gaussian to sum 1, its derivative to first moment -1). Boundary:
+ *   the edge voxel is replicated. The paper's "kernel radius" r corresponds
+ *   to sigma = r / KernelRadiusFactor.
+ *
+ * Non-finite input (NaN / Inf components) yields NaN determinant and growth
+ * at every voxel whose derivative stencil touches it, and FoldMask = 1
+ * there; nothing else is affected and nothing aborts.
+ *
+ * Threaded with vtkSMPTools; fires progress events.
+ */
+#ifndef vtkDeformationMeasures_h
+#define vtkDeformationMeasures_h
+
+#include "DeformViewModule.h" // For export macro
+#include "vtkImageAlgorithm.h"
+
+class DEFORMVIEW_EXPORT vtkDeformationMeasures : public vtkImageAlgorithm
+{
+public:
+  static vtkDeformationMeasures* New();
+  vtkTypeMacro(vtkDeformationMeasures, vtkImageAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum DerivativeMethods
+  {
+    CENTRAL_DIFFERENCES = 0,
+    GAUSSIAN = 1
+  };
+
+  ///@{
+  /// How derivatives are estimated (default CENTRAL_DIFFERENCES).
+  vtkSetClampMacro(DerivativeMethod, int, CENTRAL_DIFFERENCES, GAUSSIAN);
+  vtkGetMacro(DerivativeMethod, int);
+  void SetDerivativeMethodToCentralDifferences() { this->SetDerivativeMethod(CENTRAL_DIFFERENCES); }
+  void SetDerivativeMethodToGaussian() { this->SetDerivativeMethod(GAUSSIAN); }
+  ///@}
+
+  ///@{
+  /// Central-difference sample spacing h in voxels (default 1, at least 1).
+  vtkSetClampMacro(Scale, double, 1.0, 1.0e6);
+  vtkGetMacro(Scale, double);
+  ///@}
+
+  ///@{
+  /// Gaussian standard deviation per index axis, in voxels (default 1,1,1).
+  vtkSetVector3Macro(Sigma, double);
+  vtkGetVector3Macro(Sigma, double);
+  ///@}
+
+  ///@{
+  /// Gaussian kernels reach ceil(KernelRadiusFactor * sigma) voxels (default 3).
+  vtkSetClampMacro(KernelRadiusFactor, double, 1.0, 10.0);
+  vtkGetMacro(KernelRadiusFactor, double);
+  ///@}
+
+  ///@{
+  /// Negate growth: read the field as moving -> fixed (paper 3.1). Default off.
+  vtkSetMacro(ReverseSemantics, vtkTypeBool);
+  vtkGetMacro(ReverseSemantics, vtkTypeBool);
+  vtkBooleanMacro(ReverseSemantics, vtkTypeBool);
+  ///@}
+
+  ///@{
+  /// Also output the 9-component Jacobian (default off).
+  vtkSetMacro(ComputeJacobian, vtkTypeBool);
+  vtkGetMacro(ComputeJacobian, vtkTypeBool);
+  vtkBooleanMacro(ComputeJacobian, vtkTypeBool);
+  ///@}
+
+  ///@{
+  /// vtkAlgorithm::SINGLE_PRECISION (default) or DOUBLE_PRECISION output
+  /// arrays; the arithmetic is double either way.
+  vtkSetClampMacro(OutputPrecision, int, SINGLE_PRECISION, DOUBLE_PRECISION);
+  vtkGetMacro(OutputPrecision, int);
+  ///@}
+
+  /// Output array names.
+  static const char* MagnitudeArrayName() { return "Magnitude"; }
+  static const char* DeterminantArrayName() { return "Determinant"; }
+  static const char* GrowthArrayName() { return "Growth"; }
+  static const char* FoldMaskArrayName() { return "FoldMask"; }
+  static const char* JacobianArrayName() { return "Jacobian"; }
+
+protected:
+  vtkDeformationMeasures();
+  ~vtkDeformationMeasures() override = default;
+
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  int DerivativeMethod = CENTRAL_DIFFERENCES;
+  double Scale = 1.0;
+  double Sigma[3] = { 1.0, 1.0, 1.0 };
+  double KernelRadiusFactor = 3.0;
+  vtkTypeBool ReverseSemantics = false;
+  vtkTypeBool ComputeJacobian = false;
+  int OutputPrecision = SINGLE_PRECISION;
+
+private:
+  vtkDeformationMeasures(const vtkDeformationMeasures&) = delete;
+  void operator=(const vtkDeformationMeasures&) = delete;
+};
+
+#endif

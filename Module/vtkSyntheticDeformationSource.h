@@ -1,0 +1,127 @@
+/**
+ * @class vtkSyntheticDeformationSource
+ * @brief Synthetic displacement fields with their analytic Jacobian: sums of
+ * flow primitives after Wejchert & Haumann [WH91], as in the paper's figures.
+ *
+ * Each primitive has a centre c, a strength s, a Gaussian falloff
+ * w(x) = exp(-|x - c|^2 / (2 R^2)) of radius R (R <= 0: no falloff, w = 1)
+ * and, where it needs one, a unit axis a. With r = x - c:
+ *   TRANSLATION          u = s w a
+ *   SOURCE               u = s w r          (SINK: u = -s w r)
+ *   ROTATION             u = Rot(a, s w) r - r, the exact rotation by the
+ *                        angle s w (radians); det J = 1 everywhere
+ *   LINEARIZED_ROTATION  u = s w (a x r), whose det J is 1 + s^2 (w = 1)
+ *   SADDLE               u = s w (P r), P = diag(1, -1, 0) in a frame whose
+ *                        third axis is a
+ * The field is the sum of the primitives (additive, [WH91]); the analytic
+ * Jacobian is the sum of theirs, and determinant and growth follow from it
+ * exactly (growth through DeformationMath.h).
+ *
+ * Output point arrays: Displacement (3 components, the active vectors),
+ * AnalyticDeterminant, AnalyticGrowth, and with ComputeJacobian the
+ * 9-component AnalyticJacobian J = I + grad u (row-major), in float or
+ * double (OutputPrecision).
+ *
+ * Presets reproduce the paper's synthetic scenes: "fig2" (64^3: a source, a
+ * sink, a rotation and a translation) and "fig6" (128^3: a saddle with a
+ * rotational component).
+ */
+#ifndef vtkSyntheticDeformationSource_h
+#define vtkSyntheticDeformationSource_h
+
+#include "DeformViewModule.h" // For export macro
+#include "vtkImageAlgorithm.h"
+
+#include <string> // For presets
+#include <vector> // For primitives
+
+class DEFORMVIEW_EXPORT vtkSyntheticDeformationSource : public vtkImageAlgorithm
+{
+public:
+  static vtkSyntheticDeformationSource* New();
+  vtkTypeMacro(vtkSyntheticDeformationSource, vtkImageAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum PrimitiveTypes
+  {
+    TRANSLATION = 0,
+    SOURCE,
+    SINK,
+    ROTATION,
+    LINEARIZED_ROTATION,
+    SADDLE
+  };
+
+  ///@{
+  /// The grid (default 64^3, spacing 1, origin 0, identity direction).
+  vtkSetVector3Macro(Dimensions, int);
+  vtkGetVector3Macro(Dimensions, int);
+  vtkSetVector3Macro(Spacing, double);
+  vtkGetVector3Macro(Spacing, double);
+  vtkSetVector3Macro(Origin, double);
+  vtkGetVector3Macro(Origin, double);
+  /// Row-major 3x3 direction matrix, as vtkImageData::SetDirectionMatrix.
+  void SetDirectionMatrix(const double direction[9]);
+  const double* GetDirectionMatrix() const { return this->Direction; }
+  ///@}
+
+  /// Add a primitive; @a axis may be null for SOURCE and SINK. Returns its index.
+  int AddPrimitive(
+    int type, const double center[3], double strength, double falloffRadius, const double axis[3]);
+  void RemoveAllPrimitives();
+  int GetNumberOfPrimitives() const { return static_cast<int>(this->Primitives.size()); }
+
+  /// Replace grid and primitives with a named preset; false for an unknown name.
+  bool ApplyPreset(const std::string& name);
+  /// The names ApplyPreset accepts.
+  static std::vector<std::string> GetPresetNames();
+
+  ///@{
+  /// Also output AnalyticJacobian (default off).
+  vtkSetMacro(ComputeJacobian, vtkTypeBool);
+  vtkGetMacro(ComputeJacobian, vtkTypeBool);
+  vtkBooleanMacro(ComputeJacobian, vtkTypeBool);
+  ///@}
+
+  ///@{
+  /// vtkAlgorithm::SINGLE_PRECISION (default) or DOUBLE_PRECISION arrays.
+  vtkSetClampMacro(OutputPrecision, int, SINGLE_PRECISION, DOUBLE_PRECISION);
+  vtkGetMacro(OutputPrecision, int);
+  ///@}
+
+  static const char* DisplacementArrayName() { return "Displacement"; }
+  static const char* DeterminantArrayName() { return "AnalyticDeterminant"; }
+  static const char* GrowthArrayName() { return "AnalyticGrowth"; }
+  static const char* JacobianArrayName() { return "AnalyticJacobian"; }
+
+  struct Primitive
+  {
+    int Type;
+    double Center[3];
+    double Strength;
+    double FalloffRadius;
+    double Axis[3];
+  };
+  const std::vector<Primitive>& GetPrimitives() const { return this->Primitives; }
+
+protected:
+  vtkSyntheticDeformationSource();
+  ~vtkSyntheticDeformationSource() override = default;
+
+  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  int Dimensions[3] = { 64, 64, 64 };
+  double Spacing[3] = { 1.0, 1.0, 1.0 };
+  double Origin[3] = { 0.0, 0.0, 0.0 };
+  double Direction[9] = { 1, 0, 0, 0, 1, 0, 0, 0, 1 };
+  std::vector<Primitive> Primitives;
+  vtkTypeBool ComputeJacobian = false;
+  int OutputPrecision = SINGLE_PRECISION;
+
+private:
+  vtkSyntheticDeformationSource(const vtkSyntheticDeformationSource&) = delete;
+  void operator=(const vtkSyntheticDeformationSource&) = delete;
+};
+
+#endif
