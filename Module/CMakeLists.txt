@@ -1,4 +1,5 @@
-set(classes)
+set(classes
+  vtkSyntheticDeformationSource)
 
 # Not vtkObjects: nothing for VTK's wrappers to parse (GLM templates would
 # cost them minutes).
@@ -6,6 +7,9 @@ set(nowrap_classes
   vtkDeformationShaderLibrary)
 set(nowrap_headers
   DeformationMath.h)
+# Shared by the filters' implementations, not installed.
+set(private_headers
+  DeformationGrid.h)
 
 # Every file in Shaders/ is compiled into the library as a C string, and a
 # table maps file names to those strings: nothing is read from disk at run
@@ -35,6 +39,7 @@ vtk_module_add_module(DeformView::DeformView
   CLASSES ${classes}
   NOWRAP_CLASSES ${nowrap_classes}
   NOWRAP_HEADERS ${nowrap_headers}
+  PRIVATE_HEADERS ${private_headers}
   SOURCES ${shader_sources})
 
 vtk_module_find_package(PACKAGE glm)

@@ -11,8 +11,12 @@
  *   ROTATION             u = Rot(a, s w) r - r, the exact rotation by the
  *                        angle s w (radians); det J = 1 everywhere
  *   LINEARIZED_ROTATION  u = s w (a x r), whose det J is 1 + s^2 (w = 1)
- *   SADDLE               u = s w (P r), P = diag(1, -1, 0) in a frame whose
- *                        third axis is a
+ *   SADDLE               u = s w (P r), P = diag(1, -1, 0) in the frame
+ *                        (e1, e2, a), e2 = a x (the coordinate axis least
+ *                        aligned with a, normalised), e1 = e2 x a: for
+ *                        a = z, stretch along x and squeeze along y
+ * s is a length for TRANSLATION, an angle in radians for the rotations and
+ * dimensionless otherwise (a SOURCE without falloff has det J = (1 + s)^3).
  * The field is the sum of the primitives (additive, [WH91]); the analytic
  * Jacobian is the sum of theirs, and determinant and growth follow from it
  * exactly (growth through DeformationMath.h).
@@ -22,9 +26,14 @@
  * 9-component AnalyticJacobian J = I + grad u (row-major), in float or
  * double (OutputPrecision).
  *
- * Presets reproduce the paper's synthetic scenes: "fig2" (64^3: a source, a
- * sink, a rotation and a translation) and "fig6" (128^3: a saddle with a
- * rotational component).
+ * Presets reproduce the paper's synthetic scenes on grids of spacing 1 and
+ * origin 0: "fig2" (64^3: a source, a sink, an exact rotation and a weak,
+ * broad translation, well apart in the plane z = 32; growth from -0.58 to
+ * 0.49, magnitude up to 2 voxels) and "fig6" (128^3: a saddle with an exact
+ * rotation about its axis; growth from -0.27 to 0.24, magnitude up to 11
+ * voxels). The parameters are in the .cxx beside their reasons.
+ *
+ * Threaded with vtkSMPTools; the arithmetic is double either way.
  */
 #ifndef vtkSyntheticDeformationSource_h
 #define vtkSyntheticDeformationSource_h
@@ -65,7 +74,11 @@ public:
   const double* GetDirectionMatrix() const { return this->Direction; }
   ///@}
 
-  /// Add a primitive; @a axis may be null for SOURCE and SINK. Returns its index.
+  /**
+   * Add a primitive; @a axis (normalised here) may be null for SOURCE and
+   * SINK. Returns its index, or -1 (with an error) for an unknown type, a
+   * non-finite parameter or a missing or zero axis.
+   */
   int AddPrimitive(
     int type, const double center[3], double strength, double falloffRadius, const double axis[3]);
   void RemoveAllPrimitives();

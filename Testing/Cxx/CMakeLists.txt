@@ -5,7 +5,8 @@
 # vtkRegressionTestImage and VTK's default threshold.
 
 set(unit_tests
-  TestShaderLibrary.cxx)
+  TestShaderLibrary.cxx
+  TestSyntheticDeformationSource.cxx)
 
 set(render_tests)
 
