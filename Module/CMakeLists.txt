@@ -1,9 +1,11 @@
 set(classes
+  vtkDeformationContourness
   vtkSyntheticDeformationSource)
 
 # Not vtkObjects: nothing for VTK's wrappers to parse (GLM templates would
 # cost them minutes).
 set(nowrap_classes
+  vtkDeformationMessageCapture
   vtkDeformationShaderLibrary)
 set(nowrap_headers
   DeformationMath.h)

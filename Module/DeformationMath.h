@@ -107,6 +107,40 @@ Mat3<T> physicalGradient(const Mat3<T>& indexGradient, const Mat3<T>& physicalTo
   return indexGradient * physicalToIndex;
 }
 
+// ----------------------------------------------------------- contourness.glsl
+
+/**
+ * The unit vector from @a samplePosition towards @a cameraPosition (a
+ * perspective camera sees each sample along its own ray); zero at the camera
+ * itself, where no direction exists (contourness then keeps its full value).
+ */
+template <typename T>
+Vec3<T> directionTowardsCamera(const Vec3<T>& samplePosition, const Vec3<T>& cameraPosition)
+{
+  const Vec3<T> offset = cameraPosition - samplePosition;
+  const T distance = glm::length(offset);
+  return distance > T(0) ? offset / distance : Vec3<T>(T(0));
+}
+
+/**
+ * Paper eq. 2 as SPEC reads it: c = s |grad s| (1 - min(1, |n . e|))^kappa,
+ * n = grad s / |grad s|, for the scalar @a sNormalised in [0, 1], its
+ * gradient, the unit vector @a towardsCamera and the sharpness kappa >= 1.
+ * Surfaces seen edge-on (n perpendicular to e) score highest: silhouettes.
+ * No gradient (or a NaN one) has no surface: zero.
+ */
+template <typename T>
+T contourness(T sNormalised, const Vec3<T>& gradient, const Vec3<T>& towardsCamera, T kappa)
+{
+  const T gradientLength = glm::length(gradient);
+  if (!(gradientLength > T(0)))
+  {
+    return T(0);
+  }
+  const T alignment = glm::abs(glm::dot(gradient / gradientLength, towardsCamera));
+  return sNormalised * gradientLength * glm::pow(T(1) - glm::min(T(1), alignment), kappa);
+}
+
 } // namespace deformview
 
 #endif

@@ -5,6 +5,7 @@
 # vtkRegressionTestImage and VTK's default threshold.
 
 set(unit_tests
+  TestDeformationContourness.cxx
   TestShaderLibrary.cxx
   TestSyntheticDeformationSource.cxx)
 

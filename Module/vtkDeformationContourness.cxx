@@ -1,0 +1,199 @@
+#include "vtkDeformationContourness.h"
+
+#include "DeformationGrid.h"
+#include "DeformationMath.h"
+
+#include "vtkArrayDispatch.h"
+#include "vtkDataArrayRange.h"
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkMatrix3x3.h"
+#include "vtkMatrix4x4.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkSMPTools.h"
+#include "vtkSmartPointer.h"
+
+#include <algorithm>
+#include <cmath>
+
+vtkStandardNewMacro(vtkDeformationContourness);
+
+namespace
+{
+using glm::dmat3;
+using glm::dvec3;
+
+/// What every sample needs besides the scalars.
+struct ContournessSettings
+{
+  int Extent[6];
+  deformview::AffineMap IndexToPhysical;
+  dmat3 PhysicalToIndex;
+  double Minimum;
+  double InverseRange; // 0 for a constant volume
+  bool Parallel;
+  dvec3 CameraPosition;
+  dvec3 TowardsParallelCamera;
+  double Sharpness;
+};
+
+struct ContournessWorker
+{
+  template <typename ScalarArray>
+  void operator()(ScalarArray* scalars, const ContournessSettings& settings, float* contourness) const
+  {
+    const auto values = vtk::DataArrayValueRange<1>(scalars);
+    const int* extent = settings.Extent;
+    const int dimensions[3] = { extent[1] - extent[0] + 1, extent[3] - extent[2] + 1,
+      extent[5] - extent[4] + 1 };
+    const vtkIdType strides[3] = { 1, dimensions[0],
+      static_cast<vtkIdType>(dimensions[0]) * dimensions[1] };
+    auto normalised = [&](vtkIdType id) {
+      return (static_cast<double>(values[id]) - settings.Minimum) * settings.InverseRange;
+    };
+
+    vtkSMPTools::For(0, static_cast<vtkIdType>(values.size()), [&](vtkIdType begin, vtkIdType end) {
+      for (vtkIdType id = begin; id < end; ++id)
+      {
+        const int index[3] = { static_cast<int>(id % dimensions[0]),
+          static_cast<int>((id / dimensions[0]) % dimensions[1]),
+          static_cast<int>(id / strides[2]) };
+        // The scalar in every component of a vector lets the measures'
+        // derivative rule (DeformationMath.h) serve unchanged: row 0 of the
+        // resulting gradient matrix is grad s.
+        dmat3 indexGradient;
+        for (int axis = 0; axis < 3; ++axis)
+        {
+          const int plus = std::min(index[axis] + 1, dimensions[axis] - 1);
+          const int minus = std::max(index[axis] - 1, 0);
+          indexGradient[axis] = deformview::centralDifference(
+            dvec3(normalised(id + (plus - index[axis]) * strides[axis])),
+            dvec3(normalised(id + (minus - index[axis]) * strides[axis])),
+            static_cast<double>(plus - minus));
+        }
+        const dmat3 gradientRows =
+          deformview::physicalGradient(indexGradient, settings.PhysicalToIndex);
+        const dvec3 gradient(gradientRows[0][0], gradientRows[1][0], gradientRows[2][0]);
+        const dvec3 position = settings.IndexToPhysical(
+          dvec3(index[0] + extent[0], index[1] + extent[2], index[2] + extent[4]));
+        const dvec3 towardsCamera = settings.Parallel
+          ? settings.TowardsParallelCamera
+          : deformview::directionTowardsCamera(position, settings.CameraPosition);
+        contourness[id] = static_cast<float>(
+          deformview::contourness(normalised(id), gradient, towardsCamera, settings.Sharpness));
+      }
+    });
+  }
+};
+
+bool AllFinite(const double* values, int count)
+{
+  return std::all_of(values, values + count, [](double value) { return std::isfinite(value); });
+}
+}
+
+//------------------------------------------------------------------------------
+vtkDeformationContourness::vtkDeformationContourness()
+{
+  this->SetInputArrayToProcess(
+    0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::SCALARS);
+}
+
+//------------------------------------------------------------------------------
+std::string vtkDeformationContourness::CheckInput(
+  vtkImageData* input, vtkDataArray* scalars, int association) const
+{
+  if (!input || input->GetNumberOfPoints() == 0)
+  {
+    return "the input image is empty";
+  }
+  if (!scalars || association != vtkDataObject::FIELD_ASSOCIATION_POINTS)
+  {
+    return "the input has no point scalars";
+  }
+  if (scalars->GetNumberOfComponents() != 1)
+  {
+    return std::string("the scalar array '") + (scalars->GetName() ? scalars->GetName() : "") +
+      "' has " + std::to_string(scalars->GetNumberOfComponents()) +
+      " components; contourness needs one";
+  }
+  const double* spacing = input->GetSpacing();
+  if (!AllFinite(spacing, 3) || std::any_of(spacing, spacing + 3, [](double h) { return h == 0.0; }))
+  {
+    return "the input spacing must be finite and nonzero";
+  }
+  const double determinant = input->GetDirectionMatrix()->Determinant();
+  if (!std::isfinite(determinant) || determinant == 0.0)
+  {
+    return "the input direction matrix is singular";
+  }
+  if (this->ParallelProjection &&
+    !(glm::length(dvec3(this->ViewDirection[0], this->ViewDirection[1], this->ViewDirection[2])) > 0.0))
+  {
+    return "parallel projection needs a nonzero view direction";
+  }
+  if (!AllFinite(this->CameraPosition, 3) || !AllFinite(this->ViewDirection, 3))
+  {
+    return "the camera position and view direction must be finite";
+  }
+  return "";
+}
+
+//------------------------------------------------------------------------------
+int vtkDeformationContourness::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkImageData* input = vtkImageData::GetData(inputVector[0]);
+  vtkImageData* output = vtkImageData::GetData(outputVector);
+  int association = vtkDataObject::FIELD_ASSOCIATION_POINTS;
+  vtkDataArray* scalars = this->GetInputArrayToProcess(0, inputVector, association);
+  const std::string problem = this->CheckInput(input, scalars, association);
+  if (!problem.empty())
+  {
+    vtkErrorMacro(<< problem);
+    return 0;
+  }
+  output->ShallowCopy(input);
+
+  ContournessSettings settings;
+  input->GetExtent(settings.Extent);
+  settings.IndexToPhysical =
+    deformview::AffineMapFromRowMajor(input->GetIndexToPhysicalMatrix()->GetData());
+  settings.PhysicalToIndex =
+    deformview::AffineMapFromRowMajor(input->GetPhysicalToIndexMatrix()->GetData()).Linear;
+  double range[2];
+  scalars->GetRange(range, 0);
+  settings.Minimum = range[0];
+  settings.InverseRange = range[1] > range[0] ? 1.0 / (range[1] - range[0]) : 0.0;
+  settings.Parallel = this->ParallelProjection;
+  settings.CameraPosition = dvec3(this->CameraPosition[0], this->CameraPosition[1], this->CameraPosition[2]);
+  settings.TowardsParallelCamera =
+    -glm::normalize(dvec3(this->ViewDirection[0], this->ViewDirection[1], this->ViewDirection[2]));
+  settings.Sharpness = this->Sharpness;
+
+  auto contourness = vtkSmartPointer<vtkFloatArray>::New();
+  contourness->SetName(ContournessArrayName());
+  contourness->SetNumberOfTuples(scalars->GetNumberOfTuples());
+  ContournessWorker worker;
+  if (!vtkArrayDispatch::Dispatch::Execute(scalars, worker, settings, contourness->GetPointer(0)))
+  {
+    worker(scalars, settings, contourness->GetPointer(0));
+  }
+  output->GetPointData()->AddArray(contourness);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+void vtkDeformationContourness::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "CameraPosition: " << this->CameraPosition[0] << " " << this->CameraPosition[1]
+     << " " << this->CameraPosition[2] << "\n";
+  os << indent << "ViewDirection: " << this->ViewDirection[0] << " " << this->ViewDirection[1]
+     << " " << this->ViewDirection[2] << "\n";
+  os << indent << "ParallelProjection: " << (this->ParallelProjection ? "On" : "Off") << "\n";
+  os << indent << "Sharpness: " << this->Sharpness << "\n";
+}
