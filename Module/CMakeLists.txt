@@ -5,13 +5,17 @@ set(classes
 # Not vtkObjects: nothing for VTK's wrappers to parse (GLM templates would
 # cost them minutes).
 set(nowrap_classes
+  vtkDeformationIO
   vtkDeformationMessageCapture
   vtkDeformationShaderLibrary)
 set(nowrap_headers
   DeformationMath.h)
 # Shared by the filters' implementations, not installed.
 set(private_headers
-  DeformationGrid.h)
+  DeformationGrid.h
+  DeformationMetaImage.h)
+set(private_sources
+  DeformationMetaImage.cxx)
 
 # Every file in Shaders/ is compiled into the library as a C string, and a
 # table maps file names to those strings: nothing is read from disk at run
@@ -42,7 +46,7 @@ vtk_module_add_module(DeformView::DeformView
   NOWRAP_CLASSES ${nowrap_classes}
   NOWRAP_HEADERS ${nowrap_headers}
   PRIVATE_HEADERS ${private_headers}
-  SOURCES ${shader_sources})
+  SOURCES ${private_sources} ${shader_sources})
 
 vtk_module_find_package(PACKAGE glm)
 vtk_module_link(DeformView::DeformView PUBLIC glm::glm)

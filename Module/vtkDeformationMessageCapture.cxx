@@ -11,14 +11,15 @@ namespace
 std::string OneLine(const std::string& report)
 {
   std::string text = report;
-  const size_t afterLocation = text.find('\n');
-  if (text.compare(0, 4, "ERROR") == 0 || text.compare(0, 7, "Warning") == 0)
+  const size_t firstLineEnd = text.find('\n');
+  const std::string firstLine = text.substr(0, firstLineEnd);
+  if (firstLine.find(": In ") != std::string::npos && firstLine.find(", line ") != std::string::npos)
   {
-    text = afterLocation == std::string::npos ? "" : text.substr(afterLocation + 1);
+    text = firstLineEnd == std::string::npos ? "" : text.substr(firstLineEnd + 1);
   }
   const size_t objectEnd = text.find("): ");
   if (text.compare(0, 3, "vtk") == 0 && objectEnd != std::string::npos &&
-    text.find(" (", 0) < objectEnd)
+    text.find(" (") < objectEnd)
   {
     text = text.substr(objectEnd + 3);
   }

@@ -6,6 +6,7 @@
 
 set(unit_tests
   TestDeformationContourness.cxx
+  TestDeformationIO.cxx
   TestShaderLibrary.cxx
   TestSyntheticDeformationSource.cxx)
 
@@ -17,7 +18,7 @@ target_include_directories(DeformViewCxxTests PRIVATE "${CMAKE_CURRENT_SOURCE_DI
 target_link_libraries(DeformViewCxxTests PRIVATE
   DeformView::DeformView
   VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::CommonMath
-  VTK::FiltersGeneral VTK::FiltersSources VTK::IOImage VTK::IOXML VTK::ImagingCore
+  VTK::FiltersGeneral VTK::FiltersSources VTK::IOCore VTK::IOImage VTK::IOXML VTK::ImagingCore
   VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingVolume
   VTK::RenderingVolumeOpenGL2 VTK::TestingRendering VTK::InteractionStyle)
 vtk_module_autoinit(TARGETS DeformViewCxxTests MODULES
