@@ -12,5 +12,6 @@ set(deformview_test_output_dir "${CMAKE_CURRENT_BINARY_DIR}/Temporary")
 file(MAKE_DIRECTORY "${deformview_test_output_dir}")
 
 add_subdirectory(Cxx)
+add_subdirectory(Cli)
 add_subdirectory(Shaders)
 add_subdirectory(Install)

@@ -1,7 +1,8 @@
 add_executable(deformview
   deformview.cxx
   CommandLine.cxx
-  RenderCommand.cxx)
+  RenderCommand.cxx
+  SynthCommand.cxx)
 target_link_libraries(deformview PRIVATE
   DeformView::DeformView
   VTK::CommonCore VTK::CommonDataModel VTK::IOImage VTK::ImagingCore

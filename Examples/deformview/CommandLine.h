@@ -52,6 +52,7 @@ private:
 std::string DescribeOptions(const std::vector<OptionSpec>& specs);
 
 int RunRender(const std::vector<std::string>& arguments);
+int RunSynth(const std::vector<std::string>& arguments);
 }
 
 #endif

@@ -14,6 +14,14 @@ const char* const Usage =
   "  measures   compute growth, determinant, magnitude and fold mask\n"
   "  synth      write a synthetic deformation field with its analytic measures\n"
   "\n"
+  "  deformview render [--scalar FILE] [--field FILE | --preset NAME] [options] -o OUT.png\n"
+  "  deformview measures --field FILE [--method central|gaussian] [--scale H] [--sigma S]\n"
+  "                      [--reverse] [--timing] [--array NAME] -o OUT\n"
+  "  deformview synth --preset NAME -o OUT.vti\n"
+  "\n"
+  "Files: .vti, .mhd/.mha (MetaImage, incl. transformix deformationField.mhd), .nii/.nii.gz.\n"
+  "Exit status: 0 on success, 2 on bad usage or bad input (one line on stderr).\n"
+  "\n"
   "'deformview <command> --help' lists the options of a command.\n";
 }
 
@@ -36,6 +44,10 @@ int main(int argc, char* argv[])
     if (command == "render")
     {
       return deformview::RunRender(arguments);
+    }
+    if (command == "synth")
+    {
+      return deformview::RunSynth(arguments);
     }
     throw deformview::UsageError("unknown command '" + command + "' (try deformview --help)");
   }
