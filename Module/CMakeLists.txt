@@ -1,9 +1,22 @@
-set(classes)
+set(classes
+  vtkDeformationMeasures
+  vtkDeformationVolumeMapper
+  vtkDeformationVolumeProperty)
+
+# The mapper's parts: not installed, not for embedding.
+set(private_classes
+  vtkDeformationFieldTexture
+  vtkDeformationFocusMode
+  vtkDeformationGrowthMeasure
+  vtkDeformationProxyVolume
+  vtkDeformationShaderPass
+  vtkDeformationTransferTable)
 
 # Not vtkObjects: nothing for VTK's wrappers to parse (GLM templates would
 # cost them minutes).
 set(nowrap_classes
-  vtkDeformationShaderLibrary)
+  vtkDeformationShaderLibrary
+  vtkDeformationShaderVariant)
 set(nowrap_headers
   DeformationMath.h)
 
@@ -35,6 +48,7 @@ vtk_module_add_module(DeformView::DeformView
   CLASSES ${classes}
   NOWRAP_CLASSES ${nowrap_classes}
   NOWRAP_HEADERS ${nowrap_headers}
+  PRIVATE_CLASSES ${private_classes}
   SOURCES ${shader_sources})
 
 vtk_module_find_package(PACKAGE glm)

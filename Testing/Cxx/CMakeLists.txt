@@ -9,7 +9,12 @@ set(unit_tests
 
 set(render_tests)
 
-create_test_sourcelist(test_sources DeformViewCxxTests.cxx ${unit_tests} ${render_tests})
+# Tests with arguments of their own.
+set(harness_tests
+  TestGLSLAgreement.cxx)
+
+create_test_sourcelist(test_sources DeformViewCxxTests.cxx
+  ${unit_tests} ${render_tests} ${harness_tests})
 add_executable(DeformViewCxxTests ${test_sources})
 target_include_directories(DeformViewCxxTests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(DeformViewCxxTests PRIVATE
@@ -37,3 +42,8 @@ foreach (test_file IN LISTS render_tests)
       -V "${deformview_baseline_dir}/${test_name}.png")
   set_tests_properties(${test_name} PROPERTIES LABELS "render")
 endforeach ()
+
+add_test(NAME TestGLSLAgreement
+  COMMAND DeformViewCxxTests TestGLSLAgreement
+    "${deformview_glsl_harness}" "${deformview_growth_kernel}" "${deformview_test_output_dir}")
+set_tests_properties(TestGLSLAgreement PROPERTIES LABELS "shader")

@@ -29,3 +29,19 @@ endforeach ()
 # The check must be able to fail: a snippet with a type error is rejected.
 deformview_add_glslang_test(Glslang.RejectsBrokenSnippet fail
   -DSHADER=growth.glsl -DEXTRA=${CMAKE_CURRENT_SOURCE_DIR}/BrokenSnippet.glsl)
+
+# Every variant the mapper can compose, as VTK compiles it: one frame each,
+# captured and validated.
+add_executable(deformview-shader-variants DumpVariants.cxx)
+target_link_libraries(deformview-shader-variants PRIVATE
+  DeformView::DeformView VTK::CommonCore VTK::CommonDataModel VTK::RenderingCore
+  VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2)
+vtk_module_autoinit(TARGETS deformview-shader-variants MODULES
+  VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2)
+add_test(NAME Glslang.ComposedVariants
+  COMMAND "${CMAKE_COMMAND}"
+    -DDUMPER=$<TARGET_FILE:deformview-shader-variants>
+    -DVALIDATOR=${GLSLANG_VALIDATOR}
+    -DOUTPUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/variants
+    -P "${CMAKE_CURRENT_SOURCE_DIR}/ValidateVariants.cmake")
+set_tests_properties(Glslang.ComposedVariants PROPERTIES LABELS "shader;render")

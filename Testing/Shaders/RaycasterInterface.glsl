@@ -11,3 +11,5 @@ bool g_exit;
 uniform sampler3D in_volume[1];
 uniform vec4 in_volume_scale[1];
 uniform vec4 in_volume_bias[1];
+in mat4 ip_inverseTextureDataAdjusted;
+uniform float in_sampleDistance;

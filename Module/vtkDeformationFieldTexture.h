@@ -1,0 +1,61 @@
+/**
+ * @class vtkDeformationFieldTexture
+ * @brief The displacement field on the GPU (field_texture.glsl,
+ * ray_to_field.glsl): an RGB float 3D texture of u, and the maps from the
+ * ray caster's physical frame to the field's texture and index frames.
+ *
+ * Uploads only when the field changes or the context is new.
+ */
+#ifndef vtkDeformationFieldTexture_h
+#define vtkDeformationFieldTexture_h
+
+#include "vtkSmartPointer.h" // For members
+#include "vtkTimeStamp.h"    // For members
+
+#include <string> // For errors
+
+class vtkDataArray;
+class vtkImageData;
+class vtkOpenGLRenderWindow;
+class vtkShaderProgram;
+class vtkTextureObject;
+class vtkWindow;
+
+class vtkDeformationFieldTexture
+{
+public:
+  vtkDeformationFieldTexture();
+  ~vtkDeformationFieldTexture();
+
+  /// Upload @a displacement of @a field if needed; false with @a error when
+  /// it cannot be (too large for the GPU, singular grid).
+  bool Prepare(vtkOpenGLRenderWindow* window, vtkImageData* field, vtkDataArray* displacement,
+    std::string& error);
+
+  void Bind(vtkShaderProgram* program);
+  void Unbind();
+  void ReleaseGraphicsResources(vtkWindow* window);
+
+  /// The largest finite |u| of the uploaded field.
+  double GetMaximumMagnitude() const { return this->MaximumMagnitude; }
+  /// inverse(D diag(spacing)), column-major: physical to index derivatives.
+  const float* GetPhysicalToIndex() const { return this->PhysicalToIndex; }
+  int GetNumberOfUploads() const { return this->Uploads; }
+
+private:
+  bool UpdateGeometry(vtkImageData* field, std::string& error);
+  bool Upload(vtkOpenGLRenderWindow* window, vtkImageData* field, vtkDataArray* displacement,
+    std::string& error);
+
+  vtkSmartPointer<vtkTextureObject> Texture;
+  vtkTimeStamp UploadTime;
+  vtkImageData* UploadedField = nullptr;
+  vtkDataArray* UploadedArray = nullptr;
+  float PhysicalToFieldTexture[16];
+  float PhysicalToIndex[9];
+  float Dimensions[3];
+  double MaximumMagnitude = 0.0;
+  int Uploads = 0;
+};
+
+#endif

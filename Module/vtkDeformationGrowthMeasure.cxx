@@ -1,0 +1,127 @@
+#include "vtkDeformationGrowthMeasure.h"
+
+#include "vtkDataArray.h"
+#include "vtkDeformationFieldTexture.h"
+#include "vtkDeformationMeasures.h"
+#include "vtkDeformationVolumeProperty.h"
+#include "vtkImageData.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkPointData.h"
+#include "vtkShaderProgram.h"
+#include "vtkTextureObject.h"
+#include "vtk_glew.h"
+
+#include <vector>
+
+using FocusKind = vtkDeformationShaderVariant::FocusKind;
+
+vtkDeformationGrowthMeasure::vtkDeformationGrowthMeasure() = default;
+vtkDeformationGrowthMeasure::~vtkDeformationGrowthMeasure() = default;
+
+bool vtkDeformationGrowthMeasure::Prepare(vtkOpenGLRenderWindow* window,
+  const vtkDeformationShaderVariant& variant, vtkImageData* field,
+  vtkDeformationVolumeProperty* property, std::string& error)
+{
+  if (variant.Focus != FocusKind::GrowthMeasureTexture)
+  {
+    return true;
+  }
+  const bool computed = field == this->ComputedField && field->GetMTime() <= this->ComputeTime &&
+    property->GetSigmaMTime() <= this->ComputeTime;
+  const bool uploaded =
+    this->Texture && this->Texture->GetContext() == window && this->Texture->GetHandle() != 0;
+  if (computed && uploaded)
+  {
+    return true;
+  }
+  if (!computed)
+  {
+    // Reverse semantics is a sign in the shader, so the texture holds the
+    // fixed -> moving growth whatever that switch says.
+    this->Filter->SetInputData(field);
+    this->Filter->SetDerivativeMethodToGaussian();
+    this->Filter->SetSigma(property->GetSigma());
+    this->Filter->ReverseSemanticsOff();
+    this->Filter->Update();
+    this->ComputedField = field;
+    this->ComputeTime.Modified();
+    ++this->Computations;
+  }
+  return this->Upload(window, this->Filter->GetOutput(), error);
+}
+
+bool vtkDeformationGrowthMeasure::Upload(
+  vtkOpenGLRenderWindow* window, vtkImageData* measures, std::string& error)
+{
+  vtkDataArray* growth =
+    measures->GetPointData()->GetArray(vtkDeformationMeasures::GrowthArrayName());
+  vtkDataArray* folds =
+    measures->GetPointData()->GetArray(vtkDeformationMeasures::FoldMaskArrayName());
+  if (!growth || !folds)
+  {
+    error = "the Gaussian measures could not be computed";
+    return false;
+  }
+  const vtkIdType count = growth->GetNumberOfTuples();
+  std::vector<float> interleaved(2 * count);
+  for (vtkIdType i = 0; i < count; ++i)
+  {
+    interleaved[2 * i] = static_cast<float>(growth->GetComponent(i, 0));
+    interleaved[2 * i + 1] = static_cast<float>(folds->GetComponent(i, 0));
+  }
+  int dimensions[3];
+  measures->GetDimensions(dimensions);
+
+  this->ReleaseGraphicsResources(this->Texture ? this->Texture->GetContext() : nullptr);
+  this->Texture = vtkSmartPointer<vtkTextureObject>::New();
+  this->Texture->SetContext(window);
+  this->Texture->SetInternalFormat(GL_RG32F);
+  this->Texture->SetWrapS(vtkTextureObject::ClampToEdge);
+  this->Texture->SetWrapT(vtkTextureObject::ClampToEdge);
+  this->Texture->SetWrapR(vtkTextureObject::ClampToEdge);
+  this->Texture->SetMinificationFilter(vtkTextureObject::Linear);
+  this->Texture->SetMagnificationFilter(vtkTextureObject::Linear);
+  if (!this->Texture->Create3DFromRaw(
+        dimensions[0], dimensions[1], dimensions[2], 2, VTK_FLOAT, interleaved.data()))
+  {
+    error = "the GPU refused the measure texture (out of memory?)";
+    this->Texture = nullptr;
+    return false;
+  }
+  return true;
+}
+
+void vtkDeformationGrowthMeasure::Bind(vtkShaderProgram* program,
+  const vtkDeformationShaderVariant& variant, vtkDeformationVolumeProperty* property,
+  const vtkDeformationFieldTexture& field)
+{
+  if (variant.Focus == FocusKind::GrowthCentralDifferences)
+  {
+    program->SetUniformf("dv_scale", static_cast<float>(property->GetScale()));
+    program->SetUniformMatrix3x3("dv_physicalToIndex", const_cast<float*>(field.GetPhysicalToIndex()));
+  }
+  else if (variant.Focus == FocusKind::GrowthMeasureTexture)
+  {
+    this->Texture->Activate();
+    program->SetUniformi("dv_measures", this->Texture->GetTextureUnit());
+    this->Bound = true;
+  }
+}
+
+void vtkDeformationGrowthMeasure::Unbind()
+{
+  if (this->Bound)
+  {
+    this->Texture->Deactivate();
+    this->Bound = false;
+  }
+}
+
+void vtkDeformationGrowthMeasure::ReleaseGraphicsResources(vtkWindow* window)
+{
+  if (this->Texture && window)
+  {
+    this->Texture->ReleaseGraphicsResources(window);
+  }
+  this->Texture = nullptr;
+}

@@ -1,0 +1,55 @@
+/**
+ * @class vtkDeformationGrowthMeasure
+ * @brief Where the focus gets its growth: live central differences
+ * (growth_central_differences.glsl: a scale uniform, nothing uploaded) or a
+ * measure texture of Gaussian-derivative growth and fold mask
+ * (growth_measure_texture.glsl), computed by vtkDeformationMeasures once per
+ * field and sigma.
+ */
+#ifndef vtkDeformationGrowthMeasure_h
+#define vtkDeformationGrowthMeasure_h
+
+#include "vtkDeformationShaderVariant.h" // For variants
+#include "vtkNew.h"                      // For members
+#include "vtkSmartPointer.h"             // For members
+#include "vtkTimeStamp.h"                // For members
+
+#include <string> // For errors
+
+class vtkDeformationFieldTexture;
+class vtkDeformationMeasures;
+class vtkDeformationVolumeProperty;
+class vtkImageData;
+class vtkOpenGLRenderWindow;
+class vtkShaderProgram;
+class vtkTextureObject;
+class vtkWindow;
+
+class vtkDeformationGrowthMeasure
+{
+public:
+  vtkDeformationGrowthMeasure();
+  ~vtkDeformationGrowthMeasure();
+
+  /// Compute and upload the measure texture if the variant needs one.
+  bool Prepare(vtkOpenGLRenderWindow* window, const vtkDeformationShaderVariant& variant,
+    vtkImageData* field, vtkDeformationVolumeProperty* property, std::string& error);
+  void Bind(vtkShaderProgram* program, const vtkDeformationShaderVariant& variant,
+    vtkDeformationVolumeProperty* property, const vtkDeformationFieldTexture& field);
+  void Unbind();
+  void ReleaseGraphicsResources(vtkWindow* window);
+
+  int GetNumberOfComputations() const { return this->Computations; }
+
+private:
+  bool Upload(vtkOpenGLRenderWindow* window, vtkImageData* measures, std::string& error);
+
+  vtkNew<vtkDeformationMeasures> Filter;
+  vtkSmartPointer<vtkTextureObject> Texture;
+  vtkImageData* ComputedField = nullptr;
+  vtkTimeStamp ComputeTime;
+  int Computations = 0;
+  bool Bound = false;
+};
+
+#endif

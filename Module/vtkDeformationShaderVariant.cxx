@@ -1,0 +1,139 @@
+#include "vtkDeformationShaderVariant.h"
+
+#include "vtkDeformationMeasures.h"
+#include "vtkDeformationShaderLibrary.h"
+#include "vtkDeformationVolumeProperty.h"
+
+namespace
+{
+const char* const DeclarationTag = "//VTK::DepthPeeling::Dec";
+const char* const RayInitTag = "//VTK::Shading::Init";
+const char* const SampleTag = "//VTK::Shading::Impl";
+
+// Put @a code at the first @a tag, keeping the tag after it or not.
+bool Splice(std::string& source, const std::string& tag, const std::string& code, bool keepTag)
+{
+  const size_t position = source.find(tag);
+  if (position == std::string::npos)
+  {
+    return false;
+  }
+  source.replace(position, keepTag ? 0 : tag.size(), keepTag ? code + "\n" : code);
+  return true;
+}
+}
+
+vtkDeformationShaderVariant vtkDeformationShaderVariant::FromProperty(
+  vtkDeformationVolumeProperty* property, bool scalarContext)
+{
+  vtkDeformationShaderVariant variant;
+  if (property->GetFocusMeasure() == vtkDeformationVolumeProperty::MAGNITUDE)
+  {
+    variant.Focus = FocusKind::Magnitude;
+  }
+  else if (property->GetDerivativeMethod() == vtkDeformationMeasures::GAUSSIAN)
+  {
+    variant.Focus = FocusKind::GrowthMeasureTexture;
+  }
+  else
+  {
+    variant.Focus = FocusKind::GrowthCentralDifferences;
+  }
+  variant.LimbDarkening = property->GetLimbDarkening() > 0.0;
+  variant.FoldFlag = property->GetShowFolds() != 0;
+  variant.ScalarContext = scalarContext;
+  return variant;
+}
+
+std::vector<vtkDeformationShaderVariant> vtkDeformationShaderVariant::Enumerate()
+{
+  std::vector<vtkDeformationShaderVariant> variants;
+  for (FocusKind focus :
+    { FocusKind::GrowthCentralDifferences, FocusKind::GrowthMeasureTexture, FocusKind::Magnitude })
+  {
+    for (bool limbDarkening : { false, true })
+    {
+      for (bool foldFlag : { false, true })
+      {
+        for (bool scalarContext : { false, true })
+        {
+          variants.push_back({ focus, limbDarkening, foldFlag, scalarContext });
+        }
+      }
+    }
+  }
+  return variants;
+}
+
+std::string vtkDeformationShaderVariant::GetName() const
+{
+  std::string name;
+  switch (this->Focus)
+  {
+    case FocusKind::GrowthCentralDifferences:
+      name = "growth-central";
+      break;
+    case FocusKind::GrowthMeasureTexture:
+      name = "growth-gaussian";
+      break;
+    case FocusKind::Magnitude:
+      name = "magnitude";
+      break;
+  }
+  name += this->LimbDarkening ? "+limb" : "";
+  name += this->FoldFlag ? "+folds" : "";
+  name += this->ScalarContext ? "+scalar" : "";
+  return name;
+}
+
+std::vector<std::string> vtkDeformationShaderVariant::GetShaderFiles() const
+{
+  std::vector<std::string> files;
+  switch (this->Focus)
+  {
+    case FocusKind::GrowthCentralDifferences:
+      files = { "growth_central_differences.glsl", "focus_growth.glsl" };
+      break;
+    case FocusKind::GrowthMeasureTexture:
+      files = { "growth_measure_texture.glsl", "focus_growth.glsl" };
+      break;
+    case FocusKind::Magnitude:
+      files = { "focus_magnitude.glsl" };
+      break;
+  }
+  files.push_back(this->LimbDarkening ? "limb_darkening.glsl" : "limb_darkening_off.glsl");
+  files.push_back(this->FoldFlag ? "fold_flag.glsl" : "fold_flag_off.glsl");
+  files.push_back("deformation_sample.glsl");
+  return files;
+}
+
+bool vtkDeformationShaderVariant::InjectInto(std::string& fragmentShader, std::string* error) const
+{
+  std::string message;
+  const std::string declarations =
+    vtkDeformationShaderLibrary::Compose(this->GetShaderFiles(), &message);
+  if (declarations.empty())
+  {
+    if (error)
+    {
+      *error = message;
+    }
+    return false;
+  }
+  // Without a scalar volume VTK's own sample would only fetch the proxy
+  // volume that bounds the rays: the tag goes, and VTK's code with it.
+  const bool injected = Splice(fragmentShader, DeclarationTag, declarations, true) &&
+    Splice(fragmentShader, RayInitTag, "initializeRayToField();", true) &&
+    Splice(fragmentShader, SampleTag, "compositeDeformationSample();", this->ScalarContext);
+  if (!injected && error)
+  {
+    *error = "VTK's ray-cast shader lacks one of the tags DeformView injects at";
+  }
+  return injected;
+}
+
+bool vtkDeformationShaderVariant::operator==(const vtkDeformationShaderVariant& other) const
+{
+  return this->Focus == other.Focus && this->LimbDarkening == other.LimbDarkening &&
+    this->FoldFlag == other.FoldFlag && this->ScalarContext == other.ScalarContext;
+}

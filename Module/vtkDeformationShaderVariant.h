@@ -1,0 +1,73 @@
+/**
+ * @class vtkDeformationShaderVariant
+ * @brief Which DeformView code a scene compiles into VTK's ray caster, and
+ * the one place that composes it.
+ *
+ * A variant names the concepts a scene enables; everything it leaves out
+ * costs no texture fetch and no uniform, because the file that would fetch
+ * or declare it is not compiled in (a disabled option links a `_off` file of
+ * one trivial function instead). Enumerate() lists every variant the mapper
+ * can produce, so each can be validated offline.
+ *
+ * InjectInto() splices the composed code into VTK's raycasterfs.glsl before
+ * VTK's own substitutions, at three tags that VTK 9.1 and 9.2 both have:
+ *   //VTK::DepthPeeling::Dec  the last declaration tag: DeformView's uniforms
+ *                             and functions follow all of VTK's
+ *   //VTK::Shading::Init      per ray, before the loop: the ray-to-field map
+ *   //VTK::Shading::Impl      per step: the focus sample, composited before
+ *                             VTK's own scalar sample (kept only when there
+ *                             is a scalar volume)
+ * Each tag is kept after the inserted code so that VTK (and render passes
+ * such as dual depth peeling) still find it.
+ */
+#ifndef vtkDeformationShaderVariant_h
+#define vtkDeformationShaderVariant_h
+
+#include "DeformViewModule.h" // For export macro
+
+#include <string> // For API
+#include <vector> // For API
+
+class vtkDeformationVolumeProperty;
+
+class DEFORMVIEW_EXPORT vtkDeformationShaderVariant
+{
+public:
+  enum class FocusKind
+  {
+    GrowthCentralDifferences,
+    GrowthMeasureTexture,
+    Magnitude
+  };
+
+  FocusKind Focus = FocusKind::GrowthCentralDifferences;
+  bool LimbDarkening = true;
+  bool FoldFlag = true;
+  /// A scalar volume is rendered by VTK in the same rays.
+  bool ScalarContext = false;
+
+  /// The variant a property selects.
+  static vtkDeformationShaderVariant FromProperty(
+    vtkDeformationVolumeProperty* property, bool scalarContext);
+
+  /// Every distinct variant the mapper can produce.
+  static std::vector<vtkDeformationShaderVariant> Enumerate();
+
+  /// A readable, unique name, e.g. "growth-central+limb+folds+scalar".
+  std::string GetName() const;
+
+  /// The Shaders/ files this variant asks for (requirements follow from them).
+  std::vector<std::string> GetShaderFiles() const;
+
+  /**
+   * Splice this variant into VTK's fragment shader template. False, with
+   * @a error set, when a tag is missing (a VTK version this code does not
+   * know) or the shader files do not compose.
+   */
+  bool InjectInto(std::string& fragmentShader, std::string* error) const;
+
+  bool operator==(const vtkDeformationShaderVariant& other) const;
+  bool operator!=(const vtkDeformationShaderVariant& other) const { return !(*this == other); }
+};
+
+#endif

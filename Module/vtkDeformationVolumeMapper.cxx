@@ -1,0 +1,348 @@
+#include "vtkDeformationVolumeMapper.h"
+
+#include "vtkDataArray.h"
+#include "vtkDeformationFieldTexture.h"
+#include "vtkDeformationFocusMode.h"
+#include "vtkDeformationGrowthMeasure.h"
+#include "vtkDeformationProxyVolume.h"
+#include "vtkDeformationShaderPass.h"
+#include "vtkDeformationVolumeProperty.h"
+#include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkMatrix3x3.h"
+#include "vtkObjectFactory.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkPointData.h"
+#include "vtkRenderer.h"
+#include "vtkVolume.h"
+#include "vtkWeakPointer.h"
+
+#include <cmath>
+
+vtkStandardNewMacro(vtkDeformationVolumeMapper);
+
+struct vtkDeformationVolumeMapper::Resources
+{
+  vtkSmartPointer<vtkDeformationVolumeProperty> Property =
+    vtkSmartPointer<vtkDeformationVolumeProperty>::New();
+  vtkNew<vtkDeformationShaderPass> Pass;
+  vtkNew<vtkDeformationProxyVolume> Proxy;
+  bool ScalarConnected = false;
+  vtkDeformationFieldTexture Field;
+  vtkDeformationGrowthMeasure Growth;
+  vtkDeformationFocusMode Focus;
+  /// Checked in Render(), drawn in GPURender().
+  vtkImageData* FrameField = nullptr;
+  vtkDataArray* FrameDisplacement = nullptr;
+  std::string ReportedError;
+  vtkWeakPointer<vtkRenderWindow> LastWindow;
+
+  void Bind(vtkShaderProgram* program)
+  {
+    const vtkDeformationShaderVariant& variant = this->Pass->GetVariant();
+    this->Field.Bind(program);
+    this->Growth.Bind(program, variant, this->Property, this->Field);
+    this->Focus.Bind(program, variant, this->Property);
+  }
+
+  void Unbind()
+  {
+    this->Field.Unbind();
+    this->Growth.Unbind();
+    this->Focus.Unbind();
+  }
+};
+
+namespace
+{
+// The active vectors, else the first 3-component point array.
+vtkDataArray* FindDisplacement(vtkImageData* field)
+{
+  vtkPointData* points = field->GetPointData();
+  if (vtkDataArray* vectors = points->GetVectors())
+  {
+    return vectors;
+  }
+  for (int i = 0; i < points->GetNumberOfArrays(); ++i)
+  {
+    vtkDataArray* array = points->GetArray(i);
+    if (array && array->GetNumberOfComponents() == 3)
+    {
+      return array;
+    }
+  }
+  return nullptr;
+}
+}
+
+vtkDeformationVolumeMapper::vtkDeformationVolumeMapper()
+  : Internals(new Resources)
+{
+  Resources* internals = this->Internals.get();
+  this->Internals->Pass->SetUniformCallback(
+    [internals](vtkShaderProgram* program) { internals->Bind(program); });
+}
+
+vtkDeformationVolumeMapper::~vtkDeformationVolumeMapper() = default;
+
+int vtkDeformationVolumeMapper::FillInputPortInformation(int port, vtkInformation* info)
+{
+  if (port == SCALAR_PORT || port == FIELD_PORT)
+  {
+    info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkImageData");
+    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+    return 1;
+  }
+  return this->Superclass::FillInputPortInformation(port, info);
+}
+
+void vtkDeformationVolumeMapper::SetInputConnection(int port, vtkAlgorithmOutput* input)
+{
+  if (port == FIELD_PORT)
+  {
+    // Not through the superclass: it would make the field a second volume
+    // for VTK to upload and shade.
+    this->vtkAlgorithm::SetInputConnection(port, input);
+    if (!this->Internals->ScalarConnected)
+    {
+      this->ConnectProxyVolume();
+    }
+  }
+  else if (port == SCALAR_PORT)
+  {
+    this->Internals->ScalarConnected = input != nullptr;
+    if (input)
+    {
+      this->Internals->Proxy->SetInputConnection(nullptr);
+      this->Superclass::SetInputConnection(SCALAR_PORT, input);
+    }
+    else
+    {
+      this->ConnectProxyVolume();
+    }
+  }
+  else
+  {
+    vtkErrorMacro("Input port " << port << " does not exist: 0 is the scalar volume, 1 the field.");
+  }
+}
+
+void vtkDeformationVolumeMapper::ConnectProxyVolume()
+{
+  // VTK casts rays through whatever is on port 0; without a scalar volume,
+  // that is a proxy spanning the field's grid.
+  const bool hasField = this->GetNumberOfInputConnections(FIELD_PORT) > 0;
+  this->Internals->Proxy->SetInputConnection(
+    hasField ? this->GetInputConnection(FIELD_PORT, 0) : nullptr);
+  this->Superclass::SetInputConnection(
+    SCALAR_PORT, hasField ? this->Internals->Proxy->GetOutputPort() : nullptr);
+}
+
+void vtkDeformationVolumeMapper::SetFieldInputData(vtkImageData* field)
+{
+  this->SetInputDataInternal(FIELD_PORT, field);
+}
+
+vtkImageData* vtkDeformationVolumeMapper::GetFieldInput()
+{
+  return this->GetNumberOfInputConnections(FIELD_PORT) > 0
+    ? vtkImageData::SafeDownCast(this->GetInputDataObject(FIELD_PORT, 0))
+    : nullptr;
+}
+
+void vtkDeformationVolumeMapper::SetDeformationProperty(vtkDeformationVolumeProperty* property)
+{
+  if (property && property != this->Internals->Property)
+  {
+    this->Internals->Property = property;
+    this->Modified();
+  }
+}
+
+vtkDeformationVolumeProperty* vtkDeformationVolumeMapper::GetDeformationProperty()
+{
+  return this->Internals->Property;
+}
+
+vtkDeformationShaderVariant vtkDeformationVolumeMapper::GetShaderVariant() const
+{
+  return this->Internals->Pass->GetVariant();
+}
+
+vtkImageData* vtkDeformationVolumeMapper::ValidatedField()
+{
+  this->Internals->FrameDisplacement = nullptr;
+  if (this->GetNumberOfInputConnections(FIELD_PORT) == 0)
+  {
+    return nullptr;
+  }
+  this->GetInputAlgorithm(FIELD_PORT, 0)->Update();
+  vtkImageData* field = this->GetFieldInput();
+  std::string error;
+  vtkDataArray* displacement = field ? FindDisplacement(field) : nullptr;
+  if (!field)
+  {
+    error = "the displacement field is not a vtkImageData";
+  }
+  else if (field->GetNumberOfPoints() == 0)
+  {
+    error = "the displacement field is empty";
+  }
+  else if (!displacement)
+  {
+    error = "the displacement field has no 3-component point array";
+  }
+  else
+  {
+    const double* spacing = field->GetSpacing();
+    for (int axis = 0; axis < 3 && error.empty(); ++axis)
+    {
+      if (!(spacing[axis] > 0.0) || !std::isfinite(spacing[axis]))
+      {
+        error = "the displacement field's spacing must be positive and finite";
+      }
+    }
+    if (error.empty() && field->GetDirectionMatrix()->Determinant() == 0.0)
+    {
+      error = "the displacement field's direction matrix is singular";
+    }
+  }
+  if (!error.empty())
+  {
+    if (error != this->Internals->ReportedError)
+    {
+      vtkErrorMacro("Cannot render the deformation: " << error << ".");
+      this->Internals->ReportedError = error;
+    }
+    return nullptr;
+  }
+  this->Internals->ReportedError.clear();
+  this->Internals->FrameDisplacement = displacement;
+  return field;
+}
+
+void vtkDeformationVolumeMapper::Render(vtkRenderer* renderer, vtkVolume* volume)
+{
+  const bool hasField = this->GetNumberOfInputConnections(FIELD_PORT) > 0;
+  if (!this->Internals->ScalarConnected && !hasField)
+  {
+    vtkErrorMacro("Nothing to render: connect a scalar volume (port 0), a displacement field "
+                  "(port 1), or both.");
+    return;
+  }
+  this->Internals->FrameField = this->ValidatedField();
+  if (!this->Internals->FrameField && !this->Internals->ScalarConnected)
+  {
+    return;
+  }
+  this->Superclass::Render(renderer, volume);
+}
+
+bool vtkDeformationVolumeMapper::PrepareResources(vtkRenderer* renderer, vtkImageData* field)
+{
+  auto window = vtkOpenGLRenderWindow::SafeDownCast(renderer->GetRenderWindow());
+  Resources& internals = *this->Internals;
+  const vtkDeformationShaderVariant& variant = internals.Pass->GetVariant();
+  std::string error;
+  const bool prepared =
+    internals.Field.Prepare(window, field, internals.FrameDisplacement, error) &&
+    internals.Growth.Prepare(window, variant, field, internals.Property, error);
+  if (!prepared)
+  {
+    if (error != internals.ReportedError)
+    {
+      vtkErrorMacro("Cannot render the deformation: " << error << ".");
+      internals.ReportedError = error;
+    }
+    return false;
+  }
+  internals.Focus.Prepare(window, variant, internals.Property, internals.Field.GetMaximumMagnitude());
+  return true;
+}
+
+void vtkDeformationVolumeMapper::GPURender(vtkRenderer* renderer, vtkVolume* volume)
+{
+  vtkImageData* field = this->Internals->FrameField;
+  if (field && this->GetBlendMode() != vtkVolumeMapper::COMPOSITE_BLEND)
+  {
+    vtkWarningMacro("Deformation is shown with COMPOSITE_BLEND only; rendering the scalar alone.");
+    field = nullptr;
+  }
+  if (!field)
+  {
+    this->Superclass::GPURender(renderer, volume);
+    return;
+  }
+
+  Resources& internals = *this->Internals;
+  vtkRenderWindow* window = renderer->GetRenderWindow();
+  if (internals.LastWindow && internals.LastWindow != window)
+  {
+    // VTK keeps one window's resources at a time and would release the old
+    // ones inside the superclass's GPURender, after this frame's uploads:
+    // release them now instead.
+    this->ReleaseGraphicsResources(internals.LastWindow);
+  }
+  internals.LastWindow = window;
+  window->MakeCurrent();
+
+  internals.Pass->SetVariant(
+    vtkDeformationShaderVariant::FromProperty(internals.Property, internals.ScalarConnected));
+  if (!this->PrepareResources(renderer, field))
+  {
+    if (internals.ScalarConnected)
+    {
+      this->Superclass::GPURender(renderer, volume);
+    }
+    return;
+  }
+  internals.Pass->Attach(volume);
+  this->Superclass::GPURender(renderer, volume);
+  internals.Pass->Detach(volume);
+  internals.Unbind();
+}
+
+void vtkDeformationVolumeMapper::ReleaseGraphicsResources(vtkWindow* window)
+{
+  // Each texture releases itself in the context it was made in.
+  this->Internals->Field.ReleaseGraphicsResources(window);
+  this->Internals->Growth.ReleaseGraphicsResources(window);
+  this->Internals->Focus.ReleaseGraphicsResources(window);
+  this->Superclass::ReleaseGraphicsResources(window);
+}
+
+int vtkDeformationVolumeMapper::GetNumberOfShaderBuilds() const
+{
+  return this->Internals->Pass->GetNumberOfShaderBuilds();
+}
+
+int vtkDeformationVolumeMapper::GetNumberOfFieldUploads() const
+{
+  return this->Internals->Field.GetNumberOfUploads();
+}
+
+int vtkDeformationVolumeMapper::GetNumberOfMeasureComputations() const
+{
+  return this->Internals->Growth.GetNumberOfComputations();
+}
+
+int vtkDeformationVolumeMapper::GetNumberOfTableUploads() const
+{
+  return this->Internals->Focus.GetNumberOfTableUploads();
+}
+
+void vtkDeformationVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "ScalarInput: " << (this->Internals->ScalarConnected ? "connected" : "none")
+     << "\n";
+  os << indent << "FieldInput: "
+     << (this->GetNumberOfInputConnections(FIELD_PORT) > 0 ? "connected" : "none") << "\n";
+  os << indent << "ShaderVariant: " << this->Internals->Pass->GetVariant().GetName() << "\n";
+  os << indent << "ShaderBuilds: " << this->GetNumberOfShaderBuilds() << "\n";
+  os << indent << "FieldUploads: " << this->GetNumberOfFieldUploads() << "\n";
+  os << indent << "MeasureComputations: " << this->GetNumberOfMeasureComputations() << "\n";
+  os << indent << "TableUploads: " << this->GetNumberOfTableUploads() << "\n";
+  os << indent << "DeformationProperty:\n";
+  this->Internals->Property->PrintSelf(os, indent.GetNextIndent());
+}

@@ -1,0 +1,106 @@
+/**
+ * @class vtkDeformationVolumeMapper
+ * @brief Direct volume rendering of a displacement field inside VTK's GPU
+ * ray caster (Busking, Botha & Post, EuroVis 2009).
+ *
+ * Input 0 is the scalar context volume, input 1 the displacement field (a
+ * vtkImageData with a 3-component point array in physical units, the active
+ * vectors or the first 3-component array). Each lives on its own grid:
+ * extent, spacing, origin and direction may all differ; a sample at physical
+ * point x reads each volume at x. Either may be absent: a field alone renders
+ * its focus without context (the rays then cover the field's grid), a scalar
+ * alone renders as plain VTK. With both, the rays cover the scalar volume,
+ * which VTK draws with the vtkVolume's own transfer functions in the same
+ * rays, after the focus sample at each step.
+ *
+ * All deformation parameters live in one vtkDeformationVolumeProperty.
+ * Everything VTK's mapper offers stays: depth compositing with opaque
+ * geometry, clipping planes, cropping, jittering (UseJittering), image
+ * sample distance, render-to-image. Only COMPOSITE_BLEND shows deformation.
+ *
+ * How the GLSL gets in: see vtkDeformationShaderPass (the hook) and
+ * vtkDeformationShaderVariant (what is composed).
+ */
+#ifndef vtkDeformationVolumeMapper_h
+#define vtkDeformationVolumeMapper_h
+
+#include "DeformViewModule.h" // For export macro
+#include "vtkOpenGLGPUVolumeRayCastMapper.h"
+#include "vtkDeformationShaderVariant.h" // For API
+
+#include <memory> // For the resources
+
+class vtkDeformationVolumeProperty;
+class vtkImageData;
+
+class DEFORMVIEW_EXPORT vtkDeformationVolumeMapper : public vtkOpenGLGPUVolumeRayCastMapper
+{
+public:
+  static vtkDeformationVolumeMapper* New();
+  vtkTypeMacro(vtkDeformationVolumeMapper, vtkOpenGLGPUVolumeRayCastMapper);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum InputPorts
+  {
+    SCALAR_PORT = 0,
+    FIELD_PORT = 1
+  };
+
+  ///@{
+  /// The two inputs; nullptr disconnects one.
+  void SetInputConnection(int port, vtkAlgorithmOutput* input) override;
+  void SetInputConnection(vtkAlgorithmOutput* input) override
+  {
+    this->SetInputConnection(SCALAR_PORT, input);
+  }
+  void SetScalarInputConnection(vtkAlgorithmOutput* input) { this->SetInputConnection(SCALAR_PORT, input); }
+  void SetFieldInputConnection(vtkAlgorithmOutput* input) { this->SetInputConnection(FIELD_PORT, input); }
+  void SetFieldInputData(vtkImageData* field);
+  vtkImageData* GetFieldInput();
+  ///@}
+
+  ///@{
+  /// The deformation parameters (one is created by default).
+  void SetDeformationProperty(vtkDeformationVolumeProperty* property);
+  vtkDeformationVolumeProperty* GetDeformationProperty();
+  ///@}
+
+  /// The variant the last frame compiled.
+  vtkDeformationShaderVariant GetShaderVariant() const;
+
+  ///@{
+  /**
+   * What the mapper has done so far, for tests and tuning: shader builds
+   * with the deformation code, field uploads, Gaussian measure computations,
+   * opacity table uploads.
+   */
+  int GetNumberOfShaderBuilds() const;
+  int GetNumberOfFieldUploads() const;
+  int GetNumberOfMeasureComputations() const;
+  int GetNumberOfTableUploads() const;
+  ///@}
+
+  void Render(vtkRenderer* renderer, vtkVolume* volume) override;
+  void ReleaseGraphicsResources(vtkWindow* window) override;
+
+protected:
+  vtkDeformationVolumeMapper();
+  ~vtkDeformationVolumeMapper() override;
+
+  void GPURender(vtkRenderer* renderer, vtkVolume* volume) override;
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+
+private:
+  /// The field, or nullptr with an error reported when it cannot be used.
+  vtkImageData* ValidatedField();
+  void ConnectProxyVolume();
+  bool PrepareResources(vtkRenderer* renderer, vtkImageData* field);
+
+  struct Resources;
+  std::unique_ptr<Resources> Internals;
+
+  vtkDeformationVolumeMapper(const vtkDeformationVolumeMapper&) = delete;
+  void operator=(const vtkDeformationVolumeMapper&) = delete;
+};
+
+#endif

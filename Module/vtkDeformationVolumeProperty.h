@@ -1,0 +1,163 @@
+/**
+ * @class vtkDeformationVolumeProperty
+ * @brief Every parameter of vtkDeformationVolumeMapper's modes, in one place
+ * shared by applications, the command line and the ParaView plugin.
+ *
+ * Focus (paper 3.1): features of the displacement field.
+ * - FocusMeasure GROWTH (fig. 2b): opacity from |g| through
+ *   GrowthOpacity (a function on [0, 1]), colour ShrinkageColor for g < 0,
+ *   GrowthColor for g > 0; MAGNITUDE (fig. 2a): opacity from |u| (physical
+ *   units) through MagnitudeOpacity, colour MagnitudeColor.
+ * - Growth from central differences at scale Scale (voxels, h >= 1; changing
+ *   it costs nothing), or from Gaussian derivatives with per-axis Sigma
+ *   (voxels), computed once per sigma by vtkDeformationMeasures.
+ * - ReverseSemantics negates growth (moving -> fixed).
+ * - ShowFolds: det J <= 0 (and non-finite input) drawn in FoldColor with
+ *   FoldOpacity.
+ * - LimbDarkening in [0, 1] (paper 3.4): rims of features darken where
+ *   their transfer function is soft; 0 compiles it out.
+ * Opacities are per OpacityUnitDistance of ray length, as VTK's scalar
+ * opacity unit distance.
+ *
+ * Changing a colour, opacity, Scale or ReverseSemantics re-uploads at most a
+ * small table; changing FocusMeasure, DerivativeMethod, ShowFolds or whether
+ * LimbDarkening is zero selects another shader variant; changing Sigma
+ * recomputes the measure texture.
+ */
+#ifndef vtkDeformationVolumeProperty_h
+#define vtkDeformationVolumeProperty_h
+
+#include "DeformViewModule.h" // For export macro
+#include "vtkObject.h"
+#include "vtkDeformationMeasures.h" // For DerivativeMethods
+#include "vtkSmartPointer.h"        // For members
+
+class vtkPiecewiseFunction;
+
+class DEFORMVIEW_EXPORT vtkDeformationVolumeProperty : public vtkObject
+{
+public:
+  static vtkDeformationVolumeProperty* New();
+  vtkTypeMacro(vtkDeformationVolumeProperty, vtkObject);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum FocusMeasures
+  {
+    GROWTH = 0,
+    MAGNITUDE = 1
+  };
+
+  ///@{
+  /// The measure the focus mode shows (default GROWTH).
+  vtkSetClampMacro(FocusMeasure, int, GROWTH, MAGNITUDE);
+  vtkGetMacro(FocusMeasure, int);
+  void SetFocusMeasureToGrowth() { this->SetFocusMeasure(GROWTH); }
+  void SetFocusMeasureToMagnitude() { this->SetFocusMeasure(MAGNITUDE); }
+  ///@}
+
+  ///@{
+  /// vtkDeformationMeasures::CENTRAL_DIFFERENCES (default) or GAUSSIAN.
+  vtkSetClampMacro(DerivativeMethod, int, vtkDeformationMeasures::CENTRAL_DIFFERENCES,
+    vtkDeformationMeasures::GAUSSIAN);
+  vtkGetMacro(DerivativeMethod, int);
+  ///@}
+
+  ///@{
+  /// Central-difference sample spacing h in voxels (default 1).
+  vtkSetClampMacro(Scale, double, 1.0, 1.0e3);
+  vtkGetMacro(Scale, double);
+  ///@}
+
+  ///@{
+  /// Gaussian sigma per field index axis, voxels (default 1,1,1; each >= 0).
+  void SetSigma(double x, double y, double z);
+  void SetSigma(const double sigma[3]) { this->SetSigma(sigma[0], sigma[1], sigma[2]); }
+  vtkGetVector3Macro(Sigma, double);
+  ///@}
+
+  ///@{
+  /// Negate growth: read the field as moving -> fixed (default off).
+  vtkSetMacro(ReverseSemantics, vtkTypeBool);
+  vtkGetMacro(ReverseSemantics, vtkTypeBool);
+  vtkBooleanMacro(ReverseSemantics, vtkTypeBool);
+  ///@}
+
+  ///@{
+  /// Opacity per unit length as a function of |g| on [0, 1]; null restores
+  /// the default (none below 0.1, rising to 0.5 at 0.3).
+  void SetGrowthOpacity(vtkPiecewiseFunction* function);
+  vtkPiecewiseFunction* GetGrowthOpacity();
+  ///@}
+
+  ///@{
+  /// Opacity per unit length as a function of |u| in physical units. Null
+  /// (the default) ramps from 30% to 100% of the field's largest |u|.
+  void SetMagnitudeOpacity(vtkPiecewiseFunction* function);
+  vtkPiecewiseFunction* GetMagnitudeOpacity();
+  ///@}
+
+  ///@{
+  /// Colours (defaults: yellow shrinkage, blue growth, orange magnitude).
+  vtkSetVector3Macro(ShrinkageColor, double);
+  vtkGetVector3Macro(ShrinkageColor, double);
+  vtkSetVector3Macro(GrowthColor, double);
+  vtkGetVector3Macro(GrowthColor, double);
+  vtkSetVector3Macro(MagnitudeColor, double);
+  vtkGetVector3Macro(MagnitudeColor, double);
+  ///@}
+
+  ///@{
+  /// Rim darkening strength in [0, 1] (default 0.6; 0 disables it).
+  vtkSetClampMacro(LimbDarkening, double, 0.0, 1.0);
+  vtkGetMacro(LimbDarkening, double);
+  ///@}
+
+  ///@{
+  /// Flag folding and non-finite input (default on, magenta, opacity 0.8).
+  vtkSetMacro(ShowFolds, vtkTypeBool);
+  vtkGetMacro(ShowFolds, vtkTypeBool);
+  vtkBooleanMacro(ShowFolds, vtkTypeBool);
+  vtkSetVector3Macro(FoldColor, double);
+  vtkGetVector3Macro(FoldColor, double);
+  vtkSetClampMacro(FoldOpacity, double, 0.0, 1.0);
+  vtkGetMacro(FoldOpacity, double);
+  ///@}
+
+  ///@{
+  /// Ray length over which the opacities above apply (default 1).
+  vtkSetClampMacro(OpacityUnitDistance, double, 1.0e-6, 1.0e6);
+  vtkGetMacro(OpacityUnitDistance, double);
+  ///@}
+
+  /// When Sigma last changed: the measure texture depends on nothing else here.
+  vtkMTimeType GetSigmaMTime() const { return this->SigmaTime.GetMTime(); }
+  /// Includes the opacity functions' changes.
+  vtkMTimeType GetMTime() override;
+
+protected:
+  vtkDeformationVolumeProperty();
+  ~vtkDeformationVolumeProperty() override;
+
+  int FocusMeasure = GROWTH;
+  int DerivativeMethod = vtkDeformationMeasures::CENTRAL_DIFFERENCES;
+  double Scale = 1.0;
+  double Sigma[3] = { 1.0, 1.0, 1.0 };
+  vtkTypeBool ReverseSemantics = false;
+  vtkSmartPointer<vtkPiecewiseFunction> GrowthOpacity;
+  vtkSmartPointer<vtkPiecewiseFunction> MagnitudeOpacity;
+  double ShrinkageColor[3] = { 1.0, 0.85, 0.1 };
+  double GrowthColor[3] = { 0.2, 0.4, 1.0 };
+  double MagnitudeColor[3] = { 1.0, 0.55, 0.1 };
+  double LimbDarkening = 0.6;
+  vtkTypeBool ShowFolds = true;
+  double FoldColor[3] = { 1.0, 0.0, 1.0 };
+  double FoldOpacity = 0.8;
+  double OpacityUnitDistance = 1.0;
+  vtkTimeStamp SigmaTime;
+
+private:
+  vtkDeformationVolumeProperty(const vtkDeformationVolumeProperty&) = delete;
+  void operator=(const vtkDeformationVolumeProperty&) = delete;
+};
+
+#endif

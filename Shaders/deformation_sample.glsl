@@ -1,0 +1,24 @@
+//! DeformView: one ray step: the focus sample at the ray position, composited
+//! front to back into VTK's g_fragColor before VTK's own sample there.
+//! requires: ray_to_field.glsl field_texture.glsl opacity_correction.glsl
+
+vec4 focusColor(vec3 fieldTexture);
+
+void compositeDeformationSample()
+{
+  if (g_skip)
+  {
+    return;
+  }
+  vec3 fieldTexture = fieldTextureCoordinate(g_dataPos);
+  if (!insideField(fieldTexture))
+  {
+    return;
+  }
+  vec4 color = focusColor(fieldTexture);
+  float opacity = opacityPerStep(color.a);
+  if (opacity > 0.0)
+  {
+    g_fragColor += (1.0 - g_fragColor.a) * vec4(color.rgb * opacity, opacity);
+  }
+}

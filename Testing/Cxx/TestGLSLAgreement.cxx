@@ -1,0 +1,169 @@
+// Growth evaluated by the GPU code path (Shaders/ growth functions, run by
+// the OSMesa harness at every voxel) equals vtkDeformationMeasures to 1e-4,
+// for integer and fractional scales, on an anisotropic, rotated grid where
+// boundaries, spacing and direction all matter.
+#include "DeformViewTesting.h"
+#include "vtkDeformationMeasures.h"
+#include "vtkDeformationShaderLibrary.h"
+
+#include <vtkFloatArray.h>
+#include <vtkImageData.h>
+#include <vtkMatrix3x3.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <string>
+#include <vector>
+
+namespace
+{
+// A source, a sink and a twist with Gaussian falloffs, in physical units.
+vtkSmartPointer<vtkImageData> MakeField()
+{
+  auto field = vtkSmartPointer<vtkImageData>::New();
+  field->SetDimensions(24, 20, 16);
+  field->SetSpacing(1.2, 0.9, 2.0);
+  field->SetOrigin(5.0, -3.0, 10.0);
+  const double c = std::cos(0.5), s = std::sin(0.5), cx = std::cos(0.3), sx = std::sin(0.3);
+  const double direction[9] = { c, -s * cx, s * sx, s, c * cx, -c * sx, 0.0, sx, cx };
+  field->SetDirectionMatrix(direction);
+  vtkNew<vtkFloatArray> u;
+  u->SetName("u");
+  u->SetNumberOfComponents(3);
+  u->SetNumberOfTuples(field->GetNumberOfPoints());
+  double center[3];
+  field->TransformContinuousIndexToPhysicalPoint(11.5, 9.5, 7.5, center);
+  for (vtkIdType id = 0; id < field->GetNumberOfPoints(); ++id)
+  {
+    double x[3];
+    field->GetPoint(id, x);
+    double value[3] = { 0.0, 0.0, 0.0 };
+    const double offsets[2][3] = { { -6.0, 2.0, 1.0 }, { 6.0, -2.0, -1.0 } };
+    for (int blob = 0; blob < 2; ++blob)
+    {
+      double r[3], r2 = 0.0;
+      for (int k = 0; k < 3; ++k)
+      {
+        r[k] = x[k] - center[k] - offsets[blob][k];
+        r2 += r[k] * r[k];
+      }
+      const double strength = (blob == 0 ? 0.35 : -0.3) * std::exp(-r2 / (2.0 * 16.0));
+      for (int k = 0; k < 3; ++k)
+      {
+        value[k] += strength * r[k];
+      }
+    }
+    const double twist = 0.2 * std::exp(-((x[0] - center[0]) * (x[0] - center[0]) +
+                                           (x[1] - center[1]) * (x[1] - center[1])) / 50.0);
+    value[0] += -twist * (x[1] - center[1]);
+    value[1] += twist * (x[0] - center[0]);
+    u->SetTuple(id, value);
+  }
+  field->GetPointData()->SetVectors(u);
+  return field;
+}
+
+std::string Quoted(const std::string& text)
+{
+  return "'" + text + "'";
+}
+
+bool RunHarness(const std::string& harness, const std::string& kernel, const std::string& work,
+  vtkImageData* field, double scale, std::vector<float>& results)
+{
+  const std::string shaderPath = work + "/agreement.glsl";
+  const std::string fieldPath = work + "/agreement-field.raw";
+  const std::string outputPath = work + "/agreement-growth.raw";
+  std::string error;
+  std::ofstream(shaderPath) << vtkDeformationShaderLibrary::Compose(
+    { "growth_central_differences.glsl" }, &error);
+  auto u = vtkFloatArray::SafeDownCast(field->GetPointData()->GetVectors());
+  std::ofstream(fieldPath, std::ios::binary)
+    .write(reinterpret_cast<const char*>(u->GetPointer(0)), u->GetDataSize() * sizeof(float));
+
+  vtkNew<vtkMatrix3x3> physicalToIndex;
+  physicalToIndex->DeepCopy(field->GetDirectionMatrix());
+  for (int row = 0; row < 3; ++row)
+  {
+    for (int column = 0; column < 3; ++column)
+    {
+      physicalToIndex->SetElement(
+        row, column, physicalToIndex->GetElement(row, column) * field->GetSpacing()[column]);
+    }
+  }
+  physicalToIndex->Invert();
+  int dimensions[3];
+  field->GetDimensions(dimensions);
+  std::string command = Quoted(harness) + " " + Quoted(shaderPath) + " " + Quoted(kernel) + " " +
+    Quoted(fieldPath);
+  for (int k = 0; k < 3; ++k)
+  {
+    command += " " + std::to_string(dimensions[k]);
+  }
+  command += " " + std::to_string(scale);
+  for (int column = 0; column < 3; ++column)
+  {
+    for (int row = 0; row < 3; ++row)
+    {
+      std::ostringstream number;
+      number.precision(17);
+      number << physicalToIndex->GetElement(row, column);
+      command += " " + number.str();
+    }
+  }
+  command += " " + Quoted(outputPath);
+  if (std::system(command.c_str()) != 0)
+  {
+    std::cerr << "harness failed: " << command << "\n";
+    return false;
+  }
+  results.assign(3 * field->GetNumberOfPoints(), 0.0f);
+  std::ifstream(outputPath, std::ios::binary)
+    .read(reinterpret_cast<char*>(results.data()), results.size() * sizeof(float));
+  return true;
+}
+}
+
+int TestGLSLAgreement(int argc, char* argv[])
+{
+  if (argc < 4)
+  {
+    std::cerr << "usage: TestGLSLAgreement HARNESS KERNEL WORKDIR\n";
+    return 1;
+  }
+  vtkSmartPointer<vtkImageData> field = MakeField();
+  double largestGrowth = 0.0;
+  for (double scale : { 1.0, 1.5, 2.0 })
+  {
+    std::vector<float> gpu;
+    DV_CHECK(RunHarness(argv[1], argv[2], argv[3], field, scale, gpu));
+    vtkNew<vtkDeformationMeasures> cpu;
+    cpu->SetInputData(field);
+    cpu->SetScale(scale);
+    cpu->SetOutputPrecision(vtkAlgorithm::DOUBLE_PRECISION);
+    cpu->Update();
+    vtkPointData* measures = cpu->GetOutput()->GetPointData();
+    vtkDataArray* growth = measures->GetArray(vtkDeformationMeasures::GrowthArrayName());
+    vtkDataArray* determinant = measures->GetArray(vtkDeformationMeasures::DeterminantArrayName());
+    vtkDataArray* folds = measures->GetArray(vtkDeformationMeasures::FoldMaskArrayName());
+    double worstGrowth = 0.0, worstDeterminant = 0.0;
+    for (vtkIdType i = 0; i < field->GetNumberOfPoints(); ++i)
+    {
+      worstGrowth = std::max(worstGrowth, std::abs(gpu[3 * i] - growth->GetComponent(i, 0)));
+      worstDeterminant = std::max(
+        worstDeterminant, std::abs(1.0 + gpu[3 * i + 1] - determinant->GetComponent(i, 0)));
+      largestGrowth = std::max(largestGrowth, std::abs(growth->GetComponent(i, 0)));
+      DV_CHECK(gpu[3 * i + 2] == folds->GetComponent(i, 0));
+    }
+    std::cout << "h = " << scale << ": max |g_gpu - g_cpu| = " << worstGrowth
+              << ", max |det_gpu - det_cpu| = " << worstDeterminant << "\n";
+    DV_CHECK_NEAR(worstGrowth, 0.0, 1e-4);
+    DV_CHECK_NEAR(worstDeterminant, 0.0, 1e-4);
+  }
+  // The field must exercise the measure, not agree on zeros.
+  DV_CHECK(largestGrowth > 0.2);
+  return deformview_testing::Result();
+}

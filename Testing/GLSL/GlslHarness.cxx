@@ -1,0 +1,131 @@
+// deformview-glsl-harness: runs DeformView's GLSL growth functions on every
+// voxel of a field in a headless OSMesa OpenGL 4.5 core context (no X, no
+// VTK) and writes growth, det J - 1 and the fold flag per voxel.
+//
+//   deformview-glsl-harness SHADER.glsl KERNEL.comp FIELD.raw NX NY NZ SCALE
+//     M00 M10 M20 M01 M11 M21 M02 M12 M22 OUT.raw
+// SHADER.glsl is the composed Shaders/ code, KERNEL.comp the compute main,
+// FIELD.raw float32 xyz per voxel (x fastest), M the column-major
+// physical-to-index matrix, OUT.raw three float32 per voxel.
+#define GL_GLEXT_PROTOTYPES
+#include <GL/osmesa.h>
+#include <GL/glcorearb.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+#include <iterator>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace
+{
+std::string ReadText(const char* path)
+{
+  std::ifstream file(path);
+  return std::string(std::istreambuf_iterator<char>(file), std::istreambuf_iterator<char>());
+}
+
+bool Compile(const std::string& source, GLuint& program)
+{
+  const GLuint shader = glCreateShader(GL_COMPUTE_SHADER);
+  const char* text = source.c_str();
+  glShaderSource(shader, 1, &text, nullptr);
+  glCompileShader(shader);
+  GLint ok = 0;
+  glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
+  char log[8192] = "";
+  if (!ok)
+  {
+    glGetShaderInfoLog(shader, sizeof(log), nullptr, log);
+    std::cerr << "compute shader does not compile:\n" << log << "\n";
+    return false;
+  }
+  program = glCreateProgram();
+  glAttachShader(program, shader);
+  glLinkProgram(program);
+  glGetProgramiv(program, GL_LINK_STATUS, &ok);
+  if (!ok)
+  {
+    glGetProgramInfoLog(program, sizeof(log), nullptr, log);
+    std::cerr << "compute program does not link:\n" << log << "\n";
+  }
+  return ok != 0;
+}
+}
+
+int main(int argc, char* argv[])
+{
+  if (argc != 18)
+  {
+    std::cerr << "usage: deformview-glsl-harness SHADER KERNEL FIELD NX NY NZ SCALE M(9) OUT\n";
+    return 2;
+  }
+  const int nx = std::atoi(argv[4]), ny = std::atoi(argv[5]), nz = std::atoi(argv[6]);
+  const float scale = static_cast<float>(std::atof(argv[7]));
+  float physicalToIndex[9];
+  for (int i = 0; i < 9; ++i)
+  {
+    physicalToIndex[i] = static_cast<float>(std::atof(argv[8 + i]));
+  }
+  const size_t voxels = static_cast<size_t>(nx) * ny * nz;
+  std::vector<float> field(3 * voxels);
+  std::ifstream(argv[3], std::ios::binary)
+    .read(reinterpret_cast<char*>(field.data()), field.size() * sizeof(float));
+
+  const int attributes[] = { OSMESA_FORMAT, OSMESA_RGBA, OSMESA_PROFILE, OSMESA_CORE_PROFILE,
+    OSMESA_CONTEXT_MAJOR_VERSION, 4, OSMESA_CONTEXT_MINOR_VERSION, 5, 0 };
+  OSMesaContext context = OSMesaCreateContextAttribs(attributes, nullptr);
+  std::vector<unsigned char> pixels(4 * 4 * 4);
+  if (!context || !OSMesaMakeCurrent(context, pixels.data(), GL_UNSIGNED_BYTE, 4, 4))
+  {
+    std::cerr << "no OSMesa OpenGL 4.5 core context\n";
+    return 1;
+  }
+
+  GLuint program = 0;
+  if (!Compile("#version 430 core\n" + ReadText(argv[1]) + ReadText(argv[2]), program))
+  {
+    return 1;
+  }
+  glUseProgram(program);
+
+  GLuint texture = 0;
+  glGenTextures(1, &texture);
+  glActiveTexture(GL_TEXTURE0);
+  glBindTexture(GL_TEXTURE_3D, texture);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  glTexImage3D(GL_TEXTURE_3D, 0, GL_RGB32F, nx, ny, nz, 0, GL_RGB, GL_FLOAT, field.data());
+  for (GLenum wrap : { GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R })
+  {
+    glTexParameteri(GL_TEXTURE_3D, wrap, GL_CLAMP_TO_EDGE);
+  }
+  glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+
+  glUniform1i(glGetUniformLocation(program, "dv_field"), 0);
+  glUniform3f(glGetUniformLocation(program, "dv_fieldDimensions"), float(nx), float(ny), float(nz));
+  glUniform1f(glGetUniformLocation(program, "dv_scale"), scale);
+  glUniformMatrix3fv(glGetUniformLocation(program, "dv_physicalToIndex"), 1, GL_FALSE, physicalToIndex);
+
+  GLuint buffer = 0;
+  glGenBuffers(1, &buffer);
+  glBindBuffer(GL_SHADER_STORAGE_BUFFER, buffer);
+  glBufferData(GL_SHADER_STORAGE_BUFFER, 3 * voxels * sizeof(float), nullptr, GL_DYNAMIC_READ);
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, buffer);
+  glDispatchCompute((nx + 3) / 4, (ny + 3) / 4, (nz + 3) / 4);
+  glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
+
+  std::vector<float> results(3 * voxels);
+  glGetBufferSubData(GL_SHADER_STORAGE_BUFFER, 0, results.size() * sizeof(float), results.data());
+  if (glGetError() != GL_NO_ERROR)
+  {
+    std::cerr << "OpenGL error while running the kernel\n";
+    return 1;
+  }
+  std::ofstream(argv[17], std::ios::binary)
+    .write(reinterpret_cast<const char*>(results.data()), results.size() * sizeof(float));
+  OSMesaDestroyContext(context);
+  return 0;
+}

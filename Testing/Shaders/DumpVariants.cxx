@@ -1,0 +1,111 @@
+// deformview-shader-variants OUTDIR: renders one tiny frame per shader
+// variant the mapper can produce and writes the fragment shader VTK compiled
+// for it to OUTDIR/<variant>.frag, for glslangValidator. Needs X (Xvfb).
+#include "vtkDeformationShaderVariant.h"
+#include "vtkDeformationVolumeMapper.h"
+#include "vtkDeformationVolumeProperty.h"
+
+#include <vtkCallbackCommand.h>
+#include <vtkFloatArray.h>
+#include <vtkImageData.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
+#include <vtkShader.h>
+#include <vtkShaderProgram.h>
+#include <vtkVolume.h>
+
+#include <fstream>
+#include <iostream>
+
+namespace
+{
+vtkSmartPointer<vtkImageData> MakeImage(int components)
+{
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->SetDimensions(8, 8, 8);
+  vtkNew<vtkFloatArray> values;
+  values->SetNumberOfComponents(components);
+  values->SetNumberOfTuples(image->GetNumberOfPoints());
+  for (vtkIdType i = 0; i < values->GetNumberOfValues(); ++i)
+  {
+    values->SetValue(i, 0.01f * static_cast<float>(i % 17));
+  }
+  if (components == 3)
+  {
+    image->GetPointData()->SetVectors(values);
+  }
+  else
+  {
+    image->GetPointData()->SetScalars(values);
+  }
+  return image;
+}
+
+void Select(vtkDeformationVolumeProperty* property, const vtkDeformationShaderVariant& variant)
+{
+  using FocusKind = vtkDeformationShaderVariant::FocusKind;
+  property->SetFocusMeasure(variant.Focus == FocusKind::Magnitude
+      ? vtkDeformationVolumeProperty::MAGNITUDE
+      : vtkDeformationVolumeProperty::GROWTH);
+  property->SetDerivativeMethod(variant.Focus == FocusKind::GrowthMeasureTexture
+      ? vtkDeformationMeasures::GAUSSIAN
+      : vtkDeformationMeasures::CENTRAL_DIFFERENCES);
+  property->SetLimbDarkening(variant.LimbDarkening ? 0.5 : 0.0);
+  property->SetShowFolds(variant.FoldFlag);
+}
+}
+
+int main(int argc, char* argv[])
+{
+  if (argc != 2)
+  {
+    std::cerr << "usage: deformview-shader-variants OUTDIR\n";
+    return 2;
+  }
+  const std::string directory = argv[1];
+  int written = 0;
+  for (const vtkDeformationShaderVariant& variant : vtkDeformationShaderVariant::Enumerate())
+  {
+    vtkNew<vtkDeformationVolumeMapper> mapper;
+    mapper->SetFieldInputData(MakeImage(3));
+    if (variant.ScalarContext)
+    {
+      mapper->SetInputData(MakeImage(1));
+    }
+    Select(mapper->GetDeformationProperty(), variant);
+    std::string source;
+    vtkNew<vtkCallbackCommand> capture;
+    capture->SetClientData(&source);
+    capture->SetCallback([](vtkObject*, unsigned long, void* client, void* program) {
+      *static_cast<std::string*>(client) =
+        static_cast<vtkShaderProgram*>(program)->GetFragmentShader()->GetSource();
+    });
+    mapper->AddObserver(vtkCommand::UpdateShaderEvent, capture);
+
+    vtkNew<vtkVolume> volume;
+    volume->SetMapper(mapper);
+    vtkNew<vtkRenderer> renderer;
+    renderer->AddVolume(volume);
+    vtkNew<vtkRenderWindow> window;
+    window->SetOffScreenRendering(1);
+    window->SetSize(32, 32);
+    window->AddRenderer(renderer);
+    renderer->ResetCamera();
+    // VTK 9.1 announces the program only on frames that do not rebuild it.
+    window->Render();
+    window->Render();
+
+    if (!(mapper->GetShaderVariant() == variant) ||
+      source.find("compositeDeformationSample") == std::string::npos)
+    {
+      std::cerr << variant.GetName() << ": the mapper did not compile this variant\n";
+      return 1;
+    }
+    std::ofstream(directory + "/" + variant.GetName() + ".frag") << source;
+    ++written;
+  }
+  std::cout << written << " variants\n";
+  return 0;
+}
