@@ -1,4 +1,5 @@
-set(classes)
+set(classes
+  vtkDeformationMeasures)
 
 # Not vtkObjects: nothing for VTK's wrappers to parse (GLM templates would
 # cost them minutes).

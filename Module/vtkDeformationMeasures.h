@@ -15,7 +15,9 @@
  *   Growth       paper eq. 1 (negated with ReverseSemantics)
  *   FoldMask     1 where det J <= 0 or not finite, else 0 (unsigned char)
  *   Jacobian     J, 9 components, row-major (only with ComputeJacobian)
- * in float or double (OutputPrecision).
+ * in float or double (OutputPrecision). The input's active attributes stay
+ * active; Determinant is 1 + (det J - 1), so in float it cannot show
+ * |J| - 1 below float round-off, while Growth can.
  *
  * Derivatives:
  * - CENTRAL_DIFFERENCES at scale h (Scale, voxels, h >= 1): samples at
@@ -32,19 +34,35 @@
  *   ceil(KernelRadiusFactor * sigma) voxels (default factor 3) and normalised
  *   (the Gaussian to sum 1, its derivative to first moment -1). Boundary:
  *   the edge voxel is replicated. The paper's "kernel radius" r corresponds
- *   to sigma = r / KernelRadiusFactor.
+ *   to sigma = r / KernelRadiusFactor. Cost per voxel grows linearly with
+ *   the radius (eight 1-D passes per component).
  *
  * Non-finite input (NaN / Inf components) yields NaN determinant and growth
  * at every voxel whose derivative stencil touches it, and FoldMask = 1
  * there; nothing else is affected and nothing aborts.
  *
- * Threaded with vtkSMPTools; fires progress events.
+ * Every voxel's derivative stencil may reach across the whole grid, so the
+ * filter asks its input for the whole extent.
+ *
+ * Bad input (no vtkImageData, no 3-component point array, a selected array
+ * with another component count or tuple count, an empty extent, spacing not
+ * positive and finite, a singular direction matrix, a negative or non-finite
+ * Sigma, or ceil(KernelRadiusFactor * sigma) above 2^20) is reported with
+ * vtkErrorMacro and fails the request.
+ *
+ * Threaded with vtkSMPTools; fires progress events from the thread that
+ * called Update.
  */
 #ifndef vtkDeformationMeasures_h
 #define vtkDeformationMeasures_h
 
 #include "DeformViewModule.h" // For export macro
 #include "vtkImageAlgorithm.h"
+
+#include <string> // For SelectDisplacement
+
+class vtkDataArray;
+class vtkImageData;
 
 class DEFORMVIEW_EXPORT vtkDeformationMeasures : public vtkImageAlgorithm
 {
@@ -117,6 +135,7 @@ protected:
   vtkDeformationMeasures();
   ~vtkDeformationMeasures() override = default;
 
+  int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   int DerivativeMethod = CENTRAL_DIFFERENCES;
@@ -128,6 +147,12 @@ protected:
   int OutputPrecision = SINGLE_PRECISION;
 
 private:
+  /// The displacement array (see the class comment), or null with @a problem set.
+  vtkDataArray* SelectDisplacement(
+    vtkInformationVector** inputVector, vtkImageData* input, std::string& problem);
+  /// Why the parameters cannot be used, or an empty string.
+  std::string DescribeParameterProblem() const;
+
   vtkDeformationMeasures(const vtkDeformationMeasures&) = delete;
   void operator=(const vtkDeformationMeasures&) = delete;
 };

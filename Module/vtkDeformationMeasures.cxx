@@ -1,0 +1,988 @@
+#include "vtkDeformationMeasures.h"
+
+#include "DeformationMath.h"
+
+#include "vtkAOSDataArrayTemplate.h"
+#include "vtkArrayDispatch.h"
+#include "vtkDataArray.h"
+#include "vtkDataSetAttributes.h"
+#include "vtkDoubleArray.h"
+#include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkMatrix3x3.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkSMPThreadLocal.h"
+#include "vtkSMPTools.h"
+#include "vtkSmartPointer.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkTypeList.h"
+#include "vtkUnsignedCharArray.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <thread>
+#include <vector>
+
+vtkStandardNewMacro(vtkDeformationMeasures);
+
+namespace
+{
+using Vec3d = deformview::Vec3<double>;
+using Mat3d = deformview::Mat3<double>;
+
+// Kernel taps are computed up to the truncation radius before they are folded
+// onto the grid; past this radius that alone would cost tens of megabytes.
+constexpr double MaximumKernelRadius = 1 << 20;
+
+// Raw pointer access for every numeric value type; other layouts are copied
+// into a double array first (see RunOnRawValues).
+using RawDisplacementArrays = vtkTypeList::Unique<
+  vtkTypeList::Create<vtkAOSDataArrayTemplate<char>, vtkAOSDataArrayTemplate<signed char>,
+    vtkAOSDataArrayTemplate<unsigned char>, vtkAOSDataArrayTemplate<short>,
+    vtkAOSDataArrayTemplate<unsigned short>, vtkAOSDataArrayTemplate<int>,
+    vtkAOSDataArrayTemplate<unsigned int>, vtkAOSDataArrayTemplate<long>,
+    vtkAOSDataArrayTemplate<unsigned long>, vtkAOSDataArrayTemplate<long long>,
+    vtkAOSDataArrayTemplate<unsigned long long>, vtkAOSDataArrayTemplate<float>,
+    vtkAOSDataArrayTemplate<double>>>::Result;
+
+const char* AxisName(int axis)
+{
+  static const char* const names[3] = { "x", "y", "z" };
+  return names[axis];
+}
+
+int Clamp(int index, int size)
+{
+  return std::min(std::max(index, 0), size - 1);
+}
+
+/// Point (i, j, k) of the grid is tuple i + j * RowStride + k * SliceStride.
+struct Grid
+{
+  int Size[3];
+  vtkIdType RowStride;
+  vtkIdType SliceStride;
+
+  vtkIdType Tuple(int i, int j, int k) const { return i + j * this->RowStride + k * this->SliceStride; }
+};
+
+Grid MakeGrid(vtkImageData* image)
+{
+  Grid grid;
+  image->GetDimensions(grid.Size);
+  grid.RowStride = grid.Size[0];
+  grid.SliceStride = static_cast<vtkIdType>(grid.Size[0]) * grid.Size[1];
+  return grid;
+}
+
+/// d x / d index: column k is the physical step of index axis k.
+Mat3d IndexToPhysical(vtkImageData* image)
+{
+  const double* direction = image->GetDirectionMatrix()->GetData();
+  const double* spacing = image->GetSpacing();
+  Mat3d indexToPhysical;
+  for (int column = 0; column < 3; ++column)
+  {
+    for (int row = 0; row < 3; ++row)
+    {
+      indexToPhysical[column][row] = direction[3 * row + column] * spacing[column];
+    }
+  }
+  return indexToPhysical;
+}
+
+bool IsFinite(const Mat3d& matrix)
+{
+  for (int column = 0; column < 3; ++column)
+  {
+    for (int row = 0; row < 3; ++row)
+    {
+      if (!std::isfinite(matrix[column][row]))
+      {
+        return false;
+      }
+    }
+  }
+  return true;
+}
+
+// Relative to the column lengths, so that a tiny spacing is not mistaken for
+// a singular direction matrix.
+bool IsInvertible(const Mat3d& matrix)
+{
+  const double scale =
+    glm::length(matrix[0]) * glm::length(matrix[1]) * glm::length(matrix[2]);
+  return IsFinite(matrix) && std::abs(glm::determinant(matrix)) > 1e-12 * scale &&
+    IsFinite(glm::inverse(matrix));
+}
+
+std::string DescribeGridProblem(vtkImageData* image)
+{
+  std::ostringstream problem;
+  const int* extent = image->GetExtent();
+  if (extent[1] < extent[0] || extent[3] < extent[2] || extent[5] < extent[4])
+  {
+    problem << "the input image is empty (extent " << extent[0] << " " << extent[1] << " "
+            << extent[2] << " " << extent[3] << " " << extent[4] << " " << extent[5] << ")";
+    return problem.str();
+  }
+  const double* spacing = image->GetSpacing();
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    if (!(spacing[axis] > 0.0 && std::isfinite(spacing[axis])))
+    {
+      problem << "the input's spacing along " << AxisName(axis) << " is " << spacing[axis]
+              << "; it must be positive and finite";
+      return problem.str();
+    }
+  }
+  if (!IsInvertible(IndexToPhysical(image)))
+  {
+    return "the input's direction matrix is singular or not finite";
+  }
+  return std::string();
+}
+
+vtkDataArray* FirstThreeComponentArray(vtkPointData* pointData)
+{
+  for (int index = 0; index < pointData->GetNumberOfArrays(); ++index)
+  {
+    vtkDataArray* array = pointData->GetArray(index);
+    if (array && array->GetNumberOfComponents() == 3)
+    {
+      return array;
+    }
+  }
+  return nullptr;
+}
+
+std::string ListPointArrays(vtkPointData* pointData)
+{
+  std::ostringstream list;
+  for (int index = 0; index < pointData->GetNumberOfArrays(); ++index)
+  {
+    vtkAbstractArray* array = pointData->GetAbstractArray(index);
+    const char* name = array->GetName();
+    list << (index ? ", " : "") << "'" << (name ? name : "") << "' ("
+         << array->GetNumberOfComponents() << " components)";
+  }
+  return pointData->GetNumberOfArrays() ? list.str() : std::string("none");
+}
+
+/// Progress events only from the thread that called Update: observers such
+/// as GUIs expect them there. The other threads only count.
+class ProgressReporter
+{
+public:
+  ProgressReporter(vtkAlgorithm* algorithm, vtkIdType total)
+    : Algorithm(algorithm)
+    , StartingThread(std::this_thread::get_id())
+    , Total(std::max<vtkIdType>(total, 1))
+  {
+  }
+
+  void Advance(vtkIdType amount)
+  {
+    const vtkIdType done = (this->Done += amount);
+    if (std::this_thread::get_id() == this->StartingThread)
+    {
+      this->Algorithm->UpdateProgress(
+        static_cast<double>(done) / static_cast<double>(this->Total));
+    }
+  }
+
+private:
+  vtkAlgorithm* Algorithm;
+  std::thread::id StartingThread;
+  vtkIdType Total;
+  std::atomic<vtkIdType> Done{ 0 };
+};
+
+/// One grid row between the derivative stage and the measures.
+struct RowGradients
+{
+  void Resize(int length)
+  {
+    this->Displacement.resize(length);
+    this->IndexGradient.resize(length);
+  }
+
+  std::vector<Vec3d> Displacement;
+  std::vector<Mat3d> IndexGradient; // column k = dU/d index_k
+};
+
+template <typename Real>
+struct MeasureArrays
+{
+  Real* Magnitude = nullptr;
+  Real* Determinant = nullptr;
+  Real* Growth = nullptr;
+  Real* Jacobian = nullptr; // null unless requested
+};
+
+/// Turns index-space gradients into the output arrays, in either precision;
+/// everything here is DeformationMath.h applied per voxel.
+class MeasureWriter
+{
+public:
+  MeasureWriter(const Mat3d& physicalToIndex, bool reverseSemantics, unsigned char* foldMask)
+    : PhysicalToIndex(physicalToIndex)
+    , GrowthSign(reverseSemantics ? -1.0 : 1.0)
+    , FoldMask(foldMask)
+  {
+  }
+
+  void SetArrays(const MeasureArrays<float>& arrays) { this->Single = arrays; }
+  void SetArrays(const MeasureArrays<double>& arrays) { this->Double = arrays; }
+
+  void WriteRow(vtkIdType firstPoint, const RowGradients& row) const
+  {
+    if (this->Double.Magnitude)
+    {
+      this->WriteRowAs(this->Double, firstPoint, row);
+    }
+    else
+    {
+      this->WriteRowAs(this->Single, firstPoint, row);
+    }
+  }
+
+private:
+  template <typename Real>
+  void WriteRowAs(const MeasureArrays<Real>& arrays, vtkIdType firstPoint, const RowGradients& row) const
+  {
+    const vtkIdType length = static_cast<vtkIdType>(row.Displacement.size());
+    for (vtkIdType i = 0; i < length; ++i)
+    {
+      const vtkIdType point = firstPoint + i;
+      const Mat3d gradient =
+        deformview::physicalGradient(row.IndexGradient[i], this->PhysicalToIndex);
+      const double determinantMinusOne = FiniteOrNaN(deformview::determinantMinusOne(gradient));
+      arrays.Magnitude[point] = static_cast<Real>(glm::length(row.Displacement[i]));
+      arrays.Determinant[point] = static_cast<Real>(1.0 + determinantMinusOne);
+      arrays.Growth[point] = static_cast<Real>(
+        this->GrowthSign * deformview::growthFromDeterminantMinusOne(determinantMinusOne));
+      this->FoldMask[point] = deformview::isFolded(determinantMinusOne) ? 1 : 0;
+      if (arrays.Jacobian)
+      {
+        WriteJacobian(gradient, arrays.Jacobian + 9 * point);
+      }
+    }
+  }
+
+  // An infinite gradient entry makes the expansion infinite or NaN; the class
+  // promises NaN (no determinant) for every non-finite input.
+  static double FiniteOrNaN(double value)
+  {
+    return std::isfinite(value) ? value : std::numeric_limits<double>::quiet_NaN();
+  }
+
+  template <typename Real>
+  static void WriteJacobian(const Mat3d& gradient, Real* rowMajor)
+  {
+    for (int row = 0; row < 3; ++row)
+    {
+      for (int column = 0; column < 3; ++column)
+      {
+        rowMajor[3 * row + column] =
+          static_cast<Real>((row == column ? 1.0 : 0.0) + gradient[column][row]);
+      }
+    }
+  }
+
+  Mat3d PhysicalToIndex;
+  double GrowthSign;
+  unsigned char* FoldMask;
+  MeasureArrays<float> Single;
+  MeasureArrays<double> Double;
+};
+
+template <typename T>
+Vec3d ReadTuple(const T* values, vtkIdType tuple)
+{
+  const T* components = values + 3 * tuple;
+  return Vec3d(static_cast<double>(components[0]), static_cast<double>(components[1]),
+    static_cast<double>(components[2]));
+}
+
+void WriteTuple(const Vec3d& vector, double* tuple)
+{
+  tuple[0] = vector.x;
+  tuple[1] = vector.y;
+  tuple[2] = vector.z;
+}
+
+/// Where the derivative at each index of one axis samples the field: the
+/// positions i +- h clamped into the grid, each as the voxel below it and the
+/// linear-interpolation weight of the voxel above, and the distance spanned.
+struct AxisStencil
+{
+  struct Sample
+  {
+    int Lower;
+    double Weight; // of voxel Lower + 1; that voxel is only read when Weight > 0
+  };
+
+  std::vector<Sample> Plus;
+  std::vector<Sample> Minus;
+  std::vector<double> Distance;
+};
+
+AxisStencil::Sample SampleAt(double position)
+{
+  const double lower = std::floor(position);
+  return { static_cast<int>(lower), position - lower };
+}
+
+AxisStencil MakeAxisStencil(int size, double h)
+{
+  AxisStencil stencil;
+  const double last = size - 1.0;
+  for (int i = 0; i < size; ++i)
+  {
+    const double plus = std::min(i + h, last);
+    const double minus = std::max(i - h, 0.0);
+    stencil.Plus.push_back(SampleAt(plus));
+    stencil.Minus.push_back(SampleAt(minus));
+    stencil.Distance.push_back(plus - minus);
+  }
+  return stencil;
+}
+
+/// Central differences at scale h for one grid row; without interpolation
+/// (integer h) every sample is a voxel.
+template <typename T, bool Interpolate>
+class CentralDifferenceRows
+{
+public:
+  CentralDifferenceRows(const T* values, const Grid& grid, double h)
+    : Values(values)
+    , Strides{ 1, grid.RowStride, grid.SliceStride }
+    , Stencils{ MakeAxisStencil(grid.Size[0], h), MakeAxisStencil(grid.Size[1], h),
+      MakeAxisStencil(grid.Size[2], h) }
+  {
+  }
+
+  void Compute(const Grid& grid, int j, int k, RowGradients& row) const
+  {
+    const vtkIdType rowStart = grid.Tuple(0, j, k);
+    for (int i = 0; i < grid.Size[0]; ++i)
+    {
+      const vtkIdType point = rowStart + i;
+      row.Displacement[i] = ReadTuple(this->Values, point);
+      row.IndexGradient[i] = Mat3d(this->Derivative(0, i, rowStart),
+        this->Derivative(1, j, point - j * grid.RowStride),
+        this->Derivative(2, k, point - k * grid.SliceStride));
+    }
+  }
+
+private:
+  /// @a lineStart is the tuple at index 0 of the line through the voxel.
+  Vec3d Derivative(int axis, int index, vtkIdType lineStart) const
+  {
+    const AxisStencil& stencil = this->Stencils[axis];
+    return deformview::centralDifference(this->Sample(axis, lineStart, stencil.Plus[index]),
+      this->Sample(axis, lineStart, stencil.Minus[index]), stencil.Distance[index]);
+  }
+
+  Vec3d Sample(int axis, vtkIdType lineStart, const AxisStencil::Sample& sample) const
+  {
+    const vtkIdType stride = this->Strides[axis];
+    const Vec3d lower = ReadTuple(this->Values, lineStart + sample.Lower * stride);
+    if constexpr (Interpolate)
+    {
+      if (sample.Weight > 0.0)
+      {
+        return glm::mix(
+          lower, ReadTuple(this->Values, lineStart + (sample.Lower + 1) * stride), sample.Weight);
+      }
+    }
+    return lower;
+  }
+
+  const T* Values;
+  vtkIdType Strides[3];
+  AxisStencil Stencils[3];
+};
+
+template <typename T, bool Interpolate>
+void ComputeCentralDifferences(const T* values, const Grid& grid, double h,
+  const MeasureWriter& writer, ProgressReporter& progress)
+{
+  const CentralDifferenceRows<T, Interpolate> rows(values, grid, h);
+  const int rowsPerSlice = grid.Size[1];
+  vtkSMPTools::For(0, static_cast<vtkIdType>(rowsPerSlice) * grid.Size[2], rowsPerSlice,
+    [&](vtkIdType first, vtkIdType last) {
+      RowGradients row;
+      row.Resize(grid.Size[0]);
+      for (vtkIdType rowIndex = first; rowIndex < last; ++rowIndex)
+      {
+        const int j = static_cast<int>(rowIndex % rowsPerSlice);
+        const int k = static_cast<int>(rowIndex / rowsPerSlice);
+        rows.Compute(grid, j, k, row);
+        writer.WriteRow(grid.Tuple(0, j, k), row);
+      }
+      progress.Advance(last - first);
+    });
+}
+
+/// The Gaussian and its derivative along one axis as half kernels: tap m
+/// weighs the samples at +m and -m, Smooth[m] both, Derivative[m] the one at
+/// +m and -Derivative[m] the one at -m (correlation form). Sigma 0 keeps the
+/// smoothing the identity and takes the derivative by central differences.
+struct AxisKernels
+{
+  int Radius() const { return static_cast<int>(this->Smooth.size()) - 1; }
+
+  std::vector<double> Smooth;
+  std::vector<double> Derivative;
+  bool UsesCentralDifference = false;
+  AxisStencil CentralDifference; // h = 1, used when UsesCentralDifference
+};
+
+// Taps at or beyond size - 1 read the edge voxel from every index (edge
+// replication), so they fold exactly onto tap size - 1: the kernels never
+// need to be longer than the grid, whatever sigma is.
+void FoldOntoGrid(AxisKernels& kernels, int size)
+{
+  const int radius = std::min(kernels.Radius(), size - 1);
+  if (radius == 0)
+  {
+    // One voxel: +m and -m are the same sample, so the derivative cancels.
+    kernels.Smooth.assign(1, 1.0);
+    kernels.Derivative.assign(1, 0.0);
+    return;
+  }
+  for (int m = radius + 1; m <= kernels.Radius(); ++m)
+  {
+    kernels.Smooth[radius] += kernels.Smooth[m];
+    kernels.Derivative[radius] += kernels.Derivative[m];
+  }
+  kernels.Smooth.resize(radius + 1);
+  kernels.Derivative.resize(radius + 1);
+}
+
+AxisKernels MakeAxisKernels(double sigma, double radiusFactor, int size)
+{
+  AxisKernels kernels;
+  if (sigma == 0.0)
+  {
+    kernels.Smooth.assign(1, 1.0);
+    kernels.UsesCentralDifference = true;
+    kernels.CentralDifference = MakeAxisStencil(size, 1.0);
+    return kernels;
+  }
+  const int radius = static_cast<int>(std::ceil(radiusFactor * sigma));
+  const double scale = 0.5 / (sigma * sigma);
+  kernels.Smooth.assign(radius + 1, 0.0);
+  kernels.Derivative.assign(radius + 1, 0.0);
+  double sum = 0.0;
+  double firstMoment = 0.0;
+  for (int m = 0; m <= radius; ++m)
+  {
+    kernels.Smooth[m] = std::exp(-m * static_cast<double>(m) * scale);
+    // Scaled by exp(1 / (2 sigma^2)) so the m = 1 tap is exactly 1: a tiny
+    // sigma then normalises to central differences instead of 0 / 0.
+    kernels.Derivative[m] =
+      m < 2 ? m : m * std::exp(-(m * static_cast<double>(m) - 1.0) * scale);
+    sum += (m == 0 ? 1.0 : 2.0) * kernels.Smooth[m];
+    firstMoment += 2.0 * m * kernels.Derivative[m];
+  }
+  for (int m = 0; m <= radius; ++m)
+  {
+    kernels.Smooth[m] /= sum;
+    kernels.Derivative[m] /= firstMoment;
+  }
+  FoldOntoGrid(kernels, size);
+  return kernels;
+}
+
+/// out = sum over m of Smooth[m] (line(+m) + line(-m)); @a line(offset)
+/// returns the line (a span of @a length values) at that tap offset.
+template <typename TapLine>
+void SmoothLine(const TapLine& line, const AxisKernels& kernels, vtkIdType length, double* out)
+{
+  const auto* center = line(0);
+  for (vtkIdType e = 0; e < length; ++e)
+  {
+    out[e] = kernels.Smooth[0] * static_cast<double>(center[e]);
+  }
+  for (int m = 1; m <= kernels.Radius(); ++m)
+  {
+    const auto* plus = line(m);
+    const auto* minus = line(-m);
+    const double weight = kernels.Smooth[m];
+    for (vtkIdType e = 0; e < length; ++e)
+    {
+      out[e] += weight * (static_cast<double>(plus[e]) + static_cast<double>(minus[e]));
+    }
+  }
+}
+
+/// The derivative across lines; @a distance is what central differences at
+/// h = 1 span at this line (sigma 0).
+template <typename TapLine>
+void DeriveAcrossLines(const TapLine& line, const AxisKernels& kernels, double distance,
+  vtkIdType length, double* out)
+{
+  if (kernels.UsesCentralDifference)
+  {
+    const auto* plus = line(1);
+    const auto* minus = line(-1);
+    for (vtkIdType tuple = 0; tuple < length / 3; ++tuple)
+    {
+      WriteTuple(deformview::centralDifference(
+                   ReadTuple(plus, tuple), ReadTuple(minus, tuple), distance),
+        out + 3 * tuple);
+    }
+    return;
+  }
+  std::fill(out, out + length, 0.0);
+  for (int m = 1; m <= kernels.Radius(); ++m)
+  {
+    const auto* plus = line(m);
+    const auto* minus = line(-m);
+    const double weight = kernels.Derivative[m];
+    for (vtkIdType e = 0; e < length; ++e)
+    {
+      out[e] += weight * (static_cast<double>(plus[e]) - static_cast<double>(minus[e]));
+    }
+  }
+}
+
+/// Buffers of the separable pipeline, 3 values per voxel; one set per thread.
+struct GaussianScratch
+{
+  void Resize(const Grid& grid, int radiusX)
+  {
+    const vtkIdType slice = 3 * grid.SliceStride;
+    const vtkIdType row = 3 * static_cast<vtkIdType>(grid.Size[0]);
+    this->SmoothZ.resize(slice);
+    this->DeriveZ.resize(slice);
+    this->SmoothZY.resize(slice);
+    this->SmoothZDeriveY.resize(slice);
+    this->DeriveZSmoothY.resize(slice);
+    this->PaddedRow.resize(row + 6 * static_cast<vtkIdType>(radiusX));
+    this->DerivativeX.resize(row);
+    this->DerivativeY.resize(row);
+    this->DerivativeZ.resize(row);
+    this->Row.Resize(grid.Size[0]);
+  }
+
+  std::vector<double> SmoothZ, DeriveZ;                         // G_z u, G'_z u
+  std::vector<double> SmoothZY, SmoothZDeriveY, DeriveZSmoothY; // then along y
+  std::vector<double> PaddedRow;                                // along x
+  std::vector<double> DerivativeX, DerivativeY, DerivativeZ;    // dU/d index
+  RowGradients Row;
+};
+
+/// Gaussian derivatives one output slice at a time: z passes from the input
+/// (G, G'), y passes (three), x passes (three), each 1-D, so the cost per
+/// voxel is linear in the kernel radii.
+template <typename T>
+class GaussianSlices
+{
+public:
+  GaussianSlices(const T* values, const Grid& grid, const double sigma[3], double radiusFactor)
+    : Values(values)
+    , GridRef(grid)
+    , Kernels{ MakeAxisKernels(sigma[0], radiusFactor, grid.Size[0]),
+      MakeAxisKernels(sigma[1], radiusFactor, grid.Size[1]),
+      MakeAxisKernels(sigma[2], radiusFactor, grid.Size[2]) }
+  {
+  }
+
+  void Compute(int k, const MeasureWriter& writer)
+  {
+    GaussianScratch& scratch = this->Scratch.Local();
+    scratch.Resize(this->GridRef, this->Kernels[0].Radius());
+    this->AlongZ(k, scratch);
+    this->AlongY(scratch);
+    for (int j = 0; j < this->GridRef.Size[1]; ++j)
+    {
+      this->AlongX(j, k, scratch);
+      writer.WriteRow(this->GridRef.Tuple(0, j, k), scratch.Row);
+    }
+  }
+
+private:
+  vtkIdType RowLength() const { return 3 * static_cast<vtkIdType>(this->GridRef.Size[0]); }
+
+  double CentralDistance(int axis, int index) const
+  {
+    const AxisKernels& kernels = this->Kernels[axis];
+    return kernels.UsesCentralDifference ? kernels.CentralDifference.Distance[index] : 0.0;
+  }
+
+  void AlongZ(int k, GaussianScratch& scratch) const
+  {
+    const Grid& grid = this->GridRef;
+    for (int j = 0; j < grid.Size[1]; ++j)
+    {
+      const auto line = [&](int offset) {
+        return this->Values + 3 * grid.Tuple(0, j, Clamp(k + offset, grid.Size[2]));
+      };
+      const vtkIdType rowStart = j * this->RowLength();
+      SmoothLine(line, this->Kernels[2], this->RowLength(), scratch.SmoothZ.data() + rowStart);
+      DeriveAcrossLines(line, this->Kernels[2], this->CentralDistance(2, k), this->RowLength(),
+        scratch.DeriveZ.data() + rowStart);
+    }
+  }
+
+  void AlongY(GaussianScratch& scratch) const
+  {
+    const int rows = this->GridRef.Size[1];
+    const vtkIdType length = this->RowLength();
+    for (int j = 0; j < rows; ++j)
+    {
+      const auto lineOf = [&](const std::vector<double>& slice) {
+        return [&slice, j, rows, length](
+                 int offset) { return slice.data() + Clamp(j + offset, rows) * length; };
+      };
+      const vtkIdType rowStart = j * length;
+      SmoothLine(lineOf(scratch.SmoothZ), this->Kernels[1], length,
+        scratch.SmoothZY.data() + rowStart);
+      DeriveAcrossLines(lineOf(scratch.SmoothZ), this->Kernels[1], this->CentralDistance(1, j),
+        length, scratch.SmoothZDeriveY.data() + rowStart);
+      SmoothLine(lineOf(scratch.DeriveZ), this->Kernels[1], length,
+        scratch.DeriveZSmoothY.data() + rowStart);
+    }
+  }
+
+  void AlongX(int j, int k, GaussianScratch& scratch) const
+  {
+    const vtkIdType rowStart = j * this->RowLength();
+    this->DeriveAlongRow(scratch.SmoothZY.data() + rowStart, scratch, scratch.DerivativeX.data());
+    this->SmoothAlongRow(
+      scratch.SmoothZDeriveY.data() + rowStart, scratch, scratch.DerivativeY.data());
+    this->SmoothAlongRow(
+      scratch.DeriveZSmoothY.data() + rowStart, scratch, scratch.DerivativeZ.data());
+
+    const vtkIdType firstPoint = this->GridRef.Tuple(0, j, k);
+    for (int i = 0; i < this->GridRef.Size[0]; ++i)
+    {
+      scratch.Row.Displacement[i] = ReadTuple(this->Values, firstPoint + i);
+      scratch.Row.IndexGradient[i] = Mat3d(ReadTuple(scratch.DerivativeX.data(), i),
+        ReadTuple(scratch.DerivativeY.data(), i), ReadTuple(scratch.DerivativeZ.data(), i));
+    }
+  }
+
+  // Along x the taps of one voxel lie in its own row: with the edge tuples
+  // replicated into a margin, every tap is a plain offset.
+  const double* PadRow(const double* row, GaussianScratch& scratch) const
+  {
+    const int radius = this->Kernels[0].Radius();
+    const vtkIdType length = this->RowLength();
+    double* padded = scratch.PaddedRow.data();
+    for (int m = 0; m < radius; ++m)
+    {
+      std::copy(row, row + 3, padded + 3 * m);
+      std::copy(row + length - 3, row + length, padded + 3 * (radius + m) + length);
+    }
+    std::copy(row, row + length, padded + 3 * radius);
+    return padded + 3 * radius;
+  }
+
+  void SmoothAlongRow(const double* row, GaussianScratch& scratch, double* out) const
+  {
+    const double* center = this->PadRow(row, scratch);
+    SmoothLine([center](int offset) { return center + 3 * offset; }, this->Kernels[0],
+      this->RowLength(), out);
+  }
+
+  void DeriveAlongRow(const double* row, GaussianScratch& scratch, double* out) const
+  {
+    const AxisKernels& kernels = this->Kernels[0];
+    if (kernels.UsesCentralDifference)
+    {
+      // The distance spanned changes along the row (one-sided at the ends).
+      const AxisStencil& stencil = kernels.CentralDifference;
+      for (int i = 0; i < this->GridRef.Size[0]; ++i)
+      {
+        WriteTuple(deformview::centralDifference(ReadTuple(row, stencil.Plus[i].Lower),
+                     ReadTuple(row, stencil.Minus[i].Lower), stencil.Distance[i]),
+          out + 3 * i);
+      }
+      return;
+    }
+    const double* center = this->PadRow(row, scratch);
+    DeriveAcrossLines([center](int offset) { return center + 3 * offset; }, kernels, 0.0,
+      this->RowLength(), out);
+  }
+
+  const T* Values;
+  const Grid& GridRef;
+  AxisKernels Kernels[3];
+  vtkSMPThreadLocal<GaussianScratch> Scratch;
+};
+
+template <typename T>
+void ComputeGaussianDerivatives(const T* values, const Grid& grid, const double sigma[3],
+  double radiusFactor, const MeasureWriter& writer, ProgressReporter& progress)
+{
+  GaussianSlices<T> slices(values, grid, sigma, radiusFactor);
+  vtkSMPTools::For(0, grid.Size[2], 1, [&](vtkIdType first, vtkIdType last) {
+    for (vtkIdType k = first; k < last; ++k)
+    {
+      slices.Compute(static_cast<int>(k), writer);
+    }
+    progress.Advance(last - first);
+  });
+}
+
+struct DerivativeSettings
+{
+  int Method;
+  double Scale;
+  double Sigma[3];
+  double KernelRadiusFactor;
+};
+
+/// vtkArrayDispatch worker: runs the chosen derivative method on the raw
+/// displacement values.
+struct MeasuresWorker
+{
+  template <typename ArrayT>
+  void operator()(ArrayT* array) const
+  {
+    this->Run(array->GetPointer(0));
+  }
+
+  template <typename T>
+  void Run(const T* values) const
+  {
+    if (this->Settings.Method == vtkDeformationMeasures::GAUSSIAN)
+    {
+      ComputeGaussianDerivatives(values, this->GridRef, this->Settings.Sigma,
+        this->Settings.KernelRadiusFactor, this->Writer, this->Progress);
+    }
+    else if (this->Settings.Scale == std::floor(this->Settings.Scale))
+    {
+      ComputeCentralDifferences<T, false>(
+        values, this->GridRef, this->Settings.Scale, this->Writer, this->Progress);
+    }
+    else
+    {
+      ComputeCentralDifferences<T, true>(
+        values, this->GridRef, this->Settings.Scale, this->Writer, this->Progress);
+    }
+  }
+
+  const Grid& GridRef;
+  const DerivativeSettings& Settings;
+  const MeasureWriter& Writer;
+  ProgressReporter& Progress;
+};
+
+void RunOnRawValues(vtkDataArray* displacement, const MeasuresWorker& worker)
+{
+  if (!vtkArrayDispatch::DispatchByArray<RawDisplacementArrays>::Execute(displacement, worker))
+  {
+    vtkNew<vtkDoubleArray> copy;
+    copy->DeepCopy(displacement);
+    worker(copy.Get());
+  }
+}
+
+vtkSmartPointer<vtkDataArray> NewOutputArray(
+  int precision, const char* name, int components, vtkIdType tuples)
+{
+  auto array = vtkSmartPointer<vtkDataArray>::Take(vtkDataArray::CreateDataArray(
+    precision == vtkAlgorithm::DOUBLE_PRECISION ? VTK_DOUBLE : VTK_FLOAT));
+  array->SetName(name);
+  array->SetNumberOfComponents(components);
+  array->SetNumberOfTuples(tuples);
+  return array;
+}
+
+template <typename Real>
+MeasureArrays<Real> RawPointers(vtkDataArray* magnitude, vtkDataArray* determinant,
+  vtkDataArray* growth, vtkDataArray* jacobian)
+{
+  MeasureArrays<Real> arrays;
+  arrays.Magnitude = static_cast<Real*>(magnitude->GetVoidPointer(0));
+  arrays.Determinant = static_cast<Real*>(determinant->GetVoidPointer(0));
+  arrays.Growth = static_cast<Real*>(growth->GetVoidPointer(0));
+  arrays.Jacobian = jacobian ? static_cast<Real*>(jacobian->GetVoidPointer(0)) : nullptr;
+  return arrays;
+}
+}
+
+//------------------------------------------------------------------------------
+vtkDeformationMeasures::vtkDeformationMeasures()
+{
+  this->SetInputArrayToProcess(
+    0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::VECTORS);
+}
+
+//------------------------------------------------------------------------------
+void vtkDeformationMeasures::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "DerivativeMethod: "
+     << (this->DerivativeMethod == GAUSSIAN ? "Gaussian" : "CentralDifferences") << "\n";
+  os << indent << "Scale: " << this->Scale << "\n";
+  os << indent << "Sigma: " << this->Sigma[0] << " " << this->Sigma[1] << " " << this->Sigma[2]
+     << "\n";
+  os << indent << "KernelRadiusFactor: " << this->KernelRadiusFactor << "\n";
+  os << indent << "ReverseSemantics: " << (this->ReverseSemantics ? "On" : "Off") << "\n";
+  os << indent << "ComputeJacobian: " << (this->ComputeJacobian ? "On" : "Off") << "\n";
+  os << indent << "OutputPrecision: "
+     << (this->OutputPrecision == DOUBLE_PRECISION ? "Double" : "Single") << "\n";
+}
+
+//------------------------------------------------------------------------------
+int vtkDeformationMeasures::RequestUpdateExtent(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
+{
+  vtkInformation* inputInfo = inputVector[0]->GetInformationObject(0);
+  inputInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(),
+    inputInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()), 6);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+std::string vtkDeformationMeasures::DescribeParameterProblem() const
+{
+  if (this->DerivativeMethod != GAUSSIAN)
+  {
+    return std::string();
+  }
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    const double sigma = this->Sigma[axis];
+    if (!(sigma >= 0.0 && this->KernelRadiusFactor * sigma <= MaximumKernelRadius))
+    {
+      std::ostringstream problem;
+      problem << "Sigma along " << AxisName(axis) << " is " << sigma
+              << "; it must be at least 0 and KernelRadiusFactor * Sigma at most "
+              << MaximumKernelRadius << " voxels";
+      return problem.str();
+    }
+  }
+  return std::string();
+}
+
+//------------------------------------------------------------------------------
+vtkDataArray* vtkDeformationMeasures::SelectDisplacement(
+  vtkInformationVector** inputVector, vtkImageData* input, std::string& problem)
+{
+  int association = vtkDataObject::FIELD_ASSOCIATION_POINTS;
+  vtkDataArray* array = this->GetInputArrayToProcess(0, inputVector, association);
+  const bool named = this->GetInputArrayInformation(0)->Has(vtkDataObject::FIELD_NAME());
+  if (!array && !named)
+  {
+    array = FirstThreeComponentArray(input->GetPointData());
+  }
+
+  std::ostringstream message;
+  if (!array)
+  {
+    message << "no displacement: ";
+    if (named)
+    {
+      message << "no point array named '"
+              << this->GetInputArrayInformation(0)->Get(vtkDataObject::FIELD_NAME()) << "'";
+    }
+    else
+    {
+      message << "the input has no 3-component point array (point arrays: "
+              << ListPointArrays(input->GetPointData()) << ")";
+    }
+  }
+  else if (association != vtkDataObject::FIELD_ASSOCIATION_POINTS)
+  {
+    message << "the displacement array '" << (array->GetName() ? array->GetName() : "")
+            << "' is not a point array";
+  }
+  else if (array->GetNumberOfComponents() != 3)
+  {
+    message << "the displacement array '" << (array->GetName() ? array->GetName() : "")
+            << "' has " << array->GetNumberOfComponents() << " components; it needs 3";
+  }
+  else if (array->GetNumberOfTuples() != input->GetNumberOfPoints())
+  {
+    message << "the displacement array '" << (array->GetName() ? array->GetName() : "")
+            << "' has " << array->GetNumberOfTuples() << " tuples for "
+            << input->GetNumberOfPoints() << " points";
+  }
+  problem = message.str();
+  return problem.empty() ? array : nullptr;
+}
+
+//------------------------------------------------------------------------------
+int vtkDeformationMeasures::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkImageData* input = vtkImageData::GetData(inputVector[0]);
+  vtkImageData* output = vtkImageData::GetData(outputVector);
+  if (!input || !output)
+  {
+    vtkErrorMacro(<< "the input must be a vtkImageData");
+    return 0;
+  }
+  std::string problem = this->DescribeParameterProblem();
+  if (problem.empty())
+  {
+    problem = DescribeGridProblem(input);
+  }
+  vtkDataArray* displacement =
+    problem.empty() ? this->SelectDisplacement(inputVector, input, problem) : nullptr;
+  if (!displacement)
+  {
+    vtkErrorMacro(<< problem);
+    return 0;
+  }
+
+  output->ShallowCopy(input);
+  const vtkIdType points = input->GetNumberOfPoints();
+  const int precision = this->OutputPrecision;
+  auto magnitude = NewOutputArray(precision, MagnitudeArrayName(), 1, points);
+  auto determinant = NewOutputArray(precision, DeterminantArrayName(), 1, points);
+  auto growth = NewOutputArray(precision, GrowthArrayName(), 1, points);
+  vtkSmartPointer<vtkDataArray> jacobian;
+  if (this->ComputeJacobian)
+  {
+    jacobian = NewOutputArray(precision, JacobianArrayName(), 9, points);
+  }
+  vtkNew<vtkUnsignedCharArray> foldMask;
+  foldMask->SetName(FoldMaskArrayName());
+  foldMask->SetNumberOfTuples(points);
+
+  MeasureWriter writer(
+    glm::inverse(IndexToPhysical(input)), this->ReverseSemantics, foldMask->GetPointer(0));
+  if (precision == DOUBLE_PRECISION)
+  {
+    writer.SetArrays(RawPointers<double>(magnitude, determinant, growth, jacobian));
+  }
+  else
+  {
+    writer.SetArrays(RawPointers<float>(magnitude, determinant, growth, jacobian));
+  }
+
+  const Grid grid = MakeGrid(input);
+  const DerivativeSettings settings{ this->DerivativeMethod, this->Scale,
+    { this->Sigma[0], this->Sigma[1], this->Sigma[2] }, this->KernelRadiusFactor };
+  ProgressReporter progress(this,
+    this->DerivativeMethod == GAUSSIAN ? grid.Size[2]
+                                       : static_cast<vtkIdType>(grid.Size[1]) * grid.Size[2]);
+  this->UpdateProgress(0.0);
+  RunOnRawValues(displacement, MeasuresWorker{ grid, settings, writer, progress });
+
+  vtkPointData* outputPoints = output->GetPointData();
+  outputPoints->AddArray(magnitude);
+  outputPoints->AddArray(determinant);
+  outputPoints->AddArray(growth);
+  outputPoints->AddArray(foldMask);
+  if (jacobian)
+  {
+    outputPoints->AddArray(jacobian);
+  }
+  return 1;
+}
