@@ -5,6 +5,8 @@
 # vtkRegressionTestImage and VTK's default threshold.
 
 set(unit_tests
+  TestDeformationMeasuresCentralDifferences.cxx
+  TestDeformationMeasuresGaussian.cxx
   TestShaderLibrary.cxx)
 
 set(render_tests)

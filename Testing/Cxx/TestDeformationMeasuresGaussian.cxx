@@ -1,0 +1,149 @@
+// Gaussian derivatives against the analytic derivative of the smoothed field:
+// a plane wave sin(w . x) smoothed by a separable Gaussian is the same wave
+// times prod_a exp(-w_a^2 sigma_a^2 / 2). Isotropic and anisotropic sigma,
+// sigma 0 along an axis (central differences there), and the kernels'
+// normalisation (constant and linear fields exact, edges replicated).
+#include "DeformViewTesting.h"
+#include "MeasuresTesting.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace
+{
+using namespace measures_testing;
+
+const Vec3d WaveVectors[3] = { Vec3d(0.3, 0.15, -0.2), Vec3d(-0.12, 0.35, 0.18),
+  Vec3d(0.22, -0.18, 0.28) };
+const double Phases[3] = { 0.3, -0.2, 1.1 };
+const double Amplitude = 0.4;
+
+Vec3d Waves(const Vec3d& x)
+{
+  Vec3d u;
+  for (int component = 0; component < 3; ++component)
+  {
+    u[component] = Amplitude * std::sin(glm::dot(WaveVectors[component], x) + Phases[component]);
+  }
+  return u;
+}
+
+/// I + grad (G_sigma * u); an axis with sigma 0 is not smoothed and its
+/// derivative is the central difference at h = 1 (sin(w) instead of w).
+Mat3d SmoothedWavesJacobian(const Vec3d& x, const double sigma[3])
+{
+  Mat3d jacobian(1.0);
+  for (int component = 0; component < 3; ++component)
+  {
+    const Vec3d& w = WaveVectors[component];
+    double attenuation = 1.0;
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      attenuation *= std::exp(-0.5 * w[axis] * w[axis] * sigma[axis] * sigma[axis]);
+    }
+    const double slope =
+      Amplitude * attenuation * std::cos(glm::dot(w, x) + Phases[component]);
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      const double frequency = sigma[axis] == 0.0 ? std::sin(w[axis]) : w[axis];
+      jacobian[axis][component] += slope * frequency;
+    }
+  }
+  return jacobian;
+}
+
+vtkSmartPointer<vtkImageData> GaussianJacobian(
+  vtkImageData* input, const double sigma[3], double radiusFactor = 3.0)
+{
+  return Measure(input, [&](vtkDeformationMeasures* measures) {
+    measures->SetDerivativeMethodToGaussian();
+    measures->SetSigma(sigma[0], sigma[1], sigma[2]);
+    measures->SetKernelRadiusFactor(radiusFactor);
+    measures->ComputeJacobianOn();
+  });
+}
+
+double MaxError(vtkImageData* output, vtkImageData* input, int margin,
+  const std::function<Mat3d(const Vec3d&)>& truth)
+{
+  double worst = 0.0;
+  ForEachInterior(input->GetDimensions(), margin, [&](int i, int j, int k) {
+    const Mat3d difference = JacobianAt(output, i, j, k) - truth(PhysicalPoint(input, i, j, k));
+    for (int column = 0; column < 3; ++column)
+    {
+      for (int row = 0; row < 3; ++row)
+      {
+        worst = std::max(worst, std::abs(difference[column][row]));
+      }
+    }
+  });
+  return worst;
+}
+
+// Largest derivative of the unsmoothed waves: the scale of the errors.
+const double Slope = Amplitude * 0.35;
+
+void TestAgainstSmoothedWaves()
+{
+  vtkSmartPointer<vtkImageData> input = MakeField(Cube(32), Waves);
+  const double sigmas[][3] = { { 1.0, 1.0, 1.0 }, { 2.0, 2.0, 2.0 }, { 2.0, 1.0, 1.5 },
+    { 1.25, 2.0, 0.0 }, { 0.0, 0.0, 1.5 } };
+  for (const auto& sigma : sigmas)
+  {
+    const auto truth = [&](const Vec3d& x) { return SmoothedWavesJacobian(x, sigma); };
+    const int margin = static_cast<int>(std::ceil(6.0 * std::max({ sigma[0], sigma[1], sigma[2] })));
+    // Truncation at 6 sigma leaves only the sampling of the Gaussian
+    // (aliasing ~ exp(-2 pi^2 sigma^2), negligible for sigma >= 1).
+    DV_CHECK_NEAR(MaxError(GaussianJacobian(input, sigma, 6.0), input, margin, truth), 0.0,
+      1e-6 * Slope);
+    // The default truncation at 3 sigma drops 0.3% of the Gaussian's mass and
+    // 2.9% of its derivative's first moment: renormalised away for linear
+    // fields, not entirely for waves (about 0.8% of the slope here).
+    DV_CHECK_NEAR(MaxError(GaussianJacobian(input, sigma), input, margin, truth), 0.0,
+      1.5e-2 * Slope);
+  }
+}
+
+// Sigma 0 everywhere is central differences at h = 1, boundaries included.
+void TestZeroSigmaIsCentralDifference()
+{
+  vtkSmartPointer<vtkImageData> input = MakeField(Cube(10), Waves);
+  const double zero[3] = { 0.0, 0.0, 0.0 };
+  vtkSmartPointer<vtkImageData> gaussian = GaussianJacobian(input, zero);
+  vtkSmartPointer<vtkImageData> central =
+    Measure(input, [](vtkDeformationMeasures* measures) { measures->ComputeJacobianOn(); });
+  vtkDataArray* a = gaussian->GetPointData()->GetArray(vtkDeformationMeasures::JacobianArrayName());
+  vtkDataArray* b = central->GetPointData()->GetArray(vtkDeformationMeasures::JacobianArrayName());
+  double worst = 0.0;
+  for (vtkIdType value = 0; value < a->GetNumberOfValues(); ++value)
+  {
+    worst = std::max(worst, std::abs(a->GetComponent(value / 9, value % 9) - b->GetComponent(value / 9, value % 9)));
+  }
+  DV_CHECK_NEAR(worst, 0.0, 0.0);
+}
+
+// The Gaussian sums to 1 and its derivative has first moment -1: constants
+// have zero derivative everywhere (edges replicated), linear fields their
+// exact one wherever the kernel fits.
+void TestNormalisation()
+{
+  const double sigma[3] = { 1.5, 0.7, 2.0 };
+  const Mat3d gradient(0.2, -0.1, 0.05, 0.3, -0.25, 0.15, -0.05, 0.1, 0.4);
+  vtkSmartPointer<vtkImageData> constant =
+    MakeField(Cube(14), [](const Vec3d&) { return Vec3d(3.0, -1.0, 2.5); });
+  vtkSmartPointer<vtkImageData> linear =
+    MakeField(Cube(14), [&](const Vec3d& x) { return gradient * x; });
+  const auto identity = [](const Vec3d&) { return Mat3d(1.0); };
+  const auto linearTruth = [&](const Vec3d&) { return Mat3d(1.0) + gradient; };
+  DV_CHECK_NEAR(MaxError(GaussianJacobian(constant, sigma), constant, 0, identity), 0.0, 0.0);
+  DV_CHECK_NEAR(MaxError(GaussianJacobian(linear, sigma), linear, 6, linearTruth), 0.0, 1e-13);
+}
+}
+
+int TestDeformationMeasuresGaussian(int, char*[])
+{
+  TestAgainstSmoothedWaves();
+  TestZeroSigmaIsCentralDifference();
+  TestNormalisation();
+  return deformview_testing::Result();
+}
