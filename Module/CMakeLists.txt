@@ -1,7 +1,9 @@
 set(classes
+  vtkDeformationContourness
   vtkDeformationMeasures
   vtkDeformationVolumeMapper
-  vtkDeformationVolumeProperty)
+  vtkDeformationVolumeProperty
+  vtkSyntheticDeformationSource)
 
 # The mapper's parts: not installed, not for embedding.
 set(private_classes
@@ -15,10 +17,14 @@ set(private_classes
 # Not vtkObjects: nothing for VTK's wrappers to parse (GLM templates would
 # cost them minutes).
 set(nowrap_classes
+  vtkDeformationMessageCapture
   vtkDeformationShaderLibrary
   vtkDeformationShaderVariant)
 set(nowrap_headers
   DeformationMath.h)
+# Shared by the filters' implementations, not installed.
+set(private_headers
+  DeformationGrid.h)
 
 # Every file in Shaders/ is compiled into the library as a C string, and a
 # table maps file names to those strings: nothing is read from disk at run
@@ -49,6 +55,7 @@ vtk_module_add_module(DeformView::DeformView
   NOWRAP_CLASSES ${nowrap_classes}
   NOWRAP_HEADERS ${nowrap_headers}
   PRIVATE_CLASSES ${private_classes}
+  PRIVATE_HEADERS ${private_headers}
   SOURCES ${shader_sources})
 
 vtk_module_find_package(PACKAGE glm)

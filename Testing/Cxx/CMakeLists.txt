@@ -5,9 +5,11 @@
 # vtkRegressionTestImage and VTK's default threshold.
 
 set(unit_tests
+  TestDeformationContourness.cxx
   TestDeformationMeasuresCentralDifferences.cxx
   TestDeformationMeasuresGaussian.cxx
-  TestShaderLibrary.cxx)
+  TestShaderLibrary.cxx
+  TestSyntheticDeformationSource.cxx)
 
 set(render_tests)
 
