@@ -11,7 +11,10 @@ set(unit_tests
   TestShaderLibrary.cxx
   TestSyntheticDeformationSource.cxx)
 
-set(render_tests)
+set(render_tests
+  TestFocusGrowthFig2.cxx
+  TestFocusMagnitudeFig2.cxx
+  TestFocusWithGeometry.cxx)
 
 # Tests with arguments of their own.
 set(harness_tests
