@@ -1,13 +1,26 @@
 set(classes
   vtkDeformationContourness
+  vtkDeformationMeasures
+  vtkDeformationVolumeMapper
+  vtkDeformationVolumeProperty
   vtkSyntheticDeformationSource)
+
+# The mapper's parts: not installed, not for embedding.
+set(private_classes
+  vtkDeformationFieldTexture
+  vtkDeformationFocusMode
+  vtkDeformationGrowthMeasure
+  vtkDeformationProxyVolume
+  vtkDeformationShaderPass
+  vtkDeformationTransferTable)
 
 # Not vtkObjects: nothing for VTK's wrappers to parse (GLM templates would
 # cost them minutes).
 set(nowrap_classes
   vtkDeformationIO
   vtkDeformationMessageCapture
-  vtkDeformationShaderLibrary)
+  vtkDeformationShaderLibrary
+  vtkDeformationShaderVariant)
 set(nowrap_headers
   DeformationMath.h)
 # Shared by the filters' implementations, not installed.
@@ -45,6 +58,7 @@ vtk_module_add_module(DeformView::DeformView
   CLASSES ${classes}
   NOWRAP_CLASSES ${nowrap_classes}
   NOWRAP_HEADERS ${nowrap_headers}
+  PRIVATE_CLASSES ${private_classes}
   PRIVATE_HEADERS ${private_headers}
   SOURCES ${private_sources} ${shader_sources})
 
