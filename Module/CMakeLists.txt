@@ -26,9 +26,11 @@ set(nowrap_headers
 # Shared by the filters' implementations, not installed.
 set(private_headers
   DeformationGrid.h
-  DeformationMetaImage.h)
+  DeformationMetaImage.h
+  DeformationNIfTI.h)
 set(private_sources
-  DeformationMetaImage.cxx)
+  DeformationMetaImage.cxx
+  DeformationNIfTI.cxx)
 
 # Every file in Shaders/ is compiled into the library as a C string, and a
 # table maps file names to those strings: nothing is read from disk at run

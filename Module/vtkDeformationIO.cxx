@@ -1,15 +1,12 @@
 #include "vtkDeformationIO.h"
 
 #include "DeformationMetaImage.h"
+#include "DeformationNIfTI.h"
 #include "vtkDeformationMessageCapture.h"
 
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
 #include "vtkMatrix3x3.h"
-#include "vtkMatrix4x4.h"
-#include "vtkNIFTIImageHeader.h"
-#include "vtkNIFTIImageReader.h"
-#include "vtkNIFTIImageWriter.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkXMLImageDataReader.h"
@@ -52,9 +49,6 @@ Format FormatOf(const std::string& path)
   }
   return endsWith(".nii") || endsWith(".nii.gz") ? Format::NIfTI : Format::Unknown;
 }
-
-/// NIfTI's world is RAS, DeformView's LPS: x and y change sign (both ways).
-constexpr double RasLpsSigns[3] = { -1.0, -1.0, 1.0 };
 
 bool AllFinite(const double* values, int count)
 {
@@ -104,13 +98,13 @@ std::string ImageProblem(vtkImageData* image)
   return "";
 }
 
-/// The one array of a single-array format: named as the class documents.
-void NameSingleArray(vtkImageData* image)
+/// The one array of a single-array format, named as the class documents.
+vtkSmartPointer<vtkImageData> NameSingleArray(vtkSmartPointer<vtkImageData> image)
 {
-  vtkDataArray* array = image->GetPointData()->GetArray(0);
+  vtkDataArray* array = image ? image->GetPointData()->GetArray(0) : nullptr;
   if (!array)
   {
-    return;
+    return image;
   }
   if (array->GetNumberOfComponents() == 3)
   {
@@ -123,6 +117,7 @@ void NameSingleArray(vtkImageData* image)
     array->SetName(vtkDeformationIO::ScalarArrayName());
     image->GetPointData()->SetScalars(array);
   }
+  return image;
 }
 
 vtkSmartPointer<vtkImageData> ReadXMLImage(const std::string& path)
@@ -133,58 +128,6 @@ vtkSmartPointer<vtkImageData> ReadXMLImage(const std::string& path)
   return reader->GetErrorCode() == 0 ? vtkSmartPointer<vtkImageData>(reader->GetOutput()) : nullptr;
 }
 
-/**
- * The reader's image with the NIfTI geometry as origin and direction: the
- * world matrix maps VTK's data coordinates (spacing * index, origin 0) to
- * RAS; its columns times the spacing are the physical steps per index.
- */
-vtkSmartPointer<vtkImageData> ReadNIfTI(const std::string& path, std::string& problem)
-{
-  vtkNew<vtkNIFTIImageReader> reader;
-  reader->SetFileName(path.c_str());
-  reader->Update();
-  if (reader->GetErrorCode() != 0)
-  {
-    return nullptr;
-  }
-  vtkMatrix4x4* world = reader->GetSFormMatrix() ? reader->GetSFormMatrix() : reader->GetQFormMatrix();
-  for (int axis = 0; axis < 3 && !reader->GetSFormMatrix(); ++axis)
-  {
-    // The reader turns a zero pixdim into 1; without an sform it is the spacing.
-    const double pixdim = reader->GetNIFTIHeader()->GetPixDim(axis + 1);
-    if (!(std::abs(pixdim) > 0.0) || !std::isfinite(pixdim))
-    {
-      std::ostringstream text;
-      text << "pixdim[" << axis + 1 << "] is " << pixdim << ": no spacing";
-      problem = text.str();
-      return nullptr;
-    }
-  }
-  auto image = vtkSmartPointer<vtkImageData>::New();
-  image->ShallowCopy(reader->GetOutput());
-  const double* dataSpacing = reader->GetOutput()->GetSpacing();
-  double spacing[3], origin[3], direction[9];
-  for (int axis = 0; axis < 3; ++axis)
-  {
-    double step[3];
-    for (int row = 0; row < 3; ++row)
-    {
-      step[row] = (world ? world->GetElement(row, axis) : (row == axis ? 1.0 : 0.0)) * dataSpacing[axis];
-    }
-    spacing[axis] = std::sqrt(step[0] * step[0] + step[1] * step[1] + step[2] * step[2]);
-    for (int row = 0; row < 3; ++row)
-    {
-      direction[3 * row + axis] = RasLpsSigns[row] * step[row] / spacing[axis];
-    }
-    origin[axis] = RasLpsSigns[axis] * (world ? world->GetElement(axis, 3) : 0.0);
-  }
-  image->SetSpacing(spacing);
-  image->SetOrigin(origin);
-  image->SetDirectionMatrix(direction);
-  NameSingleArray(image);
-  return image;
-}
-
 vtkSmartPointer<vtkImageData> ReadFormat(Format format, const std::string& path, std::string& problem)
 {
   switch (format)
@@ -192,16 +135,9 @@ vtkSmartPointer<vtkImageData> ReadFormat(Format format, const std::string& path,
     case Format::XMLImage:
       return ReadXMLImage(path);
     case Format::MetaImage:
-    {
-      vtkSmartPointer<vtkImageData> image = deformview::ReadMetaImage(path, problem);
-      if (image)
-      {
-        NameSingleArray(image);
-      }
-      return image;
-    }
+      return NameSingleArray(deformview::ReadMetaImage(path, problem));
     default:
-      return ReadNIfTI(path, problem);
+      return NameSingleArray(deformview::ReadNIfTI(path, problem));
   }
 }
 
@@ -236,66 +172,6 @@ bool WriteXMLImage(vtkImageData* image, const std::string& path)
   writer->SetDataModeToAppended();
   writer->EncodeAppendedDataOff();
   return writer->Write() == 1;
-}
-
-/// Whether @a direction (row-major) is a rotation, which a NIfTI qform can hold.
-bool IsRotation(const double direction[9])
-{
-  vtkNew<vtkMatrix3x3> matrix;
-  matrix->DeepCopy(direction);
-  vtkNew<vtkMatrix3x3> product;
-  vtkNew<vtkMatrix3x3> transposed;
-  vtkMatrix3x3::Transpose(matrix, transposed);
-  vtkMatrix3x3::Multiply3x3(transposed, matrix, product);
-  for (int row = 0; row < 3; ++row)
-  {
-    for (int column = 0; column < 3; ++column)
-    {
-      if (std::abs(product->GetElement(row, column) - (row == column ? 1.0 : 0.0)) > 1e-6)
-      {
-        return false;
-      }
-    }
-  }
-  return matrix->Determinant() > 0.0;
-}
-
-bool WriteNIfTI(vtkImageData* image, vtkDataArray* array, const std::string& path)
-{
-  int dimensions[3];
-  image->GetDimensions(dimensions);
-  int extent[6];
-  image->GetExtent(extent);
-  double firstVoxel[3];
-  image->TransformIndexToPhysicalPoint(extent[0], extent[2], extent[4], firstVoxel);
-  // The writer's data coordinates: spacing * index from origin 0; the world
-  // matrix carries direction and position, in RAS.
-  vtkNew<vtkImageData> data;
-  data->SetDimensions(dimensions);
-  data->SetSpacing(image->GetSpacing());
-  data->GetPointData()->SetScalars(array);
-  double rasDirection[9];
-  vtkNew<vtkMatrix4x4> world;
-  for (int row = 0; row < 3; ++row)
-  {
-    for (int column = 0; column < 3; ++column)
-    {
-      rasDirection[3 * row + column] =
-        RasLpsSigns[row] * image->GetDirectionMatrix()->GetElement(row, column);
-      world->SetElement(row, column, rasDirection[3 * row + column]);
-    }
-    world->SetElement(row, 3, RasLpsSigns[row] * firstVoxel[row]);
-  }
-  vtkNew<vtkNIFTIImageWriter> writer;
-  writer->SetInputData(data);
-  writer->SetFileName(path.c_str());
-  writer->SetSFormMatrix(world);
-  if (IsRotation(rasDirection))
-  {
-    writer->SetQFormMatrix(world);
-  }
-  writer->Write();
-  return writer->GetErrorCode() == 0;
 }
 
 /// The array a single-array format writes.
@@ -385,7 +261,7 @@ bool vtkDeformationIO::Write(
   vtkDeformationMessageCapture capture;
   const bool written = format == Format::XMLImage ? WriteXMLImage(image, path)
     : format == Format::MetaImage                 ? deformview::WriteMetaImage(image, array, path, problem)
-                                                  : WriteNIfTI(image, array, path);
+                                                  : deformview::WriteNIfTI(image, array, path);
   if (!written || capture.HasError())
   {
     problem = !problem.empty() ? problem

@@ -18,6 +18,7 @@
 #include <vtkZLibDataCompressor.h>
 
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <fstream>
 #include <string>
@@ -421,6 +422,18 @@ void TestMalformedOtherFormats(const std::string& directory)
   std::memcpy(&header[80], &notANumber, sizeof(float));
   WriteText(bad + "NaNPixdim.nii", header);
   CheckRejected(bad + "NaNPixdim.nii", "pixdim[1]");
+
+  // Headers that crash VTK 9.1's reader or make it allocate without data.
+  const auto patched = [&](const std::string& name, size_t offset, std::int16_t value) {
+    std::string copy = ReadAll(plain);
+    std::memcpy(&copy[offset], &value, sizeof(value));
+    WriteText(bad + name, copy);
+    return bad + name;
+  };
+  CheckRejected(patched("UnknownType.nii", 70, 10250), "unsupported NIfTI datatype 10250");
+  CheckRejected(patched("ZeroDim.nii", 44, 0), "dim[2] is 0");
+  CheckRejected(patched("HugeDim.nii", 42, 32767), "truncated");
+  CheckRejected(patched("BadRank.nii", 40, 9), "dim[0] is 9");
 }
 
 void TestWriteErrors(const std::string& directory)
