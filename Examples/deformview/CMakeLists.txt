@@ -1,6 +1,7 @@
 add_executable(deformview
   deformview.cxx
   CommandLine.cxx
+  MeasuresCommand.cxx
   RenderCommand.cxx
   SynthCommand.cxx)
 target_link_libraries(deformview PRIVATE

@@ -45,6 +45,10 @@ int main(int argc, char* argv[])
     {
       return deformview::RunRender(arguments);
     }
+    if (command == "measures")
+    {
+      return deformview::RunMeasures(arguments);
+    }
     if (command == "synth")
     {
       return deformview::RunSynth(arguments);

@@ -58,3 +58,81 @@ deformview_cli_test(SynthUnknownExtension EXIT 2 STDERR "'${cli_dir}/fig2.png': 
   ARGS synth --preset fig2 -o "${cli_dir}/fig2.png")
 deformview_cli_test(SynthUnwritable EXIT 2 STDERR "'${cli_dir}/no/such/directory/fig2.vti'"
   ARGS synth --preset fig2 -o "${cli_dir}/no/such/directory/fig2.vti")
+
+# ---- measures
+deformview_cli_test(MeasuresVti EXIT 0 REQUIRES fig2_vti
+  ARGS measures --field "${cli_dir}/fig2.vti" -o "${cli_dir}/measures.vti"
+  OUTPUT "${cli_dir}/measures.vti"
+  CONTAINS "Name=\"Displacement\"" "Name=\"Growth\"" "Name=\"Determinant\"" "Name=\"Magnitude\""
+    "Name=\"FoldMask\"")
+deformview_cli_test(MeasuresGaussianMhd EXIT 0 REQUIRES fig2_mhd SETUP growth_mhd
+  ARGS measures --field "${cli_dir}/fig2.mhd" --method gaussian --sigma 4,4,0.6 --array Growth
+    -o "${cli_dir}/growth.mhd"
+  OUTPUT "${cli_dir}/growth.mhd"
+  CONTAINS "DimSize = 64 64 64" "ElementType = MET_FLOAT" "ElementDataFile = growth.raw")
+deformview_cli_test(MeasuresNiftiTiming EXIT 0 REQUIRES fig2_nii
+  ARGS measures --field "${cli_dir}/fig2.nii.gz" --scale 2.5 --reverse --timing --array Determinant
+    -o "${cli_dir}/determinant.nii.gz"
+  STDERR "^compute_seconds=[0-9.e+-]+\n$"
+  OUTPUT "${cli_dir}/determinant.nii.gz")
+deformview_cli_test(MeasuresFoldMaskMha EXIT 0 REQUIRES fig2_vti
+  ARGS measures --field "${cli_dir}/fig2.vti" --array FoldMask -o "${cli_dir}/folds.mha"
+  OUTPUT "${cli_dir}/folds.mha"
+  CONTAINS "ElementType = MET_UCHAR" "ElementDataFile = LOCAL")
+deformview_cli_test(MeasuresHelp EXIT 0 ARGS measures --help)
+
+# Bad input: each names the file.
+deformview_cli_test(MeasuresMissingField EXIT 2 STDERR "'${cli_dir}/missing.mhd': no such file"
+  ARGS measures --field "${cli_dir}/missing.mhd" -o "${cli_dir}/none.vti")
+deformview_cli_test(MeasuresGarbageField EXIT 2
+  STDERR "'${cli_dir}/garbage.mha': .*not a MetaImage header"
+  MAKE_FILE "${cli_dir}/garbage.mha" MAKE_CONTENT "this is not an image\n"
+  ARGS measures --field "${cli_dir}/garbage.mha" -o "${cli_dir}/none.vti")
+deformview_cli_test(MeasuresGarbageVti EXIT 2 STDERR "'${cli_dir}/garbage.vti': "
+  MAKE_FILE "${cli_dir}/garbage.vti" MAKE_CONTENT "<VTKFile type=\"ImageData\"><ImageData"
+  ARGS measures --field "${cli_dir}/garbage.vti" -o "${cli_dir}/none.vti")
+deformview_cli_test(MeasuresEmptyField EXIT 2 STDERR "'${cli_dir}/empty.nii': the file is empty"
+  MAKE_FILE "${cli_dir}/empty.nii" MAKE_CONTENT ""
+  ARGS measures --field "${cli_dir}/empty.nii" -o "${cli_dir}/none.vti")
+set(cli_header "NDims = 3\nDimSize = 8 8 8\nElementNumberOfChannels = 3\nElementType = MET_FLOAT\n")
+deformview_cli_test(MeasuresTruncatedField EXIT 2 STDERR "'${cli_dir}/truncated.mha': truncated"
+  MAKE_FILE "${cli_dir}/truncated.mha" MAKE_CONTENT "${cli_header}ElementDataFile = LOCAL\nabc"
+  ARGS measures --field "${cli_dir}/truncated.mha" -o "${cli_dir}/none.vti")
+deformview_cli_test(MeasuresZeroSpacing EXIT 2
+  STDERR "'${cli_dir}/flat.mhd': ElementSpacing must be positive"
+  MAKE_FILE "${cli_dir}/flat.mhd"
+  MAKE_CONTENT "${cli_header}ElementSpacing = 1 0 1\nElementDataFile = fig2.raw\n"
+  ARGS measures --field "${cli_dir}/flat.mhd" -o "${cli_dir}/none.vti")
+deformview_cli_test(MeasuresScalarField EXIT 2 REQUIRES growth_mhd
+  STDERR "'${cli_dir}/growth.mhd': no 3-component point array"
+  ARGS measures --field "${cli_dir}/growth.mhd" -o "${cli_dir}/none.vti")
+deformview_cli_test(MeasuresHugeSigma EXIT 2 REQUIRES fig2_vti STDERR "'${cli_dir}/fig2.vti': "
+  ARGS measures --field "${cli_dir}/fig2.vti" --method gaussian --sigma 1e7 -o "${cli_dir}/none.vti")
+
+# Bad usage.
+deformview_cli_test(MeasuresNeedsArray EXIT 2
+  STDERR "'${cli_dir}/growth.nii' holds one array: choose it with --array"
+  ARGS measures --field "${cli_dir}/fig2.vti" -o "${cli_dir}/growth.nii")
+deformview_cli_test(MeasuresBadArray EXIT 2 STDERR "--array needs Growth, .* not 'Jacobian'"
+  ARGS measures --field "${cli_dir}/fig2.vti" --array Jacobian -o "${cli_dir}/jacobian.mhd")
+deformview_cli_test(MeasuresBadMethod EXIT 2 STDERR "--method needs central or gaussian, not 'sobel'"
+  ARGS measures --field "${cli_dir}/fig2.vti" --method sobel -o "${cli_dir}/none.vti")
+deformview_cli_test(MeasuresScaleBelowOne EXIT 2 STDERR "--scale needs H >= 1, not '0.5'"
+  ARGS measures --field "${cli_dir}/fig2.vti" --scale 0.5 -o "${cli_dir}/none.vti")
+deformview_cli_test(MeasuresNanScale EXIT 2 STDERR "--scale needs a finite number, not 'nan'"
+  ARGS measures --field "${cli_dir}/fig2.vti" --scale nan -o "${cli_dir}/none.vti")
+deformview_cli_test(MeasuresNegativeSigma EXIT 2 STDERR "--sigma needs sigmas >= 0"
+  ARGS measures --field "${cli_dir}/fig2.vti" --method gaussian --sigma 2,-1,1 -o "${cli_dir}/none.vti")
+deformview_cli_test(MeasuresTwoSigmas EXIT 2 STDERR "--sigma needs X,Y,Z or one number, not '1,2'"
+  ARGS measures --field "${cli_dir}/fig2.vti" --method gaussian --sigma 1,2 -o "${cli_dir}/none.vti")
+deformview_cli_test(MeasuresScaleWithGaussian EXIT 2 STDERR "--scale does not apply to --method gaussian"
+  ARGS measures --field "${cli_dir}/fig2.vti" --method gaussian --scale 2 -o "${cli_dir}/none.vti")
+deformview_cli_test(MeasuresMissingFieldOption EXIT 2 STDERR "missing --field"
+  ARGS measures -o "${cli_dir}/none.vti")
+deformview_cli_test(MeasuresMissingOutput EXIT 2 STDERR "missing -o"
+  ARGS measures --field "${cli_dir}/fig2.vti")
+deformview_cli_test(MeasuresUnknownOutput EXIT 2 STDERR "'${cli_dir}/growth.png': unknown extension"
+  ARGS measures --field "${cli_dir}/fig2.vti" -o "${cli_dir}/growth.png")
+deformview_cli_test(MeasuresUnwritable EXIT 2 REQUIRES fig2_vti
+  STDERR "'${cli_dir}/no/such/directory/m.vti'"
+  ARGS measures --field "${cli_dir}/fig2.vti" -o "${cli_dir}/no/such/directory/m.vti")

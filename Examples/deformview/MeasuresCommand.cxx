@@ -1,0 +1,185 @@
+// deformview measures: growth, determinant, magnitude and fold mask of a
+// displacement field (vtkDeformationMeasures), written to a file.
+#include "CommandLine.h"
+
+#include <vtkDataArray.h>
+#include <vtkDeformationIO.h>
+#include <vtkDeformationMeasures.h>
+#include <vtkDeformationMessageCapture.h>
+#include <vtkImageData.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+
+#include <algorithm>
+#include <chrono>
+#include <iostream>
+
+namespace deformview
+{
+namespace
+{
+const std::vector<std::string> MeasureNames = { vtkDeformationMeasures::GrowthArrayName(),
+  vtkDeformationMeasures::DeterminantArrayName(), vtkDeformationMeasures::MagnitudeArrayName(),
+  vtkDeformationMeasures::FoldMaskArrayName() };
+
+const std::vector<OptionSpec> MeasuresOptions = {
+  { "--field", "FILE", "the displacement field: .vti, .mhd, .mha, .nii, .nii.gz (required)" },
+  { "--method", "central|gaussian", "derivatives: central differences (default) or Gaussian kernels" },
+  { "--scale", "H", "central differences: sample spacing in voxels, H >= 1 (default 1)" },
+  { "--sigma", "S", "Gaussian: sigma in voxels, S or SX,SY,SZ (default 1); the paper's kernel "
+                    "radius r is sigma = r / 3 (kernels reach 3 sigma)" },
+  { "--reverse", "", "negate growth: read the field as moving -> fixed" },
+  { "--timing", "", "print compute_seconds=<value> (compute only, no I/O) to stderr" },
+  { "--array", "NAME", "the one array of .mhd, .mha, .nii, .nii.gz output: Growth, Determinant, "
+                       "Magnitude or FoldMask (.vti holds all)" },
+  { "-o", "OUT", "where to write (required)" },
+  { "--help", "", "show this help" },
+};
+
+/// The filter, configured from the derivative options.
+void Configure(const ParsedOptions& options, vtkDeformationMeasures* measures)
+{
+  const std::string method = options.Get("--method", "central");
+  if (method != "central" && method != "gaussian")
+  {
+    throw UsageError("measures: option --method needs central or gaussian, not '" + method + "'");
+  }
+  const bool gaussian = method == "gaussian";
+  if (options.Has(gaussian ? "--scale" : "--sigma"))
+  {
+    throw UsageError(std::string("measures: option ") + (gaussian ? "--scale" : "--sigma") +
+      " does not apply to --method " + method);
+  }
+  measures->SetDerivativeMethod(
+    gaussian ? vtkDeformationMeasures::GAUSSIAN : vtkDeformationMeasures::CENTRAL_DIFFERENCES);
+  const double scale = options.GetNumber("--scale", 1.0);
+  if (scale < 1.0)
+  {
+    throw UsageError("measures: option --scale needs H >= 1, not '" + options.Get("--scale") + "'");
+  }
+  measures->SetScale(scale);
+  if (options.Has("--sigma"))
+  {
+    double sigma[3];
+    options.GetTriple("--sigma", sigma);
+    if (std::any_of(sigma, sigma + 3, [](double s) { return s < 0.0; }))
+    {
+      throw UsageError("measures: option --sigma needs sigmas >= 0, not '" + options.Get("--sigma") + "'");
+    }
+    measures->SetSigma(sigma);
+  }
+  measures->SetReverseSemantics(options.Has("--reverse"));
+}
+
+/// The output file and, for single-array formats, the measure it holds.
+std::string OutputArray(const ParsedOptions& options, const std::string& output)
+{
+  if (!vtkDeformationIO::IsSupportedFileName(output))
+  {
+    throw UsageError("measures: '" + output + "': unknown extension (" +
+      vtkDeformationIO::DescribeExtensions() + ")");
+  }
+  const std::string array = options.Get("--array");
+  if (options.Has("--array") &&
+    std::find(MeasureNames.begin(), MeasureNames.end(), array) == MeasureNames.end())
+  {
+    throw UsageError("measures: option --array needs Growth, Determinant, Magnitude or FoldMask, "
+                     "not '" + array + "'");
+  }
+  if (array.empty() && vtkDeformationIO::HoldsOneArray(output))
+  {
+    throw UsageError("measures: '" + output +
+      "' holds one array: choose it with --array Growth|Determinant|Magnitude|FoldMask");
+  }
+  return array;
+}
+
+/// The displacement: the active vectors, or else the only 3-component point array.
+vtkDataArray* FindDisplacement(vtkImageData* field, const std::string& path)
+{
+  vtkPointData* pointData = field->GetPointData();
+  if (pointData->GetVectors())
+  {
+    return pointData->GetVectors();
+  }
+  vtkDataArray* found = nullptr;
+  for (int i = 0; i < pointData->GetNumberOfArrays(); ++i)
+  {
+    vtkDataArray* array = pointData->GetArray(i);
+    if (array && array->GetNumberOfComponents() == 3)
+    {
+      if (found)
+      {
+        throw UsageError("measures: '" + path +
+          "': several 3-component point arrays and none is the active vectors");
+      }
+      found = array;
+    }
+  }
+  if (!found)
+  {
+    throw UsageError("measures: '" + path + "': no 3-component point array (a displacement field)");
+  }
+  return found;
+}
+}
+
+int RunMeasures(const std::vector<std::string>& arguments)
+{
+  const ParsedOptions options("measures", MeasuresOptions, arguments);
+  if (options.Has("--help"))
+  {
+    std::cout << "usage: deformview measures --field FILE [options] -o OUT\n\n"
+              << DescribeOptions(MeasuresOptions);
+    return 0;
+  }
+  if (!options.Has("--field"))
+  {
+    throw UsageError("measures: missing --field FILE");
+  }
+  if (!options.Has("-o"))
+  {
+    throw UsageError("measures: missing -o OUT");
+  }
+  const std::string fieldPath = options.Get("--field");
+  const std::string output = options.Get("-o");
+  const std::string arrayName = OutputArray(options, output);
+  vtkNew<vtkDeformationMeasures> measures;
+  Configure(options, measures);
+
+  std::string error;
+  vtkSmartPointer<vtkImageData> field = vtkDeformationIO::Read(fieldPath, error);
+  if (!field)
+  {
+    throw UsageError("measures: " + error);
+  }
+  vtkDataArray* displacement = FindDisplacement(field, fieldPath);
+  measures->SetInputData(field);
+  if (displacement->GetName())
+  {
+    measures->SetInputArrayToProcess(
+      0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, displacement->GetName());
+  }
+  double seconds = 0.0;
+  {
+    vtkDeformationMessageCapture capture;
+    const auto start = std::chrono::steady_clock::now();
+    measures->Update();
+    seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (capture.HasError())
+    {
+      throw UsageError("measures: '" + fieldPath + "': " + capture.GetFirstMessage());
+    }
+  }
+  if (options.Has("--timing"))
+  {
+    std::cerr << "compute_seconds=" << seconds << "\n";
+  }
+  if (!vtkDeformationIO::Write(measures->GetOutput(), output, error, arrayName))
+  {
+    throw UsageError("measures: " + error);
+  }
+  std::cout << "wrote " << output << "\n";
+  return 0;
+}
+}
