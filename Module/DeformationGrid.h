@@ -20,7 +20,10 @@ struct AffineMap
   glm::dmat3 Linear;
   glm::dvec3 Translation;
 
-  glm::dvec3 operator()(const glm::dvec3& index) const { return this->Linear * index + this->Translation; }
+  glm::dvec3 operator()(const glm::dvec3& index) const
+  {
+    return this->Linear * index + this->Translation;
+  }
 };
 
 /// From a row-major 4x4 affine matrix.

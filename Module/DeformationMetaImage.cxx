@@ -17,6 +17,7 @@
 #include <cstdint>
 #include <cstdlib>
 #include <fstream>
+#include <initializer_list>
 #include <limits>
 #include <map>
 #include <sstream>
@@ -126,8 +127,8 @@ bool ReadHeaderFields(std::istream& stream, HeaderFields& fields, std::string& p
   for (int number = 1; ReadLine(stream, line); ++number)
   {
     headerBytes += line.size() + 1;
-    const bool binary = std::any_of(line.begin(), line.end(),
-      [](unsigned char c) { return c < 32 && c != '\t' && c != '\r'; });
+    const bool binary = std::any_of(
+      line.begin(), line.end(), [](unsigned char c) { return c < 32 && c != '\t' && c != '\r'; });
     if (binary || headerBytes > MaxHeaderBytes)
     {
       problem = "line " + std::to_string(number) + " is not text: not a MetaImage header";
@@ -181,7 +182,8 @@ bool ParseNumbers(
   return true;
 }
 
-bool ParseBoolean(const std::string& key, const std::string& text, bool& value, std::string& problem)
+bool ParseBoolean(
+  const std::string& key, const std::string& text, bool& value, std::string& problem)
 {
   const std::string lower = Lower(text);
   value = lower == "true" || lower == "1";
@@ -266,6 +268,14 @@ bool InterpretLayout(const HeaderFields& fields, MetaImageInfo& info, std::strin
     return false;
   }
   info.VTKType = known->VTKType;
+  // Keeps DataBytes exact in 64 bits; the data file bounds it further.
+  if (info.Size[0] * info.Size[1] * info.Size[2] * info.Channels *
+      vtkDataArray::GetDataTypeSize(info.VTKType) >
+    0x1p53)
+  {
+    problem = "DimSize '" + *dimSize + "' is too large";
+    return false;
+  }
   return true;
 }
 
@@ -357,25 +367,28 @@ std::uint64_t DataBytes(const MetaImageInfo& info)
     static_cast<std::uint64_t>(vtkDataArray::GetDataTypeSize(info.VTKType));
 }
 
-std::string DataPath(const std::string& headerPath, const MetaImageInfo& info)
+/// A file named in a header: relative names are beside the header.
+std::string Beside(const std::string& headerPath, const std::string& fileName)
 {
-  if (Lower(info.DataFile) == "local")
+  if (vtksys::SystemTools::FileIsFullPath(fileName))
   {
-    return headerPath;
-  }
-  if (vtksys::SystemTools::FileIsFullPath(info.DataFile))
-  {
-    return info.DataFile;
+    return fileName;
   }
   const std::string directory = vtksys::SystemTools::GetFilenamePath(headerPath);
-  return directory.empty() ? info.DataFile : directory + "/" + info.DataFile;
+  return directory.empty() ? fileName : directory + "/" + fileName;
+}
+
+std::string DataPath(const std::string& headerPath, const MetaImageInfo& info)
+{
+  return Lower(info.DataFile) == "local" ? headerPath : Beside(headerPath, info.DataFile);
 }
 
 bool ReadCompressed(std::istream& stream, std::uint64_t compressedBytes, unsigned char* destination,
   std::uint64_t expected, std::string& problem)
 {
   std::vector<unsigned char> compressed(compressedBytes);
-  stream.read(reinterpret_cast<char*>(compressed.data()), static_cast<std::streamsize>(compressedBytes));
+  stream.read(
+    reinterpret_cast<char*>(compressed.data()), static_cast<std::streamsize>(compressedBytes));
   vtkNew<vtkZLibDataCompressor> inflater;
   if (!stream ||
     inflater->Uncompress(compressed.data(), compressed.size(), destination, expected) != expected)
@@ -404,13 +417,14 @@ bool ReadData(const std::string& headerPath, const MetaImageInfo& info, vtkDataA
   }
   stream.seekg(0, std::ios::end);
   const std::uint64_t length = static_cast<std::uint64_t>(stream.tellg());
-  const std::uint64_t start = dataPath == headerPath ? static_cast<std::uint64_t>(info.DataStart) : 0;
+  const std::uint64_t start =
+    dataPath == headerPath ? static_cast<std::uint64_t>(info.DataStart) : 0;
   const std::uint64_t available = length > start ? length - start : 0;
   const std::uint64_t expected = DataBytes(info);
   const std::uint64_t compressedBytes =
     info.CompressedSize >= 0 ? static_cast<std::uint64_t>(info.CompressedSize) : available;
-  const std::uint64_t skip = info.Compressed ? 0
-    : info.HeaderSize > 0                    ? static_cast<std::uint64_t>(info.HeaderSize)
+  const std::uint64_t skip = info.Compressed        ? 0
+    : info.HeaderSize > 0                           ? static_cast<std::uint64_t>(info.HeaderSize)
     : info.HeaderSize == -1 && available > expected ? available - expected
                                                     : 0;
   const bool fits = info.Compressed
@@ -550,23 +564,17 @@ bool WriteMetaImage(
     contiguous->DeepCopy(array);
   }
   const bool local = Lower(vtksys::SystemTools::GetFilenameLastExtension(path)) == ".mha";
-  const std::string rawPath = local ? path
-                                    : vtksys::SystemTools::GetFilenamePath(path) +
-      (vtksys::SystemTools::GetFilenamePath(path).empty() ? "" : "/") +
-      vtksys::SystemTools::GetFilenameWithoutLastExtension(path) + ".raw";
-  const std::string dataFile =
-    local ? "LOCAL" : vtksys::SystemTools::GetFilenameName(rawPath);
-  const std::size_t bytes = static_cast<std::size_t>(contiguous->GetNumberOfValues()) *
-    contiguous->GetDataTypeSize();
-
-  const auto writeValues = [&](std::ofstream& stream) {
+  const std::string rawName = vtksys::SystemTools::GetFilenameWithoutLastExtension(path) + ".raw";
+  const auto writeValues = [&contiguous](std::ofstream& stream) {
     stream.write(static_cast<const char*>(contiguous->GetVoidPointer(0)),
-      static_cast<std::streamsize>(bytes));
+      static_cast<std::streamsize>(
+        contiguous->GetNumberOfValues() * contiguous->GetDataTypeSize()));
     stream.close();
     return static_cast<bool>(stream);
   };
+
   std::ofstream header(path, std::ios::binary);
-  header << HeaderText(image, contiguous, dataFile);
+  header << HeaderText(image, contiguous, local ? "LOCAL" : rawName);
   if (local)
   {
     if (!writeValues(header))
@@ -577,10 +585,16 @@ bool WriteMetaImage(
     return true;
   }
   header.close();
-  std::ofstream raw(rawPath, std::ios::binary);
-  if (!header || !writeValues(raw))
+  if (!header)
   {
-    problem = "cannot write " + std::string(header ? "'" + rawPath + "'" : "the file");
+    problem = "cannot write the file";
+    return false;
+  }
+  const std::string rawPath = Beside(path, rawName);
+  std::ofstream raw(rawPath, std::ios::binary);
+  if (!writeValues(raw))
+  {
+    problem = "cannot write '" + rawPath + "'";
     return false;
   }
   return true;

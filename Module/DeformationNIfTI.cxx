@@ -32,8 +32,8 @@ constexpr double MaxInflation = 1040.0;
 int VoxelBytes(int datatype)
 {
   static const std::array<std::array<int, 2>, 14> types = { { { 2, 1 }, { 4, 2 }, { 8, 4 },
-    { 16, 4 }, { 32, 8 }, { 64, 8 }, { 128, 3 }, { 256, 1 }, { 512, 2 }, { 768, 4 },
-    { 1024, 8 }, { 1280, 8 }, { 1792, 16 }, { 2304, 4 } } };
+    { 16, 4 }, { 32, 8 }, { 64, 8 }, { 128, 3 }, { 256, 1 }, { 512, 2 }, { 768, 4 }, { 1024, 8 },
+    { 1280, 8 }, { 1792, 16 }, { 2304, 4 } } };
   for (const auto& type : types)
   {
     if (type[0] == datatype)
@@ -93,8 +93,9 @@ std::string Summarize(const std::string& path, HeaderSummary& summary)
   const bool version1 = summary.Size == 348;
   for (int i = 0; i < 8; ++i)
   {
-    summary.Dim[i] = version1 ? Field<std::int16_t>(header, 40 + 2 * i, swapped)
-                              : static_cast<double>(Field<std::int64_t>(header, 16 + 8 * i, swapped));
+    summary.Dim[i] = version1
+      ? Field<std::int16_t>(header, 40 + 2 * i, swapped)
+      : static_cast<double>(Field<std::int64_t>(header, 16 + 8 * i, swapped));
   }
   summary.Datatype = Field<std::int16_t>(header, version1 ? 70 : 12, swapped);
   summary.VoxOffset = version1 ? Field<float>(header, 108, swapped)
@@ -149,7 +150,8 @@ std::string HeaderProblem(const std::string& path)
   if (needed > (summary.Compressed ? MaxInflation * length + 1024.0 : length))
   {
     text << "truncated: dim and datatype need " << needed << " bytes, the file holds "
-         << (summary.Compressed ? "too few compressed bytes" : std::to_string(static_cast<long long>(length)));
+         << (summary.Compressed ? "too few compressed bytes"
+                                : std::to_string(static_cast<long long>(length)));
     return text.str();
   }
   return "";
@@ -200,7 +202,8 @@ vtkSmartPointer<vtkImageData> ReadNIfTI(const std::string& path, std::string& pr
   {
     return nullptr;
   }
-  vtkMatrix4x4* world = reader->GetSFormMatrix() ? reader->GetSFormMatrix() : reader->GetQFormMatrix();
+  vtkMatrix4x4* world =
+    reader->GetSFormMatrix() ? reader->GetSFormMatrix() : reader->GetQFormMatrix();
   for (int axis = 0; axis < 3 && !reader->GetSFormMatrix(); ++axis)
   {
     // The reader turns a zero pixdim into 1; without an sform it is the spacing.
@@ -222,7 +225,8 @@ vtkSmartPointer<vtkImageData> ReadNIfTI(const std::string& path, std::string& pr
     double step[3];
     for (int row = 0; row < 3; ++row)
     {
-      step[row] = (world ? world->GetElement(row, axis) : (row == axis ? 1.0 : 0.0)) * dataSpacing[axis];
+      step[row] =
+        (world ? world->GetElement(row, axis) : (row == axis ? 1.0 : 0.0)) * dataSpacing[axis];
     }
     spacing[axis] = std::sqrt(step[0] * step[0] + step[1] * step[1] + step[2] * step[2]);
     for (int row = 0; row < 3; ++row)

@@ -43,7 +43,8 @@ struct ContournessSettings
 struct ContournessWorker
 {
   template <typename ScalarArray>
-  void operator()(ScalarArray* scalars, const ContournessSettings& settings, float* contourness) const
+  void operator()(
+    ScalarArray* scalars, const ContournessSettings& settings, float* contourness) const
   {
     const auto values = vtk::DataArrayValueRange<1>(scalars);
     const int* extent = settings.Extent;
@@ -121,7 +122,8 @@ std::string vtkDeformationContourness::CheckInput(
       " components; contourness needs one";
   }
   const double* spacing = input->GetSpacing();
-  if (!AllFinite(spacing, 3) || std::any_of(spacing, spacing + 3, [](double h) { return h == 0.0; }))
+  if (!AllFinite(spacing, 3) ||
+    std::any_of(spacing, spacing + 3, [](double h) { return h == 0.0; }))
   {
     return "the input spacing must be finite and nonzero";
   }
@@ -131,7 +133,8 @@ std::string vtkDeformationContourness::CheckInput(
     return "the input direction matrix is singular";
   }
   if (this->ParallelProjection &&
-    !(glm::length(dvec3(this->ViewDirection[0], this->ViewDirection[1], this->ViewDirection[2])) > 0.0))
+    !(glm::length(dvec3(this->ViewDirection[0], this->ViewDirection[1], this->ViewDirection[2])) >
+      0.0))
   {
     return "parallel projection needs a nonzero view direction";
   }
@@ -169,7 +172,8 @@ int vtkDeformationContourness::RequestData(
   settings.Minimum = range[0];
   settings.InverseRange = range[1] > range[0] ? 1.0 / (range[1] - range[0]) : 0.0;
   settings.Parallel = this->ParallelProjection;
-  settings.CameraPosition = dvec3(this->CameraPosition[0], this->CameraPosition[1], this->CameraPosition[2]);
+  settings.CameraPosition =
+    dvec3(this->CameraPosition[0], this->CameraPosition[1], this->CameraPosition[2]);
   settings.TowardsParallelCamera =
     -glm::normalize(dvec3(this->ViewDirection[0], this->ViewDirection[1], this->ViewDirection[2]));
   settings.Sharpness = this->Sharpness;

@@ -64,7 +64,8 @@ std::string ImageProblem(vtkImageData* image)
     return "the image has no points";
   }
   const double* spacing = image->GetSpacing();
-  if (!AllFinite(spacing, 3) || std::any_of(spacing, spacing + 3, [](double h) { return h <= 0.0; }))
+  if (!AllFinite(spacing, 3) ||
+    std::any_of(spacing, spacing + 3, [](double h) { return h <= 0.0; }))
   {
     std::ostringstream text;
     text << "the spacing must be positive and finite, not " << spacing[0] << " " << spacing[1]
@@ -128,7 +129,8 @@ vtkSmartPointer<vtkImageData> ReadXMLImage(const std::string& path)
   return reader->GetErrorCode() == 0 ? vtkSmartPointer<vtkImageData>(reader->GetOutput()) : nullptr;
 }
 
-vtkSmartPointer<vtkImageData> ReadFormat(Format format, const std::string& path, std::string& problem)
+vtkSmartPointer<vtkImageData> ReadFormat(
+  Format format, const std::string& path, std::string& problem)
 {
   switch (format)
   {
@@ -260,11 +262,11 @@ bool vtkDeformationIO::Write(
   }
   vtkDeformationMessageCapture capture;
   const bool written = format == Format::XMLImage ? WriteXMLImage(image, path)
-    : format == Format::MetaImage                 ? deformview::WriteMetaImage(image, array, path, problem)
-                                                  : deformview::WriteNIfTI(image, array, path);
+    : format == Format::MetaImage ? deformview::WriteMetaImage(image, array, path, problem)
+                                  : deformview::WriteNIfTI(image, array, path);
   if (!written || capture.HasError())
   {
-    problem = !problem.empty() ? problem
+    problem = !problem.empty()            ? problem
       : capture.GetFirstMessage().empty() ? "cannot be written"
                                           : capture.GetFirstMessage();
     error = Located(path, problem);

@@ -13,7 +13,8 @@ std::string OneLine(const std::string& report)
   std::string text = report;
   const size_t firstLineEnd = text.find('\n');
   const std::string firstLine = text.substr(0, firstLineEnd);
-  if (firstLine.find(": In ") != std::string::npos && firstLine.find(", line ") != std::string::npos)
+  if (firstLine.find(": In ") != std::string::npos &&
+    firstLine.find(", line ") != std::string::npos)
   {
     text = firstLineEnd == std::string::npos ? "" : text.substr(firstLineEnd + 1);
   }

@@ -149,7 +149,8 @@ void Accumulate(const PreparedPrimitive& primitive, const dvec3& position, Field
   }
   const dvec3 direction = primitive.Linear * r + primitive.Constant;
   sum.Displacement += s * falloff * direction;
-  sum.Gradient += s * falloff * primitive.Linear + glm::outerProduct(s * direction, falloffGradient);
+  sum.Gradient +=
+    s * falloff * primitive.Linear + glm::outerProduct(s * direction, falloffGradient);
 }
 
 template <typename ValueType>
@@ -221,12 +222,12 @@ vtkSmartPointer<Array<ValueType>> NewArray(const char* name, int components, vtk
 }
 
 template <typename ValueType>
-void Generate(const std::vector<PreparedPrimitive>& primitives, bool computeJacobian,
-  vtkImageData* output)
+void Generate(
+  const std::vector<PreparedPrimitive>& primitives, bool computeJacobian, vtkImageData* output)
 {
   const vtkIdType points = output->GetNumberOfPoints();
-  auto displacement = NewArray<ValueType>(
-    vtkSyntheticDeformationSource::DisplacementArrayName(), 3, points);
+  auto displacement =
+    NewArray<ValueType>(vtkSyntheticDeformationSource::DisplacementArrayName(), 3, points);
   auto determinant =
     NewArray<ValueType>(vtkSyntheticDeformationSource::DeterminantArrayName(), 1, points);
   auto growth = NewArray<ValueType>(vtkSyntheticDeformationSource::GrowthArrayName(), 1, points);
@@ -329,7 +330,8 @@ int vtkSyntheticDeformationSource::AddPrimitive(
     const double length = glm::length(direction);
     if (!(length > 0.0) || !std::isfinite(length))
     {
-      vtkErrorMacro("AddPrimitive: " << PrimitiveTypeNames[type] << " needs a nonzero, finite axis");
+      vtkErrorMacro(
+        "AddPrimitive: " << PrimitiveTypeNames[type] << " needs a nonzero, finite axis");
       return -1;
     }
     for (int i = 0; i < 3; ++i)
@@ -356,8 +358,8 @@ void vtkSyntheticDeformationSource::RemoveAllPrimitives()
 bool vtkSyntheticDeformationSource::ApplyPreset(const std::string& name)
 {
   const std::vector<Preset>& presets = Presets();
-  const auto preset = std::find_if(
-    presets.begin(), presets.end(), [&name](const Preset& candidate) { return name == candidate.Name; });
+  const auto preset = std::find_if(presets.begin(), presets.end(),
+    [&name](const Preset& candidate) { return name == candidate.Name; });
   if (preset == presets.end())
   {
     return false;
@@ -393,9 +395,8 @@ int vtkSyntheticDeformationSource::RequestInformation(
 {
   if (std::any_of(this->Dimensions, this->Dimensions + 3, [](int n) { return n < 1; }))
   {
-    vtkErrorMacro("Dimensions must be at least 1, not " << this->Dimensions[0] << " x "
-                                                        << this->Dimensions[1] << " x "
-                                                        << this->Dimensions[2]);
+    vtkErrorMacro("Dimensions must be at least 1, not "
+      << this->Dimensions[0] << " x " << this->Dimensions[1] << " x " << this->Dimensions[2]);
     return 0;
   }
   const int extent[6] = { 0, this->Dimensions[0] - 1, 0, this->Dimensions[1] - 1, 0,
@@ -440,8 +441,8 @@ void vtkSyntheticDeformationSource::PrintSelf(ostream& os, vtkIndent indent)
      << this->Dimensions[2] << "\n";
   os << indent << "Spacing: " << this->Spacing[0] << " " << this->Spacing[1] << " "
      << this->Spacing[2] << "\n";
-  os << indent << "Origin: " << this->Origin[0] << " " << this->Origin[1] << " "
-     << this->Origin[2] << "\n";
+  os << indent << "Origin: " << this->Origin[0] << " " << this->Origin[1] << " " << this->Origin[2]
+     << "\n";
   os << indent << "DirectionMatrix:";
   for (double value : this->Direction)
   {
@@ -454,8 +455,8 @@ void vtkSyntheticDeformationSource::PrintSelf(ostream& os, vtkIndent indent)
     os << indent.GetNextIndent() << PrimitiveTypeNames[primitive.Type] << " center ("
        << primitive.Center[0] << ", " << primitive.Center[1] << ", " << primitive.Center[2]
        << ") strength " << primitive.Strength << " falloff radius " << primitive.FalloffRadius
-       << " axis (" << primitive.Axis[0] << ", " << primitive.Axis[1] << ", "
-       << primitive.Axis[2] << ")\n";
+       << " axis (" << primitive.Axis[0] << ", " << primitive.Axis[1] << ", " << primitive.Axis[2]
+       << ")\n";
   }
   os << indent << "ComputeJacobian: " << (this->ComputeJacobian ? "On" : "Off") << "\n";
   os << indent << "OutputPrecision: " << this->OutputPrecision << "\n";

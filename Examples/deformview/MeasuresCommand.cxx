@@ -24,14 +24,17 @@ const std::vector<std::string> MeasureNames = { vtkDeformationMeasures::GrowthAr
 
 const std::vector<OptionSpec> MeasuresOptions = {
   { "--field", "FILE", "the displacement field: .vti, .mhd, .mha, .nii, .nii.gz (required)" },
-  { "--method", "central|gaussian", "derivatives: central differences (default) or Gaussian kernels" },
+  { "--method", "central|gaussian",
+    "derivatives: central differences (default) or Gaussian kernels" },
   { "--scale", "H", "central differences: sample spacing in voxels, H >= 1 (default 1)" },
-  { "--sigma", "S", "Gaussian: sigma in voxels, S or SX,SY,SZ (default 1); the paper's kernel "
-                    "radius r is sigma = r / 3 (kernels reach 3 sigma)" },
+  { "--sigma", "S",
+    "Gaussian: sigma in voxels, S or SX,SY,SZ (default 1); the paper's kernel "
+    "radius r is sigma = r / 3 (kernels reach 3 sigma)" },
   { "--reverse", "", "negate growth: read the field as moving -> fixed" },
   { "--timing", "", "print compute_seconds=<value> (compute only, no I/O) to stderr" },
-  { "--array", "NAME", "the one array of .mhd, .mha, .nii, .nii.gz output: Growth, Determinant, "
-                       "Magnitude or FoldMask (.vti holds all)" },
+  { "--array", "NAME",
+    "the one array of .mhd, .mha, .nii, .nii.gz output: Growth, Determinant, "
+    "Magnitude or FoldMask (.vti holds all)" },
   { "-o", "OUT", "where to write (required)" },
   { "--help", "", "show this help" },
 };
@@ -64,7 +67,8 @@ void Configure(const ParsedOptions& options, vtkDeformationMeasures* measures)
     options.GetTriple("--sigma", sigma);
     if (std::any_of(sigma, sigma + 3, [](double s) { return s < 0.0; }))
     {
-      throw UsageError("measures: option --sigma needs sigmas >= 0, not '" + options.Get("--sigma") + "'");
+      throw UsageError(
+        "measures: option --sigma needs sigmas >= 0, not '" + options.Get("--sigma") + "'");
     }
     measures->SetSigma(sigma);
   }
@@ -84,7 +88,8 @@ std::string OutputArray(const ParsedOptions& options, const std::string& output)
     std::find(MeasureNames.begin(), MeasureNames.end(), array) == MeasureNames.end())
   {
     throw UsageError("measures: option --array needs Growth, Determinant, Magnitude or FoldMask, "
-                     "not '" + array + "'");
+                     "not '" +
+      array + "'");
   }
   if (array.empty() && vtkDeformationIO::HoldsOneArray(output))
   {

@@ -27,8 +27,9 @@ std::vector<OptionSpec> SynthOptions()
 {
   return {
     { "--preset", "NAME", "the scene: " + PresetNames() + " (required)" },
-    { "-o", "OUT", "where to write (required): .vti holds the field, AnalyticDeterminant and "
-                   "AnalyticGrowth; .mhd, .mha, .nii, .nii.gz the field only" },
+    { "-o", "OUT",
+      "where to write (required): .vti holds the field, AnalyticDeterminant and "
+      "AnalyticGrowth; .mhd, .mha, .nii, .nii.gz the field only" },
     { "--help", "", "show this help" },
   };
 }
@@ -65,8 +66,8 @@ int RunSynth(const std::vector<std::string>& arguments)
   }
   source->Update();
   std::string error;
-  if (!vtkDeformationIO::Write(source->GetOutput(), output, error,
-        vtkSyntheticDeformationSource::DisplacementArrayName()))
+  if (!vtkDeformationIO::Write(
+        source->GetOutput(), output, error, vtkSyntheticDeformationSource::DisplacementArrayName()))
   {
     throw UsageError("synth: " + error);
   }

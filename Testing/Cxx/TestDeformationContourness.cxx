@@ -80,8 +80,8 @@ vtkSmartPointer<vtkImageData> MakeSphere()
 }
 
 /// c from the closed form at an interior grid point, e from @a towardsCamera.
-double ExpectedContourness(
-  const Vec& x, const double range[2], double kappa, const std::function<Vec(const Vec&)>& towardsCamera)
+double ExpectedContourness(const Vec& x, const double range[2], double kappa,
+  const std::function<Vec(const Vec&)>& towardsCamera)
 {
   const Vec r = Minus(x, SphereCenter);
   const double scale = 1.0 / (range[1] - range[0]);
@@ -102,8 +102,8 @@ void CheckInterior(vtkDeformationContourness* filter, vtkImageData* input,
 {
   filter->SetInputData(input);
   filter->Update();
-  vtkDataArray* contourness =
-    filter->GetOutput()->GetPointData()->GetArray(vtkDeformationContourness::ContournessArrayName());
+  vtkDataArray* contourness = filter->GetOutput()->GetPointData()->GetArray(
+    vtkDeformationContourness::ContournessArrayName());
   DV_CHECK(contourness && contourness->GetDataType() == VTK_FLOAT);
   if (!contourness)
   {

@@ -128,45 +128,49 @@ vtkSmartPointer<vtkImageData> ReadOrReport(const std::string& path)
   return image;
 }
 
+/// One array through a single-array format: geometry, values, and the name
+/// and attribute the read gives it.
+void CheckSingleArrayRoundTrip(
+  vtkImageData* image, const std::string& path, const char* arrayName, double tolerance)
+{
+  WriteOrReport(image, path, arrayName);
+  vtkSmartPointer<vtkImageData> read = ReadOrReport(path);
+  if (!read)
+  {
+    return;
+  }
+  vtkDataArray* written = image->GetPointData()->GetArray(arrayName);
+  const bool vector = written->GetNumberOfComponents() == 3;
+  vtkDataArray* active =
+    vector ? read->GetPointData()->GetVectors() : read->GetPointData()->GetScalars();
+  CheckGeometry(read, image, tolerance);
+  CheckValues(active, written);
+  DV_CHECK(active ==
+    read->GetPointData()->GetArray(
+      vector ? vtkDeformationIO::VectorArrayName() : vtkDeformationIO::ScalarArrayName()));
+}
+
 void TestRoundTrips(const std::string& directory)
 {
   vtkSmartPointer<vtkImageData> image = MakeImage();
-  vtkDataArray* field = image->GetPointData()->GetArray("Displacement");
-  vtkDataArray* labels = image->GetPointData()->GetArray("Labels");
-  std::string error;
-
   const std::string vti = directory + "/RoundTripField.vti";
   WriteOrReport(image, vti);
   if (vtkSmartPointer<vtkImageData> read = ReadOrReport(vti))
   {
     CheckGeometry(read, image, 1e-15);
-    CheckValues(read->GetPointData()->GetVectors(), field);
-    CheckValues(read->GetPointData()->GetArray("Labels"), labels);
+    CheckValues(
+      read->GetPointData()->GetVectors(), image->GetPointData()->GetArray("Displacement"));
+    CheckValues(
+      read->GetPointData()->GetArray("Labels"), image->GetPointData()->GetArray("Labels"));
   }
-
   // float32 NIfTI matrices hold 7 digits; MetaImage writes 17.
-  for (const char* extension : { ".mhd", ".mha", ".nii", ".nii.gz" })
+  for (const std::string extension : { ".mhd", ".mha", ".nii", ".nii.gz" })
   {
-    const bool nifti = std::string(extension).find(".nii") == 0;
-    const double tolerance = nifti ? 1e-6 : 1e-15;
-    const std::string vectorPath = directory + "/RoundTripField" + extension;
-    WriteOrReport(image, vectorPath, "Displacement");
-    if (vtkSmartPointer<vtkImageData> read = ReadOrReport(vectorPath))
-    {
-      CheckGeometry(read, image, tolerance);
-      CheckValues(read->GetPointData()->GetVectors(), field);
-      DV_CHECK(read->GetPointData()->GetVectors() ==
-        read->GetPointData()->GetArray(vtkDeformationIO::VectorArrayName()));
-    }
-    const std::string scalarPath = directory + "/RoundTripLabels" + extension;
-    WriteOrReport(image, scalarPath, "Labels");
-    if (vtkSmartPointer<vtkImageData> read = ReadOrReport(scalarPath))
-    {
-      CheckGeometry(read, image, tolerance);
-      CheckValues(read->GetPointData()->GetScalars(), labels);
-      DV_CHECK(read->GetPointData()->GetScalars() ==
-        read->GetPointData()->GetArray(vtkDeformationIO::ScalarArrayName()));
-    }
+    const double tolerance = extension.find(".nii") == 0 ? 1e-6 : 1e-15;
+    CheckSingleArrayRoundTrip(
+      image, directory + "/RoundTripField" + extension, "Displacement", tolerance);
+    CheckSingleArrayRoundTrip(
+      image, directory + "/RoundTripLabels" + extension, "Labels", tolerance);
   }
 }
 
@@ -236,7 +240,8 @@ void CheckTransformixField(const std::string& path, const std::vector<float>& va
   }
   for (size_t i = 0; i < values.size(); ++i)
   {
-    DV_CHECK(field->GetComponent(static_cast<vtkIdType>(i / 3), static_cast<int>(i % 3)) == values[i]);
+    DV_CHECK(
+      field->GetComponent(static_cast<vtkIdType>(i / 3), static_cast<int>(i % 3)) == values[i]);
   }
 }
 
@@ -260,14 +265,15 @@ void TestTransformixHeaders(const std::string& directory)
     std::swap(b[0], b[3]);
     std::swap(b[1], b[2]);
   }
-  WriteText(directory + "/bigEndian.mha", TransformixHeader("LOCAL", "BinaryDataByteOrderMSB = True\n"));
+  WriteText(
+    directory + "/bigEndian.mha", TransformixHeader("LOCAL", "BinaryDataByteOrderMSB = True\n"));
   WriteBytes(directory + "/bigEndian.mha", swapped.data(), bytes, true);
   CheckTransformixField(directory + "/bigEndian.mha", values);
 
   vtkNew<vtkZLibDataCompressor> compressor;
   std::vector<unsigned char> compressed(compressor->GetMaximumCompressionSpace(bytes));
-  compressed.resize(compressor->Compress(
-    reinterpret_cast<const unsigned char*>(values.data()), bytes, compressed.data(), compressed.size()));
+  compressed.resize(compressor->Compress(reinterpret_cast<const unsigned char*>(values.data()),
+    bytes, compressed.data(), compressed.size()));
   std::string header = TransformixHeader("LOCAL");
   header.replace(header.find("CompressedData = False"), 22, "CompressedData = True");
   WriteText(directory + "/compressed.mha", header);
@@ -348,23 +354,36 @@ void TestMalformedMetaImage(const std::string& directory)
   WriteText(bad + "NoRaw.mhd", TransformixHeader("nowhere.raw"));
   CheckRejected(bad + "NoRaw.mhd", "nowhere.raw");
 
-  const auto withLine = [&](const std::string& name, const std::string& from, const std::string& to) {
+  const auto withLine = [&](
+                          const std::string& name, const std::string& from, const std::string& to) {
     std::string header = TransformixHeader("LOCAL");
     header.replace(header.find(from), from.size(), to);
     WriteText(bad + name, header);
     WriteBytes(bad + name, values.data(), values.size() * sizeof(float), true);
     return bad + name;
   };
-  CheckRejected(withLine("ZeroSpacing.mha", "ElementSpacing = 0.5", "ElementSpacing = 0"), "ElementSpacing must be positive");
-  CheckRejected(withLine("NegativeSpacing.mha", "ElementSpacing = 0.5", "ElementSpacing = -0.5"), "ElementSpacing must be positive");
-  CheckRejected(withLine("NaNSpacing.mha", "ElementSpacing = 0.5", "ElementSpacing = nan"), "ElementSpacing needs 3 finite numbers");
-  CheckRejected(withLine("NaNOffset.mha", "Offset = -10.5", "Offset = NaN"), "Offset needs 3 finite numbers");
-  CheckRejected(withLine("ShortDimSize.mha", "DimSize = 4 3 2", "DimSize = 4 3"), "DimSize needs 3");
-  CheckRejected(withLine("HugeDimSize.mha", "DimSize = 4 3 2", "DimSize = 100000 100000 100000"), "truncated");
+  CheckRejected(withLine("ZeroSpacing.mha", "ElementSpacing = 0.5", "ElementSpacing = 0"),
+    "ElementSpacing must be positive");
+  CheckRejected(withLine("NegativeSpacing.mha", "ElementSpacing = 0.5", "ElementSpacing = -0.5"),
+    "ElementSpacing must be positive");
+  CheckRejected(withLine("NaNSpacing.mha", "ElementSpacing = 0.5", "ElementSpacing = nan"),
+    "ElementSpacing needs 3 finite numbers");
+  CheckRejected(
+    withLine("NaNOffset.mha", "Offset = -10.5", "Offset = NaN"), "Offset needs 3 finite numbers");
+  CheckRejected(
+    withLine("ShortDimSize.mha", "DimSize = 4 3 2", "DimSize = 4 3"), "DimSize needs 3");
+  CheckRejected(
+    withLine("HugeDimSize.mha", "DimSize = 4 3 2", "DimSize = 100000 100000 1000"), "truncated");
+  CheckRejected(withLine("OverflowingDimSize.mha", "DimSize = 4 3 2",
+                  "DimSize = 2000000000 2000000000 2000000000"),
+    "too large");
   CheckRejected(withLine("BadType.mha", "MET_FLOAT", "MET_QUATERNION"), "ElementType");
   CheckRejected(withLine("BadDims.mha", "NDims = 3", "NDims = 7"), "NDims");
-  CheckRejected(withLine("Singular.mha", "TransformMatrix = 0 1 0 -1 0 0", "TransformMatrix = 0 1 0 0 1 0"), "singular");
-  CheckRejected(withLine("NotCompressed.mha", "CompressedData = False\n", "CompressedData = True\n"), "");
+  CheckRejected(
+    withLine("Singular.mha", "TransformMatrix = 0 1 0 -1 0 0", "TransformMatrix = 0 1 0 0 1 0"),
+    "singular");
+  CheckRejected(
+    withLine("NotCompressed.mha", "CompressedData = False\n", "CompressedData = True\n"), "");
   WriteText(bad + "NoDataFile.mhd", "NDims = 3\nDimSize = 2 2 2\nElementType = MET_FLOAT\n");
   CheckRejected(bad + "NoDataFile.mhd", "ElementDataFile");
 }
@@ -443,7 +462,8 @@ void TestWriteErrors(const std::string& directory)
   DV_CHECK(!vtkDeformationIO::Write(image, directory + "/out.png", error));
   DV_CHECK(error.find("unknown extension") != std::string::npos);
   DV_CHECK(!vtkDeformationIO::Write(image, directory + "/two.mhd", error));
-  DV_CHECK(error.find("name one") != std::string::npos && error.find("Labels") != std::string::npos);
+  DV_CHECK(
+    error.find("name one") != std::string::npos && error.find("Labels") != std::string::npos);
   DV_CHECK(!vtkDeformationIO::Write(image, directory + "/two.nii", error, "Growth"));
   DV_CHECK(error.find("'Growth'") != std::string::npos);
   const std::string unwritable = directory + "/no/such/directory/out";
@@ -456,8 +476,10 @@ void TestWriteErrors(const std::string& directory)
   }
   vtkNew<vtkImageData> empty;
   DV_CHECK(!vtkDeformationIO::Write(empty, directory + "/empty.vti", error));
-  DV_CHECK(vtkDeformationIO::HoldsOneArray("a.NII.GZ") && !vtkDeformationIO::HoldsOneArray("a.vti"));
-  DV_CHECK(vtkDeformationIO::IsSupportedFileName("a.MHA") && !vtkDeformationIO::IsSupportedFileName("a.gz"));
+  DV_CHECK(
+    vtkDeformationIO::HoldsOneArray("a.NII.GZ") && !vtkDeformationIO::HoldsOneArray("a.vti"));
+  DV_CHECK(vtkDeformationIO::IsSupportedFileName("a.MHA") &&
+    !vtkDeformationIO::IsSupportedFileName("a.gz"));
 }
 }
 

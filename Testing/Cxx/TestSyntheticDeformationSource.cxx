@@ -87,7 +87,8 @@ std::array<double, 9> NumericalGradient(vtkImageData* image)
     {
       for (int k = 0; k < 3; ++k)
       {
-        gradient[3 * row + column] += indexGradient[row][k] * physicalToIndex->GetElement(k, column);
+        gradient[3 * row + column] +=
+          indexGradient[row][k] * physicalToIndex->GetElement(k, column);
       }
     }
   }
@@ -209,7 +210,8 @@ void TestSourceAndSinkSigns()
     const vtkIdType id = image->ComputePointId(centerIndex);
     const double sign = type == Source::SOURCE ? 1.0 : -1.0;
     const double determinant = std::pow(1.0 + sign * strength, 3);
-    DV_CHECK_NEAR(Array(image, Source::DeterminantArrayName())->GetComponent(id, 0), determinant, 1e-6);
+    DV_CHECK_NEAR(
+      Array(image, Source::DeterminantArrayName())->GetComponent(id, 0), determinant, 1e-6);
     const double growth = Array(image, Source::GrowthArrayName())->GetComponent(id, 0);
     DV_CHECK(sign * growth > 0.0);
     DV_CHECK_NEAR(growth, sign > 0 ? 1.0 - 1.0 / determinant : determinant - 1.0, 1e-6);
