@@ -9,6 +9,7 @@ set(unit_tests
   TestDeformationIO.cxx
   TestDeformationMeasuresCentralDifferences.cxx
   TestDeformationMeasuresGaussian.cxx
+  TestDeformationMessageCapture.cxx
   TestShaderLibrary.cxx
   TestSyntheticDeformationSource.cxx)
 
