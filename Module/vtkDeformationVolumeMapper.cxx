@@ -34,7 +34,9 @@ struct vtkDeformationVolumeMapper::Resources
   /// Checked in Render(), drawn in GPURender().
   vtkImageData* FrameField = nullptr;
   vtkDataArray* FrameDisplacement = nullptr;
+  /// The last error, reported once per field state rather than per frame.
   std::string ReportedError;
+  vtkMTimeType ReportedErrorTime = 0;
   vtkWeakPointer<vtkRenderWindow> LastWindow;
 
   void Bind(vtkShaderProgram* program)
@@ -209,16 +211,22 @@ vtkImageData* vtkDeformationVolumeMapper::ValidatedField()
   }
   if (!error.empty())
   {
-    if (error != this->Internals->ReportedError)
-    {
-      vtkErrorMacro("Cannot render the deformation: " << error << ".");
-      this->Internals->ReportedError = error;
-    }
+    this->ReportOnce(error, field ? field->GetMTime() : 0);
     return nullptr;
   }
   this->Internals->ReportedError.clear();
   this->Internals->FrameDisplacement = displacement;
   return field;
+}
+
+void vtkDeformationVolumeMapper::ReportOnce(const std::string& error, vtkMTimeType fieldTime)
+{
+  if (error != this->Internals->ReportedError || fieldTime != this->Internals->ReportedErrorTime)
+  {
+    vtkErrorMacro("Cannot render the deformation: " << error << ".");
+    this->Internals->ReportedError = error;
+    this->Internals->ReportedErrorTime = fieldTime;
+  }
 }
 
 void vtkDeformationVolumeMapper::Render(vtkRenderer* renderer, vtkVolume* volume)
@@ -249,11 +257,7 @@ bool vtkDeformationVolumeMapper::PrepareResources(vtkRenderer* renderer, vtkImag
     internals.Growth.Prepare(window, variant, field, internals.Property, error);
   if (!prepared)
   {
-    if (error != internals.ReportedError)
-    {
-      vtkErrorMacro("Cannot render the deformation: " << error << ".");
-      internals.ReportedError = error;
-    }
+    this->ReportOnce(error, field->GetMTime());
     return false;
   }
   internals.Focus.Prepare(window, variant, internals.Property, internals.Field.GetMaximumMagnitude());

@@ -29,6 +29,7 @@
 #include "vtkDeformationShaderVariant.h" // For API
 
 #include <memory> // For the resources
+#include <string> // For errors
 
 class vtkDeformationVolumeProperty;
 class vtkImageData;
@@ -95,6 +96,7 @@ private:
   vtkImageData* ValidatedField();
   void ConnectProxyVolume();
   bool PrepareResources(vtkRenderer* renderer, vtkImageData* field);
+  void ReportOnce(const std::string& error, vtkMTimeType fieldTime);
 
   struct Resources;
   std::unique_ptr<Resources> Internals;

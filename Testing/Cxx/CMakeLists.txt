@@ -12,6 +12,10 @@ set(unit_tests
   TestSyntheticDeformationSource.cxx)
 
 set(render_tests
+  TestDeformationMapperBadInput.cxx
+  TestDeformationMapperGrids.cxx
+  TestDeformationMapperResources.cxx
+  TestDeformationMapperUpdates.cxx
   TestFocusGrowthFig2.cxx
   TestFocusMagnitudeFig2.cxx
   TestFocusWithGeometry.cxx)

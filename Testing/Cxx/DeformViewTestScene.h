@@ -13,8 +13,11 @@
 #include <vtkNew.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
+#include <vtkUnsignedCharArray.h>
 #include <vtkVolume.h>
 
+#include <array>
+#include <cmath>
 #include <string>
 
 struct DeformViewTestScene
@@ -49,6 +52,43 @@ struct DeformViewTestScene
     camera->Zoom(1.2);
     this->Renderer->ResetCameraClippingRange();
   }
+
+  /// The rendered colour (0..1) where the world point @a x projects.
+  std::array<double, 3> ColorAt(const double x[3])
+  {
+    this->Renderer->SetWorldPoint(x[0], x[1], x[2], 1.0);
+    this->Renderer->WorldToDisplay();
+    const double* display = this->Renderer->GetDisplayPoint();
+    const int px = static_cast<int>(std::lround(display[0]));
+    const int py = static_cast<int>(std::lround(display[1]));
+    vtkNew<vtkUnsignedCharArray> pixel;
+    this->Window->GetPixelData(px, py, px, py, 0, pixel);
+    return { pixel->GetValue(0) / 255.0, pixel->GetValue(1) / 255.0, pixel->GetValue(2) / 255.0 };
+  }
+
+  /// The rendered image, RGB.
+  vtkSmartPointer<vtkUnsignedCharArray> Pixels()
+  {
+    auto pixels = vtkSmartPointer<vtkUnsignedCharArray>::New();
+    const int* size = this->Window->GetSize();
+    this->Window->GetPixelData(0, 0, size[0] - 1, size[1] - 1, 0, pixels);
+    return pixels;
+  }
 };
+
+/// Fraction of pixel channels that differ by more than @a tolerance (0..255).
+inline double FractionDiffering(vtkUnsignedCharArray* a, vtkUnsignedCharArray* b, int tolerance)
+{
+  if (a->GetNumberOfValues() != b->GetNumberOfValues() || a->GetNumberOfValues() == 0)
+  {
+    return 1.0;
+  }
+  vtkIdType differing = 0;
+  for (vtkIdType i = 0; i < a->GetNumberOfValues(); ++i)
+  {
+    differing += std::abs(int(a->GetValue(i)) - int(b->GetValue(i))) > tolerance;
+  }
+  return static_cast<double>(differing) / a->GetNumberOfValues();
+}
 
 #endif

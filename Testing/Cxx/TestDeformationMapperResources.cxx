@@ -1,0 +1,67 @@
+// Graphics resources follow their windows: one mapper drawn in two windows
+// gives the same image in each, survives one of them being destroyed, and
+// ReleaseGraphicsResources frees the field texture (the next frame uploads
+// it again) without changing what is drawn.
+#include "DeformViewTesting.h"
+#include "DeformViewTestScene.h"
+
+namespace
+{
+struct SecondView
+{
+  vtkNew<vtkVolume> Volume;
+  vtkNew<vtkRenderer> Renderer;
+  vtkNew<vtkRenderWindow> Window;
+
+  explicit SecondView(DeformViewTestScene& scene)
+  {
+    this->Volume->SetMapper(scene.Mapper);
+    this->Renderer->AddVolume(this->Volume);
+    this->Renderer->SetBackground(1.0, 1.0, 1.0);
+    this->Renderer->SetActiveCamera(scene.Renderer->GetActiveCamera());
+    this->Window->SetOffScreenRendering(1);
+    const int* size = scene.Window->GetSize();
+    this->Window->SetSize(size[0], size[1]);
+    this->Window->AddRenderer(this->Renderer);
+  }
+
+  vtkSmartPointer<vtkUnsignedCharArray> Render()
+  {
+    this->Window->Render();
+    auto pixels = vtkSmartPointer<vtkUnsignedCharArray>::New();
+    const int* size = this->Window->GetSize();
+    this->Window->GetPixelData(0, 0, size[0] - 1, size[1] - 1, 0, pixels);
+    return pixels;
+  }
+};
+}
+
+int TestDeformationMapperResources(int, char*[])
+{
+  DeformViewTestScene scene("fig2", 96);
+  scene.ResetCamera();
+  scene.Window->Render();
+  vtkSmartPointer<vtkUnsignedCharArray> reference = scene.Pixels();
+  DV_CHECK(FractionDiffering(reference, reference, 0) == 0.0);
+
+  {
+    SecondView second(scene);
+    DV_CHECK(FractionDiffering(second.Render(), reference, 2) < 0.001);
+    scene.Window->Render();
+    DV_CHECK(FractionDiffering(scene.Pixels(), reference, 2) < 0.001);
+    DV_CHECK(FractionDiffering(second.Render(), reference, 2) < 0.001);
+    // The second window is destroyed here, the mapper lives on.
+  }
+  scene.Window->Render();
+  DV_CHECK(FractionDiffering(scene.Pixels(), reference, 2) < 0.001);
+
+  const int uploads = scene.Mapper->GetNumberOfFieldUploads();
+  scene.Mapper->ReleaseGraphicsResources(scene.Window);
+  scene.Window->Render();
+  DV_CHECK(scene.Mapper->GetNumberOfFieldUploads() == uploads + 1);
+  DV_CHECK(FractionDiffering(scene.Pixels(), reference, 2) < 0.001);
+
+  SecondView third(scene);
+  DV_CHECK(FractionDiffering(third.Render(), reference, 2) < 0.001);
+  return deformview_testing::Result();
+}

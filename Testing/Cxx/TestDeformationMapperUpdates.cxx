@@ -1,0 +1,115 @@
+// A parameter change costs only what it must: colours, scale, sign and
+// camera cost nothing; an opacity function re-uploads its table; a variant
+// switch rebuilds the shader once; sigma recomputes the measure texture; a
+// new field re-uploads the field. And each change shows in the image.
+#include "DeformViewTesting.h"
+#include "DeformViewTestScene.h"
+
+#include <vtkPiecewiseFunction.h>
+
+namespace
+{
+struct Counts
+{
+  int Builds, Fields, Measures, Tables;
+};
+
+Counts Snapshot(vtkDeformationVolumeMapper* mapper)
+{
+  return { mapper->GetNumberOfShaderBuilds(), mapper->GetNumberOfFieldUploads(),
+    mapper->GetNumberOfMeasureComputations(), mapper->GetNumberOfTableUploads() };
+}
+
+bool Same(const Counts& a, const Counts& b)
+{
+  return a.Builds == b.Builds && a.Fields == b.Fields && a.Measures == b.Measures &&
+    a.Tables == b.Tables;
+}
+
+bool Bluish(const std::array<double, 3>& rgb)
+{
+  return rgb[2] > rgb[0] + 0.2;
+}
+
+bool Yellowish(const std::array<double, 3>& rgb)
+{
+  return rgb[0] > rgb[2] + 0.2 && rgb[1] > rgb[2] + 0.2;
+}
+}
+
+int TestDeformationMapperUpdates(int, char*[])
+{
+  DeformViewTestScene scene("fig2", 120);
+  vtkDeformationVolumeMapper* mapper = scene.Mapper;
+  vtkDeformationVolumeProperty* property = scene.Property();
+  const double source[3] = { 18.0, 18.0, 32.0 };
+  scene.ResetCamera();
+  scene.Window->Render();
+  Counts last = Snapshot(mapper);
+  DV_CHECK(last.Builds == 1 && last.Fields == 1 && last.Tables == 1 && last.Measures == 0);
+  DV_CHECK(Bluish(scene.ColorAt(source)));
+
+  auto expect = [&](const char* change, int builds, int fields, int measures, int tables) {
+    scene.Window->Render();
+    const Counts now = Snapshot(mapper);
+    const Counts expected = { last.Builds + builds, last.Fields + fields,
+      last.Measures + measures, last.Tables + tables };
+    if (!Same(now, expected))
+    {
+      std::cerr << change << ": builds " << now.Builds << " fields " << now.Fields
+                << " measures " << now.Measures << " tables " << now.Tables << ", expected "
+                << expected.Builds << " " << expected.Fields << " " << expected.Measures << " "
+                << expected.Tables << "\n";
+      ++deformview_testing::FailureCount();
+    }
+    last = now;
+  };
+
+  property->SetGrowthColor(0.0, 1.0, 0.0);
+  expect("colour", 0, 0, 0, 0);
+  const std::array<double, 3> green = scene.ColorAt(source);
+  DV_CHECK(green[1] > green[0] + 0.2 && green[1] > green[2] + 0.2);
+  property->SetGrowthColor(0.2, 0.4, 1.0);
+
+  property->SetReverseSemantics(true);
+  expect("reverse", 0, 0, 0, 0);
+  DV_CHECK(Yellowish(scene.ColorAt(source)));
+  property->SetReverseSemantics(false);
+
+  property->SetScale(3.0);
+  expect("scale", 0, 0, 0, 0);
+  scene.Renderer->GetActiveCamera()->Azimuth(10.0);
+  expect("camera", 0, 0, 0, 0);
+  scene.Renderer->GetActiveCamera()->Azimuth(-10.0);
+  property->SetScale(1.0);
+
+  property->GetGrowthOpacity()->AddPoint(0.5, 0.8);
+  expect("opacity function", 0, 0, 0, 1);
+
+  property->SetLimbDarkening(0.3);
+  expect("limb strength", 0, 0, 0, 0);
+  property->SetLimbDarkening(0.0);
+  expect("limb off", 1, 0, 0, 0);
+  property->SetShowFolds(false);
+  expect("folds off", 1, 0, 0, 0);
+
+  property->SetFocusMeasureToMagnitude();
+  expect("magnitude", 1, 0, 0, 1);
+  property->SetFocusMeasureToGrowth();
+  expect("growth", 1, 0, 0, 0);
+
+  property->SetDerivativeMethod(vtkDeformationMeasures::GAUSSIAN);
+  expect("gaussian", 1, 0, 1, 0);
+  DV_CHECK(Bluish(scene.ColorAt(source)));
+  property->SetScale(2.0);
+  expect("scale under gaussian", 0, 0, 0, 0);
+  property->SetSigma(2.0, 2.0, 1.0);
+  expect("sigma", 0, 0, 1, 0);
+
+  const double center[3] = { 18, 18, 32 };
+  scene.Source->RemoveAllPrimitives();
+  scene.Source->AddPrimitive(vtkSyntheticDeformationSource::SINK, center, 0.25, 8.0, nullptr);
+  expect("new field", 0, 1, 1, 0);
+  DV_CHECK(Yellowish(scene.ColorAt(source)));
+  return deformview_testing::Result();
+}
