@@ -65,6 +65,11 @@ int main(int argc, char* argv[])
     return 2;
   }
   const std::string directory = argv[1];
+  vtkNew<vtkRenderer> renderer;
+  vtkNew<vtkRenderWindow> window;
+  window->SetOffScreenRendering(1);
+  window->SetSize(32, 32);
+  window->AddRenderer(renderer);
   int written = 0;
   for (const vtkDeformationShaderVariant& variant : vtkDeformationShaderVariant::Enumerate())
   {
@@ -86,12 +91,8 @@ int main(int argc, char* argv[])
 
     vtkNew<vtkVolume> volume;
     volume->SetMapper(mapper);
-    vtkNew<vtkRenderer> renderer;
+    renderer->RemoveAllViewProps();
     renderer->AddVolume(volume);
-    vtkNew<vtkRenderWindow> window;
-    window->SetOffScreenRendering(1);
-    window->SetSize(32, 32);
-    window->AddRenderer(renderer);
     renderer->ResetCamera();
     // VTK 9.1 announces the program only on frames that do not rebuild it.
     window->Render();
