@@ -16,9 +16,10 @@ void compositeDeformationSample()
     return;
   }
   vec4 color = focusColor(fieldTexture);
-  float opacity = opacityPerStep(color.a);
-  if (opacity > 0.0)
+  // Most steps miss every feature: skip the opacity correction's pow there.
+  if (color.a > 0.0)
   {
+    float opacity = opacityPerStep(color.a);
     g_fragColor += (1.0 - g_fragColor.a) * vec4(color.rgb * opacity, opacity);
   }
 }
