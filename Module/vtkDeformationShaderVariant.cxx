@@ -9,6 +9,7 @@ namespace
 const char* const DeclarationTag = "//VTK::DepthPeeling::Dec";
 const char* const RayInitTag = "//VTK::Shading::Init";
 const char* const SampleTag = "//VTK::Shading::Impl";
+const char* const RayExitTag = "//VTK::Shading::Exit";
 
 // Put @a code at the first @a tag, keeping the tag after it or not.
 bool Splice(std::string& source, const std::string& tag, const std::string& code, bool keepTag)
@@ -123,8 +124,9 @@ bool vtkDeformationShaderVariant::InjectInto(std::string& fragmentShader, std::s
   // Without a scalar volume VTK's own sample would only fetch the proxy
   // volume that bounds the rays: the tag goes, and VTK's code with it.
   const bool injected = Splice(fragmentShader, DeclarationTag, declarations, true) &&
-    Splice(fragmentShader, RayInitTag, "initializeRayToField();", true) &&
-    Splice(fragmentShader, SampleTag, "compositeDeformationSample();", this->ScalarContext);
+    Splice(fragmentShader, RayInitTag, "initializeRayToField();\ninitializeFolds();", true) &&
+    Splice(fragmentShader, SampleTag, "compositeDeformationSample();", this->ScalarContext) &&
+    Splice(fragmentShader, RayExitTag, "showFolds();", true);
   if (!injected && error)
   {
     *error = "VTK's ray-cast shader lacks one of the tags DeformView injects at";

@@ -10,13 +10,14 @@
  * can produce, so each can be validated offline.
  *
  * InjectInto() splices the composed code into VTK's raycasterfs.glsl before
- * VTK's own substitutions, at three tags that VTK 9.1 and 9.2 both have:
+ * VTK's own substitutions, at four tags that VTK 9.1 and 9.2 both have:
  *   //VTK::DepthPeeling::Dec  the last declaration tag: DeformView's uniforms
  *                             and functions follow all of VTK's
  *   //VTK::Shading::Init      per ray, before the loop: the ray-to-field map
  *   //VTK::Shading::Impl      per step: the focus sample, composited before
  *                             VTK's own scalar sample (kept only when there
  *                             is a scalar volume)
+ *   //VTK::Shading::Exit      per ray, after the loop: folds laid over all
  * Each tag is kept after the inserted code so that VTK (and render passes
  * such as dual depth peeling) still find it.
  */

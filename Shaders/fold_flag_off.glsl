@@ -1,6 +1,14 @@
 //! DeformView: fold flag disabled (no uniform, no cost).
 
+void initializeFolds()
+{
+}
+
 vec4 foldAware(vec4 color, bool folded)
 {
   return color;
+}
+
+void showFolds()
+{
 }

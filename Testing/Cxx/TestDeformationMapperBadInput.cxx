@@ -1,7 +1,7 @@
 // Bad input gets a clear error, never a crash: no inputs, a field without a
 // 3-component array, zero spacing, an empty field, a field one voxel thick,
-// NaN displacements (drawn in the fold colour), a blend mode other than
-// composite.
+// NaN displacements and a folding registration (both drawn in the fold
+// colour), a blend mode other than composite.
 #include "DeformViewTesting.h"
 #include "DeformViewTestScene.h"
 
@@ -79,6 +79,23 @@ int TestDeformationMapperBadInput(int, char*[])
   const double center[3] = { 7.5, 7.5, 7.5 };
   const std::array<double, 3> fold = scene.ColorAt(center);
   DV_CHECK(fold[0] > 0.5 && fold[2] > 0.5 && fold[1] < 0.3);
+
+  // A sink stronger than 1 turns space inside out (det J < 0 at its centre):
+  // flagged, not shown as shrinkage.
+  vtkNew<vtkSyntheticDeformationSource> folding;
+  folding->SetDimensions(24, 24, 24);
+  const double middle[3] = { 11.5, 11.5, 11.5 };
+  folding->AddPrimitive(vtkSyntheticDeformationSource::SINK, middle, 1.5, 3.0, nullptr);
+  scene.Mapper->SetFieldInputConnection(folding->GetOutputPort());
+  scene.Renderer->ResetCamera(0.0, 23.0, 0.0, 23.0, 0.0, 23.0);
+  scene.Window->Render();
+  const std::array<double, 3> folded = scene.ColorAt(middle);
+  DV_CHECK(folded[0] > 0.5 && folded[2] > 0.5 && folded[1] < 0.3);
+  scene.Property()->ShowFoldsOff();
+  scene.Window->Render();
+  const std::array<double, 3> unflagged = scene.ColorAt(middle);
+  DV_CHECK(!(unflagged[0] > 0.5 && unflagged[2] > 0.5 && unflagged[1] < 0.3));
+  scene.Property()->ShowFoldsOn();
 
   scene.Mapper->SetBlendModeToMaximumIntensity();
   DV_CHECK(RenderReports(scene, broken, "COMPOSITE_BLEND"));

@@ -106,6 +106,13 @@ int TestDeformationMapperUpdates(int, char*[])
   property->SetSigma(2.0, 2.0, 1.0);
   expect("sigma", 0, 0, 1, 0);
 
+  // Jittering is VTK's: its own shader changes, the features stay.
+  scene.Mapper->SetUseJittering(true);
+  expect("jittering", 1, 0, 0, 0);
+  DV_CHECK(Bluish(scene.ColorAt(source)));
+  scene.Mapper->SetUseJittering(false);
+  expect("no jittering", 1, 0, 0, 0);
+
   const double center[3] = { 18, 18, 32 };
   scene.Source->RemoveAllPrimitives();
   scene.Source->AddPrimitive(vtkSyntheticDeformationSource::SINK, center, 0.25, 8.0, nullptr);
