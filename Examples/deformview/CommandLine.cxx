@@ -117,13 +117,58 @@ void ParsedOptions::GetColor(const std::string& name, double rgb[3]) const
   }
 }
 
+std::vector<OptionSpec> DerivativeOptions::Specs()
+{
+  return {
+    { "--method", "central|gaussian",
+      "derivatives: central differences (default) or Gaussian kernels" },
+    { "--scale", "H", "central differences: sample spacing in voxels, H >= 1 (default 1)" },
+    { "--sigma", "S",
+      "Gaussian: sigma in voxels, S or SX,SY,SZ (default 1); the paper's kernel "
+      "radius r is sigma = r / 3 (kernels reach 3 sigma)" },
+    { "--reverse", "", "negate growth: read the field as moving -> fixed" },
+  };
+}
+
+DerivativeOptions DerivativeOptions::Parse(const ParsedOptions& options, const std::string& command)
+{
+  DerivativeOptions parsed;
+  const std::string method = options.Get("--method", "central");
+  if (method != "central" && method != "gaussian")
+  {
+    throw UsageError(command + ": option --method needs central or gaussian, not '" + method + "'");
+  }
+  parsed.Gaussian = method == "gaussian";
+  if (options.Has(parsed.Gaussian ? "--scale" : "--sigma"))
+  {
+    throw UsageError(command + ": option " + (parsed.Gaussian ? "--scale" : "--sigma") +
+      " does not apply to --method " + method);
+  }
+  parsed.Scale = options.GetNumber("--scale", 1.0);
+  if (parsed.Scale < 1.0)
+  {
+    throw UsageError(command + ": option --scale needs H >= 1, not '" + options.Get("--scale") + "'");
+  }
+  if (options.Has("--sigma"))
+  {
+    options.GetTriple("--sigma", parsed.Sigma);
+    if (parsed.Sigma[0] < 0.0 || parsed.Sigma[1] < 0.0 || parsed.Sigma[2] < 0.0)
+    {
+      throw UsageError(
+        command + ": option --sigma needs sigmas >= 0, not '" + options.Get("--sigma") + "'");
+    }
+  }
+  parsed.Reverse = options.Has("--reverse");
+  return parsed;
+}
+
 std::string DescribeOptions(const std::vector<OptionSpec>& specs)
 {
   std::ostringstream text;
   for (const OptionSpec& spec : specs)
   {
     std::string left = "  " + spec.Name + (spec.ValueName.empty() ? "" : " " + spec.ValueName);
-    text << left << std::string(left.size() < 26 ? 26 - left.size() : 1, ' ') << spec.Help
+    text << left << std::string(left.size() < 28 ? 28 - left.size() : 1, ' ') << spec.Help
          << "\n";
   }
   return text.str();

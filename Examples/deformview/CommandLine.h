@@ -48,6 +48,21 @@ private:
   std::map<std::string, std::string> Values;
 };
 
+/// How derivatives are taken: --method, --scale, --sigma, --reverse, as
+/// `measures` and `render` share them.
+struct DerivativeOptions
+{
+  bool Gaussian = false;
+  double Scale = 1.0;
+  double Sigma[3] = { 1.0, 1.0, 1.0 };
+  bool Reverse = false;
+
+  /// The four options' specs, for a command's option list.
+  static std::vector<OptionSpec> Specs();
+  /// Checked values; UsageError names the option otherwise.
+  static DerivativeOptions Parse(const ParsedOptions& options, const std::string& command);
+};
+
 /// "  --field FILE   help" lines for a subcommand's --help.
 std::string DescribeOptions(const std::vector<OptionSpec>& specs);
 

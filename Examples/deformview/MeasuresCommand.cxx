@@ -22,57 +22,36 @@ const std::vector<std::string> MeasureNames = { vtkDeformationMeasures::GrowthAr
   vtkDeformationMeasures::DeterminantArrayName(), vtkDeformationMeasures::MagnitudeArrayName(),
   vtkDeformationMeasures::FoldMaskArrayName() };
 
-const std::vector<OptionSpec> MeasuresOptions = {
-  { "--field", "FILE", "the displacement field: .vti, .mhd, .mha, .nii, .nii.gz (required)" },
-  { "--method", "central|gaussian",
-    "derivatives: central differences (default) or Gaussian kernels" },
-  { "--scale", "H", "central differences: sample spacing in voxels, H >= 1 (default 1)" },
-  { "--sigma", "S",
-    "Gaussian: sigma in voxels, S or SX,SY,SZ (default 1); the paper's kernel "
-    "radius r is sigma = r / 3 (kernels reach 3 sigma)" },
-  { "--reverse", "", "negate growth: read the field as moving -> fixed" },
+std::vector<OptionSpec> MakeMeasuresOptions()
+{
+  std::vector<OptionSpec> specs = { { "--field", "FILE",
+    "the displacement field: .vti, .mhd, .mha, .nii, .nii.gz (required)" } };
+  for (const OptionSpec& spec : DerivativeOptions::Specs())
+  {
+    specs.push_back(spec);
+  }
+  specs.insert(specs.end(), {
   { "--timing", "", "print compute_seconds=<value> (compute only, no I/O) to stderr" },
   { "--array", "NAME",
     "the one array of .mhd, .mha, .nii, .nii.gz output: Growth, Determinant, "
     "Magnitude or FoldMask (.vti holds all)" },
   { "-o", "OUT", "where to write (required)" },
   { "--help", "", "show this help" },
-};
+  });
+  return specs;
+}
+
+const std::vector<OptionSpec> MeasuresOptions = MakeMeasuresOptions();
 
 /// The filter, configured from the derivative options.
 void Configure(const ParsedOptions& options, vtkDeformationMeasures* measures)
 {
-  const std::string method = options.Get("--method", "central");
-  if (method != "central" && method != "gaussian")
-  {
-    throw UsageError("measures: option --method needs central or gaussian, not '" + method + "'");
-  }
-  const bool gaussian = method == "gaussian";
-  if (options.Has(gaussian ? "--scale" : "--sigma"))
-  {
-    throw UsageError(std::string("measures: option ") + (gaussian ? "--scale" : "--sigma") +
-      " does not apply to --method " + method);
-  }
-  measures->SetDerivativeMethod(
-    gaussian ? vtkDeformationMeasures::GAUSSIAN : vtkDeformationMeasures::CENTRAL_DIFFERENCES);
-  const double scale = options.GetNumber("--scale", 1.0);
-  if (scale < 1.0)
-  {
-    throw UsageError("measures: option --scale needs H >= 1, not '" + options.Get("--scale") + "'");
-  }
-  measures->SetScale(scale);
-  if (options.Has("--sigma"))
-  {
-    double sigma[3];
-    options.GetTriple("--sigma", sigma);
-    if (std::any_of(sigma, sigma + 3, [](double s) { return s < 0.0; }))
-    {
-      throw UsageError(
-        "measures: option --sigma needs sigmas >= 0, not '" + options.Get("--sigma") + "'");
-    }
-    measures->SetSigma(sigma);
-  }
-  measures->SetReverseSemantics(options.Has("--reverse"));
+  const DerivativeOptions derivatives = DerivativeOptions::Parse(options, "measures");
+  measures->SetDerivativeMethod(derivatives.Gaussian ? vtkDeformationMeasures::GAUSSIAN
+                                                     : vtkDeformationMeasures::CENTRAL_DIFFERENCES);
+  measures->SetScale(derivatives.Scale);
+  measures->SetSigma(derivatives.Sigma);
+  measures->SetReverseSemantics(derivatives.Reverse);
 }
 
 /// The output file and, for single-array formats, the measure it holds.

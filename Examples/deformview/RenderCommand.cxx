@@ -1,22 +1,27 @@
-// deformview render: an offscreen render of a scene to a PNG.
+// deformview render: an offscreen render of a deformation scene to a PNG.
 #include "CommandLine.h"
+
+#include "vtkDeformationIO.h"
+#include "vtkDeformationMeasures.h"
+#include "vtkDeformationMessageCapture.h"
+#include "vtkDeformationVolumeMapper.h"
+#include "vtkDeformationVolumeProperty.h"
+#include "vtkSyntheticDeformationSource.h"
 
 #include <vtkCamera.h>
 #include <vtkColorTransferFunction.h>
+#include <vtkDataArray.h>
 #include <vtkImageData.h>
 #include <vtkNew.h>
-#include <vtkOpenGLGPUVolumeRayCastMapper.h>
 #include <vtkPNGWriter.h>
 #include <vtkPiecewiseFunction.h>
 #include <vtkPointData.h>
-#include <vtkFloatArray.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 #include <vtkVolume.h>
 #include <vtkVolumeProperty.h>
 #include <vtkWindowToImageFilter.h>
 
-#include <cmath>
 #include <cstdlib>
 #include <iostream>
 
@@ -24,35 +29,198 @@ namespace deformview
 {
 namespace
 {
-const std::vector<OptionSpec> RenderOptions = {
-  { "-o", "OUT.png", "where to write the image (required)" },
-  { "--size", "W,H", "image size in pixels (default 300,300)" },
-  { "--help", "", "show this help" },
-};
-
-// A smooth blob: the built-in scene until the deformation mapper lands.
-vtkSmartPointer<vtkImageData> MakeDefaultVolume()
+std::vector<OptionSpec> MakeRenderOptions()
 {
-  const int n = 48;
-  auto image = vtkSmartPointer<vtkImageData>::New();
-  image->SetDimensions(n, n, n);
-  vtkNew<vtkFloatArray> values;
-  values->SetName("blob");
-  values->SetNumberOfTuples(static_cast<vtkIdType>(n) * n * n);
-  vtkIdType id = 0;
-  for (int k = 0; k < n; ++k)
+  std::vector<OptionSpec> specs = {
+  { "--scalar", "FILE", "anatomy drawn by VTK in the same rays (.vti .mhd .mha .nii .nii.gz)" },
+  { "--field", "FILE", "displacement field (3 components, physical units)" },
+  { "--preset", "NAME", "synthetic field instead: fig2 (default scene), fig6" },
+  { "--focus", "growth|magnitude", "what the focus shows (default growth)" },
+  };
+  for (const OptionSpec& spec : DerivativeOptions::Specs())
   {
-    for (int j = 0; j < n; ++j)
+    specs.push_back(spec);
+  }
+  specs.insert(specs.end(), {
+  { "--threshold", "T", "growth |g| (or magnitude) where features start (default 0.1; "
+                        "magnitude: 30% of the largest)" },
+  { "--opacity", "A", "feature opacity per unit length (default 0.5)" },
+  { "--limb-darkening", "L", "rim darkening in [0, 1] (default 0.6; 0 off)" },
+  { "--no-folds", "", "do not flag folding (det J <= 0) in its own colour" },
+  { "--shrink-color", "R,G,B", "shrinkage colour (default yellow)" },
+  { "--grow-color", "R,G,B", "growth colour (default blue)" },
+  { "--magnitude-color", "R,G,B", "magnitude colour (default orange)" },
+  { "--scalar-opacity", "A", "largest opacity of the anatomy (default 0.05)" },
+  { "--jitter", "", "jitter ray starts against wood-grain artefacts" },
+  { "--sample-distance", "D", "ray step in physical units (default: VTK's, from the spacing)" },
+  { "--azimuth", "DEG", "camera azimuth (default 30)" },
+  { "--elevation", "DEG", "camera elevation (default 20)" },
+  { "--zoom", "F", "camera zoom (default 1.2)" },
+  { "--background", "R,G,B", "background colour (default white)" },
+  { "--size", "W,H", "image size in pixels (default 300,300)" },
+  { "-o", "OUT.png", "where to write the image (required)" },
+  { "--help", "", "show this help" },
+  });
+  return specs;
+}
+
+const std::vector<OptionSpec> RenderOptions = MakeRenderOptions();
+
+vtkSmartPointer<vtkImageData> ReadImage(const std::string& path)
+{
+  std::string error;
+  vtkSmartPointer<vtkImageData> image = vtkDeformationIO::Read(path, error);
+  if (!image)
+  {
+    throw UsageError("render: " + error);
+  }
+  return image;
+}
+
+vtkSmartPointer<vtkImageData> LoadField(const ParsedOptions& options)
+{
+  if (options.Has("--field") && options.Has("--preset"))
+  {
+    throw UsageError("render: give --field FILE or --preset NAME, not both");
+  }
+  if (options.Has("--field"))
+  {
+    const std::string path = options.Get("--field");
+    vtkSmartPointer<vtkImageData> field = ReadImage(path);
+    vtkPointData* points = field->GetPointData();
+    bool hasVectors = points->GetVectors() != nullptr;
+    for (int i = 0; i < points->GetNumberOfArrays() && !hasVectors; ++i)
     {
-      for (int i = 0; i < n; ++i)
-      {
-        const double x = (i - n / 2.0) / n, y = (j - n / 2.0) / n, z = (k - n / 2.0) / n;
-        values->SetValue(id++, static_cast<float>(std::exp(-(x * x + y * y + z * z) * 12.0)));
-      }
+      hasVectors = points->GetArray(i) && points->GetArray(i)->GetNumberOfComponents() == 3;
+    }
+    if (!hasVectors)
+    {
+      throw UsageError("render: '" + path + "': no 3-component point array (a displacement field)");
+    }
+    return field;
+  }
+  if (!options.Has("--preset") && options.Has("--scalar"))
+  {
+    return nullptr;
+  }
+  const std::string preset = options.Get("--preset", "fig2");
+  vtkNew<vtkSyntheticDeformationSource> source;
+  if (!source->ApplyPreset(preset))
+  {
+    std::string names;
+    for (const std::string& name : vtkSyntheticDeformationSource::GetPresetNames())
+    {
+      names += (names.empty() ? "" : ", ") + name;
+    }
+    throw UsageError("render: unknown preset '" + preset + "' (presets: " + names + ")");
+  }
+  source->Update();
+  return source->GetOutput();
+}
+
+vtkSmartPointer<vtkImageData> LoadScalar(const ParsedOptions& options)
+{
+  if (!options.Has("--scalar"))
+  {
+    return nullptr;
+  }
+  const std::string path = options.Get("--scalar");
+  vtkSmartPointer<vtkImageData> scalar = ReadImage(path);
+  vtkDataArray* values = scalar->GetPointData()->GetScalars();
+  if (!values || values->GetNumberOfComponents() != 1)
+  {
+    throw UsageError("render: '" + path + "': no 1-component point scalars (the anatomy)");
+  }
+  return scalar;
+}
+
+// The anatomy as VTK draws it: a faint grey ramp over its range.
+void StyleScalar(vtkImageData* scalar, double opacity, vtkVolumeProperty* property)
+{
+  double range[2];
+  scalar->GetPointData()->GetScalars()->GetRange(range);
+  vtkNew<vtkPiecewiseFunction> opacityFunction;
+  opacityFunction->AddPoint(range[0], 0.0);
+  opacityFunction->AddPoint(range[0] + 0.25 * (range[1] - range[0]), 0.0);
+  opacityFunction->AddPoint(range[1], opacity);
+  vtkNew<vtkColorTransferFunction> color;
+  color->AddRGBPoint(range[0], 0.3, 0.3, 0.3);
+  color->AddRGBPoint(range[1], 0.9, 0.9, 0.9);
+  property->SetScalarOpacity(opacityFunction);
+  property->SetColor(color);
+  property->SetInterpolationTypeToLinear();
+}
+
+void Configure(const ParsedOptions& options, vtkDeformationVolumeProperty* property)
+{
+  const std::string focus = options.Get("--focus", "growth");
+  if (focus != "growth" && focus != "magnitude")
+  {
+    throw UsageError("render: option --focus needs growth or magnitude, not '" + focus + "'");
+  }
+  property->SetFocusMeasure(focus == "growth" ? vtkDeformationVolumeProperty::GROWTH
+                                              : vtkDeformationVolumeProperty::MAGNITUDE);
+  const DerivativeOptions derivatives = DerivativeOptions::Parse(options, "render");
+  property->SetDerivativeMethod(derivatives.Gaussian ? vtkDeformationMeasures::GAUSSIAN
+                                                     : vtkDeformationMeasures::CENTRAL_DIFFERENCES);
+  property->SetScale(derivatives.Scale);
+  property->SetSigma(derivatives.Sigma);
+  property->SetReverseSemantics(derivatives.Reverse);
+  property->SetShowFolds(!options.Has("--no-folds"));
+  const double limb = options.GetNumber("--limb-darkening", property->GetLimbDarkening());
+  if (limb < 0.0 || limb > 1.0)
+  {
+    throw UsageError("render: option --limb-darkening needs L in [0, 1], not '" +
+      options.Get("--limb-darkening") + "'");
+  }
+  property->SetLimbDarkening(limb);
+  double rgb[3];
+  if (options.Has("--shrink-color"))
+  {
+    options.GetColor("--shrink-color", rgb);
+    property->SetShrinkageColor(rgb);
+  }
+  if (options.Has("--grow-color"))
+  {
+    options.GetColor("--grow-color", rgb);
+    property->SetGrowthColor(rgb);
+  }
+  if (options.Has("--magnitude-color"))
+  {
+    options.GetColor("--magnitude-color", rgb);
+    property->SetMagnitudeColor(rgb);
+  }
+
+  const double opacity = options.GetNumber("--opacity", 0.5);
+  if (opacity < 0.0 || opacity > 1.0)
+  {
+    throw UsageError(
+      "render: option --opacity needs A in [0, 1], not '" + options.Get("--opacity") + "'");
+  }
+  if (options.Has("--threshold") || options.Has("--opacity"))
+  {
+    // The opacity ramps up over the threshold's width above it, which also
+    // gives limb darkening its rim.
+    const double threshold = options.GetNumber("--threshold", 0.1);
+    if (threshold < 0.0)
+    {
+      throw UsageError(
+        "render: option --threshold needs T >= 0, not '" + options.Get("--threshold") + "'");
+    }
+    vtkNew<vtkPiecewiseFunction> ramp;
+    ramp->AddPoint(0.0, 0.0);
+    ramp->AddPoint(threshold, 0.0);
+    ramp->AddPoint(threshold * 3.0 + 1e-6, opacity);
+    if (focus == "growth")
+    {
+      ramp->AddPoint(1.0, opacity);
+      property->SetGrowthOpacity(ramp);
+    }
+    else if (options.Has("--threshold"))
+    {
+      property->SetMagnitudeOpacity(ramp);
     }
   }
-  image->GetPointData()->SetScalars(values);
-  return image;
 }
 
 void ParseSize(const ParsedOptions& options, int size[2])
@@ -82,7 +250,9 @@ int RunRender(const std::vector<std::string>& arguments)
   const ParsedOptions options("render", RenderOptions, arguments);
   if (options.Has("--help"))
   {
-    std::cout << "usage: deformview render [options] -o OUT.png\n\n" << DescribeOptions(RenderOptions);
+    std::cout << "usage: deformview render [--scalar FILE] [--field FILE | --preset NAME] "
+                 "[options] -o OUT.png\n\nWith no input it renders the fig2 preset.\n\n"
+              << DescribeOptions(RenderOptions);
     return 0;
   }
   if (!options.Has("-o"))
@@ -91,33 +261,68 @@ int RunRender(const std::vector<std::string>& arguments)
   }
   int size[2];
   ParseSize(options, size);
+  vtkNew<vtkDeformationVolumeMapper> mapper;
+  Configure(options, mapper->GetDeformationProperty());
+  vtkSmartPointer<vtkImageData> scalar = LoadScalar(options);
+  vtkSmartPointer<vtkImageData> field = LoadField(options);
   if (!std::getenv("DISPLAY"))
   {
     throw UsageError("render: no X display for OpenGL (run it under xvfb-run -a)");
   }
 
-  vtkNew<vtkOpenGLGPUVolumeRayCastMapper> mapper;
-  mapper->SetInputData(MakeDefaultVolume());
-  vtkNew<vtkPiecewiseFunction> opacity;
-  opacity->AddPoint(0.2, 0.0);
-  opacity->AddPoint(1.0, 0.3);
-  vtkNew<vtkColorTransferFunction> color;
-  color->AddRGBPoint(0.2, 0.2, 0.3, 0.9);
-  color->AddRGBPoint(1.0, 1.0, 0.9, 0.2);
   vtkNew<vtkVolume> volume;
   volume->SetMapper(mapper);
-  volume->GetProperty()->SetScalarOpacity(opacity);
-  volume->GetProperty()->SetColor(color);
+  if (field)
+  {
+    mapper->SetFieldInputData(field);
+  }
+  if (scalar)
+  {
+    mapper->SetInputData(scalar);
+    StyleScalar(scalar, options.GetNumber("--scalar-opacity", 0.05), volume->GetProperty());
+  }
+  mapper->SetUseJittering(options.Has("--jitter"));
+  if (options.Has("--sample-distance"))
+  {
+    const double distance = options.GetNumber("--sample-distance", 1.0);
+    if (!(distance > 0.0))
+    {
+      throw UsageError("render: option --sample-distance needs D > 0, not '" +
+        options.Get("--sample-distance") + "'");
+    }
+    mapper->AutoAdjustSampleDistancesOff();
+    mapper->SetSampleDistance(distance);
+  }
 
   vtkNew<vtkRenderer> renderer;
   renderer->AddVolume(volume);
-  renderer->SetBackground(1.0, 1.0, 1.0);
+  double background[3] = { 1.0, 1.0, 1.0 };
+  if (options.Has("--background"))
+  {
+    options.GetColor("--background", background);
+  }
+  renderer->SetBackground(background);
   renderer->ResetCamera();
+  vtkCamera* camera = renderer->GetActiveCamera();
+  camera->Azimuth(options.GetNumber("--azimuth", 30.0));
+  camera->Elevation(options.GetNumber("--elevation", 20.0));
+  camera->OrthogonalizeViewUp();
+  camera->Zoom(options.GetNumber("--zoom", 1.2));
+  renderer->ResetCameraClippingRange();
+
   vtkNew<vtkRenderWindow> window;
   window->SetOffScreenRendering(1);
   window->SetSize(size[0], size[1]);
   window->AddRenderer(renderer);
-  window->Render();
+  {
+    // What the mapper finds wrong with the data becomes one line and exit 2.
+    vtkDeformationMessageCapture capture;
+    window->Render();
+    if (capture.HasError())
+    {
+      throw UsageError("render: " + capture.GetFirstMessage());
+    }
+  }
 
   vtkNew<vtkWindowToImageFilter> capture;
   capture->SetInput(window);
@@ -127,7 +332,7 @@ int RunRender(const std::vector<std::string>& arguments)
   writer->Write();
   if (writer->GetErrorCode() != 0)
   {
-    throw UsageError("render: cannot write '" + options.Get("-o") + "'");
+    throw UsageError("render: '" + options.Get("-o") + "': cannot write the image");
   }
   std::cout << "wrote " << options.Get("-o") << "\n";
   return 0;

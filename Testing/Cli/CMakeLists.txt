@@ -136,3 +136,45 @@ deformview_cli_test(MeasuresUnknownOutput EXIT 2 STDERR "'${cli_dir}/growth.png'
 deformview_cli_test(MeasuresUnwritable EXIT 2 REQUIRES fig2_vti
   STDERR "'${cli_dir}/no/such/directory/m.vti'"
   ARGS measures --field "${cli_dir}/fig2.vti" -o "${cli_dir}/no/such/directory/m.vti")
+
+# ---- render (needs X: the test command runs ctest under Xvfb)
+function (deformview_render_test name)
+  deformview_cli_test(${name} ${ARGN})
+  set_tests_properties(Cli.${name} PROPERTIES LABELS "render")
+endfunction ()
+deformview_render_test(RenderDefaultScene EXIT 0
+  ARGS render -o "${cli_dir}/default.png" OUTPUT "${cli_dir}/default.png")
+deformview_render_test(RenderFieldAndScalarFiles EXIT 0 REQUIRES "fig2_vti;growth_mhd"
+  ARGS render --scalar "${cli_dir}/growth.mhd" --field "${cli_dir}/fig2.vti" --focus magnitude
+    --method gaussian --sigma 1.5,1.5,1 --reverse --no-folds --jitter --size 120,100
+    -o "${cli_dir}/field-and-scalar.png"
+  OUTPUT "${cli_dir}/field-and-scalar.png")
+deformview_render_test(RenderPresetFig6 EXIT 0
+  ARGS render --preset fig6 --scale 2 --limb-darkening 0 --threshold 0.05 --size 64,64
+    -o "${cli_dir}/fig6.png"
+  OUTPUT "${cli_dir}/fig6.png")
+deformview_cli_test(RenderHelp EXIT 0 ARGS render --help)
+deformview_cli_test(RenderMissingOutput EXIT 2 STDERR "missing -o" ARGS render --preset fig2)
+deformview_cli_test(RenderFieldAndPreset EXIT 2 STDERR "not both"
+  ARGS render --field "${cli_dir}/fig2.vti" --preset fig2 -o "${cli_dir}/none.png")
+deformview_cli_test(RenderUnknownPreset EXIT 2 STDERR "unknown preset 'fig9'"
+  ARGS render --preset fig9 -o "${cli_dir}/none.png")
+deformview_cli_test(RenderBadFocus EXIT 2 STDERR "--focus needs growth or magnitude"
+  ARGS render --focus shear -o "${cli_dir}/none.png")
+deformview_cli_test(RenderScaleWithGaussian EXIT 2 STDERR "--scale does not apply"
+  ARGS render --method gaussian --scale 2 -o "${cli_dir}/none.png")
+deformview_cli_test(RenderBadColor EXIT 2 STDERR "--grow-color needs R,G,B"
+  ARGS render --grow-color 2,0,0 -o "${cli_dir}/none.png")
+deformview_cli_test(RenderBadSize EXIT 2 STDERR "--size needs W,H"
+  ARGS render --size 10x10 -o "${cli_dir}/none.png")
+deformview_cli_test(RenderMissingField EXIT 2 STDERR "'${cli_dir}/absent.vti'"
+  ARGS render --field "${cli_dir}/absent.vti" -o "${cli_dir}/none.png")
+deformview_cli_test(RenderScalarAsField EXIT 2 STDERR "no 3-component point array"
+  REQUIRES growth_mhd
+  ARGS render --field "${cli_dir}/growth.mhd" -o "${cli_dir}/none.png")
+deformview_cli_test(RenderFieldAsScalar EXIT 2 STDERR "no 1-component point scalars"
+  REQUIRES fig2_mhd
+  ARGS render --scalar "${cli_dir}/fig2.mhd" -o "${cli_dir}/none.png")
+deformview_cli_test(RenderMalformedField EXIT 2 STDERR "'${cli_dir}/garbage.mhd'"
+  MAKE_FILE "${cli_dir}/garbage.mhd" MAKE_CONTENT "this is not a MetaImage header"
+  ARGS render --field "${cli_dir}/garbage.mhd" -o "${cli_dir}/none.png")
