@@ -12,6 +12,7 @@ set(private_classes
   vtkDeformationGrowthMeasure
   vtkDeformationProxyVolume
   vtkDeformationShaderPass
+  vtkDeformationTexture
   vtkDeformationTransferTable)
 
 # Not vtkObjects: nothing for VTK's wrappers to parse (GLM templates would

@@ -22,8 +22,7 @@ bool vtkDeformationFieldTexture::Prepare(vtkOpenGLRenderWindow* window, vtkImage
   {
     return false;
   }
-  const bool current = this->Texture && this->Texture->GetContext() == window &&
-    this->Texture->GetHandle() != 0 && field == this->UploadedField &&
+  const bool current = this->Texture.IsCurrent(window) && field == this->UploadedField &&
     displacement == this->UploadedArray && field->GetMTime() <= this->UploadTime &&
     displacement->GetMTime() <= this->UploadTime;
   return current || this->Upload(window, field, displacement, error);
@@ -101,21 +100,10 @@ bool vtkDeformationFieldTexture::Upload(vtkOpenGLRenderWindow* window, vtkImageD
     }
   }
 
-  this->ReleaseGraphicsResources(this->Texture ? this->Texture->GetContext() : nullptr);
-  this->Texture = vtkSmartPointer<vtkTextureObject>::New();
-  this->Texture->SetContext(window);
-  // Full float precision: growth is a difference of neighbouring samples.
-  this->Texture->SetInternalFormat(GL_RGB32F);
-  this->Texture->SetWrapS(vtkTextureObject::ClampToEdge);
-  this->Texture->SetWrapT(vtkTextureObject::ClampToEdge);
-  this->Texture->SetWrapR(vtkTextureObject::ClampToEdge);
-  this->Texture->SetMinificationFilter(vtkTextureObject::Linear);
-  this->Texture->SetMagnificationFilter(vtkTextureObject::Linear);
-  if (!this->Texture->Create3DFromRaw(dimensions[0], dimensions[1], dimensions[2], 3, VTK_FLOAT,
-        values->GetVoidPointer(0)))
+  this->ReleaseGraphicsResources();
+  if (!this->Texture.Create(window, GL_RGB32F, dimensions, 3, values->GetPointer(0)))
   {
     error = "the GPU refused the field texture (out of memory?)";
-    this->Texture = nullptr;
     return false;
   }
   this->UploadedField = field;
@@ -127,27 +115,19 @@ bool vtkDeformationFieldTexture::Upload(vtkOpenGLRenderWindow* window, vtkImageD
 
 void vtkDeformationFieldTexture::Bind(vtkShaderProgram* program)
 {
-  this->Texture->Activate();
-  program->SetUniformi("dv_field", this->Texture->GetTextureUnit());
+  this->Texture.Bind(program, "dv_field");
   program->SetUniform3f("dv_fieldDimensions", this->Dimensions);
   program->SetUniformMatrix4x4("dv_physicalToFieldTexture", this->PhysicalToFieldTexture);
 }
 
 void vtkDeformationFieldTexture::Unbind()
 {
-  if (this->Texture)
-  {
-    this->Texture->Deactivate();
-  }
+  this->Texture.Unbind();
 }
 
-void vtkDeformationFieldTexture::ReleaseGraphicsResources(vtkWindow* window)
+void vtkDeformationFieldTexture::ReleaseGraphicsResources()
 {
-  if (this->Texture && window)
-  {
-    this->Texture->ReleaseGraphicsResources(window);
-  }
-  this->Texture = nullptr;
+  this->Texture.ReleaseGraphicsResources();
   this->UploadedField = nullptr;
   this->UploadedArray = nullptr;
 }

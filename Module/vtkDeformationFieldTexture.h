@@ -9,8 +9,8 @@
 #ifndef vtkDeformationFieldTexture_h
 #define vtkDeformationFieldTexture_h
 
-#include "vtkSmartPointer.h" // For members
-#include "vtkTimeStamp.h"    // For members
+#include "vtkDeformationTexture.h" // For members
+#include "vtkTimeStamp.h"          // For members
 
 #include <string> // For errors
 
@@ -18,8 +18,6 @@ class vtkDataArray;
 class vtkImageData;
 class vtkOpenGLRenderWindow;
 class vtkShaderProgram;
-class vtkTextureObject;
-class vtkWindow;
 
 class vtkDeformationFieldTexture
 {
@@ -34,7 +32,7 @@ public:
 
   void Bind(vtkShaderProgram* program);
   void Unbind();
-  void ReleaseGraphicsResources(vtkWindow* window);
+  void ReleaseGraphicsResources();
 
   /// The largest finite |u| of the uploaded field.
   double GetMaximumMagnitude() const { return this->MaximumMagnitude; }
@@ -47,7 +45,7 @@ private:
   bool Upload(vtkOpenGLRenderWindow* window, vtkImageData* field, vtkDataArray* displacement,
     std::string& error);
 
-  vtkSmartPointer<vtkTextureObject> Texture;
+  vtkDeformationTexture Texture;
   vtkTimeStamp UploadTime;
   vtkImageData* UploadedField = nullptr;
   vtkDataArray* UploadedArray = nullptr;

@@ -93,10 +93,10 @@ void vtkDeformationFocusMode::Unbind()
   }
 }
 
-void vtkDeformationFocusMode::ReleaseGraphicsResources(vtkWindow* window)
+void vtkDeformationFocusMode::ReleaseGraphicsResources()
 {
-  this->GrowthTable.ReleaseGraphicsResources(window);
-  this->MagnitudeTable.ReleaseGraphicsResources(window);
+  this->GrowthTable.ReleaseGraphicsResources();
+  this->MagnitudeTable.ReleaseGraphicsResources();
 }
 
 int vtkDeformationFocusMode::GetNumberOfTableUploads() const

@@ -15,7 +15,6 @@ class vtkDeformationVolumeProperty;
 class vtkOpenGLRenderWindow;
 class vtkPiecewiseFunction;
 class vtkShaderProgram;
-class vtkWindow;
 
 class vtkDeformationFocusMode
 {
@@ -29,7 +28,7 @@ public:
   void Bind(vtkShaderProgram* program, const vtkDeformationShaderVariant& variant,
     vtkDeformationVolumeProperty* property);
   void Unbind();
-  void ReleaseGraphicsResources(vtkWindow* window);
+  void ReleaseGraphicsResources();
 
   int GetNumberOfTableUploads() const;
 

@@ -8,7 +8,6 @@
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkPointData.h"
 #include "vtkShaderProgram.h"
-#include "vtkTextureObject.h"
 #include "vtk_glew.h"
 
 #include <vector>
@@ -28,9 +27,7 @@ bool vtkDeformationGrowthMeasure::Prepare(vtkOpenGLRenderWindow* window,
   }
   const bool computed = field == this->ComputedField && field->GetMTime() <= this->ComputeTime &&
     property->GetSigmaMTime() <= this->ComputeTime;
-  const bool uploaded =
-    this->Texture && this->Texture->GetContext() == window && this->Texture->GetHandle() != 0;
-  if (computed && uploaded)
+  if (computed && this->Texture.IsCurrent(window))
   {
     return true;
   }
@@ -72,20 +69,9 @@ bool vtkDeformationGrowthMeasure::Upload(
   int dimensions[3];
   measures->GetDimensions(dimensions);
 
-  this->ReleaseGraphicsResources(this->Texture ? this->Texture->GetContext() : nullptr);
-  this->Texture = vtkSmartPointer<vtkTextureObject>::New();
-  this->Texture->SetContext(window);
-  this->Texture->SetInternalFormat(GL_RG32F);
-  this->Texture->SetWrapS(vtkTextureObject::ClampToEdge);
-  this->Texture->SetWrapT(vtkTextureObject::ClampToEdge);
-  this->Texture->SetWrapR(vtkTextureObject::ClampToEdge);
-  this->Texture->SetMinificationFilter(vtkTextureObject::Linear);
-  this->Texture->SetMagnificationFilter(vtkTextureObject::Linear);
-  if (!this->Texture->Create3DFromRaw(
-        dimensions[0], dimensions[1], dimensions[2], 2, VTK_FLOAT, interleaved.data()))
+  if (!this->Texture.Create(window, GL_RG32F, dimensions, 2, interleaved.data()))
   {
     error = "the GPU refused the measure texture (out of memory?)";
-    this->Texture = nullptr;
     return false;
   }
   return true;
@@ -102,26 +88,16 @@ void vtkDeformationGrowthMeasure::Bind(vtkShaderProgram* program,
   }
   else if (variant.Focus == FocusKind::GrowthMeasureTexture)
   {
-    this->Texture->Activate();
-    program->SetUniformi("dv_measures", this->Texture->GetTextureUnit());
-    this->Bound = true;
+    this->Texture.Bind(program, "dv_measures");
   }
 }
 
 void vtkDeformationGrowthMeasure::Unbind()
 {
-  if (this->Bound)
-  {
-    this->Texture->Deactivate();
-    this->Bound = false;
-  }
+  this->Texture.Unbind();
 }
 
-void vtkDeformationGrowthMeasure::ReleaseGraphicsResources(vtkWindow* window)
+void vtkDeformationGrowthMeasure::ReleaseGraphicsResources()
 {
-  if (this->Texture && window)
-  {
-    this->Texture->ReleaseGraphicsResources(window);
-  }
-  this->Texture = nullptr;
+  this->Texture.ReleaseGraphicsResources();
 }

@@ -10,8 +10,8 @@
 #define vtkDeformationGrowthMeasure_h
 
 #include "vtkDeformationShaderVariant.h" // For variants
+#include "vtkDeformationTexture.h"       // For members
 #include "vtkNew.h"                      // For members
-#include "vtkSmartPointer.h"             // For members
 #include "vtkTimeStamp.h"                // For members
 
 #include <string> // For errors
@@ -22,8 +22,6 @@ class vtkDeformationVolumeProperty;
 class vtkImageData;
 class vtkOpenGLRenderWindow;
 class vtkShaderProgram;
-class vtkTextureObject;
-class vtkWindow;
 
 class vtkDeformationGrowthMeasure
 {
@@ -37,7 +35,7 @@ public:
   void Bind(vtkShaderProgram* program, const vtkDeformationShaderVariant& variant,
     vtkDeformationVolumeProperty* property, const vtkDeformationFieldTexture& field);
   void Unbind();
-  void ReleaseGraphicsResources(vtkWindow* window);
+  void ReleaseGraphicsResources();
 
   int GetNumberOfComputations() const { return this->Computations; }
 
@@ -45,11 +43,10 @@ private:
   bool Upload(vtkOpenGLRenderWindow* window, vtkImageData* measures, std::string& error);
 
   vtkNew<vtkDeformationMeasures> Filter;
-  vtkSmartPointer<vtkTextureObject> Texture;
+  vtkDeformationTexture Texture;
   vtkImageData* ComputedField = nullptr;
   vtkTimeStamp ComputeTime;
   int Computations = 0;
-  bool Bound = false;
 };
 
 #endif

@@ -3,7 +3,6 @@
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkShaderProgram.h"
-#include "vtkTextureObject.h"
 #include "vtk_glew.h"
 
 #include <algorithm>
@@ -15,8 +14,7 @@ vtkDeformationTransferTable::~vtkDeformationTransferTable() = default;
 void vtkDeformationTransferTable::Prepare(
   vtkOpenGLRenderWindow* window, vtkPiecewiseFunction* function, const double domain[2])
 {
-  const bool current = this->Texture && this->Texture->GetContext() == window &&
-    this->Texture->GetHandle() != 0 && function == this->UploadedFunction &&
+  const bool current = this->Texture.IsCurrent(window) && function == this->UploadedFunction &&
     function->GetMTime() <= this->UploadTime && std::equal(domain, domain + 2, this->Domain);
   if (current)
   {
@@ -26,15 +24,8 @@ void vtkDeformationTransferTable::Prepare(
   function->GetTable(domain[0], domain[1], Width, table.data());
   this->Maximum = *std::max_element(table.begin(), table.end());
 
-  this->ReleaseGraphicsResources(this->Texture ? this->Texture->GetContext() : nullptr);
-  this->Texture = vtkSmartPointer<vtkTextureObject>::New();
-  this->Texture->SetContext(window);
-  this->Texture->SetInternalFormat(GL_R32F);
-  this->Texture->SetWrapS(vtkTextureObject::ClampToEdge);
-  this->Texture->SetWrapT(vtkTextureObject::ClampToEdge);
-  this->Texture->SetMinificationFilter(vtkTextureObject::Linear);
-  this->Texture->SetMagnificationFilter(vtkTextureObject::Linear);
-  this->Texture->Create2DFromRaw(Width, 1, 1, VTK_FLOAT, table.data());
+  const int size[3] = { Width, 1, 0 };
+  this->Texture.Create(window, GL_R32F, size, 1, table.data());
   this->UploadedFunction = function;
   std::copy(domain, domain + 2, this->Domain);
   this->UploadTime.Modified();
@@ -44,8 +35,7 @@ void vtkDeformationTransferTable::Prepare(
 void vtkDeformationTransferTable::Bind(
   vtkShaderProgram* program, const char* tableName, const char* domainName)
 {
-  this->Texture->Activate();
-  program->SetUniformi(tableName, this->Texture->GetTextureUnit());
+  this->Texture.Bind(program, tableName);
   const float domain[2] = { static_cast<float>(this->Domain[0]),
     static_cast<float>(this->Domain[1]) };
   program->SetUniform2f(domainName, domain);
@@ -53,18 +43,11 @@ void vtkDeformationTransferTable::Bind(
 
 void vtkDeformationTransferTable::Unbind()
 {
-  if (this->Texture)
-  {
-    this->Texture->Deactivate();
-  }
+  this->Texture.Unbind();
 }
 
-void vtkDeformationTransferTable::ReleaseGraphicsResources(vtkWindow* window)
+void vtkDeformationTransferTable::ReleaseGraphicsResources()
 {
-  if (this->Texture && window)
-  {
-    this->Texture->ReleaseGraphicsResources(window);
-  }
-  this->Texture = nullptr;
+  this->Texture.ReleaseGraphicsResources();
   this->UploadedFunction = nullptr;
 }

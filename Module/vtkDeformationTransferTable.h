@@ -7,14 +7,12 @@
 #ifndef vtkDeformationTransferTable_h
 #define vtkDeformationTransferTable_h
 
-#include "vtkSmartPointer.h" // For members
-#include "vtkTimeStamp.h"    // For members
+#include "vtkDeformationTexture.h" // For members
+#include "vtkTimeStamp.h"          // For members
 
 class vtkOpenGLRenderWindow;
 class vtkPiecewiseFunction;
 class vtkShaderProgram;
-class vtkTextureObject;
-class vtkWindow;
 
 class vtkDeformationTransferTable
 {
@@ -26,7 +24,7 @@ public:
   void Prepare(vtkOpenGLRenderWindow* window, vtkPiecewiseFunction* function, const double domain[2]);
   void Bind(vtkShaderProgram* program, const char* tableName, const char* domainName);
   void Unbind();
-  void ReleaseGraphicsResources(vtkWindow* window);
+  void ReleaseGraphicsResources();
 
   /// The table's largest value.
   double GetMaximum() const { return this->Maximum; }
@@ -34,7 +32,7 @@ public:
 
 private:
   static constexpr int Width = 1024;
-  vtkSmartPointer<vtkTextureObject> Texture;
+  vtkDeformationTexture Texture;
   vtkPiecewiseFunction* UploadedFunction = nullptr;
   vtkTimeStamp UploadTime;
   double Domain[2] = { 0.0, 1.0 };

@@ -308,10 +308,9 @@ void vtkDeformationVolumeMapper::GPURender(vtkRenderer* renderer, vtkVolume* vol
 
 void vtkDeformationVolumeMapper::ReleaseGraphicsResources(vtkWindow* window)
 {
-  // Each texture releases itself in the context it was made in.
-  this->Internals->Field.ReleaseGraphicsResources(window);
-  this->Internals->Growth.ReleaseGraphicsResources(window);
-  this->Internals->Focus.ReleaseGraphicsResources(window);
+  this->Internals->Field.ReleaseGraphicsResources();
+  this->Internals->Growth.ReleaseGraphicsResources();
+  this->Internals->Focus.ReleaseGraphicsResources();
   this->Superclass::ReleaseGraphicsResources(window);
 }
 

@@ -4,6 +4,7 @@
 // in one run, with the largest difference between the two.
 //   DeformViewBenchmarkGaussianMeasures GPU_PROGRAM WORKDIR
 #include "vtkDeformationMeasures.h"
+#include "vtkDeformationShaderLibrary.h"
 #include "vtkSyntheticDeformationSource.h"
 
 #include <vtkDataArray.h>
@@ -39,8 +40,11 @@ int main(int argc, char* argv[])
   source->Update();
   vtkImageData* field = source->GetOutput();
   auto u = vtkFloatArray::SafeDownCast(field->GetPointData()->GetVectors());
+  const std::string growthPath = work + "/gaussian-growth.glsl";
+  std::string error;
+  std::ofstream(growthPath) << vtkDeformationShaderLibrary::Compose({ "growth.glsl" }, &error);
   const std::string fieldPath = work + "/gaussian-field.raw";
-  const std::string growthPath = work + "/gaussian-growth.raw";
+  const std::string resultPath = work + "/gaussian-growth.raw";
   std::ofstream(fieldPath, std::ios::binary)
     .write(reinterpret_cast<const char*>(u->GetPointer(0)), u->GetDataSize() * sizeof(float));
 
@@ -67,8 +71,9 @@ int main(int argc, char* argv[])
     const std::string reportPath = work + "/gaussian-gpu.txt";
     char command[4096];
     std::snprintf(command, sizeof(command),
-      "'%s' '%s' 181 217 181 %g %g %g 3 1 0 0 0 1 0 0 0 1 '%s' > '%s'", gpuProgram.c_str(),
-      fieldPath.c_str(), sigma, sigma, sigma, growthPath.c_str(), reportPath.c_str());
+      "'%s' '%s' '%s' 181 217 181 %g %g %g 3 1 0 0 0 1 0 0 0 1 '%s' > '%s'", gpuProgram.c_str(),
+      growthPath.c_str(), fieldPath.c_str(), sigma, sigma, sigma, resultPath.c_str(),
+      reportPath.c_str());
     if (std::system(command) != 0)
     {
       std::fprintf(stderr, "the GPU program failed: %s\n", command);
@@ -82,7 +87,7 @@ int main(int argc, char* argv[])
       &upload, &compute, &readback);
 
     std::vector<float> gpu(field->GetNumberOfPoints());
-    std::ifstream(growthPath, std::ios::binary)
+    std::ifstream(resultPath, std::ios::binary)
       .read(reinterpret_cast<char*>(gpu.data()), gpu.size() * sizeof(float));
     vtkDataArray* growth =
       measures->GetOutput()->GetPointData()->GetArray(vtkDeformationMeasures::GrowthArrayName());

@@ -2,7 +2,7 @@
 // computed on the GPU (OpenGL 4.3 compute shaders in a headless OSMesa
 // context): the alternative to building DeformView's measure texture with
 // vtkDeformationMeasures on the CPU, timed so the two can be compared.
-//   deformview-gaussian-gpu FIELD.raw NX NY NZ SX SY SZ FACTOR M(9) OUT.raw
+//   deformview-gaussian-gpu GROWTH.glsl FIELD.raw NX NY NZ SX SY SZ FACTOR M(9) OUT.raw
 // The kernels follow vtkDeformationMeasures: sampled Gaussian and derivative
 // half-kernels to ceil(FACTOR sigma), normalised to sum 1 and first moment
 // 1, edge voxels replicated. Prints upload_seconds, compute_seconds and
@@ -16,6 +16,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -60,7 +61,9 @@ void main()
 }
 )";
 
-const char* const GrowthSource = R"(#version 430 core
+// Growth from the three derivative columns; the growth functions are
+// Shaders/growth.glsl, composed by the caller into GROWTH.glsl.
+const char* const GrowthKernel = R"(
 layout(local_size_x = 64) in;
 layout(std430, binding = 0) readonly buffer DerivativeX { float dx[]; };
 layout(std430, binding = 1) readonly buffer DerivativeY { float dy[]; };
@@ -68,25 +71,6 @@ layout(std430, binding = 2) readonly buffer DerivativeZ { float dz[]; };
 layout(std430, binding = 3) writeonly buffer Growth { float growthOut[]; };
 uniform int voxels;
 uniform mat3 physicalToIndex;
-
-float determinantMinusOne(mat3 a)
-{
-  float trace = a[0][0] + a[1][1] + a[2][2];
-  float minors = (a[0][0] * a[1][1] - a[1][0] * a[0][1]) +
-    (a[0][0] * a[2][2] - a[2][0] * a[0][2]) + (a[1][1] * a[2][2] - a[2][1] * a[1][2]);
-  return trace + minors + determinant(a);
-}
-
-float growthFromDeterminantMinusOne(float d)
-{
-  float determinantJ = 1.0 + d;
-  if (determinantJ >= 0.0)
-  {
-    return d < 0.0 ? d : d / determinantJ;
-  }
-  float absoluteMinusOne = -determinantJ - 1.0;
-  return absoluteMinusOne < 0.0 ? absoluteMinusOne : absoluteMinusOne / -determinantJ;
-}
 
 void main()
 {
@@ -98,7 +82,7 @@ void main()
   mat3 indexGradient = mat3(vec3(dx[3 * id], dx[3 * id + 1], dx[3 * id + 2]),
     vec3(dy[3 * id], dy[3 * id + 1], dy[3 * id + 2]),
     vec3(dz[3 * id], dz[3 * id + 1], dz[3 * id + 2]));
-  growthOut[id] = growthFromDeterminantMinusOne(determinantMinusOne(indexGradient * physicalToIndex));
+  growthOut[id] = growth(indexGradient * physicalToIndex);
 }
 )";
 
@@ -157,22 +141,26 @@ double Seconds(std::chrono::steady_clock::time_point since)
 
 int main(int argc, char* argv[])
 {
-  if (argc != 19)
+  if (argc != 20)
   {
-    std::cerr << "usage: deformview-gaussian-gpu FIELD NX NY NZ SX SY SZ FACTOR M(9) OUT\n";
+    std::cerr << "usage: deformview-gaussian-gpu GROWTH.glsl FIELD NX NY NZ SX SY SZ FACTOR M(9) OUT\n";
     return 2;
   }
-  const int dimensions[3] = { std::atoi(argv[2]), std::atoi(argv[3]), std::atoi(argv[4]) };
-  const double sigma[3] = { std::atof(argv[5]), std::atof(argv[6]), std::atof(argv[7]) };
-  const double factor = std::atof(argv[8]);
+  std::ifstream growthFile(argv[1]);
+  const std::string growthSource = "#version 430 core\n" +
+    std::string(std::istreambuf_iterator<char>(growthFile), std::istreambuf_iterator<char>()) +
+    GrowthKernel;
+  const int dimensions[3] = { std::atoi(argv[3]), std::atoi(argv[4]), std::atoi(argv[5]) };
+  const double sigma[3] = { std::atof(argv[6]), std::atof(argv[7]), std::atof(argv[8]) };
+  const double factor = std::atof(argv[9]);
   float physicalToIndex[9];
   for (int i = 0; i < 9; ++i)
   {
-    physicalToIndex[i] = static_cast<float>(std::atof(argv[9 + i]));
+    physicalToIndex[i] = static_cast<float>(std::atof(argv[10 + i]));
   }
   const int voxels = dimensions[0] * dimensions[1] * dimensions[2];
   std::vector<float> field(3 * size_t(voxels));
-  std::ifstream(argv[1], std::ios::binary)
+  std::ifstream(argv[2], std::ios::binary)
     .read(reinterpret_cast<char*>(field.data()), field.size() * sizeof(float));
 
   const int attributes[] = { OSMESA_FORMAT, OSMESA_RGBA, OSMESA_PROFILE, OSMESA_CORE_PROFILE,
@@ -185,7 +173,7 @@ int main(int argc, char* argv[])
     return 1;
   }
   const GLuint convolve = Program(ConvolveSource);
-  const GLuint growth = Program(GrowthSource);
+  const GLuint growth = Program(growthSource.c_str());
 
   auto start = std::chrono::steady_clock::now();
   const GLsizeiptr bytes = GLsizeiptr(field.size() * sizeof(float));
@@ -249,7 +237,7 @@ int main(int argc, char* argv[])
     std::cerr << "OpenGL error\n";
     return 1;
   }
-  std::ofstream(argv[18], std::ios::binary)
+  std::ofstream(argv[19], std::ios::binary)
     .write(reinterpret_cast<const char*>(result.data()), result.size() * sizeof(float));
   std::cout << "upload_seconds=" << upload << " compute_seconds=" << compute
             << " readback_seconds=" << readback << "\n";

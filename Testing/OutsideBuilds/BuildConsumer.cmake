@@ -1,12 +1,6 @@
 # cmake -P script: install BUILD_DIR into PREFIX, build CONSUMER_SOURCE
 # against it in CONSUMER_BUILD and run the program it makes.
-function (run_step)
-  execute_process(COMMAND ${ARGN} RESULT_VARIABLE result)
-  if (NOT result EQUAL 0)
-    string(REPLACE ";" " " command "${ARGN}")
-    message(FATAL_ERROR "failed (${result}): ${command}")
-  endif ()
-endfunction ()
+include("${CMAKE_CURRENT_LIST_DIR}/RunStep.cmake")
 
 file(REMOVE_RECURSE "${PREFIX}" "${CONSUMER_BUILD}")
 run_step("${CMAKE_COMMAND}" --install "${BUILD_DIR}" --prefix "${PREFIX}")

@@ -1,0 +1,68 @@
+#include "vtkDeformationTexture.h"
+
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkShaderProgram.h"
+#include "vtkTextureObject.h"
+
+vtkDeformationTexture::vtkDeformationTexture() = default;
+
+vtkDeformationTexture::~vtkDeformationTexture()
+{
+  this->ReleaseGraphicsResources();
+}
+
+bool vtkDeformationTexture::IsCurrent(vtkOpenGLRenderWindow* window) const
+{
+  return this->Texture && this->Texture->GetContext() == window && this->Texture->GetHandle() != 0;
+}
+
+bool vtkDeformationTexture::Create(vtkOpenGLRenderWindow* window, unsigned int internalFormat,
+  const int size[3], int components, const float* data)
+{
+  this->ReleaseGraphicsResources();
+  this->Texture = vtkSmartPointer<vtkTextureObject>::New();
+  this->Texture->SetContext(window);
+  // Full float precision: growth is a difference of neighbouring samples.
+  this->Texture->SetInternalFormat(internalFormat);
+  this->Texture->SetWrapS(vtkTextureObject::ClampToEdge);
+  this->Texture->SetWrapT(vtkTextureObject::ClampToEdge);
+  this->Texture->SetWrapR(vtkTextureObject::ClampToEdge);
+  this->Texture->SetMinificationFilter(vtkTextureObject::Linear);
+  this->Texture->SetMagnificationFilter(vtkTextureObject::Linear);
+  void* texels = const_cast<float*>(data);
+  const bool created = size[2] > 0
+    ? this->Texture->Create3DFromRaw(size[0], size[1], size[2], components, VTK_FLOAT, texels)
+    : this->Texture->Create2DFromRaw(size[0], size[1], components, VTK_FLOAT, texels);
+  if (!created)
+  {
+    this->Texture = nullptr;
+  }
+  return created;
+}
+
+void vtkDeformationTexture::Bind(vtkShaderProgram* program, const char* samplerName)
+{
+  this->Texture->Activate();
+  program->SetUniformi(samplerName, this->Texture->GetTextureUnit());
+  this->Bound = true;
+}
+
+void vtkDeformationTexture::Unbind()
+{
+  if (this->Bound)
+  {
+    this->Texture->Deactivate();
+    this->Bound = false;
+  }
+}
+
+void vtkDeformationTexture::ReleaseGraphicsResources()
+{
+  // The texture releases itself in the context it was made in.
+  if (this->Texture)
+  {
+    this->Texture->ReleaseGraphicsResources(this->Texture->GetContext());
+    this->Texture = nullptr;
+  }
+  this->Bound = false;
+}

@@ -1,0 +1,43 @@
+/**
+ * @class vtkDeformationTexture
+ * @brief One float texture of the mapper's (field, measures, opacity
+ * table): linear filtering, clamped to its edge, tied to the window it was
+ * made in, bound to a sampler uniform for one draw.
+ */
+#ifndef vtkDeformationTexture_h
+#define vtkDeformationTexture_h
+
+#include "vtkSmartPointer.h" // For members
+
+class vtkOpenGLRenderWindow;
+class vtkShaderProgram;
+class vtkTextureObject;
+
+class vtkDeformationTexture
+{
+public:
+  vtkDeformationTexture();
+  ~vtkDeformationTexture();
+
+  /// Holds data in @a window's context.
+  bool IsCurrent(vtkOpenGLRenderWindow* window) const;
+
+  /**
+   * Replace the texture with @a data: @a components floats per texel,
+   * stored as @a internalFormat (GL_R32F, GL_RG32F, GL_RGB32F); a depth of
+   * 0 makes a 2D texture. False when the GPU refuses it.
+   */
+  bool Create(vtkOpenGLRenderWindow* window, unsigned int internalFormat, const int size[3],
+    int components, const float* data);
+
+  /// Activate a texture unit and point @a samplerName at it.
+  void Bind(vtkShaderProgram* program, const char* samplerName);
+  void Unbind();
+  void ReleaseGraphicsResources();
+
+private:
+  vtkSmartPointer<vtkTextureObject> Texture;
+  bool Bound = false;
+};
+
+#endif
