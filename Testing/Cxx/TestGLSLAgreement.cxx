@@ -1,7 +1,7 @@
-// Growth evaluated by the GPU code path (Shaders/ growth functions, run by
-// the OSMesa harness at every voxel) equals vtkDeformationMeasures to 1e-4,
-// for integer and fractional scales, on an anisotropic, rotated grid where
-// boundaries, spacing and direction all matter.
+// Growth, determinant, fold flag and magnitude evaluated by the GPU code
+// path (Shaders/ functions, run by the OSMesa harness at every voxel) equal
+// vtkDeformationMeasures to 1e-4, for integer and fractional scales, on an
+// anisotropic, rotated grid where boundaries, spacing and direction matter.
 #include "DeformViewTesting.h"
 #include "vtkDeformationMeasures.h"
 #include "vtkDeformationShaderLibrary.h"
@@ -120,7 +120,7 @@ bool RunHarness(const std::string& harness, const std::string& kernel, const std
     std::cerr << "harness failed: " << command << "\n";
     return false;
   }
-  results.assign(3 * field->GetNumberOfPoints(), 0.0f);
+  results.assign(4 * field->GetNumberOfPoints(), 0.0f);
   std::ifstream(outputPath, std::ios::binary)
     .read(reinterpret_cast<char*>(results.data()), results.size() * sizeof(float));
   return true;
@@ -149,19 +149,24 @@ int TestGLSLAgreement(int argc, char* argv[])
     vtkDataArray* growth = measures->GetArray(vtkDeformationMeasures::GrowthArrayName());
     vtkDataArray* determinant = measures->GetArray(vtkDeformationMeasures::DeterminantArrayName());
     vtkDataArray* folds = measures->GetArray(vtkDeformationMeasures::FoldMaskArrayName());
-    double worstGrowth = 0.0, worstDeterminant = 0.0;
+    vtkDataArray* magnitude = measures->GetArray(vtkDeformationMeasures::MagnitudeArrayName());
+    double worstGrowth = 0.0, worstDeterminant = 0.0, worstMagnitude = 0.0;
     for (vtkIdType i = 0; i < field->GetNumberOfPoints(); ++i)
     {
-      worstGrowth = std::max(worstGrowth, std::abs(gpu[3 * i] - growth->GetComponent(i, 0)));
+      const float* sample = &gpu[4 * i];
+      worstGrowth = std::max(worstGrowth, std::abs(sample[0] - growth->GetComponent(i, 0)));
       worstDeterminant = std::max(
-        worstDeterminant, std::abs(1.0 + gpu[3 * i + 1] - determinant->GetComponent(i, 0)));
+        worstDeterminant, std::abs(1.0 + sample[1] - determinant->GetComponent(i, 0)));
+      worstMagnitude = std::max(worstMagnitude, std::abs(sample[3] - magnitude->GetComponent(i, 0)));
       largestGrowth = std::max(largestGrowth, std::abs(growth->GetComponent(i, 0)));
-      DV_CHECK(gpu[3 * i + 2] == folds->GetComponent(i, 0));
+      DV_CHECK(sample[2] == folds->GetComponent(i, 0));
     }
     std::cout << "h = " << scale << ": max |g_gpu - g_cpu| = " << worstGrowth
-              << ", max |det_gpu - det_cpu| = " << worstDeterminant << "\n";
+              << ", max |det_gpu - det_cpu| = " << worstDeterminant
+              << ", max ||u|_gpu - |u|_cpu| = " << worstMagnitude << "\n";
     DV_CHECK_NEAR(worstGrowth, 0.0, 1e-4);
     DV_CHECK_NEAR(worstDeterminant, 0.0, 1e-4);
+    DV_CHECK_NEAR(worstMagnitude, 0.0, 1e-4);
   }
   // The field must exercise the measure, not agree on zeros.
   DV_CHECK(largestGrowth > 0.2);

@@ -1,12 +1,12 @@
-// deformview-glsl-harness: runs DeformView's GLSL growth functions on every
+// deformview-glsl-harness: runs DeformView's GLSL measure functions on every
 // voxel of a field in a headless OSMesa OpenGL 4.5 core context (no X, no
-// VTK) and writes growth, det J - 1 and the fold flag per voxel.
+// VTK) and writes growth, det J - 1, the fold flag and |u| per voxel.
 //
 //   deformview-glsl-harness SHADER.glsl KERNEL.comp FIELD.raw NX NY NZ SCALE
 //     M00 M10 M20 M01 M11 M21 M02 M12 M22 OUT.raw
 // SHADER.glsl is the composed Shaders/ code, KERNEL.comp the compute main,
 // FIELD.raw float32 xyz per voxel (x fastest), M the column-major
-// physical-to-index matrix, OUT.raw three float32 per voxel.
+// physical-to-index matrix, OUT.raw four float32 per voxel.
 #define GL_GLEXT_PROTOTYPES
 #include <GL/osmesa.h>
 #include <GL/glcorearb.h>
@@ -112,12 +112,12 @@ int main(int argc, char* argv[])
   GLuint buffer = 0;
   glGenBuffers(1, &buffer);
   glBindBuffer(GL_SHADER_STORAGE_BUFFER, buffer);
-  glBufferData(GL_SHADER_STORAGE_BUFFER, 3 * voxels * sizeof(float), nullptr, GL_DYNAMIC_READ);
+  glBufferData(GL_SHADER_STORAGE_BUFFER, 4 * voxels * sizeof(float), nullptr, GL_DYNAMIC_READ);
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, buffer);
   glDispatchCompute((nx + 3) / 4, (ny + 3) / 4, (nz + 3) / 4);
   glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
 
-  std::vector<float> results(3 * voxels);
+  std::vector<float> results(4 * voxels);
   glGetBufferSubData(GL_SHADER_STORAGE_BUFFER, 0, results.size() * sizeof(float), results.data());
   if (glGetError() != GL_NO_ERROR)
   {

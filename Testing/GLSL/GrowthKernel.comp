@@ -1,5 +1,6 @@
-// The GPU's growth at every voxel centre of the field, through the same
-// Shaders/ functions the ray caster calls (composed before this kernel).
+// The GPU's measures at every voxel centre of the field, through the same
+// Shaders/ functions the ray caster calls (composed before this kernel):
+// growth, det J - 1, the fold flag and |u|.
 layout(local_size_x = 4, local_size_y = 4, local_size_z = 4) in;
 
 layout(std430, binding = 0) buffer Results
@@ -20,7 +21,8 @@ void main()
   float g = sampleGrowth(fieldTexture, folded);
   float d = determinantMinusOne(displacementGradientCentral(fieldTexture));
   uint index = voxel.x + dimensions.x * (voxel.y + dimensions.y * voxel.z);
-  results[3u * index] = g;
-  results[3u * index + 1u] = d;
-  results[3u * index + 2u] = folded ? 1.0 : 0.0;
+  results[4u * index] = g;
+  results[4u * index + 1u] = d;
+  results[4u * index + 2u] = folded ? 1.0 : 0.0;
+  results[4u * index + 3u] = length(sampleDisplacement(fieldTexture));
 }
