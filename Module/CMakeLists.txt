@@ -38,5 +38,13 @@ vtk_module_add_module(DeformView::DeformView
   NOWRAP_HEADERS ${nowrap_headers}
   SOURCES ${shader_sources})
 
+# Neither flag changes a result in the default floating-point environment;
+# together they let GCC vectorise the per-voxel loops (sqrt without an errno
+# branch, both sides of a select computed).
+if (CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  set_source_files_properties(vtkDeformationMeasures.cxx PROPERTIES
+    COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math")
+endif ()
+
 vtk_module_find_package(PACKAGE glm)
 vtk_module_link(DeformView::DeformView PUBLIC glm::glm)

@@ -19,17 +19,49 @@
 #include "vtkSmartPointer.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkTypeList.h"
-#include "vtkUnsignedCharArray.h"
 
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <cstdlib>
 #include <limits>
+#include <memory>
 #include <sstream>
 #include <thread>
+#include <type_traits>
 #include <vector>
 
+#if defined(__linux__)
+#include <sys/mman.h> // madvise
+#endif
+
 vtkStandardNewMacro(vtkDeformationMeasures);
+
+// The per-voxel loops call DeformationMath.h's templates, which GCC would not
+// inline on its own; inlined, the loops vectorise.
+// The same loops are also compiled for AVX2 and picked at load time where
+// the CPU has it (GNU ifunc): twice the vector width, the same IEEE
+// operations, so the same results (AVX2 alone brings no FMA contraction).
+#if defined(__GNUC__)
+#if defined(__x86_64__) && defined(__linux__) && !defined(__clang__)
+#define DEFORMVIEW_VECTORISED __attribute__((flatten, target_clones("avx2", "default")))
+#else
+#define DEFORMVIEW_VECTORISED __attribute__((flatten))
+#endif
+#else
+#define DEFORMVIEW_VECTORISED
+#endif
+
+// For loops writing a row's twelve structure-of-arrays outputs, which never
+// overlap each other nor the input: more than the compiler will check at run
+// time before vectorising.
+#if defined(__clang__)
+#define DEFORMVIEW_INDEPENDENT_ITERATIONS _Pragma("clang loop vectorize(assume_safety)")
+#elif defined(__GNUC__)
+#define DEFORMVIEW_INDEPENDENT_ITERATIONS _Pragma("GCC ivdep")
+#else
+#define DEFORMVIEW_INDEPENDENT_ITERATIONS
+#endif
 
 namespace
 {
@@ -204,17 +236,29 @@ private:
   std::atomic<vtkIdType> Done{ 0 };
 };
 
-/// One grid row between the derivative stage and the measures.
-struct RowGradients
+/// One grid row between the derivative stage and the measures, as a
+/// structure of arrays so that the measures loop vectorises.
+class RowGradients
 {
+public:
   void Resize(int length)
   {
-    this->Displacement.resize(length);
-    this->IndexGradient.resize(length);
+    this->DeterminantMinusOne.resize(length);
+    for (int component = 0; component < 3; ++component)
+    {
+      this->Displacement[component].resize(length);
+      for (int axis = 0; axis < 3; ++axis)
+      {
+        this->IndexGradient[axis][component].resize(length);
+      }
+    }
   }
 
-  std::vector<Vec3d> Displacement;
-  std::vector<Mat3d> IndexGradient; // column k = dU/d index_k
+  int Length() const { return static_cast<int>(this->Displacement[0].size()); }
+
+  std::vector<double> Displacement[3];     // [component]
+  std::vector<double> IndexGradient[3][3]; // [axis][component]: dU_component / d index_axis
+  std::vector<double> DeterminantMinusOne; // written by the measures, read by the fold mask
 };
 
 template <typename Real>
@@ -225,6 +269,111 @@ struct MeasureArrays
   Real* Growth = nullptr;
   Real* Jacobian = nullptr; // null unless requested
 };
+
+/// Raw pointers into one RowGradients, taken once per row so that the loops
+/// over it see plain arrays (const double to read, double to write).
+template <typename Value>
+struct RowView
+{
+  template <typename Row>
+  explicit RowView(Row& row)
+  {
+    for (int component = 0; component < 3; ++component)
+    {
+      this->Displacement[component] = row.Displacement[component].data();
+      for (int axis = 0; axis < 3; ++axis)
+      {
+        this->IndexGradient[axis][component] = row.IndexGradient[axis][component].data();
+      }
+    }
+  }
+
+  Vec3d DisplacementAt(int i) const
+  {
+    return Vec3d(this->Displacement[0][i], this->Displacement[1][i], this->Displacement[2][i]);
+  }
+
+  Mat3d IndexGradientAt(int i) const
+  {
+    Value* const(&g)[3][3] = this->IndexGradient;
+    return Mat3d(g[0][0][i], g[0][1][i], g[0][2][i], g[1][0][i], g[1][1][i], g[1][2][i],
+      g[2][0][i], g[2][1][i], g[2][2][i]);
+  }
+
+  void SetDisplacement(int i, const Vec3d& displacement) const
+  {
+    for (int component = 0; component < 3; ++component)
+    {
+      this->Displacement[component][i] = displacement[component];
+    }
+  }
+
+  void SetDerivative(int axis, int i, const Vec3d& derivative) const
+  {
+    for (int component = 0; component < 3; ++component)
+    {
+      this->IndexGradient[axis][component][i] = derivative[component];
+    }
+  }
+
+  Value* Displacement[3];
+  Value* IndexGradient[3][3];
+};
+
+// An infinite gradient entry makes the expansion infinite or NaN; the class
+// promises NaN (no determinant) for every non-finite input.
+double FiniteOrNaN(double value)
+{
+  return std::isfinite(value) ? value : std::numeric_limits<double>::quiet_NaN();
+}
+
+// The outputs are restrict-qualified so the compiler may vectorise the loop
+// over the row without proving that they alias nothing.
+template <typename Real>
+DEFORMVIEW_VECTORISED void WriteMeasures(const RowView<const double> row, int length, const Mat3d& physicalToIndex,
+  double growthSign, Real* __restrict magnitude, Real* __restrict determinant,
+  Real* __restrict growth, double* __restrict determinantMinusOne)
+{
+  for (int i = 0; i < length; ++i)
+  {
+    const Mat3d gradient =
+      deformview::physicalGradient(row.IndexGradientAt(i), physicalToIndex);
+    const double d = FiniteOrNaN(deformview::determinantMinusOne(gradient));
+    magnitude[i] = static_cast<Real>(glm::length(row.DisplacementAt(i)));
+    determinant[i] = static_cast<Real>(1.0 + d);
+    growth[i] = static_cast<Real>(growthSign * deformview::growthFromDeterminantMinusOne(d));
+    determinantMinusOne[i] = d;
+  }
+}
+
+// Apart from WriteMeasures: SSE2 cannot narrow a 64-bit comparison mask to a
+// byte inside a vectorised loop (AVX2 can).
+DEFORMVIEW_VECTORISED void WriteFoldMask(const double* determinantMinusOne, int length, unsigned char* foldMask)
+{
+  for (int i = 0; i < length; ++i)
+  {
+    foldMask[i] = deformview::isFolded(determinantMinusOne[i]) ? 1 : 0;
+  }
+}
+
+/// J = I + grad u, row-major.
+template <typename Real>
+void WriteJacobians(
+  const RowView<const double> row, int length, const Mat3d& physicalToIndex, Real* __restrict jacobian)
+{
+  for (int i = 0; i < length; ++i)
+  {
+    const Mat3d gradient =
+      deformview::physicalGradient(row.IndexGradientAt(i), physicalToIndex);
+    for (int r = 0; r < 3; ++r)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        jacobian[9 * i + 3 * r + c] = static_cast<Real>((r == c ? 1.0 : 0.0) + gradient[c][r]);
+      }
+    }
+  }
+}
 
 /// Turns index-space gradients into the output arrays, in either precision;
 /// everything here is DeformationMath.h applied per voxel.
@@ -241,7 +390,7 @@ public:
   void SetArrays(const MeasureArrays<float>& arrays) { this->Single = arrays; }
   void SetArrays(const MeasureArrays<double>& arrays) { this->Double = arrays; }
 
-  void WriteRow(vtkIdType firstPoint, const RowGradients& row) const
+  void WriteRow(vtkIdType firstPoint, RowGradients& row) const
   {
     if (this->Double.Magnitude)
     {
@@ -255,44 +404,16 @@ public:
 
 private:
   template <typename Real>
-  void WriteRowAs(const MeasureArrays<Real>& arrays, vtkIdType firstPoint, const RowGradients& row) const
+  void WriteRowAs(const MeasureArrays<Real>& arrays, vtkIdType firstPoint, RowGradients& row) const
   {
-    const vtkIdType length = static_cast<vtkIdType>(row.Displacement.size());
-    for (vtkIdType i = 0; i < length; ++i)
+    const RowView<const double> values(row);
+    WriteMeasures(values, row.Length(), this->PhysicalToIndex, this->GrowthSign,
+      arrays.Magnitude + firstPoint, arrays.Determinant + firstPoint, arrays.Growth + firstPoint,
+      row.DeterminantMinusOne.data());
+    WriteFoldMask(row.DeterminantMinusOne.data(), row.Length(), this->FoldMask + firstPoint);
+    if (arrays.Jacobian)
     {
-      const vtkIdType point = firstPoint + i;
-      const Mat3d gradient =
-        deformview::physicalGradient(row.IndexGradient[i], this->PhysicalToIndex);
-      const double determinantMinusOne = FiniteOrNaN(deformview::determinantMinusOne(gradient));
-      arrays.Magnitude[point] = static_cast<Real>(glm::length(row.Displacement[i]));
-      arrays.Determinant[point] = static_cast<Real>(1.0 + determinantMinusOne);
-      arrays.Growth[point] = static_cast<Real>(
-        this->GrowthSign * deformview::growthFromDeterminantMinusOne(determinantMinusOne));
-      this->FoldMask[point] = deformview::isFolded(determinantMinusOne) ? 1 : 0;
-      if (arrays.Jacobian)
-      {
-        WriteJacobian(gradient, arrays.Jacobian + 9 * point);
-      }
-    }
-  }
-
-  // An infinite gradient entry makes the expansion infinite or NaN; the class
-  // promises NaN (no determinant) for every non-finite input.
-  static double FiniteOrNaN(double value)
-  {
-    return std::isfinite(value) ? value : std::numeric_limits<double>::quiet_NaN();
-  }
-
-  template <typename Real>
-  static void WriteJacobian(const Mat3d& gradient, Real* rowMajor)
-  {
-    for (int row = 0; row < 3; ++row)
-    {
-      for (int column = 0; column < 3; ++column)
-      {
-        rowMajor[3 * row + column] =
-          static_cast<Real>((row == column ? 1.0 : 0.0) + gradient[column][row]);
-      }
+      WriteJacobians(values, row.Length(), this->PhysicalToIndex, arrays.Jacobian + 9 * firstPoint);
     }
   }
 
@@ -303,12 +424,40 @@ private:
   MeasureArrays<double> Double;
 };
 
+// Outputs and buffers that are written whole once pay for their first-touch
+// page faults, and with 4 KiB pages they cost more than the measures themselves
+// (0.25 s for the 92 MB output of a 181 x 217 x 181 grid in a virtual
+// machine, against 6 ms with 2 MiB pages). Large arrays are therefore placed
+// on 2 MiB boundaries and advised as transparent huge pages where Linux has
+// them. The memory is released with free(), as VTK_DATA_ARRAY_FREE expects.
+void* AllocateLarge(size_t bytes)
+{
+#if defined(__linux__)
+  constexpr size_t hugePage = size_t(2) << 20;
+  if (bytes >= hugePage)
+  {
+    const size_t rounded = (bytes + hugePage - 1) / hugePage * hugePage;
+    if (void* memory = std::aligned_alloc(hugePage, rounded))
+    {
+      madvise(memory, rounded, MADV_HUGEPAGE);
+      return memory;
+    }
+  }
+#endif
+  return std::malloc(std::max<size_t>(bytes, 1));
+}
+
+template <typename T>
+Vec3d ReadVector(const T* components)
+{
+  return Vec3d(static_cast<double>(components[0]), static_cast<double>(components[1]),
+    static_cast<double>(components[2]));
+}
+
 template <typename T>
 Vec3d ReadTuple(const T* values, vtkIdType tuple)
 {
-  const T* components = values + 3 * tuple;
-  return Vec3d(static_cast<double>(components[0]), static_cast<double>(components[1]),
-    static_cast<double>(components[2]));
+  return ReadVector(values + 3 * tuple);
 }
 
 void WriteTuple(const Vec3d& vector, double* tuple)
@@ -355,45 +504,43 @@ AxisStencil MakeAxisStencil(int size, double h)
   return stencil;
 }
 
-/// Central differences at scale h for one grid row; without interpolation
-/// (integer h) every sample is a voxel.
+/// Central differences at scale h, voxel by voxel through the stencils:
+/// valid everywhere (faces, fractional h); without interpolation (integer h)
+/// every sample is a voxel.
 template <typename T, bool Interpolate>
-class CentralDifferenceRows
+class CentralDifferenceVoxels
 {
 public:
-  CentralDifferenceRows(const T* values, const Grid& grid, double h)
+  CentralDifferenceVoxels(const T* values, const Grid& grid, double h)
     : Values(values)
-    , Strides{ 1, grid.RowStride, grid.SliceStride }
+    , GridRef(grid)
     , Stencils{ MakeAxisStencil(grid.Size[0], h), MakeAxisStencil(grid.Size[1], h),
       MakeAxisStencil(grid.Size[2], h) }
   {
   }
 
-  void Compute(const Grid& grid, int j, int k, RowGradients& row) const
+  /// Voxel i of row (j, k) into element i of @a out.
+  void Compute(int i, int j, int k, const RowView<double>& out) const
   {
-    const vtkIdType rowStart = grid.Tuple(0, j, k);
-    for (int i = 0; i < grid.Size[0]; ++i)
-    {
-      const vtkIdType point = rowStart + i;
-      row.Displacement[i] = ReadTuple(this->Values, point);
-      row.IndexGradient[i] = Mat3d(this->Derivative(0, i, rowStart),
-        this->Derivative(1, j, point - j * grid.RowStride),
-        this->Derivative(2, k, point - k * grid.SliceStride));
-    }
+    const Grid& grid = this->GridRef;
+    const vtkIdType point = grid.Tuple(i, j, k);
+    out.SetDisplacement(i, ReadTuple(this->Values, point));
+    out.SetDerivative(0, i, this->Derivative(0, i, point - i, 1));
+    out.SetDerivative(1, i, this->Derivative(1, j, point - j * grid.RowStride, grid.RowStride));
+    out.SetDerivative(2, i, this->Derivative(2, k, point - k * grid.SliceStride, grid.SliceStride));
   }
 
 private:
   /// @a lineStart is the tuple at index 0 of the line through the voxel.
-  Vec3d Derivative(int axis, int index, vtkIdType lineStart) const
+  Vec3d Derivative(int axis, int index, vtkIdType lineStart, vtkIdType stride) const
   {
     const AxisStencil& stencil = this->Stencils[axis];
-    return deformview::centralDifference(this->Sample(axis, lineStart, stencil.Plus[index]),
-      this->Sample(axis, lineStart, stencil.Minus[index]), stencil.Distance[index]);
+    return deformview::centralDifference(this->Sample(lineStart, stride, stencil.Plus[index]),
+      this->Sample(lineStart, stride, stencil.Minus[index]), stencil.Distance[index]);
   }
 
-  Vec3d Sample(int axis, vtkIdType lineStart, const AxisStencil::Sample& sample) const
+  Vec3d Sample(vtkIdType lineStart, vtkIdType stride, const AxisStencil::Sample& sample) const
   {
-    const vtkIdType stride = this->Strides[axis];
     const Vec3d lower = ReadTuple(this->Values, lineStart + sample.Lower * stride);
     if constexpr (Interpolate)
     {
@@ -407,7 +554,7 @@ private:
   }
 
   const T* Values;
-  vtkIdType Strides[3];
+  const Grid& GridRef;
   AxisStencil Stencils[3];
 };
 
@@ -415,21 +562,183 @@ template <typename T, bool Interpolate>
 void ComputeCentralDifferences(const T* values, const Grid& grid, double h,
   const MeasureWriter& writer, ProgressReporter& progress)
 {
-  const CentralDifferenceRows<T, Interpolate> rows(values, grid, h);
+  const CentralDifferenceVoxels<T, Interpolate> voxels(values, grid, h);
   const int rowsPerSlice = grid.Size[1];
   vtkSMPTools::For(0, static_cast<vtkIdType>(rowsPerSlice) * grid.Size[2], rowsPerSlice,
     [&](vtkIdType first, vtkIdType last) {
       RowGradients row;
       row.Resize(grid.Size[0]);
+      const RowView<double> out(row);
       for (vtkIdType rowIndex = first; rowIndex < last; ++rowIndex)
       {
         const int j = static_cast<int>(rowIndex % rowsPerSlice);
         const int k = static_cast<int>(rowIndex / rowsPerSlice);
-        rows.Compute(grid, j, k, row);
+        for (int i = 0; i < grid.Size[0]; ++i)
+        {
+          voxels.Compute(i, j, k, out);
+        }
         writer.WriteRow(grid.Tuple(0, j, k), row);
       }
       progress.Advance(last - first);
     });
+}
+
+template <typename T>
+DEFORMVIEW_VECTORISED void Deinterleave(const T* __restrict tuples, vtkIdType count,
+  T* __restrict x, T* __restrict y, T* __restrict z)
+{
+  for (vtkIdType tuple = 0; tuple < count; ++tuple)
+  {
+    x[tuple] = tuples[3 * tuple];
+    y[tuple] = tuples[3 * tuple + 1];
+    z[tuple] = tuples[3 * tuple + 2];
+  }
+}
+
+/// Three consecutive input slices, each de-interleaved into one plane per
+/// component (in the input's own type), so that the stencil at h = 1 reads
+/// contiguous values the compiler can load as vectors; every slice of a
+/// thread's range is de-interleaved once.
+template <typename T>
+class SliceRing
+{
+public:
+  /// Component @a component of slice @a k, which must be loaded.
+  const T* Plane(int k, int component) const
+  {
+    return this->Data + (3 * (k % 3) + component) * this->PlaneSize;
+  }
+
+  /// False when the memory cannot be had. Each thread's ring reserves its
+  /// own buffer: vtkSMPThreadLocal only ever copies an unreserved exemplar.
+  bool Reserve(const Grid& grid)
+  {
+    if (!this->Buffer)
+    {
+      this->PlaneSize = grid.SliceStride;
+      this->Buffer.reset(
+        AllocateLarge(9 * sizeof(T) * static_cast<size_t>(this->PlaneSize)), std::free);
+      this->Data = static_cast<T*>(this->Buffer.get());
+    }
+    return this->Data != nullptr;
+  }
+
+  void Load(const T* values, int k)
+  {
+    if (this->Loaded[k % 3] != k)
+    {
+      T* x = this->Data + 3 * (k % 3) * this->PlaneSize;
+      Deinterleave(values + 3 * k * this->PlaneSize, this->PlaneSize, x, x + this->PlaneSize,
+        x + 2 * this->PlaneSize);
+      this->Loaded[k % 3] = k;
+    }
+  }
+
+private:
+  std::shared_ptr<void> Buffer; // from AllocateLarge
+  T* Data = nullptr;
+  vtkIdType PlaneSize = 0;
+  int Loaded[3] = { -1, -1, -1 };
+};
+
+/// The five rows, one plane per component, that the stencil at h = 1 reads
+/// for the interior of row (j, k).
+template <typename T>
+struct UnitScaleRows
+{
+  UnitScaleRows(const SliceRing<T>& ring, const Grid& grid, int j, int k)
+  {
+    const vtkIdType row = j * grid.RowStride;
+    for (int component = 0; component < 3; ++component)
+    {
+      this->Center[component] = ring.Plane(k, component) + row;
+      this->Plus[0][component] = this->Center[component] + grid.RowStride;
+      this->Minus[0][component] = this->Center[component] - grid.RowStride;
+      this->Plus[1][component] = ring.Plane(k + 1, component) + row;
+      this->Minus[1][component] = ring.Plane(k - 1, component) + row;
+    }
+  }
+
+  static Vec3d At(const T* const (&planes)[3], int i)
+  {
+    return Vec3d(static_cast<double>(planes[0][i]), static_cast<double>(planes[1][i]),
+      static_cast<double>(planes[2][i]));
+  }
+
+  const T* Center[3];
+  const T* Plus[2][3];  // [y, z][component]
+  const T* Minus[2][3]; // [y, z][component]
+};
+
+// Every sample a plain offset and every distance the constant 2, so the
+// division in centralDifference compiles to an exact multiplication by 1/2.
+template <typename T>
+DEFORMVIEW_VECTORISED void ComputeUnitScaleInterior(
+  const UnitScaleRows<T> rows, int length, const RowView<double> out)
+{
+  using Rows = UnitScaleRows<T>;
+  DEFORMVIEW_INDEPENDENT_ITERATIONS
+  for (int i = 1; i + 1 < length; ++i)
+  {
+    out.SetDisplacement(i, Rows::At(rows.Center, i));
+    out.SetDerivative(0, i,
+      deformview::centralDifference(Rows::At(rows.Center, i + 1), Rows::At(rows.Center, i - 1), 2.0));
+    out.SetDerivative(1, i,
+      deformview::centralDifference(Rows::At(rows.Plus[0], i), Rows::At(rows.Minus[0], i), 2.0));
+    out.SetDerivative(2, i,
+      deformview::centralDifference(Rows::At(rows.Plus[1], i), Rows::At(rows.Minus[1], i), 2.0));
+  }
+}
+
+/// Central differences at h = 1, the default and the case that has to keep
+/// up with memory bandwidth: slices in parallel, the interior of each slice
+/// from the ring, its faces voxel by voxel.
+template <typename T>
+bool ComputeUnitScale(
+  const T* values, const Grid& grid, const MeasureWriter& writer, ProgressReporter& progress)
+{
+  const CentralDifferenceVoxels<T, false> voxels(values, grid, 1.0);
+  const bool hasInterior = grid.Size[0] > 2 && grid.Size[1] > 2 && grid.Size[2] > 2;
+  vtkSMPThreadLocal<SliceRing<T>> rings;
+  std::atomic<bool> allocated{ true };
+  vtkSMPTools::For(0, grid.Size[2], [&](vtkIdType first, vtkIdType last) {
+    SliceRing<T>& ring = rings.Local();
+    if (hasInterior && !ring.Reserve(grid))
+    {
+      allocated = false;
+      return;
+    }
+    RowGradients row;
+    row.Resize(grid.Size[0]);
+    const RowView<double> out(row);
+    for (int k = static_cast<int>(first); k < last; ++k)
+    {
+      const bool interiorSlice = hasInterior && k > 0 && k + 1 < grid.Size[2];
+      for (int neighbour = -1; interiorSlice && neighbour <= 1; ++neighbour)
+      {
+        ring.Load(values, k + neighbour);
+      }
+      for (int j = 0; j < grid.Size[1]; ++j)
+      {
+        if (interiorSlice && j > 0 && j + 1 < grid.Size[1])
+        {
+          ComputeUnitScaleInterior(UnitScaleRows<T>(ring, grid, j, k), grid.Size[0], out);
+          voxels.Compute(0, j, k, out);
+          voxels.Compute(grid.Size[0] - 1, j, k, out);
+        }
+        else
+        {
+          for (int i = 0; i < grid.Size[0]; ++i)
+          {
+            voxels.Compute(i, j, k, out);
+          }
+        }
+        writer.WriteRow(grid.Tuple(0, j, k), row);
+      }
+    }
+    progress.Advance((last - first) * grid.Size[1]);
+  });
+  return allocated;
 }
 
 /// The Gaussian and its derivative along one axis as half kernels: tap m
@@ -665,11 +974,13 @@ private:
       scratch.DeriveZSmoothY.data() + rowStart, scratch, scratch.DerivativeZ.data());
 
     const vtkIdType firstPoint = this->GridRef.Tuple(0, j, k);
+    const RowView<double> out(scratch.Row);
     for (int i = 0; i < this->GridRef.Size[0]; ++i)
     {
-      scratch.Row.Displacement[i] = ReadTuple(this->Values, firstPoint + i);
-      scratch.Row.IndexGradient[i] = Mat3d(ReadTuple(scratch.DerivativeX.data(), i),
-        ReadTuple(scratch.DerivativeY.data(), i), ReadTuple(scratch.DerivativeZ.data(), i));
+      out.SetDisplacement(i, ReadTuple(this->Values, firstPoint + i));
+      out.SetDerivative(0, i, ReadTuple(scratch.DerivativeX.data(), i));
+      out.SetDerivative(1, i, ReadTuple(scratch.DerivativeY.data(), i));
+      out.SetDerivative(2, i, ReadTuple(scratch.DerivativeZ.data(), i));
     }
   }
 
@@ -732,7 +1043,7 @@ void ComputeGaussianDerivatives(const T* values, const Grid& grid, const double 
     {
       slices.Compute(static_cast<int>(k), writer);
     }
-    progress.Advance(last - first);
+    progress.Advance((last - first) * grid.Size[1]);
   });
 }
 
@@ -757,20 +1068,23 @@ struct MeasuresWorker
   template <typename T>
   void Run(const T* values) const
   {
+    const double h = this->Settings.Scale;
     if (this->Settings.Method == vtkDeformationMeasures::GAUSSIAN)
     {
       ComputeGaussianDerivatives(values, this->GridRef, this->Settings.Sigma,
         this->Settings.KernelRadiusFactor, this->Writer, this->Progress);
     }
-    else if (this->Settings.Scale == std::floor(this->Settings.Scale))
+    else if (h == 1.0)
     {
-      ComputeCentralDifferences<T, false>(
-        values, this->GridRef, this->Settings.Scale, this->Writer, this->Progress);
+      this->Succeeded = ComputeUnitScale(values, this->GridRef, this->Writer, this->Progress);
+    }
+    else if (h == std::floor(h))
+    {
+      ComputeCentralDifferences<T, false>(values, this->GridRef, h, this->Writer, this->Progress);
     }
     else
     {
-      ComputeCentralDifferences<T, true>(
-        values, this->GridRef, this->Settings.Scale, this->Writer, this->Progress);
+      ComputeCentralDifferences<T, true>(values, this->GridRef, h, this->Writer, this->Progress);
     }
   }
 
@@ -778,6 +1092,7 @@ struct MeasuresWorker
   const DerivativeSettings& Settings;
   const MeasureWriter& Writer;
   ProgressReporter& Progress;
+  bool& Succeeded; // false when scratch memory could not be had
 };
 
 void RunOnRawValues(vtkDataArray* displacement, const MeasuresWorker& worker)
@@ -790,28 +1105,23 @@ void RunOnRawValues(vtkDataArray* displacement, const MeasuresWorker& worker)
   }
 }
 
+/// Null when the memory cannot be had.
 vtkSmartPointer<vtkDataArray> NewOutputArray(
-  int precision, const char* name, int components, vtkIdType tuples)
+  int dataType, const char* name, int components, vtkIdType tuples)
 {
-  auto array = vtkSmartPointer<vtkDataArray>::Take(vtkDataArray::CreateDataArray(
-    precision == vtkAlgorithm::DOUBLE_PRECISION ? VTK_DOUBLE : VTK_FLOAT));
+  auto array = vtkSmartPointer<vtkDataArray>::Take(vtkDataArray::CreateDataArray(dataType));
   array->SetName(name);
   array->SetNumberOfComponents(components);
-  array->SetNumberOfTuples(tuples);
+  const vtkIdType values = components * tuples;
+  void* memory = AllocateLarge(static_cast<size_t>(values) * array->GetDataTypeSize());
+  if (!memory)
+  {
+    return nullptr;
+  }
+  array->SetVoidArray(memory, values, 0, vtkAbstractArray::VTK_DATA_ARRAY_FREE);
   return array;
 }
 
-template <typename Real>
-MeasureArrays<Real> RawPointers(vtkDataArray* magnitude, vtkDataArray* determinant,
-  vtkDataArray* growth, vtkDataArray* jacobian)
-{
-  MeasureArrays<Real> arrays;
-  arrays.Magnitude = static_cast<Real*>(magnitude->GetVoidPointer(0));
-  arrays.Determinant = static_cast<Real*>(determinant->GetVoidPointer(0));
-  arrays.Growth = static_cast<Real*>(growth->GetVoidPointer(0));
-  arrays.Jacobian = jacobian ? static_cast<Real*>(jacobian->GetVoidPointer(0)) : nullptr;
-  return arrays;
-}
 }
 
 //------------------------------------------------------------------------------
@@ -917,6 +1227,75 @@ vtkDataArray* vtkDeformationMeasures::SelectDisplacement(
 }
 
 //------------------------------------------------------------------------------
+vtkDataArray* vtkDeformationMeasures::AcquireOutputArray(
+  int slot, int dataType, int components, vtkIdType tuples)
+{
+  static const char* const names[NumberOfOutputSlots] = { MagnitudeArrayName(),
+    DeterminantArrayName(), GrowthArrayName(), FoldMaskArrayName(), JacobianArrayName() };
+  vtkSmartPointer<vtkDataArray>& array = this->OutputArrays[slot];
+  const bool reusable = array && array->GetReferenceCount() == 1 &&
+    array->GetDataType() == dataType && array->GetNumberOfComponents() == components &&
+    array->GetNumberOfTuples() == tuples;
+  if (!reusable)
+  {
+    array = nullptr; // before allocating its successor: the memory may be needed
+    array = NewOutputArray(dataType, names[slot], components, tuples);
+  }
+  return array;
+}
+
+//------------------------------------------------------------------------------
+bool vtkDeformationMeasures::AcquireOutputArrays(vtkIdType points)
+{
+  const int realType = this->OutputPrecision == DOUBLE_PRECISION ? VTK_DOUBLE : VTK_FLOAT;
+  bool acquired = this->AcquireOutputArray(MagnitudeSlot, realType, 1, points) &&
+    this->AcquireOutputArray(DeterminantSlot, realType, 1, points) &&
+    this->AcquireOutputArray(GrowthSlot, realType, 1, points) &&
+    this->AcquireOutputArray(FoldMaskSlot, VTK_UNSIGNED_CHAR, 1, points);
+  if (this->ComputeJacobian)
+  {
+    acquired = acquired && this->AcquireOutputArray(JacobianSlot, realType, 9, points);
+  }
+  else
+  {
+    this->OutputArrays[JacobianSlot] = nullptr;
+  }
+  return acquired;
+}
+
+//------------------------------------------------------------------------------
+bool vtkDeformationMeasures::ComputeMeasures(vtkImageData* input, vtkDataArray* displacement)
+{
+  const auto pointer = [this](int slot) {
+    vtkDataArray* array = this->OutputArrays[slot];
+    return array ? array->GetVoidPointer(0) : nullptr;
+  };
+  MeasureWriter writer(glm::inverse(IndexToPhysical(input)), this->ReverseSemantics,
+    static_cast<unsigned char*>(pointer(FoldMaskSlot)));
+  if (this->OutputPrecision == DOUBLE_PRECISION)
+  {
+    writer.SetArrays(MeasureArrays<double>{ static_cast<double*>(pointer(MagnitudeSlot)),
+      static_cast<double*>(pointer(DeterminantSlot)), static_cast<double*>(pointer(GrowthSlot)),
+      static_cast<double*>(pointer(JacobianSlot)) });
+  }
+  else
+  {
+    writer.SetArrays(MeasureArrays<float>{ static_cast<float*>(pointer(MagnitudeSlot)),
+      static_cast<float*>(pointer(DeterminantSlot)), static_cast<float*>(pointer(GrowthSlot)),
+      static_cast<float*>(pointer(JacobianSlot)) });
+  }
+
+  const Grid grid = MakeGrid(input);
+  const DerivativeSettings settings{ this->DerivativeMethod, this->Scale,
+    { this->Sigma[0], this->Sigma[1], this->Sigma[2] }, this->KernelRadiusFactor };
+  ProgressReporter progress(this, static_cast<vtkIdType>(grid.Size[1]) * grid.Size[2]);
+  this->UpdateProgress(0.0);
+  bool succeeded = true;
+  RunOnRawValues(displacement, MeasuresWorker{ grid, settings, writer, progress, succeeded });
+  return succeeded;
+}
+
+//------------------------------------------------------------------------------
 int vtkDeformationMeasures::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
@@ -940,49 +1319,21 @@ int vtkDeformationMeasures::RequestData(
     return 0;
   }
 
-  output->ShallowCopy(input);
   const vtkIdType points = input->GetNumberOfPoints();
-  const int precision = this->OutputPrecision;
-  auto magnitude = NewOutputArray(precision, MagnitudeArrayName(), 1, points);
-  auto determinant = NewOutputArray(precision, DeterminantArrayName(), 1, points);
-  auto growth = NewOutputArray(precision, GrowthArrayName(), 1, points);
-  vtkSmartPointer<vtkDataArray> jacobian;
-  if (this->ComputeJacobian)
+  if (!this->AcquireOutputArrays(points) || !this->ComputeMeasures(input, displacement))
   {
-    jacobian = NewOutputArray(precision, JacobianArrayName(), 9, points);
-  }
-  vtkNew<vtkUnsignedCharArray> foldMask;
-  foldMask->SetName(FoldMaskArrayName());
-  foldMask->SetNumberOfTuples(points);
-
-  MeasureWriter writer(
-    glm::inverse(IndexToPhysical(input)), this->ReverseSemantics, foldMask->GetPointer(0));
-  if (precision == DOUBLE_PRECISION)
-  {
-    writer.SetArrays(RawPointers<double>(magnitude, determinant, growth, jacobian));
-  }
-  else
-  {
-    writer.SetArrays(RawPointers<float>(magnitude, determinant, growth, jacobian));
+    vtkErrorMacro(<< "cannot allocate the memory for the measures of " << points << " points");
+    return 0;
   }
 
-  const Grid grid = MakeGrid(input);
-  const DerivativeSettings settings{ this->DerivativeMethod, this->Scale,
-    { this->Sigma[0], this->Sigma[1], this->Sigma[2] }, this->KernelRadiusFactor };
-  ProgressReporter progress(this,
-    this->DerivativeMethod == GAUSSIAN ? grid.Size[2]
-                                       : static_cast<vtkIdType>(grid.Size[1]) * grid.Size[2]);
-  this->UpdateProgress(0.0);
-  RunOnRawValues(displacement, MeasuresWorker{ grid, settings, writer, progress });
-
-  vtkPointData* outputPoints = output->GetPointData();
-  outputPoints->AddArray(magnitude);
-  outputPoints->AddArray(determinant);
-  outputPoints->AddArray(growth);
-  outputPoints->AddArray(foldMask);
-  if (jacobian)
+  output->ShallowCopy(input);
+  for (vtkDataArray* array : this->OutputArrays)
   {
-    outputPoints->AddArray(jacobian);
+    if (array)
+    {
+      array->Modified();
+      output->GetPointData()->AddArray(array);
+    }
   }
   return 1;
 }

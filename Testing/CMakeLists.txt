@@ -11,6 +11,7 @@ set(deformview_baseline_dir "${CMAKE_CURRENT_SOURCE_DIR}/Data/Baseline")
 set(deformview_test_output_dir "${CMAKE_CURRENT_BINARY_DIR}/Temporary")
 file(MAKE_DIRECTORY "${deformview_test_output_dir}")
 
+add_subdirectory(Benchmarks)
 add_subdirectory(Cxx)
 add_subdirectory(Shaders)
 add_subdirectory(Install)
