@@ -1172,7 +1172,7 @@ std::string vtkDeformationMeasures::DescribeParameterProblem() const
       std::ostringstream problem;
       problem << "Sigma along " << AxisName(axis) << " is " << sigma
               << "; it must be at least 0 and KernelRadiusFactor * Sigma at most "
-              << MaximumKernelRadius << " voxels";
+              << static_cast<long long>(MaximumKernelRadius) << " voxels";
       return problem.str();
     }
   }

@@ -5,8 +5,16 @@
 # vtkRegressionTestImage and VTK's default threshold.
 
 set(unit_tests
+  TestDeformationMeasuresBadInput.cxx
   TestDeformationMeasuresCentralDifferences.cxx
   TestDeformationMeasuresGaussian.cxx
+  TestDeformationMeasuresGeometry.cxx
+  TestDeformationMeasuresInvariants.cxx
+  TestDeformationMeasuresMathAgreement.cxx
+  TestDeformationMeasuresNonFinite.cxx
+  TestDeformationMeasuresPipeline.cxx
+  TestDeformationMeasuresPrecision.cxx
+  TestDeformationMeasuresThinVolumes.cxx
   TestShaderLibrary.cxx)
 
 set(render_tests)

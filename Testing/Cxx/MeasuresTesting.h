@@ -165,11 +165,7 @@ public:
     object->AddObserver(vtkCommand::WarningEvent, this);
   }
 
-  void Clear()
-  {
-    this->Errors.clear();
-    this->Warnings.clear();
-  }
+  void Unwatch(vtkObject* object) { object->RemoveObserver(this); }
 
   std::string Errors;
   std::string Warnings;

@@ -1,0 +1,224 @@
+// The filter as a pipeline citizen: which array it reads, what it passes
+// through, progress events, PrintSelf, the whole extent it asks for, and
+// re-execution (arrays a caller still holds are never overwritten).
+#include "DeformViewTesting.h"
+#include "MeasuresTesting.h"
+
+#include "vtkDoubleArray.h"
+#include "vtkImageAppendComponents.h"
+#include "vtkRTAnalyticSource.h"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <sstream>
+#include <vector>
+
+namespace
+{
+using namespace measures_testing;
+
+vtkSmartPointer<vtkDataArray> SampledArray(vtkImageData* image, const char* name, int components,
+  const std::function<Vec3d(const Vec3d&)>& field)
+{
+  vtkNew<vtkDoubleArray> array;
+  array->SetName(name);
+  array->SetNumberOfComponents(components);
+  array->SetNumberOfTuples(image->GetNumberOfPoints());
+  for (vtkIdType point = 0; point < image->GetNumberOfPoints(); ++point)
+  {
+    double x[3];
+    image->GetPoint(point, x);
+    const Vec3d u = field(Vec3d(x[0], x[1], x[2]));
+    for (int component = 0; component < components; ++component)
+    {
+      array->SetComponent(point, component, u[component % 3]);
+    }
+  }
+  return array.Get();
+}
+
+const auto Translation = [](const Vec3d&) { return Vec3d(1.0, 2.0, 3.0); };
+const auto Stretch = [](const Vec3d& x) { return 0.1 * x; };
+const double StretchGrowth = 1.0 - 1.0 / (1.1 * 1.1 * 1.1);
+
+double CentreGrowth(vtkImageData* output)
+{
+  return Value(output, vtkDeformationMeasures::GrowthArrayName(), 3, 3, 3);
+}
+
+void TestArraySelection()
+{
+  vtkSmartPointer<vtkImageData> image = MakeImage(Cube(8));
+  vtkSmartPointer<vtkDataArray> scalar = SampledArray(image, "Scalar", 1, Stretch);
+  vtkSmartPointer<vtkDataArray> translation = SampledArray(image, "Translation", 3, Translation);
+  vtkSmartPointer<vtkDataArray> stretch = SampledArray(image, "Stretch", 3, Stretch);
+  image->GetPointData()->AddArray(scalar);
+  image->GetPointData()->AddArray(translation);
+  image->GetPointData()->AddArray(stretch);
+
+  // No active vectors: the first 3-component point array.
+  DV_CHECK_NEAR(CentreGrowth(Measure(image)), 0.0, 0.0);
+  // The active vectors win over array order.
+  image->GetPointData()->SetVectors(stretch);
+  vtkSmartPointer<vtkImageData> output = Measure(image);
+  DV_CHECK_NEAR(CentreGrowth(output), StretchGrowth, 1e-15);
+  // A named array wins over the active vectors.
+  DV_CHECK_NEAR(CentreGrowth(Measure(image, [](vtkDeformationMeasures* measures) {
+    measures->SetInputArrayToProcess(
+      0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "Translation");
+  })),
+    0.0, 0.0);
+
+  // Input arrays pass through (shallow: the same arrays), measures are added,
+  // and the active attributes stay the input's.
+  DV_CHECK(output->GetPointData()->GetArray("Translation") == translation.Get());
+  DV_CHECK(output->GetPointData()->GetArray("Scalar") == scalar.Get());
+  DV_CHECK(output->GetPointData()->GetVectors() == stretch.Get());
+  for (const char* name : { vtkDeformationMeasures::MagnitudeArrayName(),
+         vtkDeformationMeasures::DeterminantArrayName(), vtkDeformationMeasures::GrowthArrayName(),
+         vtkDeformationMeasures::FoldMaskArrayName() })
+  {
+    DV_CHECK(output->GetPointData()->GetArray(name) != nullptr);
+  }
+  DV_CHECK(output->GetPointData()->GetArray(vtkDeformationMeasures::JacobianArrayName()) == nullptr);
+  DV_CHECK(output->GetNumberOfPoints() == image->GetNumberOfPoints());
+}
+
+class ProgressRecorder : public vtkCommand
+{
+public:
+  static ProgressRecorder* New() { return new ProgressRecorder; }
+  void Execute(vtkObject*, unsigned long, void* callData) override
+  {
+    this->Values.push_back(*static_cast<double*>(callData));
+  }
+  std::vector<double> Values;
+};
+
+void TestProgress()
+{
+  vtkSmartPointer<vtkImageData> input = MakeField(Cube(20), Stretch);
+  for (int method : { vtkDeformationMeasures::CENTRAL_DIFFERENCES, vtkDeformationMeasures::GAUSSIAN })
+  {
+    for (double h : { 1.0, 2.5 })
+    {
+      vtkNew<vtkDeformationMeasures> measures;
+      measures->SetInputData(input);
+      measures->SetDerivativeMethod(method);
+      measures->SetScale(h);
+      vtkNew<ProgressRecorder> progress;
+      measures->AddObserver(vtkCommand::ProgressEvent, progress);
+      measures->Update();
+      DV_CHECK(progress->Values.size() >= 2);
+      DV_CHECK(std::is_sorted(progress->Values.begin(), progress->Values.end()));
+      DV_CHECK_NEAR(progress->Values.front(), 0.0, 0.0);
+      DV_CHECK_NEAR(progress->Values.back(), 1.0, 0.0);
+    }
+  }
+}
+
+void TestPrintSelf()
+{
+  vtkNew<vtkDeformationMeasures> measures;
+  measures->SetDerivativeMethodToGaussian();
+  measures->SetSigma(4.0, 4.0, 0.6);
+  measures->ReverseSemanticsOn();
+  std::ostringstream text;
+  measures->Print(text);
+  for (const char* expected : { "DerivativeMethod: Gaussian", "Scale: 1", "Sigma: 4 4 0.6",
+         "KernelRadiusFactor: 3", "ReverseSemantics: On", "ComputeJacobian: Off",
+         "OutputPrecision: Single" })
+  {
+    DV_CHECK(text.str().find(expected) != std::string::npos);
+  }
+}
+
+// Each voxel's stencil may reach across the grid, so the filter asks its
+// input for the whole extent: a downstream request for a piece yields the
+// same values there as computing everything (a streaming source would
+// otherwise hand over only the piece, with new faces inside the grid).
+vtkSmartPointer<vtkImageData> WaveletMeasures(const int* updateExtent)
+{
+  vtkNew<vtkRTAnalyticSource> wavelet;
+  wavelet->SetWholeExtent(0, 15, 0, 15, 0, 15);
+  vtkNew<vtkImageAppendComponents> vectors;
+  for (int component = 0; component < 3; ++component)
+  {
+    vectors->AddInputConnection(wavelet->GetOutputPort());
+  }
+  vtkNew<vtkDeformationMeasures> measures;
+  measures->SetInputConnection(vectors->GetOutputPort());
+  measures->SetOutputPrecision(vtkAlgorithm::DOUBLE_PRECISION);
+  measures->SetScale(2.0);
+  if (updateExtent)
+  {
+    measures->UpdateExtent(updateExtent);
+  }
+  else
+  {
+    measures->Update();
+  }
+  vtkSmartPointer<vtkImageData> output = vtkSmartPointer<vtkImageData>::New();
+  output->ShallowCopy(measures->GetOutput());
+  return output;
+}
+
+void TestWholeExtentRequest()
+{
+  const int piece[6] = { 4, 9, 4, 9, 4, 9 };
+  vtkSmartPointer<vtkImageData> pieceOutput = WaveletMeasures(piece);
+  vtkSmartPointer<vtkImageData> wholeOutput = WaveletMeasures(nullptr);
+  const int voxel[3] = { 4, 6, 9 }; // on the piece's faces
+  const char* growth = vtkDeformationMeasures::GrowthArrayName();
+  DV_CHECK_NEAR(Value(pieceOutput, growth, voxel[0], voxel[1], voxel[2]),
+    Value(wholeOutput, growth, voxel[0], voxel[1], voxel[2]), 0.0);
+}
+
+// Re-execution may write into the previous output's arrays, but only when
+// nobody else holds them.
+void TestReexecution()
+{
+  vtkSmartPointer<vtkImageData> input = MakeField(Cube(10), [](const Vec3d& x) {
+    return Vec3d(0.3 * std::sin(0.5 * x.x), 0.2 * std::cos(0.4 * x.y), 0.01 * x.x * x.z);
+  });
+  vtkNew<vtkDeformationMeasures> measures;
+  measures->SetInputData(input);
+  measures->Update();
+  vtkSmartPointer<vtkDataArray> held =
+    measures->GetOutput()->GetPointData()->GetArray(vtkDeformationMeasures::GrowthArrayName());
+  const double before = held->GetComponent(123, 0);
+
+  measures->SetScale(2.0);
+  measures->Update();
+  vtkDataArray* after =
+    measures->GetOutput()->GetPointData()->GetArray(vtkDeformationMeasures::GrowthArrayName());
+  DV_CHECK(after != held.Get());
+  DV_CHECK_NEAR(held->GetComponent(123, 0), before, 0.0);
+
+  // Not held: each execution's values are those of a fresh filter.
+  held = nullptr;
+  for (double h : { 1.0, 3.0, 1.0 })
+  {
+    measures->SetScale(h);
+    measures->Update();
+    vtkSmartPointer<vtkImageData> fresh = Measure(input, [h](vtkDeformationMeasures* other) {
+      other->SetScale(h);
+      other->SetOutputPrecision(vtkAlgorithm::SINGLE_PRECISION);
+    });
+    DV_CHECK_NEAR(
+      measures->GetOutput()->GetPointData()->GetArray("Growth")->GetComponent(123, 0),
+      fresh->GetPointData()->GetArray("Growth")->GetComponent(123, 0), 0.0);
+  }
+}
+}
+
+int TestDeformationMeasuresPipeline(int, char*[])
+{
+  TestArraySelection();
+  TestProgress();
+  TestPrintSelf();
+  TestWholeExtentRequest();
+  TestReexecution();
+  return deformview_testing::Result();
+}
