@@ -74,14 +74,13 @@ constexpr double MaximumKernelRadius = 1 << 20;
 
 // Raw pointer access for every numeric value type; other layouts are copied
 // into a double array first (see RunOnRawValues).
-using RawDisplacementArrays = vtkTypeList::Unique<
-  vtkTypeList::Create<vtkAOSDataArrayTemplate<char>, vtkAOSDataArrayTemplate<signed char>,
-    vtkAOSDataArrayTemplate<unsigned char>, vtkAOSDataArrayTemplate<short>,
-    vtkAOSDataArrayTemplate<unsigned short>, vtkAOSDataArrayTemplate<int>,
-    vtkAOSDataArrayTemplate<unsigned int>, vtkAOSDataArrayTemplate<long>,
-    vtkAOSDataArrayTemplate<unsigned long>, vtkAOSDataArrayTemplate<long long>,
-    vtkAOSDataArrayTemplate<unsigned long long>, vtkAOSDataArrayTemplate<float>,
-    vtkAOSDataArrayTemplate<double>>>::Result;
+using RawDisplacementArrays = vtkTypeList::Unique<vtkTypeList::Create<vtkAOSDataArrayTemplate<char>,
+  vtkAOSDataArrayTemplate<signed char>, vtkAOSDataArrayTemplate<unsigned char>,
+  vtkAOSDataArrayTemplate<short>, vtkAOSDataArrayTemplate<unsigned short>,
+  vtkAOSDataArrayTemplate<int>, vtkAOSDataArrayTemplate<unsigned int>,
+  vtkAOSDataArrayTemplate<long>, vtkAOSDataArrayTemplate<unsigned long>,
+  vtkAOSDataArrayTemplate<long long>, vtkAOSDataArrayTemplate<unsigned long long>,
+  vtkAOSDataArrayTemplate<float>, vtkAOSDataArrayTemplate<double>>>::Result;
 
 const char* AxisName(int axis)
 {
@@ -101,7 +100,10 @@ struct Grid
   vtkIdType RowStride;
   vtkIdType SliceStride;
 
-  vtkIdType Tuple(int i, int j, int k) const { return i + j * this->RowStride + k * this->SliceStride; }
+  vtkIdType Tuple(int i, int j, int k) const
+  {
+    return i + j * this->RowStride + k * this->SliceStride;
+  }
 };
 
 Grid MakeGrid(vtkImageData* image)
@@ -148,8 +150,7 @@ bool IsFinite(const Mat3d& matrix)
 // a singular direction matrix.
 bool IsInvertible(const Mat3d& matrix)
 {
-  const double scale =
-    glm::length(matrix[0]) * glm::length(matrix[1]) * glm::length(matrix[2]);
+  const double scale = glm::length(matrix[0]) * glm::length(matrix[1]) * glm::length(matrix[2]);
   return IsFinite(matrix) && std::abs(glm::determinant(matrix)) > 1e-12 * scale &&
     IsFinite(glm::inverse(matrix));
 }
@@ -224,8 +225,7 @@ public:
     const vtkIdType done = (this->Done += amount);
     if (std::this_thread::get_id() == this->StartingThread)
     {
-      this->Algorithm->UpdateProgress(
-        static_cast<double>(done) / static_cast<double>(this->Total));
+      this->Algorithm->UpdateProgress(static_cast<double>(done) / static_cast<double>(this->Total));
     }
   }
 
@@ -296,8 +296,8 @@ struct RowView
   Mat3d IndexGradientAt(int i) const
   {
     Value* const(&g)[3][3] = this->IndexGradient;
-    return Mat3d(g[0][0][i], g[0][1][i], g[0][2][i], g[1][0][i], g[1][1][i], g[1][2][i],
-      g[2][0][i], g[2][1][i], g[2][2][i]);
+    return Mat3d(g[0][0][i], g[0][1][i], g[0][2][i], g[1][0][i], g[1][1][i], g[1][2][i], g[2][0][i],
+      g[2][1][i], g[2][2][i]);
   }
 
   void SetDisplacement(int i, const Vec3d& displacement) const
@@ -330,14 +330,13 @@ double FiniteOrNaN(double value)
 // The outputs are restrict-qualified so the compiler may vectorise the loop
 // over the row without proving that they alias nothing.
 template <typename Real>
-DEFORMVIEW_VECTORISED void WriteMeasures(const RowView<const double> row, int length, const Mat3d& physicalToIndex,
-  double growthSign, Real* __restrict magnitude, Real* __restrict determinant,
-  Real* __restrict growth, double* __restrict determinantMinusOne)
+DEFORMVIEW_VECTORISED void WriteMeasures(const RowView<const double> row, int length,
+  const Mat3d& physicalToIndex, double growthSign, Real* __restrict magnitude,
+  Real* __restrict determinant, Real* __restrict growth, double* __restrict determinantMinusOne)
 {
   for (int i = 0; i < length; ++i)
   {
-    const Mat3d gradient =
-      deformview::physicalGradient(row.IndexGradientAt(i), physicalToIndex);
+    const Mat3d gradient = deformview::physicalGradient(row.IndexGradientAt(i), physicalToIndex);
     const double d = FiniteOrNaN(deformview::determinantMinusOne(gradient));
     magnitude[i] = static_cast<Real>(glm::length(row.DisplacementAt(i)));
     determinant[i] = static_cast<Real>(1.0 + d);
@@ -348,7 +347,8 @@ DEFORMVIEW_VECTORISED void WriteMeasures(const RowView<const double> row, int le
 
 // Apart from WriteMeasures: SSE2 cannot narrow a 64-bit comparison mask to a
 // byte inside a vectorised loop (AVX2 can).
-DEFORMVIEW_VECTORISED void WriteFoldMask(const double* determinantMinusOne, int length, unsigned char* foldMask)
+DEFORMVIEW_VECTORISED void WriteFoldMask(
+  const double* determinantMinusOne, int length, unsigned char* foldMask)
 {
   for (int i = 0; i < length; ++i)
   {
@@ -358,13 +358,12 @@ DEFORMVIEW_VECTORISED void WriteFoldMask(const double* determinantMinusOne, int 
 
 /// J = I + grad u, row-major.
 template <typename Real>
-void WriteJacobians(
-  const RowView<const double> row, int length, const Mat3d& physicalToIndex, Real* __restrict jacobian)
+void WriteJacobians(const RowView<const double> row, int length, const Mat3d& physicalToIndex,
+  Real* __restrict jacobian)
 {
   for (int i = 0; i < length; ++i)
   {
-    const Mat3d gradient =
-      deformview::physicalGradient(row.IndexGradientAt(i), physicalToIndex);
+    const Mat3d gradient = deformview::physicalGradient(row.IndexGradientAt(i), physicalToIndex);
     for (int r = 0; r < 3; ++r)
     {
       for (int c = 0; c < 3; ++c)
@@ -565,7 +564,8 @@ void ComputeCentralDifferences(const T* values, const Grid& grid, double h,
   const CentralDifferenceVoxels<T, Interpolate> voxels(values, grid, h);
   const int rowsPerSlice = grid.Size[1];
   vtkSMPTools::For(0, static_cast<vtkIdType>(rowsPerSlice) * grid.Size[2], rowsPerSlice,
-    [&](vtkIdType first, vtkIdType last) {
+    [&](vtkIdType first, vtkIdType last)
+    {
       RowGradients row;
       row.Resize(grid.Size[0]);
       const RowView<double> out(row);
@@ -584,8 +584,8 @@ void ComputeCentralDifferences(const T* values, const Grid& grid, double h,
 }
 
 template <typename T>
-DEFORMVIEW_VECTORISED void Deinterleave(const T* __restrict tuples, vtkIdType count,
-  T* __restrict x, T* __restrict y, T* __restrict z)
+DEFORMVIEW_VECTORISED void Deinterleave(
+  const T* __restrict tuples, vtkIdType count, T* __restrict x, T* __restrict y, T* __restrict z)
 {
   for (vtkIdType tuple = 0; tuple < count; ++tuple)
   {
@@ -682,7 +682,8 @@ DEFORMVIEW_VECTORISED void ComputeUnitScaleInterior(
   {
     out.SetDisplacement(i, Rows::At(rows.Center, i));
     out.SetDerivative(0, i,
-      deformview::centralDifference(Rows::At(rows.Center, i + 1), Rows::At(rows.Center, i - 1), 2.0));
+      deformview::centralDifference(
+        Rows::At(rows.Center, i + 1), Rows::At(rows.Center, i - 1), 2.0));
     out.SetDerivative(1, i,
       deformview::centralDifference(Rows::At(rows.Plus[0], i), Rows::At(rows.Minus[0], i), 2.0));
     out.SetDerivative(2, i,
@@ -701,43 +702,45 @@ bool ComputeUnitScale(
   const bool hasInterior = grid.Size[0] > 2 && grid.Size[1] > 2 && grid.Size[2] > 2;
   vtkSMPThreadLocal<SliceRing<T>> rings;
   std::atomic<bool> allocated{ true };
-  vtkSMPTools::For(0, grid.Size[2], [&](vtkIdType first, vtkIdType last) {
-    SliceRing<T>& ring = rings.Local();
-    if (hasInterior && !ring.Reserve(grid))
+  vtkSMPTools::For(0, grid.Size[2],
+    [&](vtkIdType first, vtkIdType last)
     {
-      allocated = false;
-      return;
-    }
-    RowGradients row;
-    row.Resize(grid.Size[0]);
-    const RowView<double> out(row);
-    for (int k = static_cast<int>(first); k < last; ++k)
-    {
-      const bool interiorSlice = hasInterior && k > 0 && k + 1 < grid.Size[2];
-      for (int neighbour = -1; interiorSlice && neighbour <= 1; ++neighbour)
+      SliceRing<T>& ring = rings.Local();
+      if (hasInterior && !ring.Reserve(grid))
       {
-        ring.Load(values, k + neighbour);
+        allocated = false;
+        return;
       }
-      for (int j = 0; j < grid.Size[1]; ++j)
+      RowGradients row;
+      row.Resize(grid.Size[0]);
+      const RowView<double> out(row);
+      for (int k = static_cast<int>(first); k < last; ++k)
       {
-        if (interiorSlice && j > 0 && j + 1 < grid.Size[1])
+        const bool interiorSlice = hasInterior && k > 0 && k + 1 < grid.Size[2];
+        for (int neighbour = -1; interiorSlice && neighbour <= 1; ++neighbour)
         {
-          ComputeUnitScaleInterior(UnitScaleRows<T>(ring, grid, j, k), grid.Size[0], out);
-          voxels.Compute(0, j, k, out);
-          voxels.Compute(grid.Size[0] - 1, j, k, out);
+          ring.Load(values, k + neighbour);
         }
-        else
+        for (int j = 0; j < grid.Size[1]; ++j)
         {
-          for (int i = 0; i < grid.Size[0]; ++i)
+          if (interiorSlice && j > 0 && j + 1 < grid.Size[1])
           {
-            voxels.Compute(i, j, k, out);
+            ComputeUnitScaleInterior(UnitScaleRows<T>(ring, grid, j, k), grid.Size[0], out);
+            voxels.Compute(0, j, k, out);
+            voxels.Compute(grid.Size[0] - 1, j, k, out);
           }
+          else
+          {
+            for (int i = 0; i < grid.Size[0]; ++i)
+            {
+              voxels.Compute(i, j, k, out);
+            }
+          }
+          writer.WriteRow(grid.Tuple(0, j, k), row);
         }
-        writer.WriteRow(grid.Tuple(0, j, k), row);
       }
-    }
-    progress.Advance((last - first) * grid.Size[1]);
-  });
+      progress.Advance((last - first) * grid.Size[1]);
+    });
   return allocated;
 }
 
@@ -798,8 +801,7 @@ AxisKernels MakeAxisKernels(double sigma, double radiusFactor, int size)
     kernels.Smooth[m] = std::exp(-m * static_cast<double>(m) * scale);
     // Scaled by exp(1 / (2 sigma^2)) so the m = 1 tap is exactly 1: a tiny
     // sigma then normalises to central differences instead of 0 / 0.
-    kernels.Derivative[m] =
-      m < 2 ? m : m * std::exp(-(m * static_cast<double>(m) - 1.0) * scale);
+    kernels.Derivative[m] = m < 2 ? m : m * std::exp(-(m * static_cast<double>(m) - 1.0) * scale);
     sum += (m == 0 ? 1.0 : 2.0) * kernels.Smooth[m];
     firstMoment += 2.0 * m * kernels.Derivative[m];
   }
@@ -837,8 +839,8 @@ void SmoothLine(const TapLine& line, const AxisKernels& kernels, vtkIdType lengt
 /// The derivative across lines; @a distance is what central differences at
 /// h = 1 span at this line (sigma 0).
 template <typename TapLine>
-void DeriveAcrossLines(const TapLine& line, const AxisKernels& kernels, double distance,
-  vtkIdType length, double* out)
+void DeriveAcrossLines(
+  const TapLine& line, const AxisKernels& kernels, double distance, vtkIdType length, double* out)
 {
   if (kernels.UsesCentralDifference)
   {
@@ -846,8 +848,8 @@ void DeriveAcrossLines(const TapLine& line, const AxisKernels& kernels, double d
     const auto* minus = line(-1);
     for (vtkIdType tuple = 0; tuple < length / 3; ++tuple)
     {
-      WriteTuple(deformview::centralDifference(
-                   ReadTuple(plus, tuple), ReadTuple(minus, tuple), distance),
+      WriteTuple(
+        deformview::centralDifference(ReadTuple(plus, tuple), ReadTuple(minus, tuple), distance),
         out + 3 * tuple);
     }
     return;
@@ -934,9 +936,8 @@ private:
     const Grid& grid = this->GridRef;
     for (int j = 0; j < grid.Size[1]; ++j)
     {
-      const auto line = [&](int offset) {
-        return this->Values + 3 * grid.Tuple(0, j, Clamp(k + offset, grid.Size[2]));
-      };
+      const auto line = [&](int offset)
+      { return this->Values + 3 * grid.Tuple(0, j, Clamp(k + offset, grid.Size[2])); };
       const vtkIdType rowStart = j * this->RowLength();
       SmoothLine(line, this->Kernels[2], this->RowLength(), scratch.SmoothZ.data() + rowStart);
       DeriveAcrossLines(line, this->Kernels[2], this->CentralDistance(2, k), this->RowLength(),
@@ -950,13 +951,14 @@ private:
     const vtkIdType length = this->RowLength();
     for (int j = 0; j < rows; ++j)
     {
-      const auto lineOf = [&](const std::vector<double>& slice) {
-        return [&slice, j, rows, length](
-                 int offset) { return slice.data() + Clamp(j + offset, rows) * length; };
+      const auto lineOf = [&](const std::vector<double>& slice)
+      {
+        return [&slice, j, rows, length](int offset)
+        { return slice.data() + Clamp(j + offset, rows) * length; };
       };
       const vtkIdType rowStart = j * length;
-      SmoothLine(lineOf(scratch.SmoothZ), this->Kernels[1], length,
-        scratch.SmoothZY.data() + rowStart);
+      SmoothLine(
+        lineOf(scratch.SmoothZ), this->Kernels[1], length, scratch.SmoothZY.data() + rowStart);
       DeriveAcrossLines(lineOf(scratch.SmoothZ), this->Kernels[1], this->CentralDistance(1, j),
         length, scratch.SmoothZDeriveY.data() + rowStart);
       SmoothLine(lineOf(scratch.DeriveZ), this->Kernels[1], length,
@@ -1023,8 +1025,8 @@ private:
       return;
     }
     const double* center = this->PadRow(row, scratch);
-    DeriveAcrossLines([center](int offset) { return center + 3 * offset; }, kernels, 0.0,
-      this->RowLength(), out);
+    DeriveAcrossLines(
+      [center](int offset) { return center + 3 * offset; }, kernels, 0.0, this->RowLength(), out);
   }
 
   const T* Values;
@@ -1038,13 +1040,15 @@ void ComputeGaussianDerivatives(const T* values, const Grid& grid, const double 
   double radiusFactor, const MeasureWriter& writer, ProgressReporter& progress)
 {
   GaussianSlices<T> slices(values, grid, sigma, radiusFactor);
-  vtkSMPTools::For(0, grid.Size[2], 1, [&](vtkIdType first, vtkIdType last) {
-    for (vtkIdType k = first; k < last; ++k)
+  vtkSMPTools::For(0, grid.Size[2], 1,
+    [&](vtkIdType first, vtkIdType last)
     {
-      slices.Compute(static_cast<int>(k), writer);
-    }
-    progress.Advance((last - first) * grid.Size[1]);
-  });
+      for (vtkIdType k = first; k < last; ++k)
+      {
+        slices.Compute(static_cast<int>(k), writer);
+      }
+      progress.Advance((last - first) * grid.Size[1]);
+    });
 }
 
 struct DerivativeSettings
@@ -1143,8 +1147,9 @@ void vtkDeformationMeasures::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "KernelRadiusFactor: " << this->KernelRadiusFactor << "\n";
   os << indent << "ReverseSemantics: " << (this->ReverseSemantics ? "On" : "Off") << "\n";
   os << indent << "ComputeJacobian: " << (this->ComputeJacobian ? "On" : "Off") << "\n";
-  os << indent << "OutputPrecision: "
-     << (this->OutputPrecision == DOUBLE_PRECISION ? "Double" : "Single") << "\n";
+  os << indent
+     << "OutputPrecision: " << (this->OutputPrecision == DOUBLE_PRECISION ? "Double" : "Single")
+     << "\n";
 }
 
 //------------------------------------------------------------------------------
@@ -1213,14 +1218,14 @@ vtkDataArray* vtkDeformationMeasures::SelectDisplacement(
   }
   else if (array->GetNumberOfComponents() != 3)
   {
-    message << "the displacement array '" << (array->GetName() ? array->GetName() : "")
-            << "' has " << array->GetNumberOfComponents() << " components; it needs 3";
+    message << "the displacement array '" << (array->GetName() ? array->GetName() : "") << "' has "
+            << array->GetNumberOfComponents() << " components; it needs 3";
   }
   else if (array->GetNumberOfTuples() != input->GetNumberOfPoints())
   {
-    message << "the displacement array '" << (array->GetName() ? array->GetName() : "")
-            << "' has " << array->GetNumberOfTuples() << " tuples for "
-            << input->GetNumberOfPoints() << " points";
+    message << "the displacement array '" << (array->GetName() ? array->GetName() : "") << "' has "
+            << array->GetNumberOfTuples() << " tuples for " << input->GetNumberOfPoints()
+            << " points";
   }
   problem = message.str();
   return problem.empty() ? array : nullptr;
@@ -1266,7 +1271,8 @@ bool vtkDeformationMeasures::AcquireOutputArrays(vtkIdType points)
 //------------------------------------------------------------------------------
 bool vtkDeformationMeasures::ComputeMeasures(vtkImageData* input, vtkDataArray* displacement)
 {
-  const auto pointer = [this](int slot) {
+  const auto pointer = [this](int slot)
+  {
     vtkDataArray* array = this->OutputArrays[slot];
     return array ? array->GetVoidPointer(0) : nullptr;
   };

@@ -142,8 +142,8 @@ GrowthError CompareGrowth(const Field& field, const std::function<double(vtkIdTy
   return error;
 }
 
-void PrintRow(const char* method, const std::string& scale, double seconds, const GrowthError& error,
-  double floorSeconds)
+void PrintRow(const char* method, const std::string& scale, double seconds,
+  const GrowthError& error, double floorSeconds)
 {
   std::printf("%-28s %-10s %10.4f %9.2f %12.3e %12.3e %12.3e\n", method, scale.c_str(), seconds,
     seconds / floorSeconds, error.Max, error.Mean, error.InteriorMax);
@@ -175,10 +175,12 @@ int main(int argc, char* argv[])
   const size_t bytes = static_cast<size_t>(points) * (3 * sizeof(float) + 3 * sizeof(float) + 1);
   const double floorSeconds = MemcpySeconds(bytes, repetitions);
 
-  std::printf("grid %d x %d x %d (%lld voxels), float input, float output, %d threads (%s), best of %d\n",
+  std::printf(
+    "grid %d x %d x %d (%lld voxels), float input, float output, %d threads (%s), best of %d\n",
     Size[0], Size[1], Size[2], static_cast<long long>(points),
     vtkSMPTools::GetEstimatedNumberOfThreads(), vtkSMPTools::GetBackend(), repetitions);
-  std::printf("growth error against the analytic growth; interior = voxels >= %d from every face\n\n",
+  std::printf(
+    "growth error against the analytic growth; interior = voxels >= %d from every face\n\n",
     InteriorMargin);
   std::printf("%-28s %-10s %10s %9s %12s %12s %12s\n", "method", "scale", "seconds", "x memcpy",
     "max |err|", "mean |err|", "interior max");
@@ -187,11 +189,14 @@ int main(int argc, char* argv[])
 
   vtkNew<vtkDeformationMeasures> measures;
   measures->SetInputData(field.Image);
-  const auto runMeasures = [&](const char* method, const std::string& scale) {
-    const double seconds = BestSeconds(repetitions, [&] {
-      measures->Modified();
-      measures->Update();
-    });
+  const auto runMeasures = [&](const char* method, const std::string& scale)
+  {
+    const double seconds = BestSeconds(repetitions,
+      [&]
+      {
+        measures->Modified();
+        measures->Update();
+      });
     vtkDataArray* growth =
       measures->GetOutput()->GetPointData()->GetArray(vtkDeformationMeasures::GrowthArrayName());
     PrintRow(method, scale, seconds,
@@ -222,27 +227,27 @@ int main(int argc, char* argv[])
   gradientFilter->SetInputScalars(vtkDataObject::FIELD_ASSOCIATION_POINTS, "Displacement");
   gradientFilter->SetResultArrayName("Gradient");
   std::vector<double> gradientDeterminant(points);
-  const double gradientSeconds = BestSeconds(repetitions, [&] {
-    gradientFilter->Modified();
-    gradientFilter->Update();
-    vtkDataArray* gradient =
-      gradientFilter->GetOutput()->GetPointData()->GetArray("Gradient");
-    for (vtkIdType point = 0; point < points; ++point)
+  const double gradientSeconds = BestSeconds(repetitions,
+    [&]
     {
-      double g[9];
-      gradient->GetTuple(point, g);
-      g[0] += 1.0;
-      g[4] += 1.0;
-      g[8] += 1.0;
-      gradientDeterminant[point] = g[0] * (g[4] * g[8] - g[5] * g[7]) -
-        g[1] * (g[3] * g[8] - g[5] * g[6]) + g[2] * (g[3] * g[7] - g[4] * g[6]);
-    }
-  });
+      gradientFilter->Modified();
+      gradientFilter->Update();
+      vtkDataArray* gradient = gradientFilter->GetOutput()->GetPointData()->GetArray("Gradient");
+      for (vtkIdType point = 0; point < points; ++point)
+      {
+        double g[9];
+        gradient->GetTuple(point, g);
+        g[0] += 1.0;
+        g[4] += 1.0;
+        g[8] += 1.0;
+        gradientDeterminant[point] = g[0] * (g[4] * g[8] - g[5] * g[7]) -
+          g[1] * (g[3] * g[8] - g[5] * g[6]) + g[2] * (g[3] * g[7] - g[4] * g[6]);
+      }
+    });
   PrintRow("vtkGradientFilter + det", "h=1", gradientSeconds,
     CompareGrowth(field,
-      [&](vtkIdType point) {
-        return deformview::growthFromDeterminantMinusOne(gradientDeterminant[point] - 1.0);
-      }),
+      [&](vtkIdType point)
+      { return deformview::growthFromDeterminantMinusOne(gradientDeterminant[point] - 1.0); }),
     floorSeconds);
 
   std::printf("\nratios\n");
@@ -254,7 +259,8 @@ int main(int argc, char* argv[])
   for (int index = 1; index < 4; ++index)
   {
     const double taps = 2.0 * std::ceil(3.0 * sigmas[index]) + 1.0;
-    std::printf("  gaussian sigma=%g / sigma=1            : %7.2f  (taps ratio %.2f; cubic would be %.0f)\n",
+    std::printf(
+      "  gaussian sigma=%g / sigma=1            : %7.2f  (taps ratio %.2f; cubic would be %.0f)\n",
       sigmas[index], gaussianSeconds[index] / gaussianSeconds[0], taps / 7.0,
       std::pow(taps / 7.0, 3.0));
   }

@@ -91,8 +91,8 @@ inline vtkSmartPointer<vtkImageData> MakeField(
 }
 
 /// Runs the filter once (after @a configure) and returns its output.
-inline vtkSmartPointer<vtkImageData> Measure(vtkImageData* input,
-  const std::function<void(vtkDeformationMeasures*)>& configure = nullptr)
+inline vtkSmartPointer<vtkImageData> Measure(
+  vtkImageData* input, const std::function<void(vtkDeformationMeasures*)>& configure = nullptr)
 {
   vtkNew<vtkDeformationMeasures> measures;
   measures->SetInputData(input);
@@ -107,7 +107,8 @@ inline vtkSmartPointer<vtkImageData> Measure(vtkImageData* input,
   return output;
 }
 
-inline double Value(vtkImageData* image, const char* arrayName, int i, int j, int k, int component = 0)
+inline double Value(
+  vtkImageData* image, const char* arrayName, int i, int j, int k, int component = 0)
 {
   int ijk[3] = { i, j, k };
   vtkDataArray* array = image->GetPointData()->GetArray(arrayName);
@@ -122,8 +123,8 @@ inline Mat3d JacobianAt(vtkImageData* image, int i, int j, int k)
   {
     for (int column = 0; column < 3; ++column)
     {
-      jacobian[column][row] = Value(image, vtkDeformationMeasures::JacobianArrayName(), i, j, k,
-        3 * row + column);
+      jacobian[column][row] =
+        Value(image, vtkDeformationMeasures::JacobianArrayName(), i, j, k, 3 * row + column);
     }
   }
   return jacobian;
@@ -131,7 +132,8 @@ inline Mat3d JacobianAt(vtkImageData* image, int i, int j, int k)
 
 /// Calls @a visit(i, j, k) for every point at least @a margin voxels from
 /// the faces of a grid of @a size.
-inline void ForEachInterior(const int size[3], int margin, const std::function<void(int, int, int)>& visit)
+inline void ForEachInterior(
+  const int size[3], int margin, const std::function<void(int, int, int)>& visit)
 {
   for (int k = margin; k < size[2] - margin; ++k)
   {

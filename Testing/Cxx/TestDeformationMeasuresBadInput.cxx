@@ -90,18 +90,19 @@ void TestArrays()
   for (int components : { 1, 2, 4, 9 })
   {
     // Found by no rule: the error lists what there is.
-    CheckFailsOn(WithOnlyArray(components), "'Field' (" + std::to_string(components) + " components)");
+    CheckFailsOn(
+      WithOnlyArray(components), "'Field' (" + std::to_string(components) + " components)");
     // Named: the error says why it cannot be used.
     CheckFailsOn(WithOnlyArray(components),
       "has " + std::to_string(components) + " components; it needs 3",
       [](vtkDeformationMeasures* measures) {
-        measures->SetInputArrayToProcess(
-          0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "Field");
+        measures->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "Field");
       });
   }
-  CheckFailsOn(Good(), "no point array named 'Missing'", [](vtkDeformationMeasures* measures) {
-    measures->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "Missing");
-  });
+  CheckFailsOn(Good(), "no point array named 'Missing'",
+    [](vtkDeformationMeasures* measures) {
+      measures->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "Missing");
+    });
 
   vtkSmartPointer<vtkImageData> cellArray = MakeImage(Cube(6));
   vtkNew<vtkDoubleArray> cellVectors;
@@ -110,9 +111,12 @@ void TestArrays()
   cellVectors->SetNumberOfTuples(cellArray->GetNumberOfCells());
   cellVectors->Fill(0.0);
   cellArray->GetCellData()->AddArray(cellVectors);
-  CheckFailsOn(cellArray, "is not a point array", [](vtkDeformationMeasures* measures) {
-    measures->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_CELLS, "CellField");
-  });
+  CheckFailsOn(cellArray, "is not a point array",
+    [](vtkDeformationMeasures* measures)
+    {
+      measures->SetInputArrayToProcess(
+        0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_CELLS, "CellField");
+    });
 
   vtkSmartPointer<vtkImageData> shortArray = Good();
   shortArray->GetPointData()->GetVectors()->SetNumberOfTuples(10);
@@ -141,10 +145,12 @@ void TestParameters()
 {
   for (double sigma : { -1.0, std::numeric_limits<double>::quiet_NaN(), 1e9 })
   {
-    CheckFailsOn(Good(), "Sigma along z", [sigma](vtkDeformationMeasures* measures) {
-      measures->SetDerivativeMethodToGaussian();
-      measures->SetSigma(1.0, 1.0, sigma);
-    });
+    CheckFailsOn(Good(), "Sigma along z",
+      [sigma](vtkDeformationMeasures* measures)
+      {
+        measures->SetDerivativeMethodToGaussian();
+        measures->SetSigma(1.0, 1.0, sigma);
+      });
   }
 }
 

@@ -44,25 +44,29 @@ double MaxJacobianError(vtkImageData* output, vtkImageData* input, int margin,
   const std::function<Mat3d(const Vec3d&)>& truth)
 {
   double worst = 0.0;
-  ForEachInterior(input->GetDimensions(), margin, [&](int i, int j, int k) {
-    const Mat3d difference = JacobianAt(output, i, j, k) - truth(PhysicalPoint(input, i, j, k));
-    for (int column = 0; column < 3; ++column)
+  ForEachInterior(input->GetDimensions(), margin,
+    [&](int i, int j, int k)
     {
-      for (int row = 0; row < 3; ++row)
+      const Mat3d difference = JacobianAt(output, i, j, k) - truth(PhysicalPoint(input, i, j, k));
+      for (int column = 0; column < 3; ++column)
       {
-        worst = std::max(worst, std::abs(difference[column][row]));
+        for (int row = 0; row < 3; ++row)
+        {
+          worst = std::max(worst, std::abs(difference[column][row]));
+        }
       }
-    }
-  });
+    });
   return worst;
 }
 
 vtkSmartPointer<vtkImageData> CentralJacobian(vtkImageData* input, double h)
 {
-  return Measure(input, [h](vtkDeformationMeasures* measures) {
-    measures->SetScale(h);
-    measures->ComputeJacobianOn();
-  });
+  return Measure(input,
+    [h](vtkDeformationMeasures* measures)
+    {
+      measures->SetScale(h);
+      measures->ComputeJacobianOn();
+    });
 }
 
 void TestSecondOrderConvergence()
@@ -90,10 +94,13 @@ void TestExactStencils()
   const Field linear = [&](const Vec3d& x) { return gradient * x + Vec3d(1.0, -2.0, 0.5); };
   // dU/dx is exact for quadratics in the interior: also at fractional h, where
   // the interpolation errors of the two samples are equal and cancel.
-  const Field quadratic = [&](const Vec3d& x) {
-    return linear(x) + Vec3d(0.01 * x.x * x.x, 0.02 * x.x * x.y, -0.015 * x.z * x.z + 0.01 * x.y * x.z);
+  const Field quadratic = [&](const Vec3d& x)
+  {
+    return linear(x) +
+      Vec3d(0.01 * x.x * x.x, 0.02 * x.x * x.y, -0.015 * x.z * x.z + 0.01 * x.y * x.z);
   };
-  const auto quadraticJacobian = [&](const Vec3d& x) {
+  const auto quadraticJacobian = [&](const Vec3d& x)
+  {
     Mat3d jacobian = Mat3d(1.0) + gradient;
     jacobian[0][0] += 0.02 * x.x;
     jacobian[0][1] += 0.02 * x.y;
@@ -122,9 +129,8 @@ void TestBoundary()
 {
   vtkSmartPointer<vtkImageData> input =
     MakeField(Cube(10), [](const Vec3d& x) { return Vec3d(x.x * x.x, 0.0, 0.0); });
-  const auto dudx = [](vtkImageData* output, int i) {
-    return JacobianAt(output, i, 4, 4)[0][0] - 1.0;
-  };
+  const auto dudx = [](vtkImageData* output, int i)
+  { return JacobianAt(output, i, 4, 4)[0][0] - 1.0; };
 
   vtkSmartPointer<vtkImageData> unit = CentralJacobian(input, 1.0);
   DV_CHECK_NEAR(dudx(unit, 0), (1.0 - 0.0) / 1.0, 1e-14);

@@ -41,8 +41,7 @@ Mat3d SmoothedWavesJacobian(const Vec3d& x, const double sigma[3])
     {
       attenuation *= std::exp(-0.5 * w[axis] * w[axis] * sigma[axis] * sigma[axis]);
     }
-    const double slope =
-      Amplitude * attenuation * std::cos(glm::dot(w, x) + Phases[component]);
+    const double slope = Amplitude * attenuation * std::cos(glm::dot(w, x) + Phases[component]);
     for (int axis = 0; axis < 3; ++axis)
     {
       const double frequency = sigma[axis] == 0.0 ? std::sin(w[axis]) : w[axis];
@@ -55,28 +54,32 @@ Mat3d SmoothedWavesJacobian(const Vec3d& x, const double sigma[3])
 vtkSmartPointer<vtkImageData> GaussianJacobian(
   vtkImageData* input, const double sigma[3], double radiusFactor = 3.0)
 {
-  return Measure(input, [&](vtkDeformationMeasures* measures) {
-    measures->SetDerivativeMethodToGaussian();
-    measures->SetSigma(sigma[0], sigma[1], sigma[2]);
-    measures->SetKernelRadiusFactor(radiusFactor);
-    measures->ComputeJacobianOn();
-  });
+  return Measure(input,
+    [&](vtkDeformationMeasures* measures)
+    {
+      measures->SetDerivativeMethodToGaussian();
+      measures->SetSigma(sigma[0], sigma[1], sigma[2]);
+      measures->SetKernelRadiusFactor(radiusFactor);
+      measures->ComputeJacobianOn();
+    });
 }
 
 double MaxError(vtkImageData* output, vtkImageData* input, int margin,
   const std::function<Mat3d(const Vec3d&)>& truth)
 {
   double worst = 0.0;
-  ForEachInterior(input->GetDimensions(), margin, [&](int i, int j, int k) {
-    const Mat3d difference = JacobianAt(output, i, j, k) - truth(PhysicalPoint(input, i, j, k));
-    for (int column = 0; column < 3; ++column)
+  ForEachInterior(input->GetDimensions(), margin,
+    [&](int i, int j, int k)
     {
-      for (int row = 0; row < 3; ++row)
+      const Mat3d difference = JacobianAt(output, i, j, k) - truth(PhysicalPoint(input, i, j, k));
+      for (int column = 0; column < 3; ++column)
       {
-        worst = std::max(worst, std::abs(difference[column][row]));
+        for (int row = 0; row < 3; ++row)
+        {
+          worst = std::max(worst, std::abs(difference[column][row]));
+        }
       }
-    }
-  });
+    });
   return worst;
 }
 
@@ -91,16 +94,17 @@ void TestAgainstSmoothedWaves()
   for (const auto& sigma : sigmas)
   {
     const auto truth = [&](const Vec3d& x) { return SmoothedWavesJacobian(x, sigma); };
-    const int margin = static_cast<int>(std::ceil(6.0 * std::max({ sigma[0], sigma[1], sigma[2] })));
+    const int margin =
+      static_cast<int>(std::ceil(6.0 * std::max({ sigma[0], sigma[1], sigma[2] })));
     // Truncation at 6 sigma leaves only the sampling of the Gaussian
     // (aliasing ~ exp(-2 pi^2 sigma^2), negligible for sigma >= 1).
-    DV_CHECK_NEAR(MaxError(GaussianJacobian(input, sigma, 6.0), input, margin, truth), 0.0,
-      1e-6 * Slope);
+    DV_CHECK_NEAR(
+      MaxError(GaussianJacobian(input, sigma, 6.0), input, margin, truth), 0.0, 1e-6 * Slope);
     // The default truncation at 3 sigma drops 0.3% of the Gaussian's mass and
     // 2.9% of its derivative's first moment: renormalised away for linear
     // fields, not entirely for waves (about 0.8% of the slope here).
-    DV_CHECK_NEAR(MaxError(GaussianJacobian(input, sigma), input, margin, truth), 0.0,
-      1.5e-2 * Slope);
+    DV_CHECK_NEAR(
+      MaxError(GaussianJacobian(input, sigma), input, margin, truth), 0.0, 1.5e-2 * Slope);
   }
 }
 
@@ -117,7 +121,8 @@ void TestZeroSigmaIsCentralDifference()
   double worst = 0.0;
   for (vtkIdType value = 0; value < a->GetNumberOfValues(); ++value)
   {
-    worst = std::max(worst, std::abs(a->GetComponent(value / 9, value % 9) - b->GetComponent(value / 9, value % 9)));
+    worst = std::max(worst,
+      std::abs(a->GetComponent(value / 9, value % 9) - b->GetComponent(value / 9, value % 9)));
   }
   DV_CHECK_NEAR(worst, 0.0, 0.0);
 }

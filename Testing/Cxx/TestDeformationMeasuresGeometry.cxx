@@ -60,20 +60,22 @@ double MaxInteriorJacobianError(const double direction[9])
   vtkSmartPointer<vtkImageData> output =
     Measure(input, [](vtkDeformationMeasures* measures) { measures->ComputeJacobianOn(); });
   double worst = 0.0;
-  ForEachInterior(grid.Size, 1, [&](int i, int j, int k) {
-    const Mat3d expected = FieldJacobian(PhysicalPoint(input, i, j, k), center);
-    const Mat3d difference = JacobianAt(output, i, j, k) - expected;
-    for (int column = 0; column < 3; ++column)
+  ForEachInterior(grid.Size, 1,
+    [&](int i, int j, int k)
     {
-      for (int row = 0; row < 3; ++row)
+      const Mat3d expected = FieldJacobian(PhysicalPoint(input, i, j, k), center);
+      const Mat3d difference = JacobianAt(output, i, j, k) - expected;
+      for (int column = 0; column < 3; ++column)
       {
-        worst = std::max(worst, std::abs(difference[column][row]));
+        for (int row = 0; row < 3; ++row)
+        {
+          worst = std::max(worst, std::abs(difference[column][row]));
+        }
       }
-    }
-    worst = std::max(worst,
-      std::abs(Value(output, vtkDeformationMeasures::DeterminantArrayName(), i, j, k) -
-        glm::determinant(expected)));
-  });
+      worst = std::max(worst,
+        std::abs(Value(output, vtkDeformationMeasures::DeterminantArrayName(), i, j, k) -
+          glm::determinant(expected)));
+    });
   return worst;
 }
 
@@ -111,7 +113,8 @@ void TestDirectionMatters()
   {
     for (int row = 0; row < 3; ++row)
     {
-      difference = std::max(difference, std::abs(ignoringDirection[column][row] - jacobian[column][row]));
+      difference =
+        std::max(difference, std::abs(ignoringDirection[column][row] - jacobian[column][row]));
     }
   }
   DV_CHECK(difference > 1e-2);
@@ -127,9 +130,8 @@ void TestFarOrigin()
   {
     const GridSpec grid = OrientedGrid(identity, index == 0 ? 0.0 : 1e6);
     const Vec3d origin(grid.Origin[0], grid.Origin[1], grid.Origin[2]);
-    outputs[index] = Measure(MakeField(grid, [&](const Vec3d& x) {
-      return Field(x - origin, Vec3d(4.0, 5.0, 7.0));
-    }));
+    outputs[index] = Measure(
+      MakeField(grid, [&](const Vec3d& x) { return Field(x - origin, Vec3d(4.0, 5.0, 7.0)); }));
   }
   for (const char* name :
     { vtkDeformationMeasures::GrowthArrayName(), vtkDeformationMeasures::DeterminantArrayName() })

@@ -19,7 +19,8 @@ using namespace measures_testing;
 const char* const GrowthName = vtkDeformationMeasures::GrowthArrayName();
 const char* const DeterminantName = vtkDeformationMeasures::DeterminantArrayName();
 
-const auto Gaussian = [](vtkDeformationMeasures* measures) {
+const auto Gaussian = [](vtkDeformationMeasures* measures)
+{
   measures->SetDerivativeMethodToGaussian();
   measures->SetSigma(1.5, 1.0, 2.0);
 };
@@ -70,11 +71,13 @@ void TestInversePairs()
     double worst = 0.0;
     for (vtkIdType point = 0; point < g->GetNumberOfTuples(); ++point)
     {
-      worst = std::max(worst, std::abs(g->GetComponent(point, 0) + gInverse->GetComponent(point, 0)));
+      worst =
+        std::max(worst, std::abs(g->GetComponent(point, 0) + gInverse->GetComponent(point, 0)));
     }
     DV_CHECK_NEAR(worst, 0.0, 1e-14);
-    DV_CHECK_NEAR(Value(forward, DeterminantName, 3, 4, 5) * Value(backward, DeterminantName, 3, 4, 5),
-      1.0, 1e-14);
+    DV_CHECK_NEAR(
+      Value(forward, DeterminantName, 3, 4, 5) * Value(backward, DeterminantName, 3, 4, 5), 1.0,
+      1e-14);
     DV_CHECK(std::abs(Value(forward, GrowthName, 3, 4, 5)) > 0.1);
   }
 }
@@ -109,19 +112,21 @@ void TestRigidRotation()
 void TestSwirl()
 {
   const Vec3d center(15.5, 15.5, 15.5);
-  const auto swirl = [&](const Vec3d& x) {
+  const auto swirl = [&](const Vec3d& x)
+  {
     const Vec3d r = x - center;
     const double angle = 0.8 * std::exp(-(r.x * r.x + r.y * r.y) / (2.0 * 8.0 * 8.0));
     return Rotation(Vec3d(0.0, 0.0, 1.0), angle) * r - r;
   };
   vtkSmartPointer<vtkImageData> input = MakeField(Cube(32), swirl);
-  const auto interiorError = [&](double h) {
+  const auto interiorError = [&](double h)
+  {
     vtkSmartPointer<vtkImageData> output =
       Measure(input, [h](vtkDeformationMeasures* measures) { measures->SetScale(h); });
     double worst = 0.0;
-    ForEachInterior(input->GetDimensions(), 2, [&](int i, int j, int k) {
-      worst = std::max(worst, std::abs(Value(output, DeterminantName, i, j, k) - 1.0));
-    });
+    ForEachInterior(input->GetDimensions(), 2,
+      [&](int i, int j, int k)
+      { worst = std::max(worst, std::abs(Value(output, DeterminantName, i, j, k) - 1.0)); });
     return worst;
   };
   const double errorUnit = interiorError(1.0);
@@ -144,24 +149,25 @@ void TestLinearisedRotation()
 
 void TestReverseSemantics()
 {
-  vtkSmartPointer<vtkImageData> input = MakeField(Cube(12), [](const Vec3d& x) {
-    return Vec3d(0.3 * std::sin(0.4 * x.y), 0.02 * x.x * x.y, -0.25 * std::cos(0.3 * x.z));
-  });
+  vtkSmartPointer<vtkImageData> input = MakeField(Cube(12),
+    [](const Vec3d& x)
+    { return Vec3d(0.3 * std::sin(0.4 * x.y), 0.02 * x.x * x.y, -0.25 * std::cos(0.3 * x.z)); });
   for (const auto& method : { std::function<void(vtkDeformationMeasures*)>(Central),
          std::function<void(vtkDeformationMeasures*)>(Gaussian) })
   {
     vtkSmartPointer<vtkImageData> forward = Measure(input, method);
-    vtkSmartPointer<vtkImageData> reverse = Measure(input, [&](vtkDeformationMeasures* measures) {
-      method(measures);
-      measures->ReverseSemanticsOn();
-    });
+    vtkSmartPointer<vtkImageData> reverse = Measure(input,
+      [&](vtkDeformationMeasures* measures)
+      {
+        method(measures);
+        measures->ReverseSemanticsOn();
+      });
     double growthMismatch = 0.0;
     double determinantMismatch = 0.0;
     for (vtkIdType point = 0; point < input->GetNumberOfPoints(); ++point)
     {
-      const auto at = [point](vtkImageData* image, const char* name) {
-        return image->GetPointData()->GetArray(name)->GetComponent(point, 0);
-      };
+      const auto at = [point](vtkImageData* image, const char* name)
+      { return image->GetPointData()->GetArray(name)->GetComponent(point, 0); };
       growthMismatch =
         std::max(growthMismatch, std::abs(at(forward, GrowthName) + at(reverse, GrowthName)));
       determinantMismatch = std::max(

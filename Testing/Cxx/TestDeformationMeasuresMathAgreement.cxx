@@ -20,8 +20,8 @@ using namespace measures_testing;
 // Values stay in 0..100, so that every VTK value type holds them exactly.
 Vec3d IntegerField(const Vec3d& x)
 {
-  return Vec3d(3 * x.x - x.x * x.x + x.y + 40, x.x * x.z + x.y + 30,
-    2 * x.y + x.z + x.x * x.y + 50);
+  return Vec3d(
+    3 * x.x - x.x * x.x + x.y + 40, x.x * x.z + x.y + 30, 2 * x.y + x.z + x.x * x.y + 50);
 }
 
 /// grad u at (x, y, z), column k = dU/dx_k: det(I + grad u) is negative,
@@ -42,38 +42,42 @@ GridSpec SmallGrid()
 
 void TestAgainstMath(int precision)
 {
-  vtkSmartPointer<vtkImageData> output =
-    Measure(MakeField(SmallGrid(), IntegerField), [&](vtkDeformationMeasures* measures) {
+  vtkSmartPointer<vtkImageData> output = Measure(MakeField(SmallGrid(), IntegerField),
+    [&](vtkDeformationMeasures* measures)
+    {
       measures->SetOutputPrecision(precision);
       measures->ComputeJacobianOn();
     });
-  const auto asOutput = [precision](double value) {
-    return precision == vtkAlgorithm::DOUBLE_PRECISION ? value
-                                                      : static_cast<double>(static_cast<float>(value));
+  const auto asOutput = [precision](double value)
+  {
+    return precision == vtkAlgorithm::DOUBLE_PRECISION
+      ? value
+      : static_cast<double>(static_cast<float>(value));
   };
   int folded = 0;
   int mismatches = 0;
-  ForEachInterior(Size, 1, [&](int i, int j, int k) {
-    const Mat3d gradient = IntegerFieldGradient(i, j, k);
-    const double d = deformview::determinantMinusOne(gradient);
-    const Vec3d u = IntegerField(Vec3d(i, j, k));
-    const auto same = [&](const char* name, double expected, int component = 0) {
-      mismatches += Value(output, name, i, j, k, component) == asOutput(expected) ? 0 : 1;
-    };
-    same(vtkDeformationMeasures::GrowthArrayName(), deformview::growth(gradient));
-    same(vtkDeformationMeasures::DeterminantArrayName(), 1.0 + d);
-    same(vtkDeformationMeasures::MagnitudeArrayName(), glm::length(u));
-    same(vtkDeformationMeasures::FoldMaskArrayName(), deformview::isFolded(d) ? 1.0 : 0.0);
-    for (int row = 0; row < 3; ++row)
+  ForEachInterior(Size, 1,
+    [&](int i, int j, int k)
     {
-      for (int column = 0; column < 3; ++column)
+      const Mat3d gradient = IntegerFieldGradient(i, j, k);
+      const double d = deformview::determinantMinusOne(gradient);
+      const Vec3d u = IntegerField(Vec3d(i, j, k));
+      const auto same = [&](const char* name, double expected, int component = 0)
+      { mismatches += Value(output, name, i, j, k, component) == asOutput(expected) ? 0 : 1; };
+      same(vtkDeformationMeasures::GrowthArrayName(), deformview::growth(gradient));
+      same(vtkDeformationMeasures::DeterminantArrayName(), 1.0 + d);
+      same(vtkDeformationMeasures::MagnitudeArrayName(), glm::length(u));
+      same(vtkDeformationMeasures::FoldMaskArrayName(), deformview::isFolded(d) ? 1.0 : 0.0);
+      for (int row = 0; row < 3; ++row)
       {
-        same(vtkDeformationMeasures::JacobianArrayName(),
-          (row == column ? 1.0 : 0.0) + gradient[column][row], 3 * row + column);
+        for (int column = 0; column < 3; ++column)
+        {
+          same(vtkDeformationMeasures::JacobianArrayName(),
+            (row == column ? 1.0 : 0.0) + gradient[column][row], 3 * row + column);
+        }
       }
-    }
-    folded += deformview::isFolded(d) ? 1 : 0;
-  });
+      folded += deformview::isFolded(d) ? 1 : 0;
+    });
   DV_CHECK(mismatches == 0);
   DV_CHECK(folded > 0); // the field exercises folds and non-folds alike
   DV_CHECK(folded < (Size[0] - 2) * (Size[1] - 2) * (Size[2] - 2));
@@ -115,7 +119,8 @@ void TestValueTypes()
 
   for (bool gaussian : { false, true })
   {
-    const auto configure = [gaussian](vtkDeformationMeasures* measures) {
+    const auto configure = [gaussian](vtkDeformationMeasures* measures)
+    {
       if (gaussian)
       {
         measures->SetDerivativeMethodToGaussian();

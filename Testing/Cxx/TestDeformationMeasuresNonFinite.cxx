@@ -25,9 +25,8 @@ struct BadSample
 
 vtkSmartPointer<vtkImageData> FieldWith(const std::vector<BadSample>& bad)
 {
-  vtkSmartPointer<vtkImageData> input = MakeField(Cube(Size), [](const Vec3d& x) {
-    return Vec3d(0.05 * x.y, -0.03 * x.z + 0.01 * x.x * x.x, 0.02 * x.x);
-  });
+  vtkSmartPointer<vtkImageData> input = MakeField(Cube(Size),
+    [](const Vec3d& x) { return Vec3d(0.05 * x.y, -0.03 * x.z + 0.01 * x.x * x.x, 0.02 * x.x); });
   for (const BadSample& sample : bad)
   {
     int index[3] = { sample.Index[0], sample.Index[1], sample.Index[2] };
@@ -93,7 +92,8 @@ void CheckAffected(vtkImageData* output, const std::vector<BadSample>& bad,
         {
           expected = expected || reads(q, sample.Index);
         }
-        const double determinant = Value(output, vtkDeformationMeasures::DeterminantArrayName(), i, j, k);
+        const double determinant =
+          Value(output, vtkDeformationMeasures::DeterminantArrayName(), i, j, k);
         const double growth = Value(output, vtkDeformationMeasures::GrowthArrayName(), i, j, k);
         const double fold = Value(output, vtkDeformationMeasures::FoldMaskArrayName(), i, j, k);
         const bool asExpected = expected
@@ -119,18 +119,16 @@ void TestCentralDifferences()
   vtkSmartPointer<vtkImageData> input = FieldWith(bad);
   for (int precision : { vtkAlgorithm::SINGLE_PRECISION, vtkAlgorithm::DOUBLE_PRECISION })
   {
-    vtkSmartPointer<vtkImageData> output = Measure(input, [&](vtkDeformationMeasures* measures) {
-      measures->SetOutputPrecision(precision);
-    });
+    vtkSmartPointer<vtkImageData> output = Measure(
+      input, [&](vtkDeformationMeasures* measures) { measures->SetOutputPrecision(precision); });
     CheckAffected(output, bad, CentralStencilReads);
     DV_CHECK(std::isnan(Value(output, vtkDeformationMeasures::MagnitudeArrayName(), 5, 5, 5)));
     DV_CHECK(std::isinf(Value(output, vtkDeformationMeasures::MagnitudeArrayName(), 2, 8, 3)));
   }
   // Fractional h and float input: no crash, the bad samples still poison
   // their neighbours.
-  vtkSmartPointer<vtkImageData> output = Measure(input, [](vtkDeformationMeasures* measures) {
-    measures->SetScale(1.5);
-  });
+  vtkSmartPointer<vtkImageData> output =
+    Measure(input, [](vtkDeformationMeasures* measures) { measures->SetScale(1.5); });
   DV_CHECK(std::isnan(Value(output, vtkDeformationMeasures::GrowthArrayName(), 4, 5, 5)));
   DV_CHECK(std::isfinite(Value(output, vtkDeformationMeasures::GrowthArrayName(), 10, 10, 1)));
 }
@@ -141,8 +139,9 @@ void TestGaussian()
   const double inf = std::numeric_limits<double>::infinity();
   // Far enough apart that each centre is read only by the other voxels.
   const std::vector<BadSample> bad = { { { 5, 6, 5 }, 2, nan }, { { 9, 10, 1 }, 1, inf } };
-  vtkSmartPointer<vtkImageData> output =
-    Measure(FieldWith(bad), [](vtkDeformationMeasures* measures) {
+  vtkSmartPointer<vtkImageData> output = Measure(FieldWith(bad),
+    [](vtkDeformationMeasures* measures)
+    {
       measures->SetDerivativeMethodToGaussian();
       measures->SetSigma(0.6, 0.6, 0.6); // radius ceil(1.8) = 2
     });

@@ -64,10 +64,12 @@ void TestArraySelection()
   vtkSmartPointer<vtkImageData> output = Measure(image);
   DV_CHECK_NEAR(CentreGrowth(output), StretchGrowth, 1e-15);
   // A named array wins over the active vectors.
-  DV_CHECK_NEAR(CentreGrowth(Measure(image, [](vtkDeformationMeasures* measures) {
-    measures->SetInputArrayToProcess(
-      0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "Translation");
-  })),
+  DV_CHECK_NEAR(CentreGrowth(Measure(image,
+                  [](vtkDeformationMeasures* measures)
+                  {
+                    measures->SetInputArrayToProcess(
+                      0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "Translation");
+                  })),
     0.0, 0.0);
 
   // Input arrays pass through (shallow: the same arrays), measures are added,
@@ -75,13 +77,14 @@ void TestArraySelection()
   DV_CHECK(output->GetPointData()->GetArray("Translation") == translation.Get());
   DV_CHECK(output->GetPointData()->GetArray("Scalar") == scalar.Get());
   DV_CHECK(output->GetPointData()->GetVectors() == stretch.Get());
-  for (const char* name : { vtkDeformationMeasures::MagnitudeArrayName(),
-         vtkDeformationMeasures::DeterminantArrayName(), vtkDeformationMeasures::GrowthArrayName(),
-         vtkDeformationMeasures::FoldMaskArrayName() })
+  for (const char* name :
+    { vtkDeformationMeasures::MagnitudeArrayName(), vtkDeformationMeasures::DeterminantArrayName(),
+      vtkDeformationMeasures::GrowthArrayName(), vtkDeformationMeasures::FoldMaskArrayName() })
   {
     DV_CHECK(output->GetPointData()->GetArray(name) != nullptr);
   }
-  DV_CHECK(output->GetPointData()->GetArray(vtkDeformationMeasures::JacobianArrayName()) == nullptr);
+  DV_CHECK(
+    output->GetPointData()->GetArray(vtkDeformationMeasures::JacobianArrayName()) == nullptr);
   DV_CHECK(output->GetNumberOfPoints() == image->GetNumberOfPoints());
 }
 
@@ -99,7 +102,8 @@ public:
 void TestProgress()
 {
   vtkSmartPointer<vtkImageData> input = MakeField(Cube(20), Stretch);
-  for (int method : { vtkDeformationMeasures::CENTRAL_DIFFERENCES, vtkDeformationMeasures::GAUSSIAN })
+  for (int method :
+    { vtkDeformationMeasures::CENTRAL_DIFFERENCES, vtkDeformationMeasures::GAUSSIAN })
   {
     for (double h : { 1.0, 2.5 })
     {
@@ -126,9 +130,9 @@ void TestPrintSelf()
   measures->ReverseSemanticsOn();
   std::ostringstream text;
   measures->Print(text);
-  for (const char* expected : { "DerivativeMethod: Gaussian", "Scale: 1", "Sigma: 4 4 0.6",
-         "KernelRadiusFactor: 3", "ReverseSemantics: On", "ComputeJacobian: Off",
-         "OutputPrecision: Single" })
+  for (const char* expected :
+    { "DerivativeMethod: Gaussian", "Scale: 1", "Sigma: 4 4 0.6", "KernelRadiusFactor: 3",
+      "ReverseSemantics: On", "ComputeJacobian: Off", "OutputPrecision: Single" })
   {
     DV_CHECK(text.str().find(expected) != std::string::npos);
   }
@@ -179,9 +183,9 @@ void TestWholeExtentRequest()
 // nobody else holds them.
 void TestReexecution()
 {
-  vtkSmartPointer<vtkImageData> input = MakeField(Cube(10), [](const Vec3d& x) {
-    return Vec3d(0.3 * std::sin(0.5 * x.x), 0.2 * std::cos(0.4 * x.y), 0.01 * x.x * x.z);
-  });
+  vtkSmartPointer<vtkImageData> input = MakeField(Cube(10),
+    [](const Vec3d& x)
+    { return Vec3d(0.3 * std::sin(0.5 * x.x), 0.2 * std::cos(0.4 * x.y), 0.01 * x.x * x.z); });
   vtkNew<vtkDeformationMeasures> measures;
   measures->SetInputData(input);
   measures->Update();
@@ -202,12 +206,13 @@ void TestReexecution()
   {
     measures->SetScale(h);
     measures->Update();
-    vtkSmartPointer<vtkImageData> fresh = Measure(input, [h](vtkDeformationMeasures* other) {
-      other->SetScale(h);
-      other->SetOutputPrecision(vtkAlgorithm::SINGLE_PRECISION);
-    });
-    DV_CHECK_NEAR(
-      measures->GetOutput()->GetPointData()->GetArray("Growth")->GetComponent(123, 0),
+    vtkSmartPointer<vtkImageData> fresh = Measure(input,
+      [h](vtkDeformationMeasures* other)
+      {
+        other->SetScale(h);
+        other->SetOutputPrecision(vtkAlgorithm::SINGLE_PRECISION);
+      });
+    DV_CHECK_NEAR(measures->GetOutput()->GetPointData()->GetArray("Growth")->GetComponent(123, 0),
       fresh->GetPointData()->GetArray("Growth")->GetComponent(123, 0), 0.0);
   }
 }

@@ -25,9 +25,8 @@ struct DiagonalExpansion
     const long double minors = a[0] * a[1] + a[0] * a[2] + a[1] * a[2];
     const long double product = a[0] * a[1] * a[2];
     this->DeterminantMinusOne = a[0] + a[1] + a[2] + minors + product;
-    this->TermSum = std::fabs(a[0]) + std::fabs(a[1]) + std::fabs(a[2]) +
-      std::fabs(a[0] * a[1]) + std::fabs(a[0] * a[2]) + std::fabs(a[1] * a[2]) +
-      std::fabs(product);
+    this->TermSum = std::fabs(a[0]) + std::fabs(a[1]) + std::fabs(a[2]) + std::fabs(a[0] * a[1]) +
+      std::fabs(a[0] * a[2]) + std::fabs(a[1] * a[2]) + std::fabs(product);
   }
 
   long double Growth() const
@@ -51,7 +50,8 @@ void TestExpansionBound(int inputType, int outputPrecision, double target, const
   // (1 + s a)(1 + a)(1 + a / s)-like stretches: pick a so det J - 1 = target.
   double low = target > 0 ? 0.0 : -1.0 / *std::max_element(shape, shape + 3);
   double high = target > 0 ? std::cbrt(1.0 + target) : 0.0;
-  const auto determinantMinusOne = [&](double a) {
+  const auto determinantMinusOne = [&](double a)
+  {
     const long double stretch[3] = { shape[0] * a, shape[1] * a, shape[2] * a };
     return static_cast<double>(DiagonalExpansion(stretch).DeterminantMinusOne);
   };
@@ -64,11 +64,12 @@ void TestExpansionBound(int inputType, int outputPrecision, double target, const
 
   GridSpec grid = Cube(5, -2.0);
   vtkSmartPointer<vtkImageData> input = MakeField(
-    grid, [&](const Vec3d& x) { return Vec3d(shape[0] * a * x.x, shape[1] * a * x.y, shape[2] * a * x.z); },
+    grid,
+    [&](const Vec3d& x)
+    { return Vec3d(shape[0] * a * x.x, shape[1] * a * x.y, shape[2] * a * x.z); },
     inputType);
-  vtkSmartPointer<vtkImageData> output = Measure(input, [&](vtkDeformationMeasures* measures) {
-    measures->SetOutputPrecision(outputPrecision);
-  });
+  vtkSmartPointer<vtkImageData> output = Measure(input,
+    [&](vtkDeformationMeasures* measures) { measures->SetOutputPrecision(outputPrecision); });
 
   // The quantised slope is what the input holds at x = 1.
   vtkDataArray* u = input->GetPointData()->GetVectors();
@@ -79,22 +80,24 @@ void TestExpansionBound(int inputType, int outputPrecision, double target, const
   const DiagonalExpansion exact(quantised);
 
   const double eps = std::numeric_limits<double>::epsilon();
-  const double outputRounding =
-    outputPrecision == vtkAlgorithm::SINGLE_PRECISION ? std::numeric_limits<float>::epsilon() / 2 : 0.0;
+  const double outputRounding = outputPrecision == vtkAlgorithm::SINGLE_PRECISION
+    ? std::numeric_limits<float>::epsilon() / 2
+    : 0.0;
   const double growthBound = 6.0 * eps * static_cast<double>(exact.TermSum) +
     (2.0 * eps + outputRounding) * std::fabs(static_cast<double>(exact.Growth()));
   double worst = 0.0;
   vtkDataArray* growth = output->GetPointData()->GetArray(GrowthName);
   for (vtkIdType voxel = 0; voxel < growth->GetNumberOfTuples(); ++voxel)
   {
-    worst = std::max(worst,
-      static_cast<double>(std::fabs(growth->GetComponent(voxel, 0) - exact.Growth())));
+    worst = std::max(
+      worst, static_cast<double>(std::fabs(growth->GetComponent(voxel, 0) - exact.Growth())));
   }
   DV_CHECK_NEAR(worst, 0.0, growthBound);
   // Same-sign stretches: S(A) = |det J - 1|, so the bound is relative.
   if (target > 0)
   {
-    DV_CHECK(worst <= (8.0 * eps + outputRounding) * std::fabs(static_cast<double>(exact.Growth())));
+    DV_CHECK(
+      worst <= (8.0 * eps + outputRounding) * std::fabs(static_cast<double>(exact.Growth())));
   }
 }
 
@@ -138,11 +141,11 @@ void TestFolds()
     double Determinant;
   };
   const Fold folds[] = {
-    { Mat3d(-2.0, 0, 0, 0, 0, 0, 0, 0, 0), -1.0 },         // mirror: |J| = 1, g = 0
-    { Mat3d(-1.5, 0, 0, 0, 0, 0, 0, 0, 0), -0.5 },         // g = -0.5
-    { Mat3d(-5.0, 0, 0, 0, 0, 0, 0, 0, 0), -4.0 },         // g = 0.75
+    { Mat3d(-2.0, 0, 0, 0, 0, 0, 0, 0, 0), -1.0 },           // mirror: |J| = 1, g = 0
+    { Mat3d(-1.5, 0, 0, 0, 0, 0, 0, 0, 0), -0.5 },           // g = -0.5
+    { Mat3d(-5.0, 0, 0, 0, 0, 0, 0, 0, 0), -4.0 },           // g = 0.75
     { Mat3d(-1.0 - 1e-12, 0, 0, 0, 0, 0, 0, 0, 0), -1e-12 }, // barely folded
-    { Mat3d(-1, 1, 0, 1, -1, 0, 0, 0, 0), -1.0 },          // axes swapped
+    { Mat3d(-1, 1, 0, 1, -1, 0, 0, 0, 0), -1.0 },            // axes swapped
   };
   for (const Fold& fold : folds)
   {
@@ -191,15 +194,15 @@ void TestHugeDisplacements()
 {
   for (int inputType : { VTK_FLOAT, VTK_DOUBLE })
   {
-    vtkSmartPointer<vtkImageData> output = Measure(
-      MakeField(Cube(8), [](const Vec3d&) { return Vec3d(1e6, -1e6, 5e5); }, inputType));
+    vtkSmartPointer<vtkImageData> output = Measure(MakeField(
+      Cube(8), [](const Vec3d&) { return Vec3d(1e6, -1e6, 5e5); }, inputType));
     DV_CHECK_NEAR(Value(output, GrowthName, 3, 4, 5), 0.0, 0.0);
     DV_CHECK_NEAR(Value(output, vtkDeformationMeasures::MagnitudeArrayName(), 3, 4, 5),
       std::sqrt(2.25e12), 1e-3);
   }
   const double a = 0.05;
-  vtkSmartPointer<vtkImageData> output = Measure(
-    MakeField(Cube(8), [a](const Vec3d& x) { return Vec3d(1e6, -1e6, 5e5) + a * x; }));
+  vtkSmartPointer<vtkImageData> output =
+    Measure(MakeField(Cube(8), [a](const Vec3d& x) { return Vec3d(1e6, -1e6, 5e5) + a * x; }));
   const double d = std::pow(1.0 + a, 3.0) - 1.0;
   DV_CHECK_NEAR(Value(output, GrowthName, 3, 4, 5), d / (1.0 + d), 1e-8);
 }
@@ -207,27 +210,31 @@ void TestHugeDisplacements()
 // Float output is the double output rounded once.
 void TestOutputPrecision()
 {
-  vtkSmartPointer<vtkImageData> input = MakeField(Cube(10), [](const Vec3d& x) {
-    return Vec3d(0.4 * std::sin(0.3 * x.y), 0.3 * std::cos(0.2 * x.x), 0.01 * x.x * x.z);
-  });
+  vtkSmartPointer<vtkImageData> input = MakeField(Cube(10),
+    [](const Vec3d& x)
+    { return Vec3d(0.4 * std::sin(0.3 * x.y), 0.3 * std::cos(0.2 * x.x), 0.01 * x.x * x.z); });
   for (bool gaussian : { false, true })
   {
     vtkSmartPointer<vtkImageData> outputs[2];
     for (int precision : { vtkAlgorithm::SINGLE_PRECISION, vtkAlgorithm::DOUBLE_PRECISION })
     {
-      outputs[precision] = Measure(input, [&](vtkDeformationMeasures* measures) {
-        measures->SetOutputPrecision(precision);
-        measures->ComputeJacobianOn();
-        if (gaussian)
+      outputs[precision] = Measure(input,
+        [&](vtkDeformationMeasures* measures)
         {
-          measures->SetDerivativeMethodToGaussian();
-        }
-      });
+          measures->SetOutputPrecision(precision);
+          measures->ComputeJacobianOn();
+          if (gaussian)
+          {
+            measures->SetDerivativeMethodToGaussian();
+          }
+        });
     }
-    for (const char* name : { GrowthName, DeterminantName, vtkDeformationMeasures::MagnitudeArrayName(),
-           vtkDeformationMeasures::JacobianArrayName() })
+    for (const char* name :
+      { GrowthName, DeterminantName, vtkDeformationMeasures::MagnitudeArrayName(),
+        vtkDeformationMeasures::JacobianArrayName() })
     {
-      vtkDataArray* single = outputs[vtkAlgorithm::SINGLE_PRECISION]->GetPointData()->GetArray(name);
+      vtkDataArray* single =
+        outputs[vtkAlgorithm::SINGLE_PRECISION]->GetPointData()->GetArray(name);
       vtkDataArray* twice = outputs[vtkAlgorithm::DOUBLE_PRECISION]->GetPointData()->GetArray(name);
       DV_CHECK(single->GetDataType() == VTK_FLOAT);
       DV_CHECK(twice->GetDataType() == VTK_DOUBLE);

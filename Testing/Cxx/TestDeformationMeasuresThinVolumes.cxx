@@ -12,9 +12,9 @@ namespace
 {
 using namespace measures_testing;
 
-const double A = 0.2;  // du_x / dx
-const double B = -0.3; // du_y / dy
-const double C = 0.25; // du_z / dz
+const double A = 0.2;     // du_x / dx
+const double B = -0.3;    // du_y / dy
+const double C = 0.25;    // du_z / dz
 const double Shear = 0.1; // du_z / dx
 
 Vec3d Linear(const Vec3d& x)
@@ -32,7 +32,8 @@ vtkSmartPointer<vtkImageData> Thin(int thickness)
   return MakeField(grid, Linear);
 }
 
-const auto Gaussian = [](vtkDeformationMeasures* measures) {
+const auto Gaussian = [](vtkDeformationMeasures* measures)
+{
   measures->SetDerivativeMethodToGaussian();
   measures->SetSigma(1.0, 1.0, 1.0);
 };
@@ -59,19 +60,22 @@ void TestOneVoxelThick()
   for (const auto& configure : { std::function<void(vtkDeformationMeasures*)>(),
          std::function<void(vtkDeformationMeasures*)>(Gaussian) })
   {
-    vtkSmartPointer<vtkImageData> output = Measure(input, [&](vtkDeformationMeasures* measures) {
-      measures->ComputeJacobianOn();
-      if (configure)
+    vtkSmartPointer<vtkImageData> output = Measure(input,
+      [&](vtkDeformationMeasures* measures)
       {
-        configure(measures);
-      }
-    });
+        measures->ComputeJacobianOn();
+        if (configure)
+        {
+          configure(measures);
+        }
+      });
     // Interior in x and y: linear fields are exact there for both methods.
     const Mat3d jacobian = JacobianAt(output, 6, 5, 0);
     DV_CHECK_NEAR(jacobian[2][2], 1.0, 0.0);
     DV_CHECK_NEAR(jacobian[2][0], 0.0, 0.0);
     DV_CHECK_NEAR(jacobian[0][2], Shear, 1e-14);
-    DV_CHECK_NEAR(Value(output, vtkDeformationMeasures::DeterminantArrayName(), 6, 5, 0), expected, 1e-14);
+    DV_CHECK_NEAR(
+      Value(output, vtkDeformationMeasures::DeterminantArrayName(), 6, 5, 0), expected, 1e-14);
   }
 }
 
@@ -86,10 +90,12 @@ void TestTwoVoxelsThick()
     DV_CHECK_NEAR(Value(central, vtkDeformationMeasures::DeterminantArrayName(), 6, 5, k),
       (1.0 + A) * (1.0 + B) * (1.0 + C), 1e-14);
   }
-  vtkSmartPointer<vtkImageData> gaussian = Measure(input, [](vtkDeformationMeasures* measures) {
-    Gaussian(measures);
-    measures->ComputeJacobianOn();
-  });
+  vtkSmartPointer<vtkImageData> gaussian = Measure(input,
+    [](vtkDeformationMeasures* measures)
+    {
+      Gaussian(measures);
+      measures->ComputeJacobianOn();
+    });
   DV_CHECK_NEAR(JacobianAt(gaussian, 6, 5, 1)[2][2], 1.0 + FoldedDerivativeWeight() * C, 1e-14);
   DV_CHECK_NEAR(JacobianAt(gaussian, 6, 5, 0)[0][0], 1.0 + A, 1e-14);
 }
@@ -98,15 +104,16 @@ void TestSingleVoxel()
 {
   GridSpec grid;
   grid.Size[0] = grid.Size[1] = grid.Size[2] = 1;
-  vtkSmartPointer<vtkImageData> input = MakeField(grid, [](const Vec3d&) { return Vec3d(1, 2, 3); });
+  vtkSmartPointer<vtkImageData> input =
+    MakeField(grid, [](const Vec3d&) { return Vec3d(1, 2, 3); });
   for (const auto& configure : { std::function<void(vtkDeformationMeasures*)>(),
          std::function<void(vtkDeformationMeasures*)>(Gaussian) })
   {
     vtkSmartPointer<vtkImageData> output = Measure(input, configure);
     DV_CHECK_NEAR(Value(output, vtkDeformationMeasures::DeterminantArrayName(), 0, 0, 0), 1.0, 0.0);
     DV_CHECK_NEAR(Value(output, vtkDeformationMeasures::GrowthArrayName(), 0, 0, 0), 0.0, 0.0);
-    DV_CHECK_NEAR(Value(output, vtkDeformationMeasures::MagnitudeArrayName(), 0, 0, 0),
-      std::sqrt(14.0), 1e-15);
+    DV_CHECK_NEAR(
+      Value(output, vtkDeformationMeasures::MagnitudeArrayName(), 0, 0, 0), std::sqrt(14.0), 1e-15);
   }
 }
 
@@ -118,7 +125,8 @@ void TestLinesAndPlanes()
   line.Size[0] = line.Size[1] = 1;
   line.Size[2] = 9;
   vtkSmartPointer<vtkImageData> output = Measure(MakeField(line, Linear));
-  DV_CHECK_NEAR(Value(output, vtkDeformationMeasures::DeterminantArrayName(), 0, 0, 4), 1.0 + C, 1e-14);
+  DV_CHECK_NEAR(
+    Value(output, vtkDeformationMeasures::DeterminantArrayName(), 0, 0, 4), 1.0 + C, 1e-14);
 
   GridSpec plane;
   plane.Size[2] = 1;
