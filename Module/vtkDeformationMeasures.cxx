@@ -25,7 +25,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <limits>
-#include <memory>
+#include <new>
 #include <sstream>
 #include <thread>
 #include <type_traits>
@@ -446,6 +446,36 @@ void* AllocateLarge(size_t bytes)
   return std::malloc(std::max<size_t>(bytes, 1));
 }
 
+/// Scratch buffers of slice size get AllocateLarge's huge pages too.
+template <typename T>
+struct LargeAllocator
+{
+  using value_type = T;
+
+  LargeAllocator() = default;
+  template <typename U>
+  LargeAllocator(const LargeAllocator<U>&) noexcept
+  {
+  }
+
+  T* allocate(std::size_t count)
+  {
+    if (void* memory = AllocateLarge(count * sizeof(T)))
+    {
+      return static_cast<T*>(memory);
+    }
+    throw std::bad_alloc();
+  }
+
+  void deallocate(T* memory, std::size_t) noexcept { std::free(memory); }
+
+  friend bool operator==(const LargeAllocator&, const LargeAllocator&) { return true; }
+  friend bool operator!=(const LargeAllocator&, const LargeAllocator&) { return false; }
+};
+
+template <typename T>
+using LargeVector = std::vector<T, LargeAllocator<T>>;
+
 template <typename T>
 Vec3d ReadVector(const T* components)
 {
@@ -606,28 +636,19 @@ public:
   /// Component @a component of slice @a k, which must be loaded.
   const T* Plane(int k, int component) const
   {
-    return this->Data + (3 * (k % 3) + component) * this->PlaneSize;
+    return this->Data.data() + (3 * (k % 3) + component) * this->PlaneSize;
   }
 
-  /// False when the memory cannot be had. Each thread's ring reserves its
-  /// own buffer: vtkSMPThreadLocal only ever copies an unreserved exemplar.
-  bool Reserve(const Grid& grid)
+  void Load(const T* values, const Grid& grid, int k)
   {
-    if (!this->Buffer)
+    if (this->Data.empty())
     {
       this->PlaneSize = grid.SliceStride;
-      this->Buffer.reset(
-        AllocateLarge(9 * sizeof(T) * static_cast<size_t>(this->PlaneSize)), std::free);
-      this->Data = static_cast<T*>(this->Buffer.get());
+      this->Data.resize(9 * static_cast<size_t>(this->PlaneSize));
     }
-    return this->Data != nullptr;
-  }
-
-  void Load(const T* values, int k)
-  {
     if (this->Loaded[k % 3] != k)
     {
-      T* x = this->Data + 3 * (k % 3) * this->PlaneSize;
+      T* x = this->Data.data() + 3 * (k % 3) * this->PlaneSize;
       Deinterleave(values + 3 * k * this->PlaneSize, this->PlaneSize, x, x + this->PlaneSize,
         x + 2 * this->PlaneSize);
       this->Loaded[k % 3] = k;
@@ -635,8 +656,7 @@ public:
   }
 
 private:
-  std::shared_ptr<void> Buffer; // from AllocateLarge
-  T* Data = nullptr;
+  LargeVector<T> Data;
   vtkIdType PlaneSize = 0;
   int Loaded[3] = { -1, -1, -1 };
 };
@@ -695,22 +715,16 @@ DEFORMVIEW_VECTORISED void ComputeUnitScaleInterior(
 /// up with memory bandwidth: slices in parallel, the interior of each slice
 /// from the ring, its faces voxel by voxel.
 template <typename T>
-bool ComputeUnitScale(
+void ComputeUnitScale(
   const T* values, const Grid& grid, const MeasureWriter& writer, ProgressReporter& progress)
 {
   const CentralDifferenceVoxels<T, false> voxels(values, grid, 1.0);
   const bool hasInterior = grid.Size[0] > 2 && grid.Size[1] > 2 && grid.Size[2] > 2;
   vtkSMPThreadLocal<SliceRing<T>> rings;
-  std::atomic<bool> allocated{ true };
   vtkSMPTools::For(0, grid.Size[2],
     [&](vtkIdType first, vtkIdType last)
     {
       SliceRing<T>& ring = rings.Local();
-      if (hasInterior && !ring.Reserve(grid))
-      {
-        allocated = false;
-        return;
-      }
       RowGradients row;
       row.Resize(grid.Size[0]);
       const RowView<double> out(row);
@@ -719,7 +733,7 @@ bool ComputeUnitScale(
         const bool interiorSlice = hasInterior && k > 0 && k + 1 < grid.Size[2];
         for (int neighbour = -1; interiorSlice && neighbour <= 1; ++neighbour)
         {
-          ring.Load(values, k + neighbour);
+          ring.Load(values, grid, k + neighbour);
         }
         for (int j = 0; j < grid.Size[1]; ++j)
         {
@@ -741,7 +755,6 @@ bool ComputeUnitScale(
       }
       progress.Advance((last - first) * grid.Size[1]);
     });
-  return allocated;
 }
 
 /// The Gaussian and its derivative along one axis as half kernels: tap m
@@ -817,7 +830,7 @@ AxisKernels MakeAxisKernels(double sigma, double radiusFactor, int size)
 /// out = sum over m of Smooth[m] (line(+m) + line(-m)); @a line(offset)
 /// returns the line (a span of @a length values) at that tap offset.
 template <typename TapLine>
-void SmoothLine(const TapLine& line, const AxisKernels& kernels, vtkIdType length, double* out)
+DEFORMVIEW_VECTORISED void SmoothLine(const TapLine& line, const AxisKernels& kernels, vtkIdType length, double* out)
 {
   const auto* center = line(0);
   for (vtkIdType e = 0; e < length; ++e)
@@ -839,7 +852,7 @@ void SmoothLine(const TapLine& line, const AxisKernels& kernels, vtkIdType lengt
 /// The derivative across lines; @a distance is what central differences at
 /// h = 1 span at this line (sigma 0).
 template <typename TapLine>
-void DeriveAcrossLines(
+DEFORMVIEW_VECTORISED void DeriveAcrossLines(
   const TapLine& line, const AxisKernels& kernels, double distance, vtkIdType length, double* out)
 {
   if (kernels.UsesCentralDifference)
@@ -886,8 +899,8 @@ struct GaussianScratch
     this->Row.Resize(grid.Size[0]);
   }
 
-  std::vector<double> SmoothZ, DeriveZ;                         // G_z u, G'_z u
-  std::vector<double> SmoothZY, SmoothZDeriveY, DeriveZSmoothY; // then along y
+  LargeVector<double> SmoothZ, DeriveZ;                         // G_z u, G'_z u
+  LargeVector<double> SmoothZY, SmoothZDeriveY, DeriveZSmoothY; // then along y
   std::vector<double> PaddedRow;                                // along x
   std::vector<double> DerivativeX, DerivativeY, DerivativeZ;    // dU/d index
   RowGradients Row;
@@ -951,7 +964,7 @@ private:
     const vtkIdType length = this->RowLength();
     for (int j = 0; j < rows; ++j)
     {
-      const auto lineOf = [&](const std::vector<double>& slice)
+      const auto lineOf = [&](const LargeVector<double>& slice)
       {
         return [&slice, j, rows, length](int offset)
         { return slice.data() + Clamp(j + offset, rows) * length; };
@@ -1080,7 +1093,7 @@ struct MeasuresWorker
     }
     else if (h == 1.0)
     {
-      this->Succeeded = ComputeUnitScale(values, this->GridRef, this->Writer, this->Progress);
+      ComputeUnitScale(values, this->GridRef, this->Writer, this->Progress);
     }
     else if (h == std::floor(h))
     {
@@ -1096,7 +1109,6 @@ struct MeasuresWorker
   const DerivativeSettings& Settings;
   const MeasureWriter& Writer;
   ProgressReporter& Progress;
-  bool& Succeeded; // false when scratch memory could not be had
 };
 
 void RunOnRawValues(vtkDataArray* displacement, const MeasuresWorker& worker)
@@ -1296,9 +1308,17 @@ bool vtkDeformationMeasures::ComputeMeasures(vtkImageData* input, vtkDataArray* 
     { this->Sigma[0], this->Sigma[1], this->Sigma[2] }, this->KernelRadiusFactor };
   ProgressReporter progress(this, static_cast<vtkIdType>(grid.Size[1]) * grid.Size[2]);
   this->UpdateProgress(0.0);
-  bool succeeded = true;
-  RunOnRawValues(displacement, MeasuresWorker{ grid, settings, writer, progress, succeeded });
-  return succeeded;
+  try
+  {
+    RunOnRawValues(displacement, MeasuresWorker{ grid, settings, writer, progress });
+  }
+  catch (const std::bad_alloc&)
+  {
+    // Scratch buffers. The TBB and sequential backends of vtkSMPTools hand
+    // a worker's exception to this thread; STDThread's pool cannot.
+    return false;
+  }
+  return true;
 }
 
 //------------------------------------------------------------------------------
