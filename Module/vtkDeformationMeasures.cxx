@@ -830,7 +830,8 @@ AxisKernels MakeAxisKernels(double sigma, double radiusFactor, int size)
 /// out = sum over m of Smooth[m] (line(+m) + line(-m)); @a line(offset)
 /// returns the line (a span of @a length values) at that tap offset.
 template <typename TapLine>
-DEFORMVIEW_VECTORISED void SmoothLine(const TapLine& line, const AxisKernels& kernels, vtkIdType length, double* out)
+DEFORMVIEW_VECTORISED void SmoothLine(
+  const TapLine& line, const AxisKernels& kernels, vtkIdType length, double* out)
 {
   const auto* center = line(0);
   for (vtkIdType e = 0; e < length; ++e)
@@ -1138,6 +1139,89 @@ vtkSmartPointer<vtkDataArray> NewOutputArray(
   return array;
 }
 
+/// This execution's output arrays.
+struct MeasureOutputs
+{
+  /// False when memory ran out.
+  bool Allocate(int precision, bool jacobian, vtkIdType points)
+  {
+    const int real = precision == vtkAlgorithm::DOUBLE_PRECISION ? VTK_DOUBLE : VTK_FLOAT;
+    this->Magnitude = NewOutputArray(real, vtkDeformationMeasures::MagnitudeArrayName(), 1, points);
+    this->Determinant =
+      NewOutputArray(real, vtkDeformationMeasures::DeterminantArrayName(), 1, points);
+    this->Growth = NewOutputArray(real, vtkDeformationMeasures::GrowthArrayName(), 1, points);
+    this->FoldMask =
+      NewOutputArray(VTK_UNSIGNED_CHAR, vtkDeformationMeasures::FoldMaskArrayName(), 1, points);
+    if (jacobian)
+    {
+      this->Jacobian = NewOutputArray(real, vtkDeformationMeasures::JacobianArrayName(), 9, points);
+    }
+    return this->Magnitude && this->Determinant && this->Growth && this->FoldMask &&
+      (this->Jacobian || !jacobian);
+  }
+
+  template <typename Real>
+  MeasureArrays<Real> Pointers() const
+  {
+    const auto pointer = [](vtkDataArray* array)
+    { return array ? static_cast<Real*>(array->GetVoidPointer(0)) : nullptr; };
+    return { pointer(this->Magnitude), pointer(this->Determinant), pointer(this->Growth),
+      pointer(this->Jacobian) };
+  }
+
+  void AddTo(vtkPointData* pointData) const
+  {
+    for (vtkDataArray* array :
+      { this->Magnitude, this->Determinant, this->Growth, this->FoldMask, this->Jacobian })
+    {
+      if (array)
+      {
+        pointData->AddArray(array);
+      }
+    }
+  }
+
+  vtkSmartPointer<vtkDataArray> Magnitude;
+  vtkSmartPointer<vtkDataArray> Determinant;
+  vtkSmartPointer<vtkDataArray> Growth;
+  vtkSmartPointer<vtkDataArray> FoldMask;
+  vtkSmartPointer<vtkDataArray> Jacobian; // null unless requested
+};
+
+/// Writes the measures into @a outputs; false when scratch memory ran out.
+bool ComputeMeasures(vtkDeformationMeasures* filter, vtkImageData* input,
+  vtkDataArray* displacement, const MeasureOutputs& outputs)
+{
+  MeasureWriter writer(glm::inverse(IndexToPhysical(input)), filter->GetReverseSemantics(),
+    static_cast<unsigned char*>(outputs.FoldMask->GetVoidPointer(0)));
+  if (filter->GetOutputPrecision() == vtkAlgorithm::DOUBLE_PRECISION)
+  {
+    writer.SetArrays(outputs.Pointers<double>());
+  }
+  else
+  {
+    writer.SetArrays(outputs.Pointers<float>());
+  }
+
+  const Grid grid = MakeGrid(input);
+  const double* sigma = filter->GetSigma();
+  const DerivativeSettings settings{ filter->GetDerivativeMethod(), filter->GetScale(),
+    { sigma[0], sigma[1], sigma[2] }, filter->GetKernelRadiusFactor() };
+  ProgressReporter progress(filter, static_cast<vtkIdType>(grid.Size[1]) * grid.Size[2]);
+  filter->UpdateProgress(0.0);
+  try
+  {
+    RunOnRawValues(displacement, MeasuresWorker{ grid, settings, writer, progress });
+  }
+  catch (const std::bad_alloc&)
+  {
+    // Scratch buffers. The TBB and sequential backends of vtkSMPTools hand
+    // a worker's exception to this thread; STDThread's pool cannot.
+    return false;
+  }
+  return true;
+}
+
 }
 
 //------------------------------------------------------------------------------
@@ -1244,84 +1328,6 @@ vtkDataArray* vtkDeformationMeasures::SelectDisplacement(
 }
 
 //------------------------------------------------------------------------------
-vtkDataArray* vtkDeformationMeasures::AcquireOutputArray(
-  int slot, int dataType, int components, vtkIdType tuples)
-{
-  static const char* const names[NumberOfOutputSlots] = { MagnitudeArrayName(),
-    DeterminantArrayName(), GrowthArrayName(), FoldMaskArrayName(), JacobianArrayName() };
-  vtkSmartPointer<vtkDataArray>& array = this->OutputArrays[slot];
-  const bool reusable = array && array->GetReferenceCount() == 1 &&
-    array->GetDataType() == dataType && array->GetNumberOfComponents() == components &&
-    array->GetNumberOfTuples() == tuples;
-  if (!reusable)
-  {
-    array = nullptr; // before allocating its successor: the memory may be needed
-    array = NewOutputArray(dataType, names[slot], components, tuples);
-  }
-  return array;
-}
-
-//------------------------------------------------------------------------------
-bool vtkDeformationMeasures::AcquireOutputArrays(vtkIdType points)
-{
-  const int realType = this->OutputPrecision == DOUBLE_PRECISION ? VTK_DOUBLE : VTK_FLOAT;
-  bool acquired = this->AcquireOutputArray(MagnitudeSlot, realType, 1, points) &&
-    this->AcquireOutputArray(DeterminantSlot, realType, 1, points) &&
-    this->AcquireOutputArray(GrowthSlot, realType, 1, points) &&
-    this->AcquireOutputArray(FoldMaskSlot, VTK_UNSIGNED_CHAR, 1, points);
-  if (this->ComputeJacobian)
-  {
-    acquired = acquired && this->AcquireOutputArray(JacobianSlot, realType, 9, points);
-  }
-  else
-  {
-    this->OutputArrays[JacobianSlot] = nullptr;
-  }
-  return acquired;
-}
-
-//------------------------------------------------------------------------------
-bool vtkDeformationMeasures::ComputeMeasures(vtkImageData* input, vtkDataArray* displacement)
-{
-  const auto pointer = [this](int slot)
-  {
-    vtkDataArray* array = this->OutputArrays[slot];
-    return array ? array->GetVoidPointer(0) : nullptr;
-  };
-  MeasureWriter writer(glm::inverse(IndexToPhysical(input)), this->ReverseSemantics,
-    static_cast<unsigned char*>(pointer(FoldMaskSlot)));
-  if (this->OutputPrecision == DOUBLE_PRECISION)
-  {
-    writer.SetArrays(MeasureArrays<double>{ static_cast<double*>(pointer(MagnitudeSlot)),
-      static_cast<double*>(pointer(DeterminantSlot)), static_cast<double*>(pointer(GrowthSlot)),
-      static_cast<double*>(pointer(JacobianSlot)) });
-  }
-  else
-  {
-    writer.SetArrays(MeasureArrays<float>{ static_cast<float*>(pointer(MagnitudeSlot)),
-      static_cast<float*>(pointer(DeterminantSlot)), static_cast<float*>(pointer(GrowthSlot)),
-      static_cast<float*>(pointer(JacobianSlot)) });
-  }
-
-  const Grid grid = MakeGrid(input);
-  const DerivativeSettings settings{ this->DerivativeMethod, this->Scale,
-    { this->Sigma[0], this->Sigma[1], this->Sigma[2] }, this->KernelRadiusFactor };
-  ProgressReporter progress(this, static_cast<vtkIdType>(grid.Size[1]) * grid.Size[2]);
-  this->UpdateProgress(0.0);
-  try
-  {
-    RunOnRawValues(displacement, MeasuresWorker{ grid, settings, writer, progress });
-  }
-  catch (const std::bad_alloc&)
-  {
-    // Scratch buffers. The TBB and sequential backends of vtkSMPTools hand
-    // a worker's exception to this thread; STDThread's pool cannot.
-    return false;
-  }
-  return true;
-}
-
-//------------------------------------------------------------------------------
 int vtkDeformationMeasures::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
@@ -1346,20 +1352,15 @@ int vtkDeformationMeasures::RequestData(
   }
 
   const vtkIdType points = input->GetNumberOfPoints();
-  if (!this->AcquireOutputArrays(points) || !this->ComputeMeasures(input, displacement))
+  MeasureOutputs outputs;
+  if (!outputs.Allocate(this->OutputPrecision, this->ComputeJacobian, points) ||
+    !ComputeMeasures(this, input, displacement, outputs))
   {
     vtkErrorMacro(<< "cannot allocate the memory for the measures of " << points << " points");
     return 0;
   }
 
   output->ShallowCopy(input);
-  for (vtkDataArray* array : this->OutputArrays)
-  {
-    if (array)
-    {
-      array->Modified();
-      output->GetPointData()->AddArray(array);
-    }
-  }
+  outputs.AddTo(output->GetPointData());
   return 1;
 }

@@ -59,8 +59,6 @@
 #include "DeformViewModule.h" // For export macro
 #include "vtkImageAlgorithm.h"
 
-#include "vtkSmartPointer.h" // For OutputArrays
-
 #include <string> // For SelectDisplacement
 
 class vtkDataArray;
@@ -154,27 +152,6 @@ private:
     vtkInformationVector** inputVector, vtkImageData* input, std::string& problem);
   /// Why the parameters cannot be used, or an empty string.
   std::string DescribeParameterProblem() const;
-
-  enum OutputSlots
-  {
-    MagnitudeSlot,
-    DeterminantSlot,
-    GrowthSlot,
-    FoldMaskSlot,
-    JacobianSlot,
-    NumberOfOutputSlots
-  };
-  /// Fills OutputArrays for this execution; false when memory ran out.
-  bool AcquireOutputArrays(vtkIdType points);
-  /// The previous execution's array in @a slot when nothing but this filter
-  /// holds it any more and its type and size fit, else a new one (null when
-  /// memory ran out): a re-execution, such as while a user drags the scale,
-  /// then writes into memory that is already mapped.
-  vtkDataArray* AcquireOutputArray(int slot, int dataType, int components, vtkIdType tuples);
-  /// Writes the measures into OutputArrays; false when memory ran out.
-  bool ComputeMeasures(vtkImageData* input, vtkDataArray* displacement);
-
-  vtkSmartPointer<vtkDataArray> OutputArrays[NumberOfOutputSlots];
 
   vtkDeformationMeasures(const vtkDeformationMeasures&) = delete;
   void operator=(const vtkDeformationMeasures&) = delete;

@@ -6,7 +6,9 @@
 // Jacobian, and with it the growth, is known exactly at every voxel.
 //
 // Usage: BenchmarkMeasures [repetitions]   (best of N, default 5)
-// Prints a table; asserts nothing.
+// Prints a table; asserts nothing. Errors are over all voxels (faces
+// included, where the stencils turn one-sided or replicate the edge) and
+// over the interior.
 #include "DeformationMath.h"
 #include "vtkDeformationMeasures.h"
 

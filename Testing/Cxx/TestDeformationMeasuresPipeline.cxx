@@ -1,6 +1,6 @@
 // The filter as a pipeline citizen: which array it reads, what it passes
 // through, progress events, PrintSelf, the whole extent it asks for, and
-// re-execution (arrays a caller still holds are never overwritten).
+// re-execution.
 #include "DeformViewTesting.h"
 #include "MeasuresTesting.h"
 
@@ -179,8 +179,8 @@ void TestWholeExtentRequest()
     Value(wholeOutput, growth, voxel[0], voxel[1], voxel[2]), 0.0);
 }
 
-// Re-execution may write into the previous output's arrays, but only when
-// nobody else holds them.
+// Re-execution never writes into arrays a caller still holds, and each
+// execution's values are those of a fresh filter.
 void TestReexecution()
 {
   vtkSmartPointer<vtkImageData> input = MakeField(Cube(10),
