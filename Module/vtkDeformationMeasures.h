@@ -4,10 +4,12 @@
  * displacement field: the CPU reference of DeformView's GPU measures.
  *
  * Input: a vtkImageData with a 3-component point array u(x) of any numeric
- * type (the active vectors, or the array chosen with SetInputArrayToProcess),
- * in physical units, x + u(x) being the point in the moving image (elastix /
- * ITK). Spacing, origin and direction matrix are honoured: the Jacobian
- * J = I + grad u is taken in physical coordinates.
+ * type, in physical units, x + u(x) being the point in the moving image
+ * (elastix / ITK). The array is the one named with SetInputArrayToProcess(0,
+ * ...) if any (an explicit choice wins), else the active point vectors, else
+ * the first 3-component point array. Spacing, origin and direction matrix
+ * are honoured: the Jacobian J = I + grad u is taken in physical
+ * coordinates.
  *
  * Output: the input's geometry and point data, plus point arrays
  *   Magnitude    |u|
@@ -35,7 +37,8 @@
  *   (the Gaussian to sum 1, its derivative to first moment -1). Boundary:
  *   the edge voxel is replicated. The paper's "kernel radius" r corresponds
  *   to sigma = r / KernelRadiusFactor. Cost per voxel grows linearly with
- *   the radius (eight 1-D passes per component).
+ *   the radius (eight 1-D passes per component); taps beyond the grid read
+ *   the edge voxel and are summed onto it, so no kernel outgrows the grid.
  *
  * Non-finite input (NaN / Inf components) yields NaN determinant and growth
  * at every voxel whose derivative stencil touches it, and FoldMask = 1
@@ -46,9 +49,9 @@
  *
  * Bad input (no vtkImageData, no 3-component point array, a selected array
  * with another component count or tuple count, an empty extent, spacing not
- * positive and finite, a singular direction matrix, a negative or non-finite
- * Sigma, or ceil(KernelRadiusFactor * sigma) above 2^20) is reported with
- * vtkErrorMacro and fails the request.
+ * positive and finite, a singular direction matrix, with GAUSSIAN a negative
+ * or non-finite Sigma or KernelRadiusFactor * Sigma above 2^20 voxels, or
+ * memory exhausted) is reported with vtkErrorMacro and fails the request.
  *
  * Threaded with vtkSMPTools; fires progress events from the thread that
  * called Update.
