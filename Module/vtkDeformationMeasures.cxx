@@ -1293,6 +1293,12 @@ vtkDataArray* vtkDeformationMeasures::SelectDisplacement(
   }
 
   std::ostringstream message;
+  const auto describe = [&message](vtkDataArray* displacement) -> std::ostringstream&
+  {
+    const char* name = displacement->GetName();
+    message << "the displacement array '" << (name ? name : "") << "'";
+    return message;
+  };
   if (!array)
   {
     message << "no displacement: ";
@@ -1309,19 +1315,16 @@ vtkDataArray* vtkDeformationMeasures::SelectDisplacement(
   }
   else if (association != vtkDataObject::FIELD_ASSOCIATION_POINTS)
   {
-    message << "the displacement array '" << (array->GetName() ? array->GetName() : "")
-            << "' is not a point array";
+    describe(array) << " is not a point array";
   }
   else if (array->GetNumberOfComponents() != 3)
   {
-    message << "the displacement array '" << (array->GetName() ? array->GetName() : "") << "' has "
-            << array->GetNumberOfComponents() << " components; it needs 3";
+    describe(array) << " has " << array->GetNumberOfComponents() << " components; it needs 3";
   }
   else if (array->GetNumberOfTuples() != input->GetNumberOfPoints())
   {
-    message << "the displacement array '" << (array->GetName() ? array->GetName() : "") << "' has "
-            << array->GetNumberOfTuples() << " tuples for " << input->GetNumberOfPoints()
-            << " points";
+    describe(array) << " has " << array->GetNumberOfTuples() << " tuples for "
+                    << input->GetNumberOfPoints() << " points";
   }
   problem = message.str();
   return problem.empty() ? array : nullptr;
