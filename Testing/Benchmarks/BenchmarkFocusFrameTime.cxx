@@ -1,7 +1,7 @@
 // Frame time of the fig2 focus scenes against plain VTK volume rendering of
 // the same field's magnitude, on the same viewport and sample distance, in
 // one run (ratios, not absolute times, are what carries across machines).
-//   DeformViewBenchmarkFocusFrameTime [frames] [size]
+//   BenchmarkFocusFrameTime [frames] [size]
 #include "vtkDeformationMeasures.h"
 #include "vtkDeformationVolumeMapper.h"
 #include "vtkDeformationVolumeProperty.h"

@@ -2,7 +2,7 @@
 // vtkDeformationMeasures (what the mapper does) or on the GPU by compute
 // shaders (deformview-gaussian-gpu, OSMesa), on the 181 x 217 x 181 grid,
 // in one run, with the largest difference between the two.
-//   DeformViewBenchmarkGaussianMeasures GPU_PROGRAM WORKDIR
+//   BenchmarkGaussianMeasures build/bin/deformview-gaussian-gpu WORKDIR
 #include "vtkDeformationMeasures.h"
 #include "vtkDeformationShaderLibrary.h"
 #include "vtkSyntheticDeformationSource.h"
@@ -26,7 +26,7 @@ int main(int argc, char* argv[])
 {
   if (argc != 3)
   {
-    std::fprintf(stderr, "usage: DeformViewBenchmarkGaussianMeasures GPU_PROGRAM WORKDIR\n");
+    std::fprintf(stderr, "usage: BenchmarkGaussianMeasures GPU_PROGRAM WORKDIR\n");
     return 2;
   }
   const std::string gpuProgram = argv[1], work = argv[2];

@@ -1,17 +1,23 @@
-# Benchmarks: separate programs that print tables; never tests, never timed
-# assertions. Run them by hand from build/bin.
+# Benchmarks: separate programs that print tables, built with the tests and
+# run by hand from build/bin; never ctest tests, never timed assertions
+# (timings on a shared machine are not assertions).
 
-add_executable(DeformViewBenchmarkFocusFrameTime BenchmarkFocusFrameTime.cxx)
-target_link_libraries(DeformViewBenchmarkFocusFrameTime PRIVATE
+add_executable(BenchmarkMeasures BenchmarkMeasures.cxx)
+target_link_libraries(BenchmarkMeasures PRIVATE
+  DeformView::DeformView
+  VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::FiltersGeneral)
+
+add_executable(BenchmarkFocusFrameTime BenchmarkFocusFrameTime.cxx)
+target_link_libraries(BenchmarkFocusFrameTime PRIVATE
   DeformView::DeformView VTK::CommonCore VTK::CommonDataModel VTK::CommonSystem
   VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingVolume VTK::RenderingVolumeOpenGL2)
-vtk_module_autoinit(TARGETS DeformViewBenchmarkFocusFrameTime MODULES
+vtk_module_autoinit(TARGETS BenchmarkFocusFrameTime MODULES
   VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2)
 
 # The GPU alternative for the Gaussian measure texture links OSMesa only.
 add_executable(deformview-gaussian-gpu GaussianMeasuresGpu.cxx)
 target_include_directories(deformview-gaussian-gpu PRIVATE "${OSMESA_INCLUDE_DIR}")
 target_link_libraries(deformview-gaussian-gpu PRIVATE "${OSMESA_LIBRARY}")
-add_executable(DeformViewBenchmarkGaussianMeasures BenchmarkGaussianMeasures.cxx)
-target_link_libraries(DeformViewBenchmarkGaussianMeasures PRIVATE
+add_executable(BenchmarkGaussianMeasures BenchmarkGaussianMeasures.cxx)
+target_link_libraries(BenchmarkGaussianMeasures PRIVATE
   DeformView::DeformView VTK::CommonCore VTK::CommonDataModel VTK::CommonSystem)

@@ -7,8 +7,16 @@
 set(unit_tests
   TestDeformationContourness.cxx
   TestDeformationIO.cxx
+  TestDeformationMeasuresBadInput.cxx
   TestDeformationMeasuresCentralDifferences.cxx
   TestDeformationMeasuresGaussian.cxx
+  TestDeformationMeasuresGeometry.cxx
+  TestDeformationMeasuresInvariants.cxx
+  TestDeformationMeasuresMathAgreement.cxx
+  TestDeformationMeasuresNonFinite.cxx
+  TestDeformationMeasuresPipeline.cxx
+  TestDeformationMeasuresPrecision.cxx
+  TestDeformationMeasuresThinVolumes.cxx
   TestDeformationMessageCapture.cxx
   TestShaderLibrary.cxx
   TestSyntheticDeformationSource.cxx)
