@@ -327,25 +327,56 @@ double FiniteOrNaN(double value)
   return std::isfinite(value) ? value : std::numeric_limits<double>::quiet_NaN();
 }
 
-// The outputs are restrict-qualified so the compiler may vectorise the loop
-// over the row without proving that they alias nothing.
-template <typename Real>
-DEFORMVIEW_VECTORISED void WriteMeasures(const RowView<const double> row, int length,
-  const Mat3d& physicalToIndex, double growthSign, Real* __restrict magnitude,
-  Real* __restrict determinant, Real* __restrict growth, double* __restrict determinantMinusOne)
+/// Where one row's measures go, in the output precision: Write is
+/// DeformationMath.h applied to one voxel. The Jacobian is a compile-time
+/// choice so that the loops without it have no branch and vectorise.
+template <typename Real, bool WithJacobian>
+struct RowTargets
 {
-  for (int i = 0; i < length; ++i)
+  void Write(int i, const Vec3d& displacement, const Mat3d& indexGradient) const
   {
-    const Mat3d gradient = deformview::physicalGradient(row.IndexGradientAt(i), physicalToIndex);
+    const Mat3d gradient = deformview::physicalGradient(indexGradient, this->PhysicalToIndex);
     const double d = FiniteOrNaN(deformview::determinantMinusOne(gradient));
-    magnitude[i] = static_cast<Real>(glm::length(row.DisplacementAt(i)));
-    determinant[i] = static_cast<Real>(1.0 + d);
-    growth[i] = static_cast<Real>(growthSign * deformview::growthFromDeterminantMinusOne(d));
-    determinantMinusOne[i] = d;
+    this->Magnitude[i] = static_cast<Real>(glm::length(displacement));
+    this->Determinant[i] = static_cast<Real>(1.0 + d);
+    this->Growth[i] =
+      static_cast<Real>(this->GrowthSign * deformview::growthFromDeterminantMinusOne(d));
+    this->DeterminantMinusOne[i] = d;
+    if constexpr (WithJacobian)
+    {
+      for (int row = 0; row < 3; ++row)
+      {
+        for (int column = 0; column < 3; ++column)
+        {
+          this->Jacobian[9 * i + 3 * row + column] =
+            static_cast<Real>((row == column ? 1.0 : 0.0) + gradient[column][row]);
+        }
+      }
+    }
+  }
+
+  Real* Magnitude;
+  Real* Determinant;
+  Real* Growth;
+  Real* Jacobian;              // J = I + grad u, row-major, when WithJacobian
+  double* DeterminantMinusOne; // the row's, for the fold mask
+  Mat3d PhysicalToIndex;
+  double GrowthSign;
+};
+
+/// Voxels [begin, end) of a row whose gradients are in @a row.
+template <typename Targets>
+DEFORMVIEW_VECTORISED void WriteMeasures(
+  const RowView<const double> row, int begin, int end, const Targets targets)
+{
+  DEFORMVIEW_INDEPENDENT_ITERATIONS
+  for (int i = begin; i < end; ++i)
+  {
+    targets.Write(i, row.DisplacementAt(i), row.IndexGradientAt(i));
   }
 }
 
-// Apart from WriteMeasures: SSE2 cannot narrow a 64-bit comparison mask to a
+// Apart from the measures: SSE2 cannot narrow a 64-bit comparison mask to a
 // byte inside a vectorised loop (AVX2 can).
 DEFORMVIEW_VECTORISED void WriteFoldMask(
   const double* determinantMinusOne, int length, unsigned char* foldMask)
@@ -356,26 +387,7 @@ DEFORMVIEW_VECTORISED void WriteFoldMask(
   }
 }
 
-/// J = I + grad u, row-major.
-template <typename Real>
-void WriteJacobians(const RowView<const double> row, int length, const Mat3d& physicalToIndex,
-  Real* __restrict jacobian)
-{
-  for (int i = 0; i < length; ++i)
-  {
-    const Mat3d gradient = deformview::physicalGradient(row.IndexGradientAt(i), physicalToIndex);
-    for (int r = 0; r < 3; ++r)
-    {
-      for (int c = 0; c < 3; ++c)
-      {
-        jacobian[9 * i + 3 * r + c] = static_cast<Real>((r == c ? 1.0 : 0.0) + gradient[c][r]);
-      }
-    }
-  }
-}
-
-/// Turns index-space gradients into the output arrays, in either precision;
-/// everything here is DeformationMath.h applied per voxel.
+/// The output arrays, in either precision, row by row.
 class MeasureWriter
 {
 public:
@@ -389,30 +401,49 @@ public:
   void SetArrays(const MeasureArrays<float>& arrays) { this->Single = arrays; }
   void SetArrays(const MeasureArrays<double>& arrays) { this->Double = arrays; }
 
-  void WriteRow(vtkIdType firstPoint, RowGradients& row) const
+  /// Calls @a write(targets) with the row's RowTargets in the output
+  /// precision (it must write every voxel of the row), then the fold mask.
+  template <typename Write>
+  void WriteRow(vtkIdType firstPoint, RowGradients& row, const Write& write) const
   {
     if (this->Double.Magnitude)
     {
-      this->WriteRowAs(this->Double, firstPoint, row);
+      this->WriteRowAs(this->Double, firstPoint, row, write);
     }
     else
     {
-      this->WriteRowAs(this->Single, firstPoint, row);
+      this->WriteRowAs(this->Single, firstPoint, row, write);
     }
+    WriteFoldMask(row.DeterminantMinusOne.data(), row.Length(), this->FoldMask + firstPoint);
+  }
+
+  /// A row whose gradients are all in @a row.
+  void WriteRow(vtkIdType firstPoint, RowGradients& row) const
+  {
+    this->WriteRow(firstPoint, row,
+      [&row](const auto& targets)
+      { WriteMeasures(RowView<const double>(row), 0, row.Length(), targets); });
   }
 
 private:
-  template <typename Real>
-  void WriteRowAs(const MeasureArrays<Real>& arrays, vtkIdType firstPoint, RowGradients& row) const
+  template <typename Real, typename Write>
+  void WriteRowAs(const MeasureArrays<Real>& arrays, vtkIdType firstPoint, RowGradients& row,
+    const Write& write) const
   {
-    const RowView<const double> values(row);
-    WriteMeasures(values, row.Length(), this->PhysicalToIndex, this->GrowthSign,
-      arrays.Magnitude + firstPoint, arrays.Determinant + firstPoint, arrays.Growth + firstPoint,
-      row.DeterminantMinusOne.data());
-    WriteFoldMask(row.DeterminantMinusOne.data(), row.Length(), this->FoldMask + firstPoint);
-    if (arrays.Jacobian)
+    Real* jacobian = arrays.Jacobian ? arrays.Jacobian + 9 * firstPoint : nullptr;
+    const auto targets = [&](auto withJacobian)
     {
-      WriteJacobians(values, row.Length(), this->PhysicalToIndex, arrays.Jacobian + 9 * firstPoint);
+      return RowTargets<Real, decltype(withJacobian)::value>{ arrays.Magnitude + firstPoint,
+        arrays.Determinant + firstPoint, arrays.Growth + firstPoint, jacobian,
+        row.DeterminantMinusOne.data(), this->PhysicalToIndex, this->GrowthSign };
+    };
+    if (jacobian)
+    {
+      write(targets(std::true_type()));
+    }
+    else
+    {
+      write(targets(std::false_type()));
     }
   }
 
@@ -691,23 +722,21 @@ struct UnitScaleRows
 };
 
 // Every sample a plain offset and every distance the constant 2, so the
-// division in centralDifference compiles to an exact multiplication by 1/2.
-template <typename T>
-DEFORMVIEW_VECTORISED void ComputeUnitScaleInterior(
-  const UnitScaleRows<T> rows, int length, const RowView<double> out)
+// division in centralDifference compiles to an exact multiplication by 1/2;
+// the measures follow in the same loop, from registers.
+template <typename T, typename Targets>
+DEFORMVIEW_VECTORISED void WriteUnitScaleInterior(
+  const UnitScaleRows<T> rows, int length, const Targets targets)
 {
   using Rows = UnitScaleRows<T>;
   DEFORMVIEW_INDEPENDENT_ITERATIONS
   for (int i = 1; i + 1 < length; ++i)
   {
-    out.SetDisplacement(i, Rows::At(rows.Center, i));
-    out.SetDerivative(0, i,
-      deformview::centralDifference(
-        Rows::At(rows.Center, i + 1), Rows::At(rows.Center, i - 1), 2.0));
-    out.SetDerivative(1, i,
-      deformview::centralDifference(Rows::At(rows.Plus[0], i), Rows::At(rows.Minus[0], i), 2.0));
-    out.SetDerivative(2, i,
+    const Mat3d indexGradient(deformview::centralDifference(
+                                Rows::At(rows.Center, i + 1), Rows::At(rows.Center, i - 1), 2.0),
+      deformview::centralDifference(Rows::At(rows.Plus[0], i), Rows::At(rows.Minus[0], i), 2.0),
       deformview::centralDifference(Rows::At(rows.Plus[1], i), Rows::At(rows.Minus[1], i), 2.0));
+    targets.Write(i, Rows::At(rows.Center, i), indexGradient);
   }
 }
 
@@ -739,9 +768,16 @@ void ComputeUnitScale(
         {
           if (interiorSlice && j > 0 && j + 1 < grid.Size[1])
           {
-            ComputeUnitScaleInterior(UnitScaleRows<T>(ring, grid, j, k), grid.Size[0], out);
+            const int last = grid.Size[0] - 1;
             voxels.Compute(0, j, k, out);
-            voxels.Compute(grid.Size[0] - 1, j, k, out);
+            voxels.Compute(last, j, k, out);
+            writer.WriteRow(grid.Tuple(0, j, k), row,
+              [&](const auto& targets)
+              {
+                WriteUnitScaleInterior(UnitScaleRows<T>(ring, grid, j, k), grid.Size[0], targets);
+                WriteMeasures(RowView<const double>(row), 0, 1, targets);
+                WriteMeasures(RowView<const double>(row), last, last + 1, targets);
+              });
           }
           else
           {
@@ -749,8 +785,8 @@ void ComputeUnitScale(
             {
               voxels.Compute(i, j, k, out);
             }
+            writer.WriteRow(grid.Tuple(0, j, k), row);
           }
-          writer.WriteRow(grid.Tuple(0, j, k), row);
         }
       }
       progress.Advance((last - first) * grid.Size[1]);
