@@ -768,15 +768,15 @@ void ComputeUnitScale(
         {
           if (interiorSlice && j > 0 && j + 1 < grid.Size[1])
           {
-            const int last = grid.Size[0] - 1;
+            const int lastVoxel = grid.Size[0] - 1;
             voxels.Compute(0, j, k, out);
-            voxels.Compute(last, j, k, out);
+            voxels.Compute(lastVoxel, j, k, out);
             writer.WriteRow(grid.Tuple(0, j, k), row,
               [&](const auto& targets)
               {
                 WriteUnitScaleInterior(UnitScaleRows<T>(ring, grid, j, k), grid.Size[0], targets);
                 WriteMeasures(RowView<const double>(row), 0, 1, targets);
-                WriteMeasures(RowView<const double>(row), last, last + 1, targets);
+                WriteMeasures(RowView<const double>(row), lastVoxel, lastVoxel + 1, targets);
               });
           }
           else
