@@ -52,9 +52,9 @@ vtkStandardNewMacro(vtkDeformationMeasures);
 #define DEFORMVIEW_VECTORISED
 #endif
 
-// For loops writing a row's twelve structure-of-arrays outputs, which never
-// overlap each other nor the input: more than the compiler will check at run
-// time before vectorising.
+// For the per-voxel loops: their outputs (up to a dozen arrays) never
+// overlap each other nor their inputs, more pairs than the compiler checks at
+// run time before it vectorises.
 #if defined(__clang__)
 #define DEFORMVIEW_INDEPENDENT_ITERATIONS _Pragma("clang loop vectorize(assume_safety)")
 #elif defined(__GNUC__)
