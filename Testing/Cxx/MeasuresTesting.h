@@ -90,7 +90,9 @@ inline vtkSmartPointer<vtkImageData> MakeField(
   return image;
 }
 
-/// Runs the filter once (after @a configure) and returns its output.
+/// Runs the filter once and returns its output: double output, so tests see
+/// the arithmetic rather than the output rounding, unless @a configure says
+/// otherwise.
 inline vtkSmartPointer<vtkImageData> Measure(
   vtkImageData* input, const std::function<void(vtkDeformationMeasures*)>& configure = nullptr)
 {
