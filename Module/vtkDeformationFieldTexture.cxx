@@ -1,6 +1,6 @@
 #include "vtkDeformationFieldTexture.h"
 
-#include "vtkFloatArray.h"
+#include "vtkAOSDataArrayTemplate.h"
 #include "vtkImageData.h"
 #include "vtkMatrix3x3.h"
 #include "vtkMatrix4x4.h"
@@ -83,10 +83,12 @@ bool vtkDeformationFieldTexture::Upload(vtkOpenGLRenderWindow* window, vtkImageD
     return false;
   }
 
-  vtkSmartPointer<vtkFloatArray> values = vtkFloatArray::FastDownCast(displacement);
+  // Contiguous float xyz goes up as it is; anything else is converted once.
+  using FloatArray = vtkAOSDataArrayTemplate<float>;
+  vtkSmartPointer<FloatArray> values = FloatArray::FastDownCast(displacement);
   if (!values)
   {
-    values = vtkSmartPointer<vtkFloatArray>::New();
+    values = vtkSmartPointer<FloatArray>::New();
     values->DeepCopy(displacement);
   }
   this->MaximumMagnitude = 0.0;

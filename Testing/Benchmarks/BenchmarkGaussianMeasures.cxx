@@ -8,7 +8,7 @@
 #include "vtkSyntheticDeformationSource.h"
 
 #include <vtkDataArray.h>
-#include <vtkFloatArray.h>
+#include <vtkAOSDataArrayTemplate.h>
 #include <vtkImageData.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
@@ -39,7 +39,7 @@ int main(int argc, char* argv[])
   source->AddPrimitive(vtkSyntheticDeformationSource::ROTATION, twist, 0.4, 20.0, axis);
   source->Update();
   vtkImageData* field = source->GetOutput();
-  auto u = vtkFloatArray::SafeDownCast(field->GetPointData()->GetVectors());
+  auto u = vtkAOSDataArrayTemplate<float>::FastDownCast(field->GetPointData()->GetVectors());
   const std::string growthPath = work + "/gaussian-growth.glsl";
   std::string error;
   std::ofstream(growthPath) << vtkDeformationShaderLibrary::Compose({ "growth.glsl" }, &error);
@@ -49,7 +49,7 @@ int main(int argc, char* argv[])
     .write(reinterpret_cast<const char*>(u->GetPointer(0)), u->GetDataSize() * sizeof(float));
 
   std::printf("Gaussian-derivative growth, 181 x 217 x 181, truncation 3 sigma\n");
-  std::printf("%-8s %12s %12s %12s %12s %14s\n", "sigma", "CPU s", "GPU upload", "GPU compute",
+  std::printf("%-8s %12s %12s %12s %12s %18s\n", "sigma", "CPU s", "GPU upload", "GPU compute",
     "GPU readback", "max |g_cpu-g_gpu|");
   for (double sigma : { 1.0, 2.0, 4.0 })
   {
@@ -96,7 +96,7 @@ int main(int argc, char* argv[])
     {
       worst = std::max(worst, std::abs(gpu[i] - growth->GetComponent(i, 0)));
     }
-    std::printf("%-8g %12.3f %12.3f %12.3f %12.3f %14.2e\n", sigma, cpu, upload, compute, readback,
+    std::printf("%-8g %12.3f %12.3f %12.3f %12.3f %18.2e\n", sigma, cpu, upload, compute, readback,
       worst);
   }
   return 0;

@@ -40,7 +40,8 @@ vec3 fetch(ivec3 voxel)
 
 void main()
 {
-  int id = int(gl_GlobalInvocationID.x);
+  int id = int((gl_WorkGroupID.y * gl_NumWorkGroups.x + gl_WorkGroupID.x) * 64u +
+    gl_LocalInvocationID.x);
   if (id >= dimensions.x * dimensions.y * dimensions.z)
   {
     return;
@@ -74,7 +75,8 @@ uniform mat3 physicalToIndex;
 
 void main()
 {
-  int id = int(gl_GlobalInvocationID.x);
+  int id = int((gl_WorkGroupID.y * gl_NumWorkGroups.x + gl_WorkGroupID.x) * 64u +
+    gl_LocalInvocationID.x);
   if (id >= voxels)
   {
     return;
@@ -192,7 +194,10 @@ int main(int argc, char* argv[])
   const double upload = Seconds(start);
 
   start = std::chrono::steady_clock::now();
+  // More groups than one dispatch dimension allows (65535): fold into two.
   const GLuint groups = GLuint((voxels + 63) / 64);
+  const GLuint groupsX = groups < 65535u ? groups : 65535u;
+  const GLuint groupsY = (groups + groupsX - 1) / groupsX;
   glUseProgram(convolve);
   glUniform3i(glGetUniformLocation(convolve, "dimensions"), dimensions[0], dimensions[1], dimensions[2]);
   auto pass = [&](int source, int target, int axis, bool derive) {
@@ -204,7 +209,7 @@ int main(int argc, char* argv[])
     glUniform1fv(glGetUniformLocation(convolve, "weights"), GLsizei(weights.size()), weights.data());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, buffers[source]);
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, buffers[target]);
-    glDispatchCompute(groups, 1, 1);
+    glDispatchCompute(groupsX, groupsY, 1);
     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
   };
   pass(0, 1, 2, false);
@@ -222,7 +227,7 @@ int main(int argc, char* argv[])
   {
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, GLuint(i), buffers[6 + i]);
   }
-  glDispatchCompute(groups, 1, 1);
+  glDispatchCompute(groupsX, groupsY, 1);
   glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
   glFinish();
   const double compute = Seconds(start);
