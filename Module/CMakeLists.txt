@@ -30,6 +30,7 @@ set(private_headers
   DeformationMetaImage.h
   DeformationNIfTI.h)
 set(private_sources
+  DeformationGrid.cxx
   DeformationMetaImage.cxx
   DeformationNIfTI.cxx)
 

@@ -1,7 +1,8 @@
 /**
  * @file DeformationGrid.h
- * @brief A vtkImageData's index-to-physical map as GLM, for the filters that
- * evaluate or differentiate per voxel (private to the module).
+ * @brief A vtkImageData's index-to-physical map as GLM, for the filters and
+ * the mapper that evaluate or differentiate per voxel, and what makes a grid
+ * or a displacement field unusable (private to the module).
  *
  * vtkImageData stores the map x = origin + D diag(spacing) index as a
  * row-major 4x4 (vtkMatrix4x4, ComputeIndexToPhysicalMatrix); GLM matrices
@@ -11,6 +12,12 @@
 #define DeformationGrid_h
 
 #include <glm/glm.hpp>
+
+#include <string>
+
+class vtkDataArray;
+class vtkImageData;
+class vtkPointData;
 
 namespace deformview
 {
@@ -40,6 +47,19 @@ inline AffineMap AffineMapFromRowMajor(const double matrix[16])
   }
   return map;
 }
+
+/// d x / d index of @a image: column k is the physical step along index axis k.
+glm::dmat3 IndexToPhysical(vtkImageData* image);
+
+/**
+ * Why @a image cannot carry derivatives: an empty extent, a spacing that is
+ * not positive and finite, a direction that is singular or not finite; empty
+ * when it can.
+ */
+std::string DescribeGridProblem(vtkImageData* image);
+
+/// The active vectors, else the first 3-component array; nullptr if neither.
+vtkDataArray* FindDisplacement(vtkPointData* points);
 }
 
 #endif

@@ -121,16 +121,10 @@ std::string vtkDeformationContourness::CheckInput(
       "' has " + std::to_string(scalars->GetNumberOfComponents()) +
       " components; contourness needs one";
   }
-  const double* spacing = input->GetSpacing();
-  if (!AllFinite(spacing, 3) ||
-    std::any_of(spacing, spacing + 3, [](double h) { return h == 0.0; }))
+  const std::string gridProblem = deformview::DescribeGridProblem(input);
+  if (!gridProblem.empty())
   {
-    return "the input spacing must be finite and nonzero";
-  }
-  const double determinant = input->GetDirectionMatrix()->Determinant();
-  if (!std::isfinite(determinant) || determinant == 0.0)
-  {
-    return "the input direction matrix is singular";
+    return gridProblem;
   }
   if (this->ParallelProjection &&
     !(glm::length(dvec3(this->ViewDirection[0], this->ViewDirection[1], this->ViewDirection[2])) >

@@ -1,5 +1,6 @@
 #include "vtkDeformationMeasures.h"
 
+#include "DeformationGrid.h"
 #include "DeformationMath.h"
 
 #include "vtkAOSDataArrayTemplate.h"
@@ -113,86 +114,6 @@ Grid MakeGrid(vtkImageData* image)
   grid.RowStride = grid.Size[0];
   grid.SliceStride = static_cast<vtkIdType>(grid.Size[0]) * grid.Size[1];
   return grid;
-}
-
-/// d x / d index: column k is the physical step of index axis k.
-Mat3d IndexToPhysical(vtkImageData* image)
-{
-  const double* direction = image->GetDirectionMatrix()->GetData();
-  const double* spacing = image->GetSpacing();
-  Mat3d indexToPhysical;
-  for (int column = 0; column < 3; ++column)
-  {
-    for (int row = 0; row < 3; ++row)
-    {
-      indexToPhysical[column][row] = direction[3 * row + column] * spacing[column];
-    }
-  }
-  return indexToPhysical;
-}
-
-bool IsFinite(const Mat3d& matrix)
-{
-  for (int column = 0; column < 3; ++column)
-  {
-    for (int row = 0; row < 3; ++row)
-    {
-      if (!std::isfinite(matrix[column][row]))
-      {
-        return false;
-      }
-    }
-  }
-  return true;
-}
-
-// Relative to the column lengths, so that a tiny spacing is not mistaken for
-// a singular direction matrix.
-bool IsInvertible(const Mat3d& matrix)
-{
-  const double scale = glm::length(matrix[0]) * glm::length(matrix[1]) * glm::length(matrix[2]);
-  return IsFinite(matrix) && std::abs(glm::determinant(matrix)) > 1e-12 * scale &&
-    IsFinite(glm::inverse(matrix));
-}
-
-std::string DescribeGridProblem(vtkImageData* image)
-{
-  std::ostringstream problem;
-  const int* extent = image->GetExtent();
-  if (extent[1] < extent[0] || extent[3] < extent[2] || extent[5] < extent[4])
-  {
-    problem << "the input image is empty (extent " << extent[0] << " " << extent[1] << " "
-            << extent[2] << " " << extent[3] << " " << extent[4] << " " << extent[5] << ")";
-    return problem.str();
-  }
-  const double* spacing = image->GetSpacing();
-  for (int axis = 0; axis < 3; ++axis)
-  {
-    if (!(spacing[axis] > 0.0 && std::isfinite(spacing[axis])))
-    {
-      problem << "the input's spacing along " << AxisName(axis) << " is " << spacing[axis]
-              << "; it must be positive and finite";
-      return problem.str();
-    }
-  }
-  if (!IsInvertible(IndexToPhysical(image)))
-  {
-    return "the input's direction matrix is singular or not finite";
-  }
-  return std::string();
-}
-
-vtkDataArray* FirstThreeComponentArray(vtkPointData* pointData)
-{
-  for (int index = 0; index < pointData->GetNumberOfArrays(); ++index)
-  {
-    vtkDataArray* array = pointData->GetArray(index);
-    if (array && array->GetNumberOfComponents() == 3)
-    {
-      return array;
-    }
-  }
-  return nullptr;
 }
 
 std::string ListPointArrays(vtkPointData* pointData)
@@ -1228,7 +1149,7 @@ struct MeasureOutputs
 bool ComputeMeasures(vtkDeformationMeasures* filter, vtkImageData* input,
   vtkDataArray* displacement, const MeasureOutputs& outputs)
 {
-  MeasureWriter writer(glm::inverse(IndexToPhysical(input)), filter->GetReverseSemantics(),
+  MeasureWriter writer(glm::inverse(deformview::IndexToPhysical(input)), filter->GetReverseSemantics(),
     static_cast<unsigned char*>(outputs.FoldMask->GetVoidPointer(0)));
   if (filter->GetOutputPrecision() == vtkAlgorithm::DOUBLE_PRECISION)
   {
@@ -1325,7 +1246,7 @@ vtkDataArray* vtkDeformationMeasures::SelectDisplacement(
   const bool named = this->GetInputArrayInformation(0)->Has(vtkDataObject::FIELD_NAME());
   if (!array && !named)
   {
-    array = FirstThreeComponentArray(input->GetPointData());
+    array = deformview::FindDisplacement(input->GetPointData());
   }
 
   std::ostringstream message;
@@ -1380,7 +1301,7 @@ int vtkDeformationMeasures::RequestData(
   std::string problem = this->DescribeParameterProblem();
   if (problem.empty())
   {
-    problem = DescribeGridProblem(input);
+    problem = deformview::DescribeGridProblem(input);
   }
   vtkDataArray* displacement =
     problem.empty() ? this->SelectDisplacement(inputVector, input, problem) : nullptr;

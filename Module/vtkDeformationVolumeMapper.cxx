@@ -1,5 +1,7 @@
 #include "vtkDeformationVolumeMapper.h"
 
+#include "DeformationGrid.h"
+
 #include "vtkDataArray.h"
 #include "vtkDeformationFieldTexture.h"
 #include "vtkDeformationFocusMode.h"
@@ -9,7 +11,6 @@
 #include "vtkDeformationVolumeProperty.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
-#include "vtkMatrix3x3.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkPointData.h"
@@ -17,7 +18,6 @@
 #include "vtkVolume.h"
 #include "vtkWeakPointer.h"
 
-#include <cmath>
 
 vtkStandardNewMacro(vtkDeformationVolumeMapper);
 
@@ -54,28 +54,6 @@ struct vtkDeformationVolumeMapper::Resources
     this->Focus.Unbind();
   }
 };
-
-namespace
-{
-// The active vectors, else the first 3-component point array.
-vtkDataArray* FindDisplacement(vtkImageData* field)
-{
-  vtkPointData* points = field->GetPointData();
-  if (vtkDataArray* vectors = points->GetVectors())
-  {
-    return vectors;
-  }
-  for (int i = 0; i < points->GetNumberOfArrays(); ++i)
-  {
-    vtkDataArray* array = points->GetArray(i);
-    if (array && array->GetNumberOfComponents() == 3)
-    {
-      return array;
-    }
-  }
-  return nullptr;
-}
-}
 
 vtkDeformationVolumeMapper::vtkDeformationVolumeMapper()
   : Internals(new Resources)
@@ -180,15 +158,12 @@ vtkImageData* vtkDeformationVolumeMapper::ValidatedField()
   }
   this->GetInputAlgorithm(FIELD_PORT, 0)->Update();
   vtkImageData* field = this->GetFieldInput();
+  vtkDataArray* displacement =
+    field ? deformview::FindDisplacement(field->GetPointData()) : nullptr;
   std::string error;
-  vtkDataArray* displacement = field ? FindDisplacement(field) : nullptr;
   if (!field)
   {
     error = "the displacement field is not a vtkImageData";
-  }
-  else if (field->GetNumberOfPoints() == 0)
-  {
-    error = "the displacement field is empty";
   }
   else if (!displacement)
   {
@@ -196,18 +171,7 @@ vtkImageData* vtkDeformationVolumeMapper::ValidatedField()
   }
   else
   {
-    const double* spacing = field->GetSpacing();
-    for (int axis = 0; axis < 3 && error.empty(); ++axis)
-    {
-      if (!(spacing[axis] > 0.0) || !std::isfinite(spacing[axis]))
-      {
-        error = "the displacement field's spacing must be positive and finite";
-      }
-    }
-    if (error.empty() && field->GetDirectionMatrix()->Determinant() == 0.0)
-    {
-      error = "the displacement field's direction matrix is singular";
-    }
+    error = deformview::DescribeGridProblem(field);
   }
   if (!error.empty())
   {

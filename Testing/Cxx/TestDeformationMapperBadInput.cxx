@@ -53,7 +53,7 @@ int TestDeformationMapperBadInput(int, char*[])
   DV_CHECK(RenderReports(scene, Field(8, 8, 8, 4, 0.0f), "no 3-component point array"));
   vtkSmartPointer<vtkImageData> flat = Field(8, 8, 8, 3, 0.0f);
   flat->SetSpacing(1.0, 0.0, 1.0);
-  DV_CHECK(RenderReports(scene, flat, "spacing must be positive"));
+  DV_CHECK(RenderReports(scene, flat, "spacing along y is 0"));
   DV_CHECK(RenderReports(scene, Field(0, 0, 0, 3, 0.0f), "empty"));
 
   // One voxel thick: nothing to see, nothing to report, no crash.
