@@ -67,8 +67,8 @@ std::string DescribeGridProblem(vtkImageData* image)
   {
     if (!(spacing[axis] > 0.0 && std::isfinite(spacing[axis])))
     {
-      problem << "the spacing along " << "xyz"[axis] << " is " << spacing[axis]
-              << "; it must be positive and finite";
+      problem << "the spacing along "
+              << "xyz"[axis] << " is " << spacing[axis] << "; it must be positive and finite";
       return problem.str();
     }
   }

@@ -565,7 +565,8 @@ bool WriteMetaImage(
   }
   const bool local = Lower(vtksys::SystemTools::GetFilenameLastExtension(path)) == ".mha";
   const std::string rawName = vtksys::SystemTools::GetFilenameWithoutLastExtension(path) + ".raw";
-  const auto writeValues = [&contiguous](std::ofstream& stream) {
+  const auto writeValues = [&contiguous](std::ofstream& stream)
+  {
     stream.write(static_cast<const char*>(contiguous->GetVoidPointer(0)),
       static_cast<std::streamsize>(
         contiguous->GetNumberOfValues() * contiguous->GetDataTypeSize()));

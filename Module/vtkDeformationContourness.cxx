@@ -52,41 +52,42 @@ struct ContournessWorker
       extent[5] - extent[4] + 1 };
     const vtkIdType strides[3] = { 1, dimensions[0],
       static_cast<vtkIdType>(dimensions[0]) * dimensions[1] };
-    auto normalised = [&](vtkIdType id) {
-      return (static_cast<double>(values[id]) - settings.Minimum) * settings.InverseRange;
-    };
+    auto normalised = [&](vtkIdType id)
+    { return (static_cast<double>(values[id]) - settings.Minimum) * settings.InverseRange; };
 
-    vtkSMPTools::For(0, static_cast<vtkIdType>(values.size()), [&](vtkIdType begin, vtkIdType end) {
-      for (vtkIdType id = begin; id < end; ++id)
+    vtkSMPTools::For(0, static_cast<vtkIdType>(values.size()),
+      [&](vtkIdType begin, vtkIdType end)
       {
-        const int index[3] = { static_cast<int>(id % dimensions[0]),
-          static_cast<int>((id / dimensions[0]) % dimensions[1]),
-          static_cast<int>(id / strides[2]) };
-        // The scalar in every component of a vector lets the measures'
-        // derivative rule (DeformationMath.h) serve unchanged: row 0 of the
-        // resulting gradient matrix is grad s.
-        dmat3 indexGradient;
-        for (int axis = 0; axis < 3; ++axis)
+        for (vtkIdType id = begin; id < end; ++id)
         {
-          const int plus = std::min(index[axis] + 1, dimensions[axis] - 1);
-          const int minus = std::max(index[axis] - 1, 0);
-          indexGradient[axis] = deformview::centralDifference(
-            dvec3(normalised(id + (plus - index[axis]) * strides[axis])),
-            dvec3(normalised(id + (minus - index[axis]) * strides[axis])),
-            static_cast<double>(plus - minus));
+          const int index[3] = { static_cast<int>(id % dimensions[0]),
+            static_cast<int>((id / dimensions[0]) % dimensions[1]),
+            static_cast<int>(id / strides[2]) };
+          // The scalar in every component of a vector lets the measures'
+          // derivative rule (DeformationMath.h) serve unchanged: row 0 of the
+          // resulting gradient matrix is grad s.
+          dmat3 indexGradient;
+          for (int axis = 0; axis < 3; ++axis)
+          {
+            const int plus = std::min(index[axis] + 1, dimensions[axis] - 1);
+            const int minus = std::max(index[axis] - 1, 0);
+            indexGradient[axis] = deformview::centralDifference(
+              dvec3(normalised(id + (plus - index[axis]) * strides[axis])),
+              dvec3(normalised(id + (minus - index[axis]) * strides[axis])),
+              static_cast<double>(plus - minus));
+          }
+          const dmat3 gradientRows =
+            deformview::physicalGradient(indexGradient, settings.PhysicalToIndex);
+          const dvec3 gradient(gradientRows[0][0], gradientRows[1][0], gradientRows[2][0]);
+          const dvec3 position = settings.IndexToPhysical(
+            dvec3(index[0] + extent[0], index[1] + extent[2], index[2] + extent[4]));
+          const dvec3 towardsCamera = settings.Parallel
+            ? settings.TowardsParallelCamera
+            : deformview::directionTowardsCamera(position, settings.CameraPosition);
+          contourness[id] = static_cast<float>(
+            deformview::contourness(normalised(id), gradient, towardsCamera, settings.Sharpness));
         }
-        const dmat3 gradientRows =
-          deformview::physicalGradient(indexGradient, settings.PhysicalToIndex);
-        const dvec3 gradient(gradientRows[0][0], gradientRows[1][0], gradientRows[2][0]);
-        const dvec3 position = settings.IndexToPhysical(
-          dvec3(index[0] + extent[0], index[1] + extent[2], index[2] + extent[4]));
-        const dvec3 towardsCamera = settings.Parallel
-          ? settings.TowardsParallelCamera
-          : deformview::directionTowardsCamera(position, settings.CameraPosition);
-        contourness[id] = static_cast<float>(
-          deformview::contourness(normalised(id), gradient, towardsCamera, settings.Sharpness));
-      }
-    });
+      });
   }
 };
 

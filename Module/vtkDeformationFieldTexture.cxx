@@ -95,7 +95,8 @@ bool vtkDeformationFieldTexture::Upload(vtkOpenGLRenderWindow* window, vtkImageD
   const float* u = values->GetPointer(0);
   for (vtkIdType i = 0, n = values->GetNumberOfTuples(); i < n; ++i, u += 3)
   {
-    const double magnitude = std::sqrt(double(u[0]) * u[0] + double(u[1]) * u[1] + double(u[2]) * u[2]);
+    const double magnitude =
+      std::sqrt(double(u[0]) * u[0] + double(u[1]) * u[1] + double(u[2]) * u[2]);
     if (std::isfinite(magnitude) && magnitude > this->MaximumMagnitude)
     {
       this->MaximumMagnitude = magnitude;

@@ -84,7 +84,8 @@ void vtkDeformationGrowthMeasure::Bind(vtkShaderProgram* program,
   if (variant.Focus == FocusKind::GrowthCentralDifferences)
   {
     program->SetUniformf("dv_scale", static_cast<float>(property->GetScale()));
-    program->SetUniformMatrix3x3("dv_physicalToIndex", const_cast<float*>(field.GetPhysicalToIndex()));
+    program->SetUniformMatrix3x3(
+      "dv_physicalToIndex", const_cast<float*>(field.GetPhysicalToIndex()));
   }
   else if (variant.Focus == FocusKind::GrowthMeasureTexture)
   {

@@ -35,7 +35,8 @@ Format FormatOf(const std::string& path)
   std::string lower = path;
   std::transform(lower.begin(), lower.end(), lower.begin(),
     [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  const auto endsWith = [&lower](const std::string& suffix) {
+  const auto endsWith = [&lower](const std::string& suffix)
+  {
     return lower.size() > suffix.size() &&
       lower.compare(lower.size() - suffix.size(), suffix.size(), suffix) == 0;
   };

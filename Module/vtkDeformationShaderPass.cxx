@@ -68,8 +68,8 @@ void vtkDeformationShaderPass::Detach(vtkProp* prop)
   }
 }
 
-bool vtkDeformationShaderPass::PreReplaceShaderValues(std::string&, std::string&,
-  std::string& fragmentShader, vtkAbstractMapper*, vtkProp*)
+bool vtkDeformationShaderPass::PreReplaceShaderValues(
+  std::string&, std::string&, std::string& fragmentShader, vtkAbstractMapper*, vtkProp*)
 {
   std::string error;
   if (!this->Variant.InjectInto(fragmentShader, &error))

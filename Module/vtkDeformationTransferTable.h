@@ -21,7 +21,8 @@ public:
   ~vtkDeformationTransferTable();
 
   /// Sample @a function over @a domain (domain[0] < domain[1]).
-  void Prepare(vtkOpenGLRenderWindow* window, vtkPiecewiseFunction* function, const double domain[2]);
+  void Prepare(
+    vtkOpenGLRenderWindow* window, vtkPiecewiseFunction* function, const double domain[2]);
   void Bind(vtkShaderProgram* program, const char* tableName, const char* domainName);
   void Unbind();
   void ReleaseGraphicsResources();

@@ -18,7 +18,6 @@
 #include "vtkVolume.h"
 #include "vtkWeakPointer.h"
 
-
 vtkStandardNewMacro(vtkDeformationVolumeMapper);
 
 struct vtkDeformationVolumeMapper::Resources
@@ -224,7 +223,8 @@ bool vtkDeformationVolumeMapper::PrepareResources(vtkRenderer* renderer, vtkImag
     this->ReportOnce(error, field->GetMTime());
     return false;
   }
-  internals.Focus.Prepare(window, variant, internals.Property, internals.Field.GetMaximumMagnitude());
+  internals.Focus.Prepare(
+    window, variant, internals.Property, internals.Field.GetMaximumMagnitude());
   return true;
 }
 
@@ -303,8 +303,9 @@ void vtkDeformationVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "ScalarInput: " << (this->Internals->ScalarConnected ? "connected" : "none")
      << "\n";
-  os << indent << "FieldInput: "
-     << (this->GetNumberOfInputConnections(FIELD_PORT) > 0 ? "connected" : "none") << "\n";
+  os << indent
+     << "FieldInput: " << (this->GetNumberOfInputConnections(FIELD_PORT) > 0 ? "connected" : "none")
+     << "\n";
   os << indent << "ShaderVariant: " << this->Internals->Pass->GetVariant().GetName() << "\n";
   os << indent << "ShaderBuilds: " << this->GetNumberOfShaderBuilds() << "\n";
   os << indent << "FieldUploads: " << this->GetNumberOfFieldUploads() << "\n";

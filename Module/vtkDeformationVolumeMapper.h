@@ -24,9 +24,9 @@
 #ifndef vtkDeformationVolumeMapper_h
 #define vtkDeformationVolumeMapper_h
 
-#include "DeformViewModule.h" // For export macro
-#include "vtkOpenGLGPUVolumeRayCastMapper.h"
+#include "DeformViewModule.h"            // For export macro
 #include "vtkDeformationShaderVariant.h" // For API
+#include "vtkOpenGLGPUVolumeRayCastMapper.h"
 
 #include <memory> // For the resources
 #include <string> // For errors
@@ -54,8 +54,14 @@ public:
   {
     this->SetInputConnection(SCALAR_PORT, input);
   }
-  void SetScalarInputConnection(vtkAlgorithmOutput* input) { this->SetInputConnection(SCALAR_PORT, input); }
-  void SetFieldInputConnection(vtkAlgorithmOutput* input) { this->SetInputConnection(FIELD_PORT, input); }
+  void SetScalarInputConnection(vtkAlgorithmOutput* input)
+  {
+    this->SetInputConnection(SCALAR_PORT, input);
+  }
+  void SetFieldInputConnection(vtkAlgorithmOutput* input)
+  {
+    this->SetInputConnection(FIELD_PORT, input);
+  }
   void SetFieldInputData(vtkImageData* field);
   vtkImageData* GetFieldInput();
   ///@}

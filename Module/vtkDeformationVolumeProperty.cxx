@@ -46,8 +46,8 @@ void vtkDeformationVolumeProperty::SetGrowthOpacity(vtkPiecewiseFunction* functi
 {
   if (!function || function != this->GrowthOpacity)
   {
-    this->GrowthOpacity = function ? vtkSmartPointer<vtkPiecewiseFunction>(function)
-                                   : DefaultGrowthOpacity();
+    this->GrowthOpacity =
+      function ? vtkSmartPointer<vtkPiecewiseFunction>(function) : DefaultGrowthOpacity();
     this->Modified();
   }
 }

@@ -27,10 +27,10 @@
 #ifndef vtkDeformationVolumeProperty_h
 #define vtkDeformationVolumeProperty_h
 
-#include "DeformViewModule.h" // For export macro
-#include "vtkObject.h"
+#include "DeformViewModule.h"       // For export macro
 #include "vtkDeformationMeasures.h" // For DerivativeMethods
-#include "vtkSmartPointer.h"        // For members
+#include "vtkObject.h"
+#include "vtkSmartPointer.h" // For members
 
 class vtkPiecewiseFunction;
 

@@ -23,8 +23,8 @@ ParsedOptions::ParsedOptions(const std::string& command, const std::vector<Optio
     }
     if (!spec)
     {
-      throw UsageError(command + ": unknown option '" + name + "' (see deformview " + command +
-        " --help)");
+      throw UsageError(
+        command + ": unknown option '" + name + "' (see deformview " + command + " --help)");
     }
     if (spec->ValueName.empty())
     {
@@ -69,8 +69,8 @@ double ParsedOptions::GetNumber(const std::string& name, double fallback) const
   double value = 0.0;
   if (!ParseNumber(this->Get(name), value))
   {
-    throw UsageError(this->Command + ": option " + name + " needs a finite number, not '" +
-      this->Get(name) + "'");
+    throw UsageError(
+      this->Command + ": option " + name + " needs a finite number, not '" + this->Get(name) + "'");
   }
   return value;
 }
@@ -147,7 +147,8 @@ DerivativeOptions DerivativeOptions::Parse(const ParsedOptions& options, const s
   parsed.Scale = options.GetNumber("--scale", 1.0);
   if (parsed.Scale < 1.0)
   {
-    throw UsageError(command + ": option --scale needs H >= 1, not '" + options.Get("--scale") + "'");
+    throw UsageError(
+      command + ": option --scale needs H >= 1, not '" + options.Get("--scale") + "'");
   }
   if (options.Has("--sigma"))
   {
@@ -168,8 +169,7 @@ std::string DescribeOptions(const std::vector<OptionSpec>& specs)
   for (const OptionSpec& spec : specs)
   {
     std::string left = "  " + spec.Name + (spec.ValueName.empty() ? "" : " " + spec.ValueName);
-    text << left << std::string(left.size() < 28 ? 28 - left.size() : 1, ' ') << spec.Help
-         << "\n";
+    text << left << std::string(left.size() < 28 ? 28 - left.size() : 1, ' ') << spec.Help << "\n";
   }
   return text.str();
 }

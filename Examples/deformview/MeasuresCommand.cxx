@@ -30,14 +30,15 @@ std::vector<OptionSpec> MakeMeasuresOptions()
   {
     specs.push_back(spec);
   }
-  specs.insert(specs.end(), {
-  { "--timing", "", "print compute_seconds=<value> (compute only, no I/O) to stderr" },
-  { "--array", "NAME",
-    "the one array of .mhd, .mha, .nii, .nii.gz output: Growth, Determinant, "
-    "Magnitude or FoldMask (.vti holds all)" },
-  { "-o", "OUT", "where to write (required)" },
-  { "--help", "", "show this help" },
-  });
+  specs.insert(specs.end(),
+    {
+      { "--timing", "", "print compute_seconds=<value> (compute only, no I/O) to stderr" },
+      { "--array", "NAME",
+        "the one array of .mhd, .mha, .nii, .nii.gz output: Growth, Determinant, "
+        "Magnitude or FoldMask (.vti holds all)" },
+      { "-o", "OUT", "where to write (required)" },
+      { "--help", "", "show this help" },
+    });
   return specs;
 }
 

@@ -32,35 +32,37 @@ namespace
 std::vector<OptionSpec> MakeRenderOptions()
 {
   std::vector<OptionSpec> specs = {
-  { "--scalar", "FILE", "anatomy drawn by VTK in the same rays (.vti .mhd .mha .nii .nii.gz)" },
-  { "--field", "FILE", "displacement field (3 components, physical units)" },
-  { "--preset", "NAME", "synthetic field instead: fig2 (default scene), fig6" },
-  { "--focus", "growth|magnitude", "what the focus shows (default growth)" },
+    { "--scalar", "FILE", "anatomy drawn by VTK in the same rays (.vti .mhd .mha .nii .nii.gz)" },
+    { "--field", "FILE", "displacement field (3 components, physical units)" },
+    { "--preset", "NAME", "synthetic field instead: fig2 (default scene), fig6" },
+    { "--focus", "growth|magnitude", "what the focus shows (default growth)" },
   };
   for (const OptionSpec& spec : DerivativeOptions::Specs())
   {
     specs.push_back(spec);
   }
-  specs.insert(specs.end(), {
-  { "--threshold", "T", "growth |g| (or magnitude) where features start (default 0.1; "
-                        "magnitude: 30% of the largest)" },
-  { "--opacity", "A", "feature opacity per unit length (default 0.5)" },
-  { "--limb-darkening", "L", "rim darkening in [0, 1] (default 0.6; 0 off)" },
-  { "--no-folds", "", "do not flag folding (det J <= 0) in its own colour" },
-  { "--shrink-color", "R,G,B", "shrinkage colour (default yellow)" },
-  { "--grow-color", "R,G,B", "growth colour (default blue)" },
-  { "--magnitude-color", "R,G,B", "magnitude colour (default orange)" },
-  { "--scalar-opacity", "A", "largest opacity of the anatomy (default 0.05)" },
-  { "--jitter", "", "jitter ray starts against wood-grain artefacts" },
-  { "--sample-distance", "D", "ray step in physical units (default: VTK's, from the spacing)" },
-  { "--azimuth", "DEG", "camera azimuth (default 30)" },
-  { "--elevation", "DEG", "camera elevation (default 20)" },
-  { "--zoom", "F", "camera zoom (default 1.2)" },
-  { "--background", "R,G,B", "background colour (default white)" },
-  { "--size", "W,H", "image size in pixels (default 300,300)" },
-  { "-o", "OUT.png", "where to write the image (required)" },
-  { "--help", "", "show this help" },
-  });
+  specs.insert(specs.end(),
+    {
+      { "--threshold", "T",
+        "growth |g| (or magnitude) where features start (default 0.1; "
+        "magnitude: 30% of the largest)" },
+      { "--opacity", "A", "feature opacity per unit length (default 0.5)" },
+      { "--limb-darkening", "L", "rim darkening in [0, 1] (default 0.6; 0 off)" },
+      { "--no-folds", "", "do not flag folding (det J <= 0) in its own colour" },
+      { "--shrink-color", "R,G,B", "shrinkage colour (default yellow)" },
+      { "--grow-color", "R,G,B", "growth colour (default blue)" },
+      { "--magnitude-color", "R,G,B", "magnitude colour (default orange)" },
+      { "--scalar-opacity", "A", "largest opacity of the anatomy (default 0.05)" },
+      { "--jitter", "", "jitter ray starts against wood-grain artefacts" },
+      { "--sample-distance", "D", "ray step in physical units (default: VTK's, from the spacing)" },
+      { "--azimuth", "DEG", "camera azimuth (default 30)" },
+      { "--elevation", "DEG", "camera elevation (default 20)" },
+      { "--zoom", "F", "camera zoom (default 1.2)" },
+      { "--background", "R,G,B", "background colour (default white)" },
+      { "--size", "W,H", "image size in pixels (default 300,300)" },
+      { "-o", "OUT.png", "where to write the image (required)" },
+      { "--help", "", "show this help" },
+    });
   return specs;
 }
 

@@ -119,14 +119,14 @@ int main(int argc, char* argv[])
     { "focus growth, central h=1", [](vtkDeformationVolumeProperty*) {} },
     { "focus growth, central h=2", [](vtkDeformationVolumeProperty* p) { p->SetScale(2.0); } },
     { "focus growth, no limb/folds",
-      [](vtkDeformationVolumeProperty* p) {
+      [](vtkDeformationVolumeProperty* p)
+      {
         p->SetLimbDarkening(0.0);
         p->SetShowFolds(false);
       } },
     { "focus growth, gaussian sigma=1",
-      [](vtkDeformationVolumeProperty* p) {
-        p->SetDerivativeMethod(vtkDeformationMeasures::GAUSSIAN);
-      } },
+      [](vtkDeformationVolumeProperty* p)
+      { p->SetDerivativeMethod(vtkDeformationMeasures::GAUSSIAN); } },
     { "focus magnitude", [](vtkDeformationVolumeProperty* p) { p->SetFocusMeasureToMagnitude(); } },
   };
 

@@ -7,8 +7,8 @@
 #include "vtkDeformationShaderLibrary.h"
 #include "vtkSyntheticDeformationSource.h"
 
-#include <vtkDataArray.h>
 #include <vtkAOSDataArrayTemplate.h>
+#include <vtkDataArray.h>
 #include <vtkImageData.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
@@ -96,8 +96,8 @@ int main(int argc, char* argv[])
     {
       worst = std::max(worst, std::abs(gpu[i] - growth->GetComponent(i, 0)));
     }
-    std::printf("%-8g %12.3f %12.3f %12.3f %12.3f %18.2e\n", sigma, cpu, upload, compute, readback,
-      worst);
+    std::printf(
+      "%-8g %12.3f %12.3f %12.3f %12.3f %18.2e\n", sigma, cpu, upload, compute, readback, worst);
   }
   return 0;
 }

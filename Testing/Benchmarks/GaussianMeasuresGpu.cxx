@@ -8,8 +8,8 @@
 // 1, edge voxels replicated. Prints upload_seconds, compute_seconds and
 // readback_seconds.
 #define GL_GLEXT_PROTOTYPES
-#include <GL/osmesa.h>
 #include <GL/glcorearb.h>
+#include <GL/osmesa.h>
 
 #include <chrono>
 #include <cmath>
@@ -145,7 +145,8 @@ int main(int argc, char* argv[])
 {
   if (argc != 20)
   {
-    std::cerr << "usage: deformview-gaussian-gpu GROWTH.glsl FIELD NX NY NZ SX SY SZ FACTOR M(9) OUT\n";
+    std::cerr
+      << "usage: deformview-gaussian-gpu GROWTH.glsl FIELD NX NY NZ SX SY SZ FACTOR M(9) OUT\n";
     return 2;
   }
   std::ifstream growthFile(argv[1]);
@@ -199,14 +200,17 @@ int main(int argc, char* argv[])
   const GLuint groupsX = groups < 65535u ? groups : 65535u;
   const GLuint groupsY = (groups + groupsX - 1) / groupsX;
   glUseProgram(convolve);
-  glUniform3i(glGetUniformLocation(convolve, "dimensions"), dimensions[0], dimensions[1], dimensions[2]);
-  auto pass = [&](int source, int target, int axis, bool derive) {
+  glUniform3i(
+    glGetUniformLocation(convolve, "dimensions"), dimensions[0], dimensions[1], dimensions[2]);
+  auto pass = [&](int source, int target, int axis, bool derive)
+  {
     const Kernels kernels = MakeKernels(sigma[axis], factor);
     const std::vector<float>& weights = derive ? kernels.Derivative : kernels.Smooth;
     glUniform1i(glGetUniformLocation(convolve, "axis"), axis);
     glUniform1i(glGetUniformLocation(convolve, "radius"), int(weights.size()) - 1);
     glUniform1i(glGetUniformLocation(convolve, "derive"), derive);
-    glUniform1fv(glGetUniformLocation(convolve, "weights"), GLsizei(weights.size()), weights.data());
+    glUniform1fv(
+      glGetUniformLocation(convolve, "weights"), GLsizei(weights.size()), weights.data());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, buffers[source]);
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, buffers[target]);
     glDispatchCompute(groupsX, groupsY, 1);

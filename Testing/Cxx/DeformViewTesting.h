@@ -37,8 +37,8 @@ inline int Result()
     const double dvExpected = static_cast<double>(expected);                                       \
     if (!(std::abs(dvActual - dvExpected) <= static_cast<double>(tolerance)))                      \
     {                                                                                              \
-      std::cerr << __FILE__ << ":" << __LINE__ << ": " #actual " = " << dvActual                   \
-                << ", expected " << dvExpected << " within " << (tolerance) << "\n";               \
+      std::cerr << __FILE__ << ":" << __LINE__ << ": " #actual " = " << dvActual << ", expected "  \
+                << dvExpected << " within " << (tolerance) << "\n";                                \
       ++deformview_testing::FailureCount();                                                        \
     }                                                                                              \
   } while (0)

@@ -354,8 +354,8 @@ void TestMalformedMetaImage(const std::string& directory)
   WriteText(bad + "NoRaw.mhd", TransformixHeader("nowhere.raw"));
   CheckRejected(bad + "NoRaw.mhd", "nowhere.raw");
 
-  const auto withLine = [&](
-                          const std::string& name, const std::string& from, const std::string& to) {
+  const auto withLine = [&](const std::string& name, const std::string& from, const std::string& to)
+  {
     std::string header = TransformixHeader("LOCAL");
     header.replace(header.find(from), from.size(), to);
     WriteText(bad + name, header);
@@ -443,7 +443,8 @@ void TestMalformedOtherFormats(const std::string& directory)
   CheckRejected(bad + "NaNPixdim.nii", "pixdim[1]");
 
   // Headers that crash VTK 9.1's reader or make it allocate without data.
-  const auto patched = [&](const std::string& name, size_t offset, std::int16_t value) {
+  const auto patched = [&](const std::string& name, size_t offset, std::int16_t value)
+  {
     std::string copy = ReadAll(plain);
     std::memcpy(&copy[offset], &value, sizeof(value));
     WriteText(bad + name, copy);

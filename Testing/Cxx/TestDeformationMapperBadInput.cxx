@@ -2,8 +2,8 @@
 // 3-component array, zero spacing, an empty field, a field one voxel thick,
 // NaN displacements and a folding registration (both drawn in the fold
 // colour), a blend mode other than composite.
-#include "DeformViewTesting.h"
 #include "DeformViewTestScene.h"
+#include "DeformViewTesting.h"
 
 #include <vtkFloatArray.h>
 #include <vtkPointData.h>

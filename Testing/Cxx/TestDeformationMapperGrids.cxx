@@ -3,8 +3,8 @@
 // same picture, because every sample reads the field at its physical point;
 // adding a transparent scalar volume on a third grid (whose rays and sample
 // distance then drive the ray caster) changes nothing either.
-#include "DeformViewTesting.h"
 #include "DeformViewTestScene.h"
+#include "DeformViewTesting.h"
 
 #include <vtkFloatArray.h>
 #include <vtkPiecewiseFunction.h>
@@ -21,8 +21,8 @@ void AddFeatures(vtkSyntheticDeformationSource* source, double shift = 0.0)
   source->AddPrimitive(vtkSyntheticDeformationSource::SINK, shrink, 0.25, 5.0, nullptr);
 }
 
-vtkSmartPointer<vtkImageData> Transparent(const int dimensions[3], const double spacing[3],
-  const double origin[3])
+vtkSmartPointer<vtkImageData> Transparent(
+  const int dimensions[3], const double spacing[3], const double origin[3])
 {
   auto scalar = vtkSmartPointer<vtkImageData>::New();
   scalar->SetDimensions(dimensions[0], dimensions[1], dimensions[2]);

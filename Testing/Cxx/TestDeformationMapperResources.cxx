@@ -2,8 +2,8 @@
 // gives the same image in each, survives one of them being destroyed, and
 // ReleaseGraphicsResources frees the field texture (the next frame uploads
 // it again) without changing what is drawn.
-#include "DeformViewTesting.h"
 #include "DeformViewTestScene.h"
+#include "DeformViewTesting.h"
 
 namespace
 {

@@ -2,8 +2,8 @@
 // camera cost nothing; an opacity function re-uploads its table; a variant
 // switch rebuilds the shader once; sigma recomputes the measure texture; a
 // new field re-uploads the field. And each change shows in the image.
-#include "DeformViewTesting.h"
 #include "DeformViewTestScene.h"
+#include "DeformViewTesting.h"
 
 #include <vtkPiecewiseFunction.h>
 
@@ -49,17 +49,18 @@ int TestDeformationMapperUpdates(int, char*[])
   DV_CHECK(last.Builds == 1 && last.Fields == 1 && last.Tables == 1 && last.Measures == 0);
   DV_CHECK(Bluish(scene.ColorAt(source)));
 
-  auto expect = [&](const char* change, int builds, int fields, int measures, int tables) {
+  auto expect = [&](const char* change, int builds, int fields, int measures, int tables)
+  {
     scene.Window->Render();
     const Counts now = Snapshot(mapper);
-    const Counts expected = { last.Builds + builds, last.Fields + fields,
-      last.Measures + measures, last.Tables + tables };
+    const Counts expected = { last.Builds + builds, last.Fields + fields, last.Measures + measures,
+      last.Tables + tables };
     if (!Same(now, expected))
     {
-      std::cerr << change << ": builds " << now.Builds << " fields " << now.Fields
-                << " measures " << now.Measures << " tables " << now.Tables << ", expected "
-                << expected.Builds << " " << expected.Fields << " " << expected.Measures << " "
-                << expected.Tables << "\n";
+      std::cerr << change << ": builds " << now.Builds << " fields " << now.Fields << " measures "
+                << now.Measures << " tables " << now.Tables << ", expected " << expected.Builds
+                << " " << expected.Fields << " " << expected.Measures << " " << expected.Tables
+                << "\n";
       ++deformview_testing::FailureCount();
     }
     last = now;

@@ -56,8 +56,10 @@ vtkSmartPointer<vtkImageData> MakeField()
         value[k] += strength * r[k];
       }
     }
-    const double twist = 0.2 * std::exp(-((x[0] - center[0]) * (x[0] - center[0]) +
-                                           (x[1] - center[1]) * (x[1] - center[1])) / 50.0);
+    const double twist = 0.2 *
+      std::exp(
+        -((x[0] - center[0]) * (x[0] - center[0]) + (x[1] - center[1]) * (x[1] - center[1])) /
+        50.0);
     value[0] += -twist * (x[1] - center[1]);
     value[1] += twist * (x[0] - center[0]);
     u->SetTuple(id, value);
@@ -97,8 +99,8 @@ bool RunHarness(const std::string& harness, const std::string& kernel, const std
   physicalToIndex->Invert();
   int dimensions[3];
   field->GetDimensions(dimensions);
-  std::string command = Quoted(harness) + " " + Quoted(shaderPath) + " " + Quoted(kernel) + " " +
-    Quoted(fieldPath);
+  std::string command =
+    Quoted(harness) + " " + Quoted(shaderPath) + " " + Quoted(kernel) + " " + Quoted(fieldPath);
   for (int k = 0; k < 3; ++k)
   {
     command += " " + std::to_string(dimensions[k]);
@@ -155,9 +157,10 @@ int TestGLSLAgreement(int argc, char* argv[])
     {
       const float* sample = &gpu[4 * i];
       worstGrowth = std::max(worstGrowth, std::abs(sample[0] - growth->GetComponent(i, 0)));
-      worstDeterminant = std::max(
-        worstDeterminant, std::abs(1.0 + sample[1] - determinant->GetComponent(i, 0)));
-      worstMagnitude = std::max(worstMagnitude, std::abs(sample[3] - magnitude->GetComponent(i, 0)));
+      worstDeterminant =
+        std::max(worstDeterminant, std::abs(1.0 + sample[1] - determinant->GetComponent(i, 0)));
+      worstMagnitude =
+        std::max(worstMagnitude, std::abs(sample[3] - magnitude->GetComponent(i, 0)));
       largestGrowth = std::max(largestGrowth, std::abs(growth->GetComponent(i, 0)));
       DV_CHECK(sample[2] == folds->GetComponent(i, 0));
     }

@@ -55,7 +55,8 @@ void CenterFineGrid(Source* source, const double center[3], const double spacing
 std::array<double, 9> NumericalGradient(vtkImageData* image)
 {
   vtkDataArray* displacement = image->GetPointData()->GetVectors();
-  auto at = [&](int axis, int offset, int component) {
+  auto at = [&](int axis, int offset, int component)
+  {
     int index[3] = { 2, 2, 2 };
     index[axis] += offset;
     return displacement->GetComponent(image->ComputePointId(index), component);

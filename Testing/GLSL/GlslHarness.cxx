@@ -8,8 +8,8 @@
 // FIELD.raw float32 xyz per voxel (x fastest), M the column-major
 // physical-to-index matrix, OUT.raw four float32 per voxel.
 #define GL_GLEXT_PROTOTYPES
-#include <GL/osmesa.h>
 #include <GL/glcorearb.h>
+#include <GL/osmesa.h>
 
 #include <cstdlib>
 #include <fstream>
@@ -107,7 +107,8 @@ int main(int argc, char* argv[])
   glUniform1i(glGetUniformLocation(program, "dv_field"), 0);
   glUniform3f(glGetUniformLocation(program, "dv_fieldDimensions"), float(nx), float(ny), float(nz));
   glUniform1f(glGetUniformLocation(program, "dv_scale"), scale);
-  glUniformMatrix3fv(glGetUniformLocation(program, "dv_physicalToIndex"), 1, GL_FALSE, physicalToIndex);
+  glUniformMatrix3fv(
+    glGetUniformLocation(program, "dv_physicalToIndex"), 1, GL_FALSE, physicalToIndex);
 
   GLuint buffer = 0;
   glGenBuffers(1, &buffer);

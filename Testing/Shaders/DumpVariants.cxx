@@ -83,10 +83,12 @@ int main(int argc, char* argv[])
     std::string source;
     vtkNew<vtkCallbackCommand> capture;
     capture->SetClientData(&source);
-    capture->SetCallback([](vtkObject*, unsigned long, void* client, void* program) {
-      *static_cast<std::string*>(client) =
-        static_cast<vtkShaderProgram*>(program)->GetFragmentShader()->GetSource();
-    });
+    capture->SetCallback(
+      [](vtkObject*, unsigned long, void* client, void* program)
+      {
+        *static_cast<std::string*>(client) =
+          static_cast<vtkShaderProgram*>(program)->GetFragmentShader()->GetSource();
+      });
     mapper->AddObserver(vtkCommand::UpdateShaderEvent, capture);
 
     vtkNew<vtkVolume> volume;

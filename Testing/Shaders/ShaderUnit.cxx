@@ -51,7 +51,7 @@ int main(int argc, char* argv[])
     std::cerr << error << "\n";
     return 2;
   }
-  std::cout << "#version 150 core\n" << interfaceText << composed << extraText
-            << "void main()\n{\n}\n";
+  std::cout << "#version 150 core\n"
+            << interfaceText << composed << extraText << "void main()\n{\n}\n";
   return 0;
 }
