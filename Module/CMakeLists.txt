@@ -26,13 +26,31 @@ set(nowrap_headers
   DeformationMath.h)
 # Shared by the filters' implementations, not installed.
 set(private_headers
+  DeformationCentralDifferences.h
+  DeformationFieldValues.h
+  DeformationGaussianDerivatives.h
+  DeformationGaussianKernels.h
   DeformationGrid.h
+  DeformationLargeAllocation.h
+  DeformationMeasureOutputs.h
+  DeformationMeasureWriter.h
   DeformationMetaImage.h
-  DeformationNIfTI.h)
+  DeformationNIfTI.h
+  DeformationProgress.h
+  DeformationUnitScaleDifferences.h
+  DeformationVectorisation.h)
 set(private_sources
+  DeformationCentralDifferences.cxx
+  DeformationGaussianDerivatives.cxx
+  DeformationGaussianKernels.cxx
   DeformationGrid.cxx
+  DeformationLargeAllocation.cxx
+  DeformationMeasureOutputs.cxx
+  DeformationMeasureWriter.cxx
   DeformationMetaImage.cxx
-  DeformationNIfTI.cxx)
+  DeformationNIfTI.cxx
+  DeformationProgress.cxx
+  DeformationUnitScaleDifferences.cxx)
 
 # Every file in Shaders/ is compiled into the library as a C string, and a
 # table maps file names to those strings: nothing is read from disk at run
@@ -68,10 +86,15 @@ vtk_module_add_module(DeformView::DeformView
 
 # Neither flag changes a result in the default floating-point environment;
 # together they let GCC vectorise the per-voxel loops (sqrt without an errno
-# branch, both sides of a select computed).
+# branch, both sides of a select computed): every source that instantiates
+# one (DeformationVectorisation.h) takes them.
 if (CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
-  set_source_files_properties(vtkDeformationMeasures.cxx PROPERTIES
-    COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math")
+  set_source_files_properties(
+    DeformationCentralDifferences.cxx
+    DeformationGaussianDerivatives.cxx
+    DeformationMeasureWriter.cxx
+    DeformationUnitScaleDifferences.cxx
+    PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math")
 endif ()
 
 vtk_module_find_package(PACKAGE glm)

@@ -37,6 +37,15 @@ bool IsInvertible(const glm::dmat3& matrix)
 }
 }
 
+Grid MakeGrid(vtkImageData* image)
+{
+  Grid grid;
+  image->GetDimensions(grid.Size);
+  grid.RowStride = grid.Size[0];
+  grid.SliceStride = static_cast<vtkIdType>(grid.Size[0]) * grid.Size[1];
+  return grid;
+}
+
 glm::dmat3 IndexToPhysical(vtkImageData* image)
 {
   const double* direction = image->GetDirectionMatrix()->GetData();

@@ -1,8 +1,9 @@
 /**
  * @file DeformationGrid.h
  * @brief A vtkImageData's index-to-physical map as GLM, for the filters and
- * the mapper that evaluate or differentiate per voxel, and what makes a grid
- * or a displacement field unusable (private to the module).
+ * the mapper that evaluate or differentiate per voxel, where its points lie
+ * in a point array, and what makes a grid or a displacement field unusable
+ * (private to the module).
  *
  * vtkImageData stores the map x = origin + D diag(spacing) index as a
  * row-major 4x4 (vtkMatrix4x4, ComputeIndexToPhysicalMatrix); GLM matrices
@@ -10,6 +11,8 @@
  */
 #ifndef DeformationGrid_h
 #define DeformationGrid_h
+
+#include "vtkType.h"
 
 #include <glm/glm.hpp>
 
@@ -47,6 +50,21 @@ inline AffineMap AffineMapFromRowMajor(const double matrix[16])
   }
   return map;
 }
+
+/// Point (i, j, k) of the grid is tuple i + j * RowStride + k * SliceStride.
+struct Grid
+{
+  int Size[3];
+  vtkIdType RowStride;
+  vtkIdType SliceStride;
+
+  vtkIdType Tuple(int i, int j, int k) const
+  {
+    return i + j * this->RowStride + k * this->SliceStride;
+  }
+};
+
+Grid MakeGrid(vtkImageData* image);
 
 /// d x / d index of @a image: column k is the physical step along index axis k.
 glm::dmat3 IndexToPhysical(vtkImageData* image);

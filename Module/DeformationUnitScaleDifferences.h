@@ -1,0 +1,23 @@
+/**
+ * @file DeformationUnitScaleDifferences.h
+ * @brief vtkDeformationMeasures' central differences at h = 1, the default
+ * and the case that has to keep up with memory bandwidth: vectorised over
+ * the interior of each slice (private to the module).
+ */
+#ifndef DeformationUnitScaleDifferences_h
+#define DeformationUnitScaleDifferences_h
+
+class vtkDataArray;
+
+namespace deformview
+{
+class MeasureWriter;
+class ProgressReporter;
+struct Grid;
+
+/// The measures of every voxel from central differences at h = 1.
+void ComputeUnitScaleDifferences(vtkDataArray* displacement, const Grid& grid,
+  const MeasureWriter& writer, ProgressReporter& progress);
+}
+
+#endif

@@ -1,0 +1,38 @@
+/**
+ * @file DeformationVectorisation.h
+ * @brief What the per-voxel loops of vtkDeformationMeasures ask of the
+ * compiler so that they vectorise (private to the module).
+ *
+ * The sources that hold such loops are also compiled with
+ * -fno-math-errno -fno-trapping-math (Module/CMakeLists.txt).
+ */
+#ifndef DeformationVectorisation_h
+#define DeformationVectorisation_h
+
+// The per-voxel loops call DeformationMath.h's templates, which GCC would not
+// inline on its own; inlined, the loops vectorise.
+// The same loops are also compiled for AVX2 and picked at load time where
+// the CPU has it (GNU ifunc): twice the vector width, the same IEEE
+// operations, so the same results (AVX2 alone brings no FMA contraction).
+#if defined(__GNUC__)
+#if defined(__x86_64__) && defined(__linux__) && !defined(__clang__)
+#define DEFORMVIEW_VECTORISED __attribute__((flatten, target_clones("avx2", "default")))
+#else
+#define DEFORMVIEW_VECTORISED __attribute__((flatten))
+#endif
+#else
+#define DEFORMVIEW_VECTORISED
+#endif
+
+// For the per-voxel loops: their outputs (up to a dozen arrays) never
+// overlap each other nor their inputs, more pairs than the compiler checks at
+// run time before it vectorises.
+#if defined(__clang__)
+#define DEFORMVIEW_INDEPENDENT_ITERATIONS _Pragma("clang loop vectorize(assume_safety)")
+#elif defined(__GNUC__)
+#define DEFORMVIEW_INDEPENDENT_ITERATIONS _Pragma("GCC ivdep")
+#else
+#define DEFORMVIEW_INDEPENDENT_ITERATIONS
+#endif
+
+#endif
