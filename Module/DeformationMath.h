@@ -45,7 +45,7 @@ using Mat3 = glm::mat<3, 3, T, glm::defaultp>;
  * the two squares cannot cancel.
  */
 template <typename T>
-T determinantMinusOne(const Mat3<T>& a)
+inline T determinantMinusOne(const Mat3<T>& a)
 {
   const T trace = a[0][0] + a[1][1] + a[2][2];
   const T minors = (a[0][0] * a[1][1] - a[1][0] * a[0][1]) +
@@ -60,7 +60,7 @@ T determinantMinusOne(const Mat3<T>& a)
  * it).
  */
 template <typename T>
-T growthFromDeterminantMinusOne(T d)
+inline T growthFromDeterminantMinusOne(T d)
 {
   const T determinant = T(1) + d;
   if (determinant >= T(0))
@@ -72,14 +72,14 @@ T growthFromDeterminantMinusOne(T d)
 }
 
 template <typename T>
-T growth(const Mat3<T>& displacementGradient)
+inline T growth(const Mat3<T>& displacementGradient)
 {
   return growthFromDeterminantMinusOne(determinantMinusOne(displacementGradient));
 }
 
 /** det J <= 0 (folding), or no determinant at all (NaN from bad input). */
 template <typename T>
-bool isFolded(T d)
+inline bool isFolded(T d)
 {
   return !(d > T(-1));
 }
@@ -91,7 +91,7 @@ bool isFolded(T d)
  * zero (a volume one voxel thick along that axis) has no derivative: zero.
  */
 template <typename T>
-Vec3<T> centralDifference(const Vec3<T>& plus, const Vec3<T>& minus, T distance)
+inline Vec3<T> centralDifference(const Vec3<T>& plus, const Vec3<T>& minus, T distance)
 {
   return distance > T(0) ? (plus - minus) / distance : Vec3<T>(T(0));
 }
@@ -102,7 +102,7 @@ Vec3<T> centralDifference(const Vec3<T>& plus, const Vec3<T>& minus, T distance)
  * @a physicalToIndex, which the caller computes once per grid.
  */
 template <typename T>
-Mat3<T> physicalGradient(const Mat3<T>& indexGradient, const Mat3<T>& physicalToIndex)
+inline Mat3<T> physicalGradient(const Mat3<T>& indexGradient, const Mat3<T>& physicalToIndex)
 {
   return indexGradient * physicalToIndex;
 }
@@ -115,7 +115,7 @@ Mat3<T> physicalGradient(const Mat3<T>& indexGradient, const Mat3<T>& physicalTo
  * itself, where no direction exists (contourness then keeps its full value).
  */
 template <typename T>
-Vec3<T> directionTowardsCamera(const Vec3<T>& samplePosition, const Vec3<T>& cameraPosition)
+inline Vec3<T> directionTowardsCamera(const Vec3<T>& samplePosition, const Vec3<T>& cameraPosition)
 {
   const Vec3<T> offset = cameraPosition - samplePosition;
   const T distance = glm::length(offset);
@@ -130,7 +130,7 @@ Vec3<T> directionTowardsCamera(const Vec3<T>& samplePosition, const Vec3<T>& cam
  * No gradient (or a NaN one) has no surface: zero.
  */
 template <typename T>
-T contourness(T sNormalised, const Vec3<T>& gradient, const Vec3<T>& towardsCamera, T kappa)
+inline T contourness(T sNormalised, const Vec3<T>& gradient, const Vec3<T>& towardsCamera, T kappa)
 {
   const T gradientLength = glm::length(gradient);
   if (!(gradientLength > T(0)))

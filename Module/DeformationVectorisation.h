@@ -9,8 +9,10 @@
 #ifndef DeformationVectorisation_h
 #define DeformationVectorisation_h
 
-// The per-voxel loops call DeformationMath.h's templates, which GCC would not
-// inline on its own; inlined, the loops vectorise.
+// flatten: GCC 12 keeps the per-voxel RowTargets::Write (DeformationMath.h
+// and a GLM 3x3 product) out of the loops, inline as it is, and a call per
+// voxel keeps them scalar (h = 1 central differences took 2.6 times as long,
+// and NaN results came out with other sign bits). Inlined, they vectorise.
 // The same loops are also compiled for AVX2 and picked at load time where
 // the CPU has it (GNU ifunc): twice the vector width, the same IEEE
 // operations, so the same results (AVX2 alone brings no FMA contraction).
