@@ -15,6 +15,7 @@
 #include "vtkPointData.h"
 #include "vtkSmartPointer.h"
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <string>
@@ -147,6 +148,27 @@ inline void ForEachInterior(
       }
     }
   }
+}
+
+/// Largest entry of output Jacobian minus @a truth at the voxels at least
+/// @a margin from every face.
+inline double MaxJacobianError(vtkImageData* output, vtkImageData* input, int margin,
+  const std::function<Mat3d(const Vec3d&)>& truth)
+{
+  double worst = 0.0;
+  ForEachInterior(input->GetDimensions(), margin,
+    [&](int i, int j, int k)
+    {
+      const Mat3d difference = JacobianAt(output, i, j, k) - truth(PhysicalPoint(input, i, j, k));
+      for (int column = 0; column < 3; ++column)
+      {
+        for (int row = 0; row < 3; ++row)
+        {
+          worst = std::max(worst, std::abs(difference[column][row]));
+        }
+      }
+    });
+  return worst;
 }
 
 /// Collects error and warning texts, so a test can check them and nothing

@@ -40,25 +40,6 @@ Mat3d WavesJacobian(const Vec3d& x)
   return jacobian;
 }
 
-double MaxJacobianError(vtkImageData* output, vtkImageData* input, int margin,
-  const std::function<Mat3d(const Vec3d&)>& truth)
-{
-  double worst = 0.0;
-  ForEachInterior(input->GetDimensions(), margin,
-    [&](int i, int j, int k)
-    {
-      const Mat3d difference = JacobianAt(output, i, j, k) - truth(PhysicalPoint(input, i, j, k));
-      for (int column = 0; column < 3; ++column)
-      {
-        for (int row = 0; row < 3; ++row)
-        {
-          worst = std::max(worst, std::abs(difference[column][row]));
-        }
-      }
-    });
-  return worst;
-}
-
 vtkSmartPointer<vtkImageData> CentralJacobian(vtkImageData* input, double h)
 {
   return Measure(input,

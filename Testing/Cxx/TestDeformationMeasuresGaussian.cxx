@@ -64,25 +64,6 @@ vtkSmartPointer<vtkImageData> GaussianJacobian(
     });
 }
 
-double MaxError(vtkImageData* output, vtkImageData* input, int margin,
-  const std::function<Mat3d(const Vec3d&)>& truth)
-{
-  double worst = 0.0;
-  ForEachInterior(input->GetDimensions(), margin,
-    [&](int i, int j, int k)
-    {
-      const Mat3d difference = JacobianAt(output, i, j, k) - truth(PhysicalPoint(input, i, j, k));
-      for (int column = 0; column < 3; ++column)
-      {
-        for (int row = 0; row < 3; ++row)
-        {
-          worst = std::max(worst, std::abs(difference[column][row]));
-        }
-      }
-    });
-  return worst;
-}
-
 // Largest derivative of the unsmoothed waves: the scale of the errors.
 const double Slope = Amplitude * 0.35;
 
@@ -98,13 +79,13 @@ void TestAgainstSmoothedWaves()
       static_cast<int>(std::ceil(6.0 * std::max({ sigma[0], sigma[1], sigma[2] })));
     // Truncation at 6 sigma leaves only the sampling of the Gaussian
     // (aliasing ~ exp(-2 pi^2 sigma^2), negligible for sigma >= 1).
-    DV_CHECK_NEAR(
-      MaxError(GaussianJacobian(input, sigma, 6.0), input, margin, truth), 0.0, 1e-6 * Slope);
+    DV_CHECK_NEAR(MaxJacobianError(GaussianJacobian(input, sigma, 6.0), input, margin, truth), 0.0,
+      1e-6 * Slope);
     // The default truncation at 3 sigma drops 0.3% of the Gaussian's mass and
     // 2.9% of its derivative's first moment: renormalised away for linear
     // fields, not entirely for waves (about 0.8% of the slope here).
     DV_CHECK_NEAR(
-      MaxError(GaussianJacobian(input, sigma), input, margin, truth), 0.0, 1.5e-2 * Slope);
+      MaxJacobianError(GaussianJacobian(input, sigma), input, margin, truth), 0.0, 1.5e-2 * Slope);
   }
 }
 
@@ -140,8 +121,10 @@ void TestNormalisation()
     MakeField(Cube(14), [&](const Vec3d& x) { return gradient * x; });
   const auto identity = [](const Vec3d&) { return Mat3d(1.0); };
   const auto linearTruth = [&](const Vec3d&) { return Mat3d(1.0) + gradient; };
-  DV_CHECK_NEAR(MaxError(GaussianJacobian(constant, sigma), constant, 0, identity), 0.0, 0.0);
-  DV_CHECK_NEAR(MaxError(GaussianJacobian(linear, sigma), linear, 6, linearTruth), 0.0, 1e-13);
+  DV_CHECK_NEAR(
+    MaxJacobianError(GaussianJacobian(constant, sigma), constant, 0, identity), 0.0, 0.0);
+  DV_CHECK_NEAR(
+    MaxJacobianError(GaussianJacobian(linear, sigma), linear, 6, linearTruth), 0.0, 1e-13);
 }
 }
 
