@@ -1,5 +1,9 @@
 #include "CommandLine.h"
 
+#include <vtkDataArray.h>
+#include <vtkImageData.h>
+#include <vtkPointData.h>
+
 #include <cmath>
 #include <cstdlib>
 #include <sstream>
@@ -161,6 +165,36 @@ DerivativeOptions DerivativeOptions::Parse(const ParsedOptions& options, const s
   }
   parsed.Reverse = options.Has("--reverse");
   return parsed;
+}
+
+vtkDataArray* FindDisplacement(
+  vtkImageData* field, const std::string& path, const std::string& command)
+{
+  vtkPointData* pointData = field->GetPointData();
+  if (pointData->GetVectors())
+  {
+    return pointData->GetVectors();
+  }
+  vtkDataArray* found = nullptr;
+  for (int i = 0; i < pointData->GetNumberOfArrays(); ++i)
+  {
+    vtkDataArray* array = pointData->GetArray(i);
+    if (array && array->GetNumberOfComponents() == 3)
+    {
+      if (found)
+      {
+        throw UsageError(command + ": '" + path +
+          "': several 3-component point arrays and none is the active vectors");
+      }
+      found = array;
+    }
+  }
+  if (!found)
+  {
+    throw UsageError(
+      command + ": '" + path + "': no 3-component point array (a displacement field)");
+  }
+  return found;
 }
 
 std::string DescribeOptions(const std::vector<OptionSpec>& specs)

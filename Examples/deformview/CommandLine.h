@@ -2,10 +2,15 @@
 #ifndef DeformViewCommandLine_h
 #define DeformViewCommandLine_h
 
+#include "vtkDeformationMeasures.h" // For DerivativeOptions::ApplyTo
+
 #include <map>
 #include <stdexcept>
 #include <string>
 #include <vector>
+
+class vtkDataArray;
+class vtkImageData;
 
 namespace deformview
 {
@@ -61,7 +66,26 @@ struct DerivativeOptions
   static std::vector<OptionSpec> Specs();
   /// Checked values; UsageError names the option otherwise.
   static DerivativeOptions Parse(const ParsedOptions& options, const std::string& command);
+
+  /// Onto a vtkDeformationMeasures or a vtkDeformationVolumeProperty.
+  template <typename Target>
+  void ApplyTo(Target* target) const
+  {
+    target->SetDerivativeMethod(this->Gaussian ? vtkDeformationMeasures::GAUSSIAN
+                                               : vtkDeformationMeasures::CENTRAL_DIFFERENCES);
+    target->SetScale(this->Scale);
+    target->SetSigma(this->Sigma);
+    target->SetReverseSemantics(this->Reverse);
+  }
 };
+
+/**
+ * The displacement of the field read from @a path: its active vectors, else
+ * its only 3-component point array; UsageError when it has none, or several
+ * and none is active.
+ */
+vtkDataArray* FindDisplacement(
+  vtkImageData* field, const std::string& path, const std::string& command);
 
 /// "  --field FILE   help" lines for a subcommand's --help.
 std::string DescribeOptions(const std::vector<OptionSpec>& specs);

@@ -47,12 +47,7 @@ const std::vector<OptionSpec> MeasuresOptions = MakeMeasuresOptions();
 /// The filter, configured from the derivative options.
 void Configure(const ParsedOptions& options, vtkDeformationMeasures* measures)
 {
-  const DerivativeOptions derivatives = DerivativeOptions::Parse(options, "measures");
-  measures->SetDerivativeMethod(derivatives.Gaussian ? vtkDeformationMeasures::GAUSSIAN
-                                                     : vtkDeformationMeasures::CENTRAL_DIFFERENCES);
-  measures->SetScale(derivatives.Scale);
-  measures->SetSigma(derivatives.Sigma);
-  measures->SetReverseSemantics(derivatives.Reverse);
+  DerivativeOptions::Parse(options, "measures").ApplyTo(measures);
 }
 
 /// The output file and, for single-array formats, the measure it holds.
@@ -77,35 +72,6 @@ std::string OutputArray(const ParsedOptions& options, const std::string& output)
       "' holds one array: choose it with --array Growth|Determinant|Magnitude|FoldMask");
   }
   return array;
-}
-
-/// The displacement: the active vectors, or else the only 3-component point array.
-vtkDataArray* FindDisplacement(vtkImageData* field, const std::string& path)
-{
-  vtkPointData* pointData = field->GetPointData();
-  if (pointData->GetVectors())
-  {
-    return pointData->GetVectors();
-  }
-  vtkDataArray* found = nullptr;
-  for (int i = 0; i < pointData->GetNumberOfArrays(); ++i)
-  {
-    vtkDataArray* array = pointData->GetArray(i);
-    if (array && array->GetNumberOfComponents() == 3)
-    {
-      if (found)
-      {
-        throw UsageError("measures: '" + path +
-          "': several 3-component point arrays and none is the active vectors");
-      }
-      found = array;
-    }
-  }
-  if (!found)
-  {
-    throw UsageError("measures: '" + path + "': no 3-component point array (a displacement field)");
-  }
-  return found;
 }
 }
 
@@ -138,7 +104,7 @@ int RunMeasures(const std::vector<std::string>& arguments)
   {
     throw UsageError("measures: " + error);
   }
-  vtkDataArray* displacement = FindDisplacement(field, fieldPath);
+  vtkDataArray* displacement = FindDisplacement(field, fieldPath, "measures");
   measures->SetInputData(field);
   if (displacement->GetName())
   {

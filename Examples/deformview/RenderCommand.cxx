@@ -89,16 +89,8 @@ vtkSmartPointer<vtkImageData> LoadField(const ParsedOptions& options)
   {
     const std::string path = options.Get("--field");
     vtkSmartPointer<vtkImageData> field = ReadImage(path);
-    vtkPointData* points = field->GetPointData();
-    bool hasVectors = points->GetVectors() != nullptr;
-    for (int i = 0; i < points->GetNumberOfArrays() && !hasVectors; ++i)
-    {
-      hasVectors = points->GetArray(i) && points->GetArray(i)->GetNumberOfComponents() == 3;
-    }
-    if (!hasVectors)
-    {
-      throw UsageError("render: '" + path + "': no 3-component point array (a displacement field)");
-    }
+    // The mapper draws the active vectors: make them the array chosen here.
+    field->GetPointData()->SetVectors(FindDisplacement(field, path, "render"));
     return field;
   }
   if (!options.Has("--preset") && options.Has("--scalar"))
@@ -162,12 +154,7 @@ void Configure(const ParsedOptions& options, vtkDeformationVolumeProperty* prope
   }
   property->SetFocusMeasure(focus == "growth" ? vtkDeformationVolumeProperty::GROWTH
                                               : vtkDeformationVolumeProperty::MAGNITUDE);
-  const DerivativeOptions derivatives = DerivativeOptions::Parse(options, "render");
-  property->SetDerivativeMethod(derivatives.Gaussian ? vtkDeformationMeasures::GAUSSIAN
-                                                     : vtkDeformationMeasures::CENTRAL_DIFFERENCES);
-  property->SetScale(derivatives.Scale);
-  property->SetSigma(derivatives.Sigma);
-  property->SetReverseSemantics(derivatives.Reverse);
+  DerivativeOptions::Parse(options, "render").ApplyTo(property);
   property->SetShowFolds(!options.Has("--no-folds"));
   const double limb = options.GetNumber("--limb-darkening", property->GetLimbDarkening());
   if (limb < 0.0 || limb > 1.0)
