@@ -1,10 +1,9 @@
 #include "vtkDeformationFieldTexture.h"
 
+#include "DeformationGrid.h"
+
 #include "vtkAOSDataArrayTemplate.h"
 #include "vtkImageData.h"
-#include "vtkMatrix3x3.h"
-#include "vtkMatrix4x4.h"
-#include "vtkNew.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkShaderProgram.h"
 #include "vtkTextureObject.h"
@@ -18,57 +17,38 @@ vtkDeformationFieldTexture::~vtkDeformationFieldTexture() = default;
 bool vtkDeformationFieldTexture::Prepare(vtkOpenGLRenderWindow* window, vtkImageData* field,
   vtkDataArray* displacement, std::string& error)
 {
-  if (!this->UpdateGeometry(field, error))
-  {
-    return false;
-  }
+  this->UpdateGeometry(field);
   const bool current = this->Texture.IsCurrent(window) && field == this->UploadedField &&
     displacement == this->UploadedArray && field->GetMTime() <= this->UploadTime &&
     displacement->GetMTime() <= this->UploadTime;
   return current || this->Upload(window, field, displacement, error);
 }
 
-bool vtkDeformationFieldTexture::UpdateGeometry(vtkImageData* field, std::string& error)
+void vtkDeformationFieldTexture::UpdateGeometry(vtkImageData* field)
 {
   // index = inverse(D diag(s)) (x - origin) - extent minimum; the texture
-  // coordinate of voxel i along an axis of N voxels is (i + 0.5) / N.
-  vtkNew<vtkMatrix4x4> physicalToIndex;
-  double indexToPhysical[16];
-  vtkImageData::ComputeIndexToPhysicalMatrix(field->GetOrigin(), field->GetSpacing(),
-    field->GetDirectionMatrix()->GetData(), indexToPhysical);
-  physicalToIndex->DeepCopy(indexToPhysical);
-  if (physicalToIndex->Determinant() == 0.0)
-  {
-    error = "the field's spacing or direction matrix is singular";
-    return false;
-  }
-  physicalToIndex->Invert();
+  // coordinate of voxel i along an axis of N voxels is (i + 0.5) / N. The
+  // mapper has checked that the grid is invertible (DescribeGridProblem).
+  const glm::dmat3 physicalToIndex = glm::inverse(deformview::IndexToPhysical(field));
+  const double* origin = field->GetOrigin();
+  const glm::dvec3 originIndex = physicalToIndex * glm::dvec3(origin[0], origin[1], origin[2]);
   int dimensions[3];
   field->GetDimensions(dimensions);
   const int* extent = field->GetExtent();
   for (int row = 0; row < 3; ++row)
   {
     this->Dimensions[row] = static_cast<float>(dimensions[row]);
-    for (int column = 0; column < 4; ++column)
+    for (int column = 0; column < 3; ++column)
     {
-      double value = physicalToIndex->GetElement(row, column);
-      if (column == 3)
-      {
-        value += 0.5 - extent[2 * row];
-      }
-      this->PhysicalToFieldTexture[4 * column + row] = static_cast<float>(value / dimensions[row]);
-      if (column < 3)
-      {
-        this->PhysicalToIndex[3 * column + row] =
-          static_cast<float>(physicalToIndex->GetElement(row, column));
-      }
+      this->PhysicalToFieldTexture[4 * column + row] =
+        static_cast<float>(physicalToIndex[column][row] / dimensions[row]);
+      this->PhysicalToIndex[3 * column + row] = static_cast<float>(physicalToIndex[column][row]);
     }
+    this->PhysicalToFieldTexture[12 + row] =
+      static_cast<float>((-originIndex[row] + 0.5 - extent[2 * row]) / dimensions[row]);
+    this->PhysicalToFieldTexture[4 * row + 3] = 0.0f;
   }
-  for (int column = 0; column < 4; ++column)
-  {
-    this->PhysicalToFieldTexture[4 * column + 3] = column == 3 ? 1.0f : 0.0f;
-  }
-  return true;
+  this->PhysicalToFieldTexture[15] = 1.0f;
 }
 
 bool vtkDeformationFieldTexture::Upload(vtkOpenGLRenderWindow* window, vtkImageData* field,

@@ -25,8 +25,8 @@ public:
   vtkDeformationFieldTexture();
   ~vtkDeformationFieldTexture();
 
-  /// Upload @a displacement of @a field if needed; false with @a error when
-  /// it cannot be (too large for the GPU, singular grid).
+  /// Upload @a displacement of @a field (a valid grid) if needed; false with
+  /// @a error when it cannot be (too large for the GPU).
   bool Prepare(vtkOpenGLRenderWindow* window, vtkImageData* field, vtkDataArray* displacement,
     std::string& error);
 
@@ -41,7 +41,7 @@ public:
   int GetNumberOfUploads() const { return this->Uploads; }
 
 private:
-  bool UpdateGeometry(vtkImageData* field, std::string& error);
+  void UpdateGeometry(vtkImageData* field);
   bool Upload(vtkOpenGLRenderWindow* window, vtkImageData* field, vtkDataArray* displacement,
     std::string& error);
 
