@@ -84,17 +84,19 @@ vtk_module_add_module(DeformView::DeformView
   PRIVATE_HEADERS ${private_headers}
   SOURCES ${private_sources} ${shader_sources})
 
-# Neither flag changes a result in the default floating-point environment;
+# The first two change no result in the default floating-point environment;
 # together they let GCC vectorise the per-voxel loops (sqrt without an errno
-# branch, both sides of a select computed): every source that instantiates
-# one (DeformationVectorisation.h) takes them.
+# branch, both sides of a select computed). The third keeps every CPU's
+# clone of those loops to the same roundings: no fused multiply-add where
+# AVX-512 has one. Every source that instantiates such a loop
+# (DeformationVectorisation.h) takes them.
 if (CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   set_source_files_properties(
     DeformationCentralDifferences.cxx
     DeformationGaussianDerivatives.cxx
     DeformationMeasureWriter.cxx
     DeformationUnitScaleDifferences.cxx
-    PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math")
+    PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math;-ffp-contract=off")
 endif ()
 
 vtk_module_find_package(PACKAGE glm)

@@ -57,18 +57,15 @@ inline T determinantMinusOne(const Mat3<T>& a)
  * Paper eq. 1 from d = det J - 1: g = |J| - 1 below |J| = 1, 1 - 1/|J| above,
  * so g(|J|) = -g(1/|J|) and g lies in [-1, 1]. |J| is the absolute value of
  * the determinant (a fold, det J <= 0, still yields a growth; isFolded flags
- * it).
+ * it). Where J does not fold, |J| - 1 is d itself, never 1 + d - 1; one
+ * division serves both signs.
  */
 template <typename T>
 inline T growthFromDeterminantMinusOne(T d)
 {
   const T determinant = T(1) + d;
-  if (determinant >= T(0))
-  {
-    return d < T(0) ? d : d / determinant;
-  }
-  const T absoluteMinusOne = -determinant - T(1);
-  return absoluteMinusOne < T(0) ? absoluteMinusOne : absoluteMinusOne / -determinant;
+  const T absoluteMinusOne = determinant >= T(0) ? d : -determinant - T(1);
+  return absoluteMinusOne < T(0) ? absoluteMinusOne : absoluteMinusOne / glm::abs(determinant);
 }
 
 template <typename T>

@@ -9,10 +9,17 @@ namespace deformview
 {
 namespace
 {
-/// Null when the memory cannot be had.
-vtkSmartPointer<vtkDataArray> NewOutputArray(
-  int dataType, const char* name, int components, vtkIdType tuples)
+/// @a last if it has the layout and nobody else holds it, else a new array
+/// (null when the memory cannot be had).
+vtkSmartPointer<vtkDataArray> OutputArray(const vtkSmartPointer<vtkDataArray>& last, int dataType,
+  const char* name, int components, vtkIdType tuples)
 {
+  if (last && last->GetReferenceCount() == 1 && last->GetDataType() == dataType &&
+    last->GetNumberOfComponents() == components && last->GetNumberOfTuples() == tuples)
+  {
+    last->Modified();
+    return last;
+  }
   auto array = vtkSmartPointer<vtkDataArray>::Take(vtkDataArray::CreateDataArray(dataType));
   array->SetName(name);
   array->SetNumberOfComponents(components);
@@ -30,16 +37,17 @@ vtkSmartPointer<vtkDataArray> NewOutputArray(
 bool MeasureOutputs::Allocate(int precision, bool jacobian, vtkIdType points)
 {
   const int real = precision == vtkAlgorithm::DOUBLE_PRECISION ? VTK_DOUBLE : VTK_FLOAT;
-  this->Magnitude = NewOutputArray(real, vtkDeformationMeasures::MagnitudeArrayName(), 1, points);
+  this->Magnitude =
+    OutputArray(this->Magnitude, real, vtkDeformationMeasures::MagnitudeArrayName(), 1, points);
   this->Determinant =
-    NewOutputArray(real, vtkDeformationMeasures::DeterminantArrayName(), 1, points);
-  this->Growth = NewOutputArray(real, vtkDeformationMeasures::GrowthArrayName(), 1, points);
-  this->FoldMask =
-    NewOutputArray(VTK_UNSIGNED_CHAR, vtkDeformationMeasures::FoldMaskArrayName(), 1, points);
-  if (jacobian)
-  {
-    this->Jacobian = NewOutputArray(real, vtkDeformationMeasures::JacobianArrayName(), 9, points);
-  }
+    OutputArray(this->Determinant, real, vtkDeformationMeasures::DeterminantArrayName(), 1, points);
+  this->Growth =
+    OutputArray(this->Growth, real, vtkDeformationMeasures::GrowthArrayName(), 1, points);
+  this->FoldMask = OutputArray(
+    this->FoldMask, VTK_UNSIGNED_CHAR, vtkDeformationMeasures::FoldMaskArrayName(), 1, points);
+  this->Jacobian = jacobian
+    ? OutputArray(this->Jacobian, real, vtkDeformationMeasures::JacobianArrayName(), 9, points)
+    : nullptr;
   return this->Magnitude && this->Determinant && this->Growth && this->FoldMask &&
     (this->Jacobian || !jacobian);
 }

@@ -15,10 +15,12 @@ class vtkPointData;
 
 namespace deformview
 {
-/// This execution's output arrays.
+/// One execution's output arrays.
 struct MeasureOutputs
 {
-  /// False when memory ran out.
+  /// Arrays for this execution: those of the last one where they fit and
+  /// nothing but this holds them any more (their old values are all
+  /// overwritten), else new ones. False when memory ran out.
   bool Allocate(int precision, bool jacobian, vtkIdType points);
 
   template <typename Real>

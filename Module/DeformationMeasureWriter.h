@@ -140,6 +140,20 @@ struct RowTargets
     }
   }
 
+  /// These targets for differences not yet divided by the index distance
+  /// each spans (column k of the gradient handed to Write spans
+  /// @a distances[k] voxels): the division moves into PhysicalToIndex, where
+  /// for a power of two it changes no result and costs nothing per voxel.
+  RowTargets ForDifferencesSpanning(const glm::dvec3& distances) const
+  {
+    RowTargets scaled = *this;
+    for (int column = 0; column < 3; ++column)
+    {
+      scaled.PhysicalToIndex[column] /= distances;
+    }
+    return scaled;
+  }
+
   Real* Magnitude;
   Real* Determinant;
   Real* Growth;

@@ -7,36 +7,39 @@
 #include "vtkSMPThreadLocal.h"
 #include "vtkSMPTools.h"
 
+#include <algorithm>
+
 namespace deformview
 {
 namespace
 {
 template <typename T>
-DEFORMVIEW_VECTORISED void Deinterleave(
-  const T* __restrict tuples, vtkIdType count, T* __restrict x, T* __restrict y, T* __restrict z)
+DEFORMVIEW_VECTORISED void Deinterleave(const T* __restrict tuples, vtkIdType count,
+  double* __restrict x, double* __restrict y, double* __restrict z)
 {
   for (vtkIdType tuple = 0; tuple < count; ++tuple)
   {
-    x[tuple] = tuples[3 * tuple];
-    y[tuple] = tuples[3 * tuple + 1];
-    z[tuple] = tuples[3 * tuple + 2];
+    x[tuple] = static_cast<double>(tuples[3 * tuple]);
+    y[tuple] = static_cast<double>(tuples[3 * tuple + 1]);
+    z[tuple] = static_cast<double>(tuples[3 * tuple + 2]);
   }
 }
 
 /// Three consecutive input slices, each de-interleaved into one plane per
-/// component (in the input's own type), so that the stencil at h = 1 reads
-/// contiguous values the compiler can load as vectors; every slice of a
-/// thread's range is de-interleaved once.
-template <typename T>
+/// component, so that the stencil at h = 1 reads contiguous values the
+/// compiler can load as vectors; every slice of a thread's range is
+/// de-interleaved once. The planes hold doubles whatever the input type, so
+/// the per-voxel loop is compiled once rather than once per type.
 class SliceRing
 {
 public:
   /// Component @a component of slice @a k, which must be loaded.
-  const T* Plane(int k, int component) const
+  const double* Plane(int k, int component) const
   {
     return this->Data.data() + (3 * (k % 3) + component) * this->PlaneSize;
   }
 
+  template <typename T>
   void Load(const T* values, const Grid& grid, int k)
   {
     if (this->Data.empty())
@@ -46,7 +49,7 @@ public:
     }
     if (this->Loaded[k % 3] != k)
     {
-      T* x = this->Data.data() + 3 * (k % 3) * this->PlaneSize;
+      double* x = this->Data.data() + 3 * (k % 3) * this->PlaneSize;
       Deinterleave(values + 3 * k * this->PlaneSize, this->PlaneSize, x, x + this->PlaneSize,
         x + 2 * this->PlaneSize);
       this->Loaded[k % 3] = k;
@@ -54,105 +57,98 @@ public:
   }
 
 private:
-  LargeVector<T> Data;
+  LargeVector<double> Data;
   vtkIdType PlaneSize = 0;
   int Loaded[3] = { -1, -1, -1 };
 };
 
 /// The five rows, one plane per component, that the stencil at h = 1 reads
-/// for the interior of row (j, k).
-template <typename T>
+/// for row (j, k): the row and its neighbours along y and z, clamped into the
+/// grid as MakeAxisStencil clamps them, so that a face row differences
+/// itself against its one neighbour.
 struct UnitScaleRows
 {
-  UnitScaleRows(const SliceRing<T>& ring, const Grid& grid, int j, int k)
+  UnitScaleRows(const SliceRing& ring, const Grid& grid, int j, int k)
   {
-    const vtkIdType row = j * grid.RowStride;
+    const int jPlus = std::min(j + 1, grid.Size[1] - 1);
+    const int jMinus = std::max(j - 1, 0);
+    const int kPlus = std::min(k + 1, grid.Size[2] - 1);
+    const int kMinus = std::max(k - 1, 0);
     for (int component = 0; component < 3; ++component)
     {
-      this->Center[component] = ring.Plane(k, component) + row;
-      this->Plus[0][component] = this->Center[component] + grid.RowStride;
-      this->Minus[0][component] = this->Center[component] - grid.RowStride;
-      this->Plus[1][component] = ring.Plane(k + 1, component) + row;
-      this->Minus[1][component] = ring.Plane(k - 1, component) + row;
+      const double* slice = ring.Plane(k, component);
+      this->Center[component] = slice + j * grid.RowStride;
+      this->Plus[0][component] = slice + jPlus * grid.RowStride;
+      this->Minus[0][component] = slice + jMinus * grid.RowStride;
+      this->Plus[1][component] = ring.Plane(kPlus, component) + j * grid.RowStride;
+      this->Minus[1][component] = ring.Plane(kMinus, component) + j * grid.RowStride;
     }
+    this->Distances = glm::dvec3(2.0, jPlus - jMinus, kPlus - kMinus);
   }
 
-  static glm::dvec3 At(const T* const (&planes)[3], int i)
+  static glm::dvec3 At(const double* const (&planes)[3], int i)
   {
-    return glm::dvec3(static_cast<double>(planes[0][i]), static_cast<double>(planes[1][i]),
-      static_cast<double>(planes[2][i]));
+    return glm::dvec3(planes[0][i], planes[1][i], planes[2][i]);
   }
 
-  const T* Center[3];
-  const T* Plus[2][3];  // [y, z][component]
-  const T* Minus[2][3]; // [y, z][component]
+  /// Voxel i's differences, undivided: along x between voxels @a plus and
+  /// @a minus, scaled to span Distances[0] (exactly: by 1 or 2).
+  glm::dmat3 DifferencesAt(int i, int plus, int minus, double xScale) const
+  {
+    return glm::dmat3((At(this->Center, plus) - At(this->Center, minus)) * xScale,
+      At(this->Plus[0], i) - At(this->Minus[0], i), At(this->Plus[1], i) - At(this->Minus[1], i));
+  }
+
+  const double* Center[3];
+  const double* Plus[2][3];  // [y, z][component]
+  const double* Minus[2][3]; // [y, z][component]
+  glm::dvec3 Distances;      // index distance each column of DifferencesAt spans
 };
 
-// Every sample a plain offset and every distance the constant 2, so the
-// division in centralDifference compiles to an exact multiplication by 1/2;
-// the measures follow in the same loop, from registers.
-template <typename T, typename Targets>
-DEFORMVIEW_VECTORISED void WriteUnitScaleInterior(
-  const UnitScaleRows<T> rows, int length, const Targets targets)
+// Every sample a plain offset and every derivative one subtraction: the
+// division by the distance spanned is in @a targets
+// (RowTargets::ForDifferencesSpanning). The measures follow in the same loop,
+// from registers. The two x faces difference against their one neighbour.
+template <typename Targets>
+DEFORMVIEW_VECTORISED void WriteUnitScaleRow(
+  const UnitScaleRows rows, int length, const Targets targets)
 {
-  using Rows = UnitScaleRows<T>;
   DEFORMVIEW_INDEPENDENT_ITERATIONS
   for (int i = 1; i + 1 < length; ++i)
   {
-    const glm::dmat3 indexGradient(deformview::centralDifference(Rows::At(rows.Center, i + 1),
-                                     Rows::At(rows.Center, i - 1), 2.0),
-      deformview::centralDifference(Rows::At(rows.Plus[0], i), Rows::At(rows.Minus[0], i), 2.0),
-      deformview::centralDifference(Rows::At(rows.Plus[1], i), Rows::At(rows.Minus[1], i), 2.0));
-    targets.Write(i, Rows::At(rows.Center, i), indexGradient);
+    targets.Write(i, UnitScaleRows::At(rows.Center, i), rows.DifferencesAt(i, i + 1, i - 1, 1.0));
   }
+  // The faces' differences span one voxel (length >= 2).
+  const int last = length - 1;
+  targets.Write(0, UnitScaleRows::At(rows.Center, 0), rows.DifferencesAt(0, 1, 0, 2.0));
+  targets.Write(
+    last, UnitScaleRows::At(rows.Center, last), rows.DifferencesAt(last, last, last - 1, 2.0));
 }
 
-/// Slices in parallel, the interior of each slice from the ring, its faces
-/// voxel by voxel.
+/// Slices in parallel, each from the ring, row by row.
 template <typename T>
 void ComputeUnitScale(
   const T* values, const Grid& grid, const MeasureWriter& writer, ProgressReporter& progress)
 {
-  const CentralDifferenceVoxels<T, false> voxels(values, grid, 1.0);
-  const bool hasInterior = grid.Size[0] > 2 && grid.Size[1] > 2 && grid.Size[2] > 2;
-  vtkSMPThreadLocal<SliceRing<T>> rings;
+  vtkSMPThreadLocal<SliceRing> rings;
   vtkSMPTools::For(0, grid.Size[2],
     [&](vtkIdType first, vtkIdType last)
     {
-      SliceRing<T>& ring = rings.Local();
+      SliceRing& ring = rings.Local();
       RowGradients row;
       row.Resize(grid.Size[0]);
-      const RowView<double> out(row);
       for (int k = static_cast<int>(first); k < last; ++k)
       {
-        const bool interiorSlice = hasInterior && k > 0 && k + 1 < grid.Size[2];
-        for (int neighbour = -1; interiorSlice && neighbour <= 1; ++neighbour)
-        {
-          ring.Load(values, grid, k + neighbour);
-        }
+        ring.Load(values, grid, std::max(k - 1, 0));
+        ring.Load(values, grid, k);
+        ring.Load(values, grid, std::min(k + 1, grid.Size[2] - 1));
         for (int j = 0; j < grid.Size[1]; ++j)
         {
-          if (interiorSlice && j > 0 && j + 1 < grid.Size[1])
-          {
-            const int lastVoxel = grid.Size[0] - 1;
-            voxels.Compute(0, j, k, out);
-            voxels.Compute(lastVoxel, j, k, out);
-            writer.WriteRow(grid.Tuple(0, j, k), row,
-              [&](const auto& targets)
-              {
-                WriteUnitScaleInterior(UnitScaleRows<T>(ring, grid, j, k), grid.Size[0], targets);
-                WriteMeasures(RowView<const double>(row), 0, 1, targets);
-                WriteMeasures(RowView<const double>(row), lastVoxel, lastVoxel + 1, targets);
-              });
-          }
-          else
-          {
-            for (int i = 0; i < grid.Size[0]; ++i)
-            {
-              voxels.Compute(i, j, k, out);
-            }
-            writer.WriteRow(grid.Tuple(0, j, k), row);
-          }
+          const UnitScaleRows rows(ring, grid, j, k);
+          writer.WriteRow(grid.Tuple(0, j, k), row,
+            [&](const auto& targets) {
+              WriteUnitScaleRow(rows, grid.Size[0], targets.ForDifferencesSpanning(rows.Distances));
+            });
         }
       }
       progress.Advance((last - first) * grid.Size[1]);
@@ -163,6 +159,13 @@ void ComputeUnitScale(
 void ComputeUnitScaleDifferences(vtkDataArray* displacement, const Grid& grid,
   const MeasureWriter& writer, ProgressReporter& progress)
 {
+  // One voxel along an axis spans no distance: no derivative there, which
+  // the general stencils give as zero.
+  if (grid.Size[0] < 2 || grid.Size[1] < 2 || grid.Size[2] < 2)
+  {
+    ComputeCentralDifferences(displacement, grid, 1.0, writer, progress);
+    return;
+  }
   RunOnRawValues(
     displacement, [&](const auto* values) { ComputeUnitScale(values, grid, writer, progress); });
 }

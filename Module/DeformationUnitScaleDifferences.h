@@ -1,8 +1,8 @@
 /**
  * @file DeformationUnitScaleDifferences.h
  * @brief vtkDeformationMeasures' central differences at h = 1, the default
- * and the case that has to keep up with memory bandwidth: vectorised over
- * the interior of each slice (private to the module).
+ * and the case that has to keep up with memory bandwidth: vectorised along
+ * every grid row, faces included (private to the module).
  */
 #ifndef DeformationUnitScaleDifferences_h
 #define DeformationUnitScaleDifferences_h

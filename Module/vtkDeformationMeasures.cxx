@@ -101,10 +101,14 @@ bool ComputeMeasures(vtkDeformationMeasures* filter, vtkImageData* input,
 
 //------------------------------------------------------------------------------
 vtkDeformationMeasures::vtkDeformationMeasures()
+  : LastOutputs(new deformview::MeasureOutputs)
 {
   this->SetInputArrayToProcess(
     0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::VECTORS);
 }
+
+//------------------------------------------------------------------------------
+vtkDeformationMeasures::~vtkDeformationMeasures() = default;
 
 //------------------------------------------------------------------------------
 void vtkDeformationMeasures::PrintSelf(ostream& os, vtkIndent indent)
@@ -230,15 +234,20 @@ int vtkDeformationMeasures::RequestData(
   }
 
   const vtkIdType points = input->GetNumberOfPoints();
-  deformview::MeasureOutputs outputs;
+  deformview::MeasureOutputs& outputs = *this->LastOutputs;
   if (!outputs.Allocate(this->OutputPrecision, this->ComputeJacobian, points) ||
     !ComputeMeasures(this, input, displacement, outputs))
   {
+    outputs = deformview::MeasureOutputs();
     vtkErrorMacro(<< "cannot allocate the memory for the measures of " << points << " points");
     return 0;
   }
 
   output->ShallowCopy(input);
   outputs.AddTo(output->GetPointData());
+  if (this->GetReleaseDataFlag())
+  {
+    outputs = deformview::MeasureOutputs();
+  }
   return 1;
 }

@@ -55,6 +55,14 @@
  *
  * Threaded with vtkSMPTools; fires progress events from the thread that
  * called Update.
+ *
+ * Like vtkImageData::AllocateScalars, the filter writes an execution's
+ * measures into the arrays of the last one where nothing else holds them
+ * any more. Fresh arrays cost the kernel a page fault and a page of zeroes
+ * per page: at h = 1 on a 181 x 217 x 181 grid, a fifth more time with
+ * 2 MiB pages, six times as much with 4 KiB ones. The filter keeps the
+ * arrays for that until it is destroyed; with ReleaseDataFlag on it keeps
+ * nothing.
  */
 #ifndef vtkDeformationMeasures_h
 #define vtkDeformationMeasures_h
@@ -62,10 +70,15 @@
 #include "DeformViewModule.h" // For export macro
 #include "vtkImageAlgorithm.h"
 
+#include <memory> // For LastOutputs
 #include <string> // For SelectDisplacement
 
 class vtkDataArray;
 class vtkImageData;
+namespace deformview
+{
+struct MeasureOutputs;
+}
 
 class DEFORMVIEW_EXPORT vtkDeformationMeasures : public vtkImageAlgorithm
 {
@@ -136,7 +149,7 @@ public:
 
 protected:
   vtkDeformationMeasures();
-  ~vtkDeformationMeasures() override = default;
+  ~vtkDeformationMeasures() override;
 
   int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
@@ -155,6 +168,9 @@ private:
     vtkInformationVector** inputVector, vtkImageData* input, std::string& problem);
   /// Why the parameters cannot be used, or an empty string.
   std::string DescribeParameterProblem() const;
+
+  /// The arrays of the last execution, written again where only this holds them.
+  std::unique_ptr<deformview::MeasureOutputs> LastOutputs;
 
   vtkDeformationMeasures(const vtkDeformationMeasures&) = delete;
   void operator=(const vtkDeformationMeasures&) = delete;

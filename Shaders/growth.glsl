@@ -10,16 +10,13 @@ float determinantMinusOne(mat3 a)
   return trace + minors + determinant(a);
 }
 
-// g = |J| - 1 below |J| = 1, 1 - 1/|J| above; |J| = |det J|.
+// g = |J| - 1 below |J| = 1, 1 - 1/|J| above; |J| = |det J|, and where J
+// does not fold |J| - 1 is d itself.
 float growthFromDeterminantMinusOne(float d)
 {
   float determinantJ = 1.0 + d;
-  if (determinantJ >= 0.0)
-  {
-    return d < 0.0 ? d : d / determinantJ;
-  }
-  float absoluteMinusOne = -determinantJ - 1.0;
-  return absoluteMinusOne < 0.0 ? absoluteMinusOne : absoluteMinusOne / -determinantJ;
+  float absoluteMinusOne = determinantJ >= 0.0 ? d : -determinantJ - 1.0;
+  return absoluteMinusOne < 0.0 ? absoluteMinusOne : absoluteMinusOne / abs(determinantJ);
 }
 
 float growth(mat3 displacementGradient)

@@ -215,6 +215,21 @@ int main(int argc, char* argv[])
     const double seconds = runMeasures("central differences", "h=" + Format(h));
     centralUnitSeconds = h == 1.0 ? seconds : centralUnitSeconds;
   }
+  // Each row re-executes one filter, which writes into the arrays of its
+  // last execution, as the memcpy writes into a buffer it has touched. A
+  // filter's first execution allocates them: fresh pages, which the kernel
+  // faults in and zeroes, at a cost that depends on whether it has 2 MiB
+  // pages to hand out.
+  double firstExecution[2] = { 1e300, 0.0 }; // best, worst
+  for (int repetition = 0; repetition < repetitions; ++repetition)
+  {
+    vtkNew<vtkDeformationMeasures> fresh;
+    fresh->SetInputData(field.Image);
+    const double seconds = BestSeconds(1, [&] { fresh->Update(); });
+    firstExecution[0] = std::min(firstExecution[0], seconds);
+    firstExecution[1] = std::max(firstExecution[1], seconds);
+  }
+
   measures->SetDerivativeMethodToGaussian();
   std::vector<double> gaussianSeconds;
   for (double sigma : { 1.0, 2.0, 4.0, 8.0 })
@@ -257,6 +272,9 @@ int main(int argc, char* argv[])
     gradientSeconds / centralUnitSeconds);
   std::printf("  central h=1 / memcpy floor            : %7.2f  (target <= 3)\n",
     centralUnitSeconds / floorSeconds);
+  std::printf("  central h=1, a fresh filter's first execution / memcpy floor: best %.2f, worst "
+              "%.2f of %d\n",
+    firstExecution[0] / floorSeconds, firstExecution[1] / floorSeconds, repetitions);
   const double sigmas[4] = { 1.0, 2.0, 4.0, 8.0 };
   for (int index = 1; index < 4; ++index)
   {

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace
 {
@@ -89,23 +90,65 @@ void TestAgainstSmoothedWaves()
   }
 }
 
-// Sigma 0 everywhere is central differences at h = 1, boundaries included.
+// Sigma 0 everywhere is central differences at h = 1, boundaries included:
+// the general stencils (DeformationCentralDifferences) against the h = 1
+// fast path (DeformationUnitScaleDifferences), which divides by the distance
+// spanned through the physical-to-index map instead, bit for bit, in every
+// output, on a cube and on rotated anisotropic grids two and three voxels
+// thick along some axes (where every voxel is on a face).
 void TestZeroSigmaIsCentralDifference()
 {
-  vtkSmartPointer<vtkImageData> input = MakeField(Cube(10), Waves);
-  const double zero[3] = { 0.0, 0.0, 0.0 };
-  vtkSmartPointer<vtkImageData> gaussian = GaussianJacobian(input, zero);
-  vtkSmartPointer<vtkImageData> central =
-    Measure(input, [](vtkDeformationMeasures* measures) { measures->ComputeJacobianOn(); });
-  vtkDataArray* a = gaussian->GetPointData()->GetArray(vtkDeformationMeasures::JacobianArrayName());
-  vtkDataArray* b = central->GetPointData()->GetArray(vtkDeformationMeasures::JacobianArrayName());
-  double worst = 0.0;
-  for (vtkIdType value = 0; value < a->GetNumberOfValues(); ++value)
+  GridSpec thin;
+  const int sizes[2][3] = { { 2, 7, 5 }, { 9, 3, 2 } };
+  const double spacing[3] = { 0.7, 1.3, 2.1 };
+  const double direction[9] = { 0.36, 0.48, -0.8, -0.8, 0.6, 0.0, 0.48, 0.64, 0.6 };
+  std::copy(spacing, spacing + 3, thin.Spacing);
+  std::copy(direction, direction + 9, thin.Direction);
+  std::vector<GridSpec> grids = { Cube(10) };
+  for (const auto& size : sizes)
   {
-    worst = std::max(worst,
-      std::abs(a->GetComponent(value / 9, value % 9) - b->GetComponent(value / 9, value % 9)));
+    std::copy(size, size + 3, thin.Size);
+    grids.push_back(thin);
   }
-  DV_CHECK_NEAR(worst, 0.0, 0.0);
+  const double zero[3] = { 0.0, 0.0, 0.0 };
+  for (const GridSpec& grid : grids)
+  {
+    for (int precision : { vtkAlgorithm::SINGLE_PRECISION, vtkAlgorithm::DOUBLE_PRECISION })
+    {
+      vtkSmartPointer<vtkImageData> input = MakeField(grid, Waves);
+      const auto withPrecision = [precision](vtkDeformationMeasures* measures)
+      {
+        measures->SetOutputPrecision(precision);
+        measures->ComputeJacobianOn();
+      };
+      vtkSmartPointer<vtkImageData> gaussian = Measure(input,
+        [&](vtkDeformationMeasures* measures)
+        {
+          withPrecision(measures);
+          measures->SetDerivativeMethodToGaussian();
+          measures->SetSigma(zero[0], zero[1], zero[2]);
+        });
+      vtkSmartPointer<vtkImageData> central = Measure(input, withPrecision);
+      for (const char* name :
+        { vtkDeformationMeasures::JacobianArrayName(),
+          vtkDeformationMeasures::DeterminantArrayName(), vtkDeformationMeasures::GrowthArrayName(),
+          vtkDeformationMeasures::MagnitudeArrayName(),
+          vtkDeformationMeasures::FoldMaskArrayName() })
+      {
+        vtkDataArray* a = gaussian->GetPointData()->GetArray(name);
+        vtkDataArray* b = central->GetPointData()->GetArray(name);
+        const int components = a->GetNumberOfComponents();
+        double worst = 0.0;
+        for (vtkIdType value = 0; value < a->GetNumberOfValues(); ++value)
+        {
+          worst = std::max(worst,
+            std::abs(a->GetComponent(value / components, value % components) -
+              b->GetComponent(value / components, value % components)));
+        }
+        DV_CHECK_NEAR(worst, 0.0, 0.0);
+      }
+    }
+  }
 }
 
 // The Gaussian sums to 1 and its derivative has first moment -1: constants

@@ -179,8 +179,10 @@ void TestWholeExtentRequest()
     Value(wholeOutput, growth, voxel[0], voxel[1], voxel[2]), 0.0);
 }
 
-// Re-execution never writes into arrays a caller still holds, and each
-// execution's values are those of a fresh filter.
+// Re-execution never writes into arrays a caller still holds; arrays nobody
+// holds any more are written again (vtkImageData::AllocateScalars' rule),
+// unless ReleaseDataFlag is on; and each execution's values are those of a
+// fresh filter.
 void TestReexecution()
 {
   vtkSmartPointer<vtkImageData> input = MakeField(Cube(10),
@@ -188,33 +190,52 @@ void TestReexecution()
     { return Vec3d(0.3 * std::sin(0.5 * x.x), 0.2 * std::cos(0.4 * x.y), 0.01 * x.x * x.z); });
   vtkNew<vtkDeformationMeasures> measures;
   measures->SetInputData(input);
+  const auto growthArray = [&measures]()
+  {
+    return measures->GetOutput()->GetPointData()->GetArray(
+      vtkDeformationMeasures::GrowthArrayName());
+  };
   measures->Update();
-  vtkSmartPointer<vtkDataArray> held =
-    measures->GetOutput()->GetPointData()->GetArray(vtkDeformationMeasures::GrowthArrayName());
+  vtkSmartPointer<vtkDataArray> held = growthArray();
   const double before = held->GetComponent(123, 0);
 
   measures->SetScale(2.0);
   measures->Update();
-  vtkDataArray* after =
-    measures->GetOutput()->GetPointData()->GetArray(vtkDeformationMeasures::GrowthArrayName());
-  DV_CHECK(after != held.Get());
+  DV_CHECK(growthArray() != held.Get());
   DV_CHECK_NEAR(held->GetComponent(123, 0), before, 0.0);
 
-  // Not held: each execution's values are those of a fresh filter.
+  // Not held: written again, and each execution's values are those of a
+  // fresh filter.
   held = nullptr;
+  vtkDataArray* reused = growthArray();
+  const void* reusedValues = reused->GetVoidPointer(0);
   for (double h : { 1.0, 3.0, 1.0 })
   {
     measures->SetScale(h);
     measures->Update();
+    DV_CHECK(growthArray() == reused && growthArray()->GetVoidPointer(0) == reusedValues);
     vtkSmartPointer<vtkImageData> fresh = Measure(input,
       [h](vtkDeformationMeasures* other)
       {
         other->SetScale(h);
         other->SetOutputPrecision(vtkAlgorithm::SINGLE_PRECISION);
       });
-    DV_CHECK_NEAR(measures->GetOutput()->GetPointData()->GetArray("Growth")->GetComponent(123, 0),
+    DV_CHECK_NEAR(growthArray()->GetComponent(123, 0),
       fresh->GetPointData()->GetArray("Growth")->GetComponent(123, 0), 0.0);
   }
+
+  // Another layout gets new arrays.
+  measures->SetOutputPrecision(vtkAlgorithm::DOUBLE_PRECISION);
+  measures->Update();
+  DV_CHECK(growthArray()->GetDataType() == VTK_DOUBLE);
+
+  // The filter holds the output arrays besides the output, with
+  // ReleaseDataFlag not.
+  DV_CHECK(growthArray()->GetReferenceCount() == 2);
+  measures->ReleaseDataFlagOn();
+  measures->Modified();
+  measures->Update();
+  DV_CHECK(growthArray()->GetReferenceCount() == 1);
 }
 }
 
