@@ -58,11 +58,11 @@
  *
  * Like vtkImageData::AllocateScalars, the filter writes an execution's
  * measures into the arrays of the last one where nothing else holds them
- * any more. Fresh arrays cost the kernel a page fault and a page of zeroes
- * per page: at h = 1 on a 181 x 217 x 181 grid, a fifth more time with
- * 2 MiB pages, six times as much with 4 KiB ones. The filter keeps the
- * arrays for that until it is destroyed; with ReleaseDataFlag on it keeps
- * nothing.
+ * any more. Fresh arrays cost a page fault and a page of zeroes per page:
+ * at h = 1 on a 181 x 217 x 181 grid a fifth more time at best, and up to
+ * ten times as much in the virtual machine measured, where the memory was
+ * new to it. The filter keeps the arrays for that until it is destroyed;
+ * with ReleaseDataFlag on it keeps nothing.
  */
 #ifndef vtkDeformationMeasures_h
 #define vtkDeformationMeasures_h
