@@ -63,7 +63,7 @@ set(shader_table_entries "")
 foreach (shader_file IN LISTS shader_files)
   get_filename_component(shader_file_name "${shader_file}" NAME)
   get_filename_component(shader_stem "${shader_file}" NAME_WE)
-  set(shader_symbol "deformview_shader_${shader_stem}")
+  set(shader_symbol "deformcast_shader_${shader_stem}")
   vtk_encode_string(
     INPUT         "${shader_file}"
     NAME          "${shader_symbol}"
@@ -76,7 +76,7 @@ endforeach ()
 configure_file(DeformationShaderTable.h.in
   "${CMAKE_CURRENT_BINARY_DIR}/DeformationShaderTable.h" @ONLY)
 
-vtk_module_add_module(DeformView::DeformView
+vtk_module_add_module(DeformCast::DeformCast
   CLASSES ${classes}
   NOWRAP_CLASSES ${nowrap_classes}
   NOWRAP_HEADERS ${nowrap_headers}
@@ -100,4 +100,4 @@ if (CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
 endif ()
 
 vtk_module_find_package(PACKAGE glm)
-vtk_module_link(DeformView::DeformView PUBLIC glm::glm)
+vtk_module_link(DeformCast::DeformCast PUBLIC glm::glm)

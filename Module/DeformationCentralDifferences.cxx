@@ -7,7 +7,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace deformview
+namespace deformcast
 {
 namespace
 {

@@ -20,7 +20,7 @@
 
 class vtkDataArray;
 
-namespace deformview
+namespace deformcast
 {
 class ProgressReporter;
 
@@ -73,7 +73,7 @@ private:
   glm::dvec3 Derivative(int axis, int index, vtkIdType lineStart, vtkIdType stride) const
   {
     const AxisStencil& stencil = this->Stencils[axis];
-    return deformview::centralDifference(this->Sample(lineStart, stride, stencil.Plus[index]),
+    return deformcast::centralDifference(this->Sample(lineStart, stride, stencil.Plus[index]),
       this->Sample(lineStart, stride, stencil.Minus[index]), stencil.Distance[index]);
   }
 

@@ -16,7 +16,7 @@
 
 #include <glm/glm.hpp>
 
-namespace deformview
+namespace deformcast
 {
 // Raw pointer access for every numeric value type; other layouts are copied
 // into a double array first (see RunOnRawValues).

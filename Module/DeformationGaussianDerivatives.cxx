@@ -9,7 +9,7 @@
 
 #include <algorithm>
 
-namespace deformview
+namespace deformcast
 {
 namespace
 {
@@ -21,7 +21,7 @@ int Clamp(int index, int size)
 /// out = sum over m of Smooth[m] (line(+m) + line(-m)); @a line(offset)
 /// returns the line (a span of @a length values) at that tap offset.
 template <typename TapLine>
-DEFORMVIEW_VECTORISED void SmoothLine(
+DEFORMCAST_VECTORISED void SmoothLine(
   const TapLine& line, const AxisKernels& kernels, vtkIdType length, double* out)
 {
   const auto* center = line(0);
@@ -44,7 +44,7 @@ DEFORMVIEW_VECTORISED void SmoothLine(
 /// The derivative across lines; @a distance is what central differences at
 /// h = 1 span at this line (sigma 0).
 template <typename TapLine>
-DEFORMVIEW_VECTORISED void DeriveAcrossLines(
+DEFORMCAST_VECTORISED void DeriveAcrossLines(
   const TapLine& line, const AxisKernels& kernels, double distance, vtkIdType length, double* out)
 {
   if (kernels.UsesCentralDifference)
@@ -54,7 +54,7 @@ DEFORMVIEW_VECTORISED void DeriveAcrossLines(
     for (vtkIdType tuple = 0; tuple < length / 3; ++tuple)
     {
       WriteTuple(
-        deformview::centralDifference(ReadTuple(plus, tuple), ReadTuple(minus, tuple), distance),
+        deformcast::centralDifference(ReadTuple(plus, tuple), ReadTuple(minus, tuple), distance),
         out + 3 * tuple);
     }
     return;
@@ -223,7 +223,7 @@ private:
       const AxisStencil& stencil = kernels.CentralDifference;
       for (int i = 0; i < this->GridRef.Size[0]; ++i)
       {
-        WriteTuple(deformview::centralDifference(ReadTuple(row, stencil.Plus[i].Lower),
+        WriteTuple(deformcast::centralDifference(ReadTuple(row, stencil.Plus[i].Lower),
                      ReadTuple(row, stencil.Minus[i].Lower), stencil.Distance[i]),
           out + 3 * i);
       }

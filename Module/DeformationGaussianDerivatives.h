@@ -8,7 +8,7 @@
 
 class vtkDataArray;
 
-namespace deformview
+namespace deformcast
 {
 class MeasureWriter;
 class ProgressReporter;

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace deformview
+namespace deformcast
 {
 namespace
 {

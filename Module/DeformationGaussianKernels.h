@@ -11,7 +11,7 @@
 
 #include <vector>
 
-namespace deformview
+namespace deformcast
 {
 // Kernel taps are computed up to the truncation radius before they are folded
 // onto the grid; past this radius that alone would cost tens of megabytes.

@@ -8,7 +8,7 @@
 #include <cmath>
 #include <sstream>
 
-namespace deformview
+namespace deformcast
 {
 namespace
 {

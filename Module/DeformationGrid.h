@@ -22,7 +22,7 @@ class vtkDataArray;
 class vtkImageData;
 class vtkPointData;
 
-namespace deformview
+namespace deformcast
 {
 /// x = Linear * index + Translation.
 struct AffineMap

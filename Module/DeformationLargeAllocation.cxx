@@ -6,7 +6,7 @@
 #include <sys/mman.h> // madvise
 #endif
 
-namespace deformview
+namespace deformcast
 {
 // Outputs and buffers that are written whole once pay for their first-touch
 // page faults, and with 4 KiB pages they cost more than the measures themselves

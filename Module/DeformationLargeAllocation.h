@@ -12,7 +12,7 @@
 #include <new>
 #include <vector>
 
-namespace deformview
+namespace deformcast
 {
 /// Null when the memory cannot be had; release it with free().
 void* AllocateLarge(size_t bytes);

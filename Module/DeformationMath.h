@@ -29,7 +29,7 @@
 
 #include <cmath>
 
-namespace deformview
+namespace deformcast
 {
 template <typename T>
 using Vec3 = glm::vec<3, T, glm::defaultp>;
@@ -138,6 +138,6 @@ inline T contourness(T sNormalised, const Vec3<T>& gradient, const Vec3<T>& towa
   return sNormalised * gradientLength * glm::pow(T(1) - glm::min(T(1), alignment), kappa);
 }
 
-} // namespace deformview
+} // namespace deformcast
 
 #endif

@@ -5,7 +5,7 @@
 
 #include "vtkPointData.h"
 
-namespace deformview
+namespace deformcast
 {
 namespace
 {

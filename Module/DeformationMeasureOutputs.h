@@ -13,7 +13,7 @@
 
 class vtkPointData;
 
-namespace deformview
+namespace deformcast
 {
 /// One execution's output arrays.
 struct MeasureOutputs

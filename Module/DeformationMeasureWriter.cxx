@@ -1,15 +1,15 @@
 #include "DeformationMeasureWriter.h"
 
-namespace deformview
+namespace deformcast
 {
 // Apart from the measures: SSE2 cannot narrow a 64-bit comparison mask to a
 // byte inside a vectorised loop (AVX2 can).
-DEFORMVIEW_VECTORISED void WriteFoldMask(
+DEFORMCAST_VECTORISED void WriteFoldMask(
   const double* determinantMinusOne, int length, unsigned char* foldMask)
 {
   for (int i = 0; i < length; ++i)
   {
-    foldMask[i] = deformview::isFolded(determinantMinusOne[i]) ? 1 : 0;
+    foldMask[i] = deformcast::isFolded(determinantMinusOne[i]) ? 1 : 0;
   }
 }
 }

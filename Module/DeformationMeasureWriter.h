@@ -18,7 +18,7 @@
 #include <type_traits>
 #include <vector>
 
-namespace deformview
+namespace deformcast
 {
 /// The output arrays of one precision as raw pointers.
 template <typename Real>
@@ -120,12 +120,12 @@ struct RowTargets
 {
   void Write(int i, const glm::dvec3& displacement, const glm::dmat3& indexGradient) const
   {
-    const glm::dmat3 gradient = deformview::physicalGradient(indexGradient, this->PhysicalToIndex);
-    const double d = FiniteOrNaN(deformview::determinantMinusOne(gradient));
+    const glm::dmat3 gradient = deformcast::physicalGradient(indexGradient, this->PhysicalToIndex);
+    const double d = FiniteOrNaN(deformcast::determinantMinusOne(gradient));
     this->Magnitude[i] = static_cast<Real>(glm::length(displacement));
     this->Determinant[i] = static_cast<Real>(1.0 + d);
     this->Growth[i] =
-      static_cast<Real>(this->GrowthSign * deformview::growthFromDeterminantMinusOne(d));
+      static_cast<Real>(this->GrowthSign * deformcast::growthFromDeterminantMinusOne(d));
     this->DeterminantMinusOne[i] = d;
     if constexpr (WithJacobian)
     {
@@ -165,10 +165,10 @@ struct RowTargets
 
 /// Voxels [begin, end) of a row whose gradients are in @a row.
 template <typename Targets>
-DEFORMVIEW_VECTORISED void WriteMeasures(
+DEFORMCAST_VECTORISED void WriteMeasures(
   const RowView<const double> row, int begin, int end, const Targets targets)
 {
-  DEFORMVIEW_INDEPENDENT_ITERATIONS
+  DEFORMCAST_INDEPENDENT_ITERATIONS
   for (int i = begin; i < end; ++i)
   {
     targets.Write(i, row.DisplacementAt(i), row.IndexGradientAt(i));

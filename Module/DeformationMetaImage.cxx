@@ -514,7 +514,7 @@ std::string HeaderText(vtkImageData* image, vtkDataArray* array, const std::stri
 }
 }
 
-namespace deformview
+namespace deformcast
 {
 vtkSmartPointer<vtkImageData> ReadMetaImage(const std::string& path, std::string& problem)
 {

@@ -6,7 +6,7 @@
  * VTK 9.1's vtkMetaImageReader drops TransformMatrix (the direction),
  * silently takes |ElementSpacing|, trusts DimSize against the data it finds
  * and lets MetaIO print to std::cerr, out of vtkOutputWindow's reach; so
- * DeformView parses and checks the header itself and reads the raw data
+ * DeformCast parses and checks the header itself and reads the raw data
  * directly.
  *
  * Supported: ObjectType = Image, NDims 1 to 3, DimSize, ElementSpacing
@@ -33,7 +33,7 @@
 class vtkDataArray;
 class vtkImageData;
 
-namespace deformview
+namespace deformcast
 {
 /// The image, or null with @a problem saying why (one line, no file name).
 vtkSmartPointer<vtkImageData> ReadMetaImage(const std::string& path, std::string& problem);

@@ -22,7 +22,7 @@
 
 namespace
 {
-/// NIfTI's world is RAS, DeformView's LPS: x and y change sign (both ways).
+/// NIfTI's world is RAS, DeformCast's LPS: x and y change sign (both ways).
 constexpr double RasLpsSigns[3] = { -1.0, -1.0, 1.0 };
 /// zlib inflates at most about 1032 : 1: a header claiming more from a
 /// compressed file is lying, and is not allocated for.
@@ -181,7 +181,7 @@ bool IsRotation(const double direction[9])
 
 }
 
-namespace deformview
+namespace deformcast
 {
 /**
  * The reader's image with the NIfTI geometry as origin and direction: the

@@ -1,17 +1,17 @@
 /**
  * @file DeformationNIfTI.h
  * @brief NIfTI-1 / NIfTI-2 (.nii, .nii.gz) through vtkNIFTIImageReader and
- * vtkNIFTIImageWriter, with DeformView's LPS geometry, for vtkDeformationIO
+ * vtkNIFTIImageWriter, with DeformCast's LPS geometry, for vtkDeformationIO
  * (private to the module).
  *
- * Frames: NIfTI's world is RAS, DeformView's physical frame LPS (ITK,
+ * Frames: NIfTI's world is RAS, DeformCast's physical frame LPS (ITK,
  * elastix), so x and y change sign both ways. Reading takes the sform
  * (srow_x/y/z: direction and spacing at once), else the qform (a rotation,
  * with pixdim as spacing), else the pixdim grid, maps VTK's data coordinates
  * through it and stores the result as spacing (column lengths), direction
  * (unit columns) and origin. Writing stores the sform and, where the
  * direction is a rotation, the qform. Vector components are not changed:
- * like ITK, DeformView takes a NIfTI displacement to hold LPS vectors.
+ * like ITK, DeformCast takes a NIfTI displacement to hold LPS vectors.
  *
  * VTK 9.1's reader crashes on some malformed headers (an unknown datatype,
  * a zero dimension) and allocates whatever the header claims, so the header
@@ -28,7 +28,7 @@
 class vtkDataArray;
 class vtkImageData;
 
-namespace deformview
+namespace deformcast
 {
 /// The image (its one point array unnamed), or null; @a problem says why
 /// unless VTK reported it.

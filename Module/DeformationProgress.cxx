@@ -4,7 +4,7 @@
 
 #include <algorithm>
 
-namespace deformview
+namespace deformcast
 {
 ProgressReporter::ProgressReporter(vtkAlgorithm* algorithm, vtkIdType total)
   : Algorithm(algorithm)

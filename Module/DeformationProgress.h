@@ -13,7 +13,7 @@
 
 class vtkAlgorithm;
 
-namespace deformview
+namespace deformcast
 {
 /// Progress events only from the thread that called Update: observers such
 /// as GUIs expect them there. The other threads only count.

@@ -9,12 +9,12 @@
 
 #include <algorithm>
 
-namespace deformview
+namespace deformcast
 {
 namespace
 {
 template <typename T>
-DEFORMVIEW_VECTORISED void Deinterleave(const T* __restrict tuples, vtkIdType count,
+DEFORMCAST_VECTORISED void Deinterleave(const T* __restrict tuples, vtkIdType count,
   double* __restrict x, double* __restrict y, double* __restrict z)
 {
   for (vtkIdType tuple = 0; tuple < count; ++tuple)
@@ -110,10 +110,10 @@ struct UnitScaleRows
 // (RowTargets::ForDifferencesSpanning). The measures follow in the same loop,
 // from registers. The two x faces difference against their one neighbour.
 template <typename Targets>
-DEFORMVIEW_VECTORISED void WriteUnitScaleRow(
+DEFORMCAST_VECTORISED void WriteUnitScaleRow(
   const UnitScaleRows rows, int length, const Targets targets)
 {
-  DEFORMVIEW_INDEPENDENT_ITERATIONS
+  DEFORMCAST_INDEPENDENT_ITERATIONS
   for (int i = 1; i + 1 < length; ++i)
   {
     targets.Write(i, UnitScaleRows::At(rows.Center, i), rows.DifferencesAt(i, i + 1, i - 1, 1.0));

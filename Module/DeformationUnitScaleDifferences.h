@@ -9,7 +9,7 @@
 
 class vtkDataArray;
 
-namespace deformview
+namespace deformcast
 {
 class MeasureWriter;
 class ProgressReporter;

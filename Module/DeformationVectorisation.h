@@ -22,23 +22,23 @@
 // compiled with -ffp-contract=off.
 #if defined(__GNUC__)
 #if defined(__x86_64__) && defined(__linux__) && !defined(__clang__)
-#define DEFORMVIEW_VECTORISED __attribute__((flatten, target_clones("avx512f", "avx2", "default")))
+#define DEFORMCAST_VECTORISED __attribute__((flatten, target_clones("avx512f", "avx2", "default")))
 #else
-#define DEFORMVIEW_VECTORISED __attribute__((flatten))
+#define DEFORMCAST_VECTORISED __attribute__((flatten))
 #endif
 #else
-#define DEFORMVIEW_VECTORISED
+#define DEFORMCAST_VECTORISED
 #endif
 
 // For the per-voxel loops: their outputs (up to a dozen arrays) never
 // overlap each other nor their inputs, more pairs than the compiler checks at
 // run time before it vectorises.
 #if defined(__clang__)
-#define DEFORMVIEW_INDEPENDENT_ITERATIONS _Pragma("clang loop vectorize(assume_safety)")
+#define DEFORMCAST_INDEPENDENT_ITERATIONS _Pragma("clang loop vectorize(assume_safety)")
 #elif defined(__GNUC__)
-#define DEFORMVIEW_INDEPENDENT_ITERATIONS _Pragma("GCC ivdep")
+#define DEFORMCAST_INDEPENDENT_ITERATIONS _Pragma("GCC ivdep")
 #else
-#define DEFORMVIEW_INDEPENDENT_ITERATIONS
+#define DEFORMCAST_INDEPENDENT_ITERATIONS
 #endif
 
 #endif

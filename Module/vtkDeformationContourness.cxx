@@ -30,7 +30,7 @@ using glm::dvec3;
 struct ContournessSettings
 {
   int Extent[6];
-  deformview::AffineMap IndexToPhysical;
+  deformcast::AffineMap IndexToPhysical;
   dmat3 PhysicalToIndex;
   double Minimum;
   double InverseRange; // 0 for a constant volume
@@ -71,21 +71,21 @@ struct ContournessWorker
           {
             const int plus = std::min(index[axis] + 1, dimensions[axis] - 1);
             const int minus = std::max(index[axis] - 1, 0);
-            indexGradient[axis] = deformview::centralDifference(
+            indexGradient[axis] = deformcast::centralDifference(
               dvec3(normalised(id + (plus - index[axis]) * strides[axis])),
               dvec3(normalised(id + (minus - index[axis]) * strides[axis])),
               static_cast<double>(plus - minus));
           }
           const dmat3 gradientRows =
-            deformview::physicalGradient(indexGradient, settings.PhysicalToIndex);
+            deformcast::physicalGradient(indexGradient, settings.PhysicalToIndex);
           const dvec3 gradient(gradientRows[0][0], gradientRows[1][0], gradientRows[2][0]);
           const dvec3 position = settings.IndexToPhysical(
             dvec3(index[0] + extent[0], index[1] + extent[2], index[2] + extent[4]));
           const dvec3 towardsCamera = settings.Parallel
             ? settings.TowardsParallelCamera
-            : deformview::directionTowardsCamera(position, settings.CameraPosition);
+            : deformcast::directionTowardsCamera(position, settings.CameraPosition);
           contourness[id] = static_cast<float>(
-            deformview::contourness(normalised(id), gradient, towardsCamera, settings.Sharpness));
+            deformcast::contourness(normalised(id), gradient, towardsCamera, settings.Sharpness));
         }
       });
   }
@@ -122,7 +122,7 @@ std::string vtkDeformationContourness::CheckInput(
       "' has " + std::to_string(scalars->GetNumberOfComponents()) +
       " components; contourness needs one";
   }
-  const std::string gridProblem = deformview::DescribeGridProblem(input);
+  const std::string gridProblem = deformcast::DescribeGridProblem(input);
   if (!gridProblem.empty())
   {
     return gridProblem;
@@ -159,9 +159,9 @@ int vtkDeformationContourness::RequestData(
   ContournessSettings settings;
   input->GetExtent(settings.Extent);
   settings.IndexToPhysical =
-    deformview::AffineMapFromRowMajor(input->GetIndexToPhysicalMatrix()->GetData());
+    deformcast::AffineMapFromRowMajor(input->GetIndexToPhysicalMatrix()->GetData());
   settings.PhysicalToIndex =
-    deformview::AffineMapFromRowMajor(input->GetPhysicalToIndexMatrix()->GetData()).Linear;
+    deformcast::AffineMapFromRowMajor(input->GetPhysicalToIndexMatrix()->GetData()).Linear;
   double range[2];
   scalars->GetRange(range, 0);
   settings.Minimum = range[0];

@@ -30,21 +30,21 @@
  * array, a zero or non-finite spacing, a singular direction matrix or a zero
  * view direction (parallel projection) fail the request with an error.
  *
- * The per-sample arithmetic is deformview::contourness, whose GLSL twin in
+ * The per-sample arithmetic is deformcast::contourness, whose GLSL twin in
  * Shaders/contourness.glsl the ray caster evaluates. Threaded with
  * vtkSMPTools.
  */
 #ifndef vtkDeformationContourness_h
 #define vtkDeformationContourness_h
 
-#include "DeformViewModule.h" // For export macro
+#include "DeformCastModule.h" // For export macro
 #include "vtkImageAlgorithm.h"
 
 #include <string> // For CheckInput
 
 class vtkDataArray;
 
-class DEFORMVIEW_EXPORT vtkDeformationContourness : public vtkImageAlgorithm
+class DEFORMCAST_EXPORT vtkDeformationContourness : public vtkImageAlgorithm
 {
 public:
   static vtkDeformationContourness* New();

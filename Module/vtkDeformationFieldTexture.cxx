@@ -29,7 +29,7 @@ void vtkDeformationFieldTexture::UpdateGeometry(vtkImageData* field)
   // index = inverse(D diag(s)) (x - origin) - extent minimum; the texture
   // coordinate of voxel i along an axis of N voxels is (i + 0.5) / N. The
   // mapper has checked that the grid is invertible (DescribeGridProblem).
-  const glm::dmat3 physicalToIndex = glm::inverse(deformview::IndexToPhysical(field));
+  const glm::dmat3 physicalToIndex = glm::inverse(deformcast::IndexToPhysical(field));
   const double* origin = field->GetOrigin();
   const glm::dvec3 originIndex = physicalToIndex * glm::dvec3(origin[0], origin[1], origin[2]);
   int dimensions[3];
@@ -98,9 +98,9 @@ bool vtkDeformationFieldTexture::Upload(vtkOpenGLRenderWindow* window, vtkImageD
 
 void vtkDeformationFieldTexture::Bind(vtkShaderProgram* program)
 {
-  this->Texture.Bind(program, "dv_field");
-  program->SetUniform3f("dv_fieldDimensions", this->Dimensions);
-  program->SetUniformMatrix4x4("dv_physicalToFieldTexture", this->PhysicalToFieldTexture);
+  this->Texture.Bind(program, "dc_field");
+  program->SetUniform3f("dc_fieldDimensions", this->Dimensions);
+  program->SetUniformMatrix4x4("dc_physicalToFieldTexture", this->PhysicalToFieldTexture);
 }
 
 void vtkDeformationFieldTexture::Unbind()

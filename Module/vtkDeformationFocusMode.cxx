@@ -55,33 +55,33 @@ void vtkDeformationFocusMode::Bind(vtkShaderProgram* program,
   vtkDeformationTransferTable& table = this->ActiveTable(variant);
   if (variant.Focus == FocusKind::Magnitude)
   {
-    table.Bind(program, "dv_magnitudeOpacityTable", "dv_magnitudeOpacityDomain");
-    program->SetUniform3f("dv_magnitudeColor", property->GetMagnitudeColor());
+    table.Bind(program, "dc_magnitudeOpacityTable", "dc_magnitudeOpacityDomain");
+    program->SetUniform3f("dc_magnitudeColor", property->GetMagnitudeColor());
   }
   else
   {
-    table.Bind(program, "dv_growthOpacityTable", "dv_growthOpacityDomain");
-    program->SetUniform3f("dv_shrinkageColor", property->GetShrinkageColor());
-    program->SetUniform3f("dv_growthColor", property->GetGrowthColor());
-    program->SetUniformf("dv_growthSign", property->GetReverseSemantics() ? -1.0f : 1.0f);
+    table.Bind(program, "dc_growthOpacityTable", "dc_growthOpacityDomain");
+    program->SetUniform3f("dc_shrinkageColor", property->GetShrinkageColor());
+    program->SetUniform3f("dc_growthColor", property->GetGrowthColor());
+    program->SetUniformf("dc_growthSign", property->GetReverseSemantics() ? -1.0f : 1.0f);
   }
   this->BoundTable = &table;
 
   if (variant.LimbDarkening)
   {
-    program->SetUniformf("dv_limbDarkening", static_cast<float>(property->GetLimbDarkening()));
+    program->SetUniformf("dc_limbDarkening", static_cast<float>(property->GetLimbDarkening()));
     program->SetUniformf(
-      "dv_limbFullOpacity", static_cast<float>(std::max(table.GetMaximum(), 1e-6)));
+      "dc_limbFullOpacity", static_cast<float>(std::max(table.GetMaximum(), 1e-6)));
   }
   if (variant.FoldFlag)
   {
     const double* rgb = property->GetFoldColor();
     const float fold[4] = { static_cast<float>(rgb[0]), static_cast<float>(rgb[1]),
       static_cast<float>(rgb[2]), static_cast<float>(property->GetFoldOpacity()) };
-    program->SetUniform4f("dv_foldColor", fold);
+    program->SetUniform4f("dc_foldColor", fold);
   }
   program->SetUniformf(
-    "dv_opacityUnitDistance", static_cast<float>(property->GetOpacityUnitDistance()));
+    "dc_opacityUnitDistance", static_cast<float>(property->GetOpacityUnitDistance()));
 }
 
 void vtkDeformationFocusMode::Unbind()

@@ -83,13 +83,13 @@ void vtkDeformationGrowthMeasure::Bind(vtkShaderProgram* program,
 {
   if (variant.Focus == FocusKind::GrowthCentralDifferences)
   {
-    program->SetUniformf("dv_scale", static_cast<float>(property->GetScale()));
+    program->SetUniformf("dc_scale", static_cast<float>(property->GetScale()));
     program->SetUniformMatrix3x3(
-      "dv_physicalToIndex", const_cast<float*>(field.GetPhysicalToIndex()));
+      "dc_physicalToIndex", const_cast<float*>(field.GetPhysicalToIndex()));
   }
   else if (variant.Focus == FocusKind::GrowthMeasureTexture)
   {
-    this->Texture.Bind(program, "dv_measures");
+    this->Texture.Bind(program, "dc_measures");
   }
 }
 

@@ -56,7 +56,7 @@ bool AllFinite(const double* values, int count)
   return std::all_of(values, values + count, [](double value) { return std::isfinite(value); });
 }
 
-/// Why a read image cannot serve DeformView; empty when it can.
+/// Why a read image cannot serve DeformCast; empty when it can.
 std::string ImageProblem(vtkImageData* image)
 {
   const vtkIdType points = image->GetNumberOfPoints();
@@ -138,9 +138,9 @@ vtkSmartPointer<vtkImageData> ReadFormat(
     case Format::XMLImage:
       return ReadXMLImage(path);
     case Format::MetaImage:
-      return NameSingleArray(deformview::ReadMetaImage(path, problem));
+      return NameSingleArray(deformcast::ReadMetaImage(path, problem));
     default:
-      return NameSingleArray(deformview::ReadNIfTI(path, problem));
+      return NameSingleArray(deformcast::ReadNIfTI(path, problem));
   }
 }
 
@@ -263,8 +263,8 @@ bool vtkDeformationIO::Write(
   }
   vtkDeformationMessageCapture capture;
   const bool written = format == Format::XMLImage ? WriteXMLImage(image, path)
-    : format == Format::MetaImage ? deformview::WriteMetaImage(image, array, path, problem)
-                                  : deformview::WriteNIfTI(image, array, path);
+    : format == Format::MetaImage ? deformcast::WriteMetaImage(image, array, path, problem)
+                                  : deformcast::WriteNIfTI(image, array, path);
   if (!written || capture.HasError())
   {
     problem = !problem.empty()            ? problem

@@ -1,6 +1,6 @@
 /**
  * @class vtkDeformationIO
- * @brief Reads and writes DeformView's images (displacement fields, scalar
+ * @brief Reads and writes DeformCast's images (displacement fields, scalar
  * volumes, measures) by file extension, turning every failure into one
  * message instead of a crash or VTK's printed errors.
  *
@@ -12,7 +12,7 @@
  *   vector fields and scalars of any type; TransformMatrix and Offset are
  *   honoured and written (DeformationMetaImage.h has the details).
  * - .nii and .nii.gz: NIfTI-1 through vtkNIFTIImageReader / Writer. NIfTI's
- *   world frame is RAS; DeformView's physical frame is ITK / elastix LPS, so
+ *   world frame is RAS; DeformCast's physical frame is ITK / elastix LPS, so
  *   reading maps the sform (or, without one, the qform; without either, the
  *   pixdim grid) to origin and direction with x and y negated, and writing
  *   maps back: a NIfTI file that ITK wrote reads with the geometry that ITK
@@ -33,14 +33,14 @@
 #ifndef vtkDeformationIO_h
 #define vtkDeformationIO_h
 
-#include "DeformViewModule.h" // For export macro
+#include "DeformCastModule.h" // For export macro
 #include "vtkSmartPointer.h"  // For API
 
 #include <string> // For API
 
 class vtkImageData;
 
-class DEFORMVIEW_EXPORT vtkDeformationIO
+class DEFORMCAST_EXPORT vtkDeformationIO
 {
 public:
   /// The image in @a path, or null with @a error set; never throws or aborts.

@@ -53,9 +53,9 @@ std::string ListPointArrays(vtkPointData* pointData)
 /// Writes the measures into @a outputs with the derivative method the
 /// filter's parameters select; false when scratch memory ran out.
 bool ComputeMeasures(vtkDeformationMeasures* filter, vtkImageData* input,
-  vtkDataArray* displacement, const deformview::MeasureOutputs& outputs)
+  vtkDataArray* displacement, const deformcast::MeasureOutputs& outputs)
 {
-  deformview::MeasureWriter writer(glm::inverse(deformview::IndexToPhysical(input)),
+  deformcast::MeasureWriter writer(glm::inverse(deformcast::IndexToPhysical(input)),
     filter->GetReverseSemantics(),
     static_cast<unsigned char*>(outputs.FoldMask->GetVoidPointer(0)));
   if (filter->GetOutputPrecision() == vtkAlgorithm::DOUBLE_PRECISION)
@@ -67,25 +67,25 @@ bool ComputeMeasures(vtkDeformationMeasures* filter, vtkImageData* input,
     writer.SetArrays(outputs.Pointers<float>());
   }
 
-  const deformview::Grid grid = deformview::MakeGrid(input);
+  const deformcast::Grid grid = deformcast::MakeGrid(input);
   const double h = filter->GetScale();
-  deformview::ProgressReporter progress(
+  deformcast::ProgressReporter progress(
     filter, static_cast<vtkIdType>(grid.Size[1]) * grid.Size[2]);
   filter->UpdateProgress(0.0);
   try
   {
     if (filter->GetDerivativeMethod() == vtkDeformationMeasures::GAUSSIAN)
     {
-      deformview::ComputeGaussianDerivatives(
+      deformcast::ComputeGaussianDerivatives(
         displacement, grid, filter->GetSigma(), filter->GetKernelRadiusFactor(), writer, progress);
     }
     else if (h == 1.0)
     {
-      deformview::ComputeUnitScaleDifferences(displacement, grid, writer, progress);
+      deformcast::ComputeUnitScaleDifferences(displacement, grid, writer, progress);
     }
     else
     {
-      deformview::ComputeCentralDifferences(displacement, grid, h, writer, progress);
+      deformcast::ComputeCentralDifferences(displacement, grid, h, writer, progress);
     }
   }
   catch (const std::bad_alloc&)
@@ -101,7 +101,7 @@ bool ComputeMeasures(vtkDeformationMeasures* filter, vtkImageData* input,
 
 //------------------------------------------------------------------------------
 vtkDeformationMeasures::vtkDeformationMeasures()
-  : LastOutputs(new deformview::MeasureOutputs)
+  : LastOutputs(new deformcast::MeasureOutputs)
 {
   this->SetInputArrayToProcess(
     0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::VECTORS);
@@ -147,12 +147,12 @@ std::string vtkDeformationMeasures::DescribeParameterProblem() const
   for (int axis = 0; axis < 3; ++axis)
   {
     const double sigma = this->Sigma[axis];
-    if (!(sigma >= 0.0 && this->KernelRadiusFactor * sigma <= deformview::MaximumKernelRadius))
+    if (!(sigma >= 0.0 && this->KernelRadiusFactor * sigma <= deformcast::MaximumKernelRadius))
     {
       std::ostringstream problem;
       problem << "Sigma along " << AxisName(axis) << " is " << sigma
               << "; it must be at least 0 and KernelRadiusFactor * Sigma at most "
-              << static_cast<long long>(deformview::MaximumKernelRadius) << " voxels";
+              << static_cast<long long>(deformcast::MaximumKernelRadius) << " voxels";
       return problem.str();
     }
   }
@@ -168,7 +168,7 @@ vtkDataArray* vtkDeformationMeasures::SelectDisplacement(
   const bool named = this->GetInputArrayInformation(0)->Has(vtkDataObject::FIELD_NAME());
   if (!array && !named)
   {
-    array = deformview::FindDisplacement(input->GetPointData());
+    array = deformcast::FindDisplacement(input->GetPointData());
   }
 
   std::ostringstream message;
@@ -223,7 +223,7 @@ int vtkDeformationMeasures::RequestData(
   std::string problem = this->DescribeParameterProblem();
   if (problem.empty())
   {
-    problem = deformview::DescribeGridProblem(input);
+    problem = deformcast::DescribeGridProblem(input);
   }
   vtkDataArray* displacement =
     problem.empty() ? this->SelectDisplacement(inputVector, input, problem) : nullptr;
@@ -234,11 +234,11 @@ int vtkDeformationMeasures::RequestData(
   }
 
   const vtkIdType points = input->GetNumberOfPoints();
-  deformview::MeasureOutputs& outputs = *this->LastOutputs;
+  deformcast::MeasureOutputs& outputs = *this->LastOutputs;
   if (!outputs.Allocate(this->OutputPrecision, this->ComputeJacobian, points) ||
     !ComputeMeasures(this, input, displacement, outputs))
   {
-    outputs = deformview::MeasureOutputs();
+    outputs = deformcast::MeasureOutputs();
     vtkErrorMacro(<< "cannot allocate the memory for the measures of " << points << " points");
     return 0;
   }
@@ -247,7 +247,7 @@ int vtkDeformationMeasures::RequestData(
   outputs.AddTo(output->GetPointData());
   if (this->GetReleaseDataFlag())
   {
-    outputs = deformview::MeasureOutputs();
+    outputs = deformcast::MeasureOutputs();
   }
   return 1;
 }

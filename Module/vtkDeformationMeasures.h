@@ -1,7 +1,7 @@
 /**
  * @class vtkDeformationMeasures
  * @brief Growth, Jacobian determinant, magnitude and fold mask of a
- * displacement field: the CPU reference of DeformView's GPU measures.
+ * displacement field: the CPU reference of DeformCast's GPU measures.
  *
  * Input: a vtkImageData with a 3-component point array u(x) of any numeric
  * type, in physical units, x + u(x) being the point in the moving image
@@ -67,7 +67,7 @@
 #ifndef vtkDeformationMeasures_h
 #define vtkDeformationMeasures_h
 
-#include "DeformViewModule.h" // For export macro
+#include "DeformCastModule.h" // For export macro
 #include "vtkImageAlgorithm.h"
 
 #include <memory> // For LastOutputs
@@ -75,12 +75,12 @@
 
 class vtkDataArray;
 class vtkImageData;
-namespace deformview
+namespace deformcast
 {
 struct MeasureOutputs;
 }
 
-class DEFORMVIEW_EXPORT vtkDeformationMeasures : public vtkImageAlgorithm
+class DEFORMCAST_EXPORT vtkDeformationMeasures : public vtkImageAlgorithm
 {
 public:
   static vtkDeformationMeasures* New();
@@ -170,7 +170,7 @@ private:
   std::string DescribeParameterProblem() const;
 
   /// The arrays of the last execution, written again where only this holds them.
-  std::unique_ptr<deformview::MeasureOutputs> LastOutputs;
+  std::unique_ptr<deformcast::MeasureOutputs> LastOutputs;
 
   vtkDeformationMeasures(const vtkDeformationMeasures&) = delete;
   void operator=(const vtkDeformationMeasures&) = delete;

@@ -4,7 +4,7 @@
  * warnings, text) is collected instead of printed, so that a caller can turn
  * a failed reader or filter into one message of its own.
  *
- * vtkDeformationIO wraps every VTK reader and writer in one; the deformview
+ * vtkDeformationIO wraps every VTK reader and writer in one; the deformcast
  * command line wraps its filters, so that bad input ends in exactly one line
  * on stderr. The previous output window is restored on destruction.
  * Captures nest (the innermost one collects); they are not thread-safe,
@@ -19,7 +19,7 @@
 #ifndef vtkDeformationMessageCapture_h
 #define vtkDeformationMessageCapture_h
 
-#include "DeformViewModule.h" // For export macro
+#include "DeformCastModule.h" // For export macro
 #include "vtkLogger.h"        // For members
 #include "vtkSmartPointer.h"  // For members
 
@@ -27,7 +27,7 @@
 
 class vtkOutputWindow;
 
-class DEFORMVIEW_EXPORT vtkDeformationMessageCapture
+class DEFORMCAST_EXPORT vtkDeformationMessageCapture
 {
 public:
   vtkDeformationMessageCapture();

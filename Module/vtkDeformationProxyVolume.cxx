@@ -28,7 +28,7 @@ int vtkDeformationProxyVolume::RequestData(
   proxy->SetSpacing(field->GetSpacing());
   proxy->SetDirectionMatrix(field->GetDirectionMatrix());
   vtkNew<vtkUnsignedCharArray> zeros;
-  zeros->SetName("DeformViewProxy");
+  zeros->SetName("DeformCastProxy");
   zeros->SetNumberOfTuples(field->GetNumberOfPoints());
   zeros->FillValue(0);
   proxy->GetPointData()->SetScalars(zeros);

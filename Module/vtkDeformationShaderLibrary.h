@@ -12,12 +12,12 @@
 #ifndef vtkDeformationShaderLibrary_h
 #define vtkDeformationShaderLibrary_h
 
-#include "DeformViewModule.h" // For export macro
+#include "DeformCastModule.h" // For export macro
 
 #include <string> // For API
 #include <vector> // For API
 
-class DEFORMVIEW_EXPORT vtkDeformationShaderLibrary
+class DEFORMCAST_EXPORT vtkDeformationShaderLibrary
 {
 public:
   /// Every file in Shaders/, sorted by name.

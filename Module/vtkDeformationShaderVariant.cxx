@@ -129,7 +129,7 @@ bool vtkDeformationShaderVariant::InjectInto(std::string& fragmentShader, std::s
     Splice(fragmentShader, RayExitTag, "showFolds();", true);
   if (!injected && error)
   {
-    *error = "VTK's ray-cast shader lacks one of the tags DeformView injects at";
+    *error = "VTK's ray-cast shader lacks one of the tags DeformCast injects at";
   }
   return injected;
 }

@@ -1,6 +1,6 @@
 /**
  * @class vtkDeformationShaderVariant
- * @brief Which DeformView code a scene compiles into VTK's ray caster, and
+ * @brief Which DeformCast code a scene compiles into VTK's ray caster, and
  * the one place that composes it.
  *
  * A variant names the concepts a scene enables; everything it leaves out
@@ -11,7 +11,7 @@
  *
  * InjectInto() splices the composed code into VTK's raycasterfs.glsl before
  * VTK's own substitutions, at four tags that VTK 9.1 and 9.2 both have:
- *   //VTK::DepthPeeling::Dec  the last declaration tag: DeformView's uniforms
+ *   //VTK::DepthPeeling::Dec  the last declaration tag: DeformCast's uniforms
  *                             and functions follow all of VTK's
  *   //VTK::Shading::Init      per ray, before the loop: the ray-to-field map
  *   //VTK::Shading::Impl      per step: the focus sample, composited before
@@ -24,14 +24,14 @@
 #ifndef vtkDeformationShaderVariant_h
 #define vtkDeformationShaderVariant_h
 
-#include "DeformViewModule.h" // For export macro
+#include "DeformCastModule.h" // For export macro
 
 #include <string> // For API
 #include <vector> // For API
 
 class vtkDeformationVolumeProperty;
 
-class DEFORMVIEW_EXPORT vtkDeformationShaderVariant
+class DEFORMCAST_EXPORT vtkDeformationShaderVariant
 {
 public:
   enum class FocusKind

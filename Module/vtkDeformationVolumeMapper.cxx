@@ -158,7 +158,7 @@ vtkImageData* vtkDeformationVolumeMapper::ValidatedField()
   this->GetInputAlgorithm(FIELD_PORT, 0)->Update();
   vtkImageData* field = this->GetFieldInput();
   vtkDataArray* displacement =
-    field ? deformview::FindDisplacement(field->GetPointData()) : nullptr;
+    field ? deformcast::FindDisplacement(field->GetPointData()) : nullptr;
   std::string error;
   if (!field)
   {
@@ -170,7 +170,7 @@ vtkImageData* vtkDeformationVolumeMapper::ValidatedField()
   }
   else
   {
-    error = deformview::DescribeGridProblem(field);
+    error = deformcast::DescribeGridProblem(field);
   }
   if (!error.empty())
   {

@@ -24,7 +24,7 @@
 #ifndef vtkDeformationVolumeMapper_h
 #define vtkDeformationVolumeMapper_h
 
-#include "DeformViewModule.h"            // For export macro
+#include "DeformCastModule.h"            // For export macro
 #include "vtkDeformationShaderVariant.h" // For API
 #include "vtkOpenGLGPUVolumeRayCastMapper.h"
 
@@ -34,7 +34,7 @@
 class vtkDeformationVolumeProperty;
 class vtkImageData;
 
-class DEFORMVIEW_EXPORT vtkDeformationVolumeMapper : public vtkOpenGLGPUVolumeRayCastMapper
+class DEFORMCAST_EXPORT vtkDeformationVolumeMapper : public vtkOpenGLGPUVolumeRayCastMapper
 {
 public:
   static vtkDeformationVolumeMapper* New();

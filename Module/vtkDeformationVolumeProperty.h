@@ -27,14 +27,14 @@
 #ifndef vtkDeformationVolumeProperty_h
 #define vtkDeformationVolumeProperty_h
 
-#include "DeformViewModule.h"       // For export macro
+#include "DeformCastModule.h"       // For export macro
 #include "vtkDeformationMeasures.h" // For DerivativeMethods
 #include "vtkObject.h"
 #include "vtkSmartPointer.h" // For members
 
 class vtkPiecewiseFunction;
 
-class DEFORMVIEW_EXPORT vtkDeformationVolumeProperty : public vtkObject
+class DEFORMCAST_EXPORT vtkDeformationVolumeProperty : public vtkObject
 {
 public:
   static vtkDeformationVolumeProperty* New();

@@ -161,7 +161,7 @@ template <typename ValueType>
 struct FieldWriter
 {
   const std::vector<PreparedPrimitive>& Primitives;
-  deformview::AffineMap IndexToPhysical;
+  deformcast::AffineMap IndexToPhysical;
   std::array<int, 3> Dimensions;
   ValueType* Displacement;
   ValueType* Determinant;
@@ -188,14 +188,14 @@ struct FieldWriter
 
   void Store(vtkIdType id, const FieldSample& sample) const
   {
-    const double determinantMinusOne = deformview::determinantMinusOne(sample.Gradient);
+    const double determinantMinusOne = deformcast::determinantMinusOne(sample.Gradient);
     for (int row = 0; row < 3; ++row)
     {
       this->Displacement[3 * id + row] = static_cast<ValueType>(sample.Displacement[row]);
     }
     this->Determinant[id] = static_cast<ValueType>(1.0 + determinantMinusOne);
     this->Growth[id] =
-      static_cast<ValueType>(deformview::growthFromDeterminantMinusOne(determinantMinusOne));
+      static_cast<ValueType>(deformcast::growthFromDeterminantMinusOne(determinantMinusOne));
     if (!this->Jacobian)
     {
       return;
@@ -238,7 +238,7 @@ void Generate(
   int dimensions[3];
   output->GetDimensions(dimensions);
   const FieldWriter<ValueType> writer{ primitives,
-    deformview::AffineMapFromRowMajor(output->GetIndexToPhysicalMatrix()->GetData()),
+    deformcast::AffineMapFromRowMajor(output->GetIndexToPhysicalMatrix()->GetData()),
     { dimensions[0], dimensions[1], dimensions[2] }, displacement->GetPointer(0),
     determinant->GetPointer(0), growth->GetPointer(0),
     jacobian ? jacobian->GetPointer(0) : nullptr };

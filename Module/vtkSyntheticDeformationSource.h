@@ -38,13 +38,13 @@
 #ifndef vtkSyntheticDeformationSource_h
 #define vtkSyntheticDeformationSource_h
 
-#include "DeformViewModule.h" // For export macro
+#include "DeformCastModule.h" // For export macro
 #include "vtkImageAlgorithm.h"
 
 #include <string> // For presets
 #include <vector> // For primitives
 
-class DEFORMVIEW_EXPORT vtkSyntheticDeformationSource : public vtkImageAlgorithm
+class DEFORMCAST_EXPORT vtkSyntheticDeformationSource : public vtkImageAlgorithm
 {
 public:
   static vtkSyntheticDeformationSource* New();

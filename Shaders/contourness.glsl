@@ -1,4 +1,4 @@
-//! DeformView: contourness (paper eq. 2 as SPEC reads it). CPU twin: DeformationMath.h.
+//! DeformCast: contourness (paper eq. 2 as SPEC reads it). CPU twin: DeformationMath.h.
 
 // Unit vector from the sample towards a perspective camera; zero at the
 // camera itself, where no direction exists.

@@ -1,4 +1,4 @@
-//! DeformView: one ray step: the focus sample at the ray position, composited
+//! DeformCast: one ray step: the focus sample at the ray position, composited
 //! front to back into VTK's g_fragColor before VTK's own sample there.
 //! requires: ray_to_field.glsl field_texture.glsl opacity_correction.glsl
 

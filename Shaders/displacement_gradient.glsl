@@ -1,4 +1,4 @@
-//! DeformView: derivatives of the displacement. CPU twin: DeformationMath.h.
+//! DeformCast: derivatives of the displacement. CPU twin: DeformationMath.h.
 
 // Zero distance (a volume one voxel thick along that axis) has no derivative.
 vec3 centralDifference(vec3 plus, vec3 minus, float distance)

@@ -1,19 +1,19 @@
-//! DeformView: the displacement field as a 3D texture (RGB: u in physical units).
+//! DeformCast: the displacement field as a 3D texture (RGB: u in physical units).
 //! CPU twin: vtkDeformationMeasures samples the same grid.
 
-uniform sampler3D dv_field;
+uniform sampler3D dc_field;
 // Voxels per axis, to convert index offsets to texture offsets.
-uniform vec3 dv_fieldDimensions;
+uniform vec3 dc_fieldDimensions;
 
 vec3 sampleDisplacement(vec3 fieldTexture)
 {
-  return texture(dv_field, fieldTexture).rgb;
+  return texture(dc_field, fieldTexture).rgb;
 }
 
 // Texel centres span [0.5 / N, 1 - 0.5 / N]; outside, the field is undefined.
 bool insideField(vec3 fieldTexture)
 {
-  vec3 halfTexel = 0.5 / dv_fieldDimensions;
+  vec3 halfTexel = 0.5 / dc_fieldDimensions;
   return all(greaterThanEqual(fieldTexture, halfTexel)) &&
     all(lessThanEqual(fieldTexture, 1.0 - halfTexel));
 }

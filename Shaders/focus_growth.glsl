@@ -1,13 +1,13 @@
-//! DeformView: focus mode, growth features (paper 3.1, fig. 2b): opacity from
+//! DeformCast: focus mode, growth features (paper 3.1, fig. 2b): opacity from
 //! |g| through the user's transfer function, colour by sign.
 //! requires: transfer_table.glsl
 
-uniform sampler2D dv_growthOpacityTable;
-uniform vec2 dv_growthOpacityDomain;
-uniform vec3 dv_shrinkageColor;
-uniform vec3 dv_growthColor;
+uniform sampler2D dc_growthOpacityTable;
+uniform vec2 dc_growthOpacityDomain;
+uniform vec3 dc_shrinkageColor;
+uniform vec3 dc_growthColor;
 // -1 reads the field moving -> fixed (paper 3.1).
-uniform float dv_growthSign;
+uniform float dc_growthSign;
 
 float sampleGrowth(vec3 fieldTexture, out bool folded);
 vec3 limbDarkened(vec3 color, float opacity);
@@ -17,8 +17,8 @@ vec4 foldAware(vec4 color, bool folded);
 vec4 focusColor(vec3 fieldTexture)
 {
   bool folded;
-  float g = dv_growthSign * sampleGrowth(fieldTexture, folded);
-  float opacity = lookUpOpacity(dv_growthOpacityTable, dv_growthOpacityDomain, abs(g));
-  vec3 color = g < 0.0 ? dv_shrinkageColor : dv_growthColor;
+  float g = dc_growthSign * sampleGrowth(fieldTexture, folded);
+  float opacity = lookUpOpacity(dc_growthOpacityTable, dc_growthOpacityDomain, abs(g));
+  vec3 color = g < 0.0 ? dc_shrinkageColor : dc_growthColor;
   return foldAware(vec4(limbDarkened(color, opacity), opacity), folded);
 }

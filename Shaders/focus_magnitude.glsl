@@ -1,9 +1,9 @@
-//! DeformView: focus mode, displacement magnitude (paper fig. 2a).
+//! DeformCast: focus mode, displacement magnitude (paper fig. 2a).
 //! requires: transfer_table.glsl field_texture.glsl
 
-uniform sampler2D dv_magnitudeOpacityTable;
-uniform vec2 dv_magnitudeOpacityDomain;
-uniform vec3 dv_magnitudeColor;
+uniform sampler2D dc_magnitudeOpacityTable;
+uniform vec2 dc_magnitudeOpacityDomain;
+uniform vec3 dc_magnitudeColor;
 
 vec3 limbDarkened(vec3 color, float opacity);
 vec4 foldAware(vec4 color, bool folded);
@@ -11,7 +11,7 @@ vec4 foldAware(vec4 color, bool folded);
 vec4 focusColor(vec3 fieldTexture)
 {
   float magnitude = length(sampleDisplacement(fieldTexture));
-  float opacity = lookUpOpacity(dv_magnitudeOpacityTable, dv_magnitudeOpacityDomain, magnitude);
+  float opacity = lookUpOpacity(dc_magnitudeOpacityTable, dc_magnitudeOpacityDomain, magnitude);
   // NaN magnitude (bad input) is flagged like a fold.
-  return foldAware(vec4(limbDarkened(dv_magnitudeColor, opacity), opacity), !(magnitude >= 0.0));
+  return foldAware(vec4(limbDarkened(dc_magnitudeColor, opacity), opacity), !(magnitude >= 0.0));
 }

@@ -1,4 +1,4 @@
-//! DeformView: fold flag disabled (no uniform, no cost).
+//! DeformCast: fold flag disabled (no uniform, no cost).
 
 void initializeFolds()
 {

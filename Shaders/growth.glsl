@@ -1,4 +1,4 @@
-//! DeformView: growth (paper eq. 1). CPU twin: DeformationMath.h.
+//! DeformCast: growth (paper eq. 1). CPU twin: DeformationMath.h.
 
 // det(I + A) - 1 as tr A + M2(A) + det A: no 1 is added to a small number
 // and subtracted again, so float keeps |J| - 1 down to round-off.

@@ -1,20 +1,20 @@
-//! DeformView: growth from central differences at scale h, sampled live.
+//! DeformCast: growth from central differences at scale h, sampled live.
 //! requires: growth.glsl displacement_gradient.glsl field_texture.glsl
 //! CPU twin: vtkDeformationMeasures (CENTRAL_DIFFERENCES).
 
 // Sample spacing h in voxels; changing it uploads nothing.
-uniform float dv_scale;
-uniform mat3 dv_physicalToIndex;
+uniform float dc_scale;
+uniform mat3 dc_physicalToIndex;
 
 // Each sample stays inside the grid; the difference is divided by the
 // distance actually spanned (exactly 2h in the interior), as the CPU filter
 // does at boundaries.
 vec3 indexDerivative(vec3 fieldTexture, vec3 axis)
 {
-  float voxels = dot(dv_fieldDimensions, axis);
+  float voxels = dot(dc_fieldDimensions, axis);
   float position = dot(fieldTexture, axis) * voxels - 0.5;
-  float forward = clamp(voxels - 1.0 - position, 0.0, dv_scale);
-  float backward = clamp(position, 0.0, dv_scale);
+  float forward = clamp(voxels - 1.0 - position, 0.0, dc_scale);
+  float backward = clamp(position, 0.0, dc_scale);
   vec3 plus = sampleDisplacement(fieldTexture + axis * (forward / voxels));
   vec3 minus = sampleDisplacement(fieldTexture - axis * (backward / voxels));
   return centralDifference(plus, minus, forward + backward);
@@ -25,7 +25,7 @@ mat3 displacementGradientCentral(vec3 fieldTexture)
   mat3 indexGradient = mat3(indexDerivative(fieldTexture, vec3(1.0, 0.0, 0.0)),
     indexDerivative(fieldTexture, vec3(0.0, 1.0, 0.0)),
     indexDerivative(fieldTexture, vec3(0.0, 0.0, 1.0)));
-  return physicalGradient(indexGradient, dv_physicalToIndex);
+  return physicalGradient(indexGradient, dc_physicalToIndex);
 }
 
 float sampleGrowth(vec3 fieldTexture, out bool folded)

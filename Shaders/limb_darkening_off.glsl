@@ -1,4 +1,4 @@
-//! DeformView: limb darkening disabled (no uniform, no cost).
+//! DeformCast: limb darkening disabled (no uniform, no cost).
 
 vec3 limbDarkened(vec3 color, float opacity)
 {

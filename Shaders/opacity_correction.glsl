@@ -1,10 +1,10 @@
-//! DeformView: opacity per unit length to opacity per ray step, as VTK
+//! DeformCast: opacity per unit length to opacity per ray step, as VTK
 //! corrects its own transfer functions, so images do not change with the
 //! sample distance.
 
-uniform float dv_opacityUnitDistance;
+uniform float dc_opacityUnitDistance;
 
 float opacityPerStep(float opacityPerUnit)
 {
-  return 1.0 - pow(1.0 - clamp(opacityPerUnit, 0.0, 1.0), in_sampleDistance / dv_opacityUnitDistance);
+  return 1.0 - pow(1.0 - clamp(opacityPerUnit, 0.0, 1.0), in_sampleDistance / dc_opacityUnitDistance);
 }

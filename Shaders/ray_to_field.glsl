@@ -1,16 +1,16 @@
-//! DeformView: from VTK's ray position to the field's texture coordinates.
+//! DeformCast: from VTK's ray position to the field's texture coordinates.
 // VTK's g_dataPos is a texture coordinate of the ray-cast volume (or of the
 // current brick of it); ip_inverseTextureDataAdjusted takes VTK's dataset
 // (physical) coordinates to it, so its inverse, followed by the field's own
 // physical-to-texture map, reaches the field on whatever grid it lives.
 
-uniform mat4 dv_physicalToFieldTexture;
+uniform mat4 dc_physicalToFieldTexture;
 
 mat4 g_dvRayToField;
 
 void initializeRayToField()
 {
-  g_dvRayToField = dv_physicalToFieldTexture * inverse(ip_inverseTextureDataAdjusted);
+  g_dvRayToField = dc_physicalToFieldTexture * inverse(ip_inverseTextureDataAdjusted);
 }
 
 vec3 fieldTextureCoordinate(vec3 rayPosition)

@@ -1,4 +1,4 @@
-//! DeformView: a user opacity transfer function as a 1-row table texture.
+//! DeformCast: a user opacity transfer function as a 1-row table texture.
 
 // Samples at texel centres cover [domain.x, domain.y].
 float lookUpOpacity(sampler2D table, vec2 domain, float value)

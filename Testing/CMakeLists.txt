@@ -7,9 +7,9 @@
 #   slow    builds outside this tree (install consumer, ParaView's VTK)
 # The README's test command runs them all.
 
-set(deformview_baseline_dir "${CMAKE_CURRENT_SOURCE_DIR}/Data/Baseline")
-set(deformview_test_output_dir "${CMAKE_CURRENT_BINARY_DIR}/Temporary")
-file(MAKE_DIRECTORY "${deformview_test_output_dir}")
+set(deformcast_baseline_dir "${CMAKE_CURRENT_SOURCE_DIR}/Data/Baseline")
+set(deformcast_test_output_dir "${CMAKE_CURRENT_BINARY_DIR}/Temporary")
+file(MAKE_DIRECTORY "${deformcast_test_output_dir}")
 
 add_subdirectory(GLSL)
 add_subdirectory(Cxx)

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Configures and builds DeformView in build/ (Release, Ninja).
+# Configures and builds DeformCast in build/ (Release, Ninja).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release -DBUILD_TESTING=ON >/dev/null

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Installs the Debian 12 packages DeformView builds, tests and runs with.
+# Installs the Debian 12 packages DeformCast builds, tests and runs with.
 # Idempotent: when everything is present it only checks, in well under a
 # second.
 set -euo pipefail

@@ -1,8 +1,8 @@
 // The measure texture of Gaussian-derivative growth: built on the CPU by
 // vtkDeformationMeasures (what the mapper does) or on the GPU by compute
-// shaders (deformview-gaussian-gpu, OSMesa), on the 181 x 217 x 181 grid,
+// shaders (deformcast-gaussian-gpu, OSMesa), on the 181 x 217 x 181 grid,
 // in one run, with the largest difference between the two.
-//   BenchmarkGaussianMeasures build/bin/deformview-gaussian-gpu WORKDIR
+//   BenchmarkGaussianMeasures build/bin/deformcast-gaussian-gpu WORKDIR
 #include "vtkDeformationMeasures.h"
 #include "vtkDeformationShaderLibrary.h"
 #include "vtkSyntheticDeformationSource.h"

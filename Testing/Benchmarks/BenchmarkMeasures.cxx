@@ -33,8 +33,8 @@
 
 namespace
 {
-using Vec3d = deformview::Vec3<double>;
-using Mat3d = deformview::Mat3<double>;
+using Vec3d = deformcast::Vec3<double>;
+using Mat3d = deformcast::Mat3<double>;
 
 const int Size[3] = { 181, 217, 181 };
 // Voxels this far from every face are "interior" for every scale below.
@@ -90,7 +90,7 @@ Field MakeField()
           values[3 * point + component] = static_cast<float>(
             Amplitude * std::sin(glm::dot(WaveVectors[component], x) + Phases[component]));
         }
-        field.Growth[point] = deformview::growth(AnalyticGradient(x));
+        field.Growth[point] = deformcast::growth(AnalyticGradient(x));
       }
     }
   }
@@ -264,7 +264,7 @@ int main(int argc, char* argv[])
   PrintRow("vtkGradientFilter + det", "h=1", gradientSeconds,
     CompareGrowth(field,
       [&](vtkIdType point)
-      { return deformview::growthFromDeterminantMinusOne(gradientDeterminant[point] - 1.0); }),
+      { return deformcast::growthFromDeterminantMinusOne(gradientDeterminant[point] - 1.0); }),
     floorSeconds);
 
   std::printf("\nratios\n");

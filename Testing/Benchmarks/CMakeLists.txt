@@ -4,20 +4,20 @@
 
 add_executable(BenchmarkMeasures BenchmarkMeasures.cxx)
 target_link_libraries(BenchmarkMeasures PRIVATE
-  DeformView::DeformView
+  DeformCast::DeformCast
   VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::FiltersGeneral)
 
 add_executable(BenchmarkFocusFrameTime BenchmarkFocusFrameTime.cxx)
 target_link_libraries(BenchmarkFocusFrameTime PRIVATE
-  DeformView::DeformView VTK::CommonCore VTK::CommonDataModel VTK::CommonSystem
+  DeformCast::DeformCast VTK::CommonCore VTK::CommonDataModel VTK::CommonSystem
   VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingVolume VTK::RenderingVolumeOpenGL2)
 vtk_module_autoinit(TARGETS BenchmarkFocusFrameTime MODULES
   VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2)
 
 # The GPU alternative for the Gaussian measure texture links OSMesa only.
-add_executable(deformview-gaussian-gpu GaussianMeasuresGpu.cxx)
-target_include_directories(deformview-gaussian-gpu PRIVATE "${OSMESA_INCLUDE_DIR}")
-target_link_libraries(deformview-gaussian-gpu PRIVATE "${OSMESA_LIBRARY}")
+add_executable(deformcast-gaussian-gpu GaussianMeasuresGpu.cxx)
+target_include_directories(deformcast-gaussian-gpu PRIVATE "${OSMESA_INCLUDE_DIR}")
+target_link_libraries(deformcast-gaussian-gpu PRIVATE "${OSMESA_LIBRARY}")
 add_executable(BenchmarkGaussianMeasures BenchmarkGaussianMeasures.cxx)
 target_link_libraries(BenchmarkGaussianMeasures PRIVATE
-  DeformView::DeformView VTK::CommonCore VTK::CommonDataModel VTK::CommonSystem)
+  DeformCast::DeformCast VTK::CommonCore VTK::CommonDataModel VTK::CommonSystem)

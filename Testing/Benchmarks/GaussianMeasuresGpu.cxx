@@ -1,8 +1,8 @@
-// deformview-gaussian-gpu: the Gaussian-derivative growth of a field
+// deformcast-gaussian-gpu: the Gaussian-derivative growth of a field
 // computed on the GPU (OpenGL 4.3 compute shaders in a headless OSMesa
-// context): the alternative to building DeformView's measure texture with
+// context): the alternative to building DeformCast's measure texture with
 // vtkDeformationMeasures on the CPU, timed so the two can be compared.
-//   deformview-gaussian-gpu GROWTH.glsl FIELD.raw NX NY NZ SX SY SZ FACTOR M(9) OUT.raw
+//   deformcast-gaussian-gpu GROWTH.glsl FIELD.raw NX NY NZ SX SY SZ FACTOR M(9) OUT.raw
 // The kernels follow vtkDeformationMeasures: sampled Gaussian and derivative
 // half-kernels to ceil(FACTOR sigma), normalised to sum 1 and first moment
 // 1, edge voxels replicated. Prints upload_seconds, compute_seconds and
@@ -146,7 +146,7 @@ int main(int argc, char* argv[])
   if (argc != 20)
   {
     std::cerr
-      << "usage: deformview-gaussian-gpu GROWTH.glsl FIELD NX NY NZ SX SY SZ FACTOR M(9) OUT\n";
+      << "usage: deformcast-gaussian-gpu GROWTH.glsl FIELD NX NY NZ SX SY SZ FACTOR M(9) OUT\n";
     return 2;
   }
   std::ifstream growthFile(argv[1]);

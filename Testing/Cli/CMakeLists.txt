@@ -1,18 +1,18 @@
-# End-to-end runs of the deformview command line (SPEC "Command line"):
+# End-to-end runs of the deformcast command line (SPEC "Command line"):
 # successful runs write their files with the expected arrays; bad usage and
 # bad input exit 2 with one line on stderr that names the file.
-set(cli_dir "${deformview_test_output_dir}/cli")
+set(cli_dir "${deformcast_test_output_dir}/cli")
 file(MAKE_DIRECTORY "${cli_dir}")
 
-# deformview_cli_test(NAME EXIT status ARGS arg... [STDERR regex] [OUTPUT file]
+# deformcast_cli_test(NAME EXIT status ARGS arg... [STDERR regex] [OUTPUT file]
 #   [CONTAINS string...] [MAKE_FILE file MAKE_CONTENT text] [SETUP fixture]
 #   [REQUIRES fixture...])
-function (deformview_cli_test name)
+function (deformcast_cli_test name)
   cmake_parse_arguments(PARSE_ARGV 1 cli "" "EXIT;STDERR;OUTPUT;MAKE_FILE;MAKE_CONTENT;SETUP"
     "ARGS;CONTAINS;REQUIRES")
   string(REPLACE ";" "|" joined_arguments "${cli_ARGS}")
   string(REPLACE ";" "|" joined_contains "${cli_CONTAINS}")
-  set(options "-DTOOL=$<TARGET_FILE:deformview>" "-DARGS=${joined_arguments}" "-DEXIT=${cli_EXIT}")
+  set(options "-DTOOL=$<TARGET_FILE:deformcast>" "-DARGS=${joined_arguments}" "-DEXIT=${cli_EXIT}")
   foreach (option STDERR OUTPUT MAKE_FILE MAKE_CONTENT)
     if (DEFINED cli_${option})
       list(APPEND options "-D${option}=${cli_${option}}")
@@ -20,7 +20,7 @@ function (deformview_cli_test name)
   endforeach ()
   add_test(NAME Cli.${name}
     COMMAND "${CMAKE_COMMAND}" ${options} "-DCONTAINS=${joined_contains}"
-      -P "${CMAKE_CURRENT_SOURCE_DIR}/RunDeformview.cmake")
+      -P "${CMAKE_CURRENT_SOURCE_DIR}/RunDeformcast.cmake")
   set_tests_properties(Cli.${name} PROPERTIES LABELS "unit")
   if (cli_SETUP)
     set_tests_properties(Cli.${name} PROPERTIES FIXTURES_SETUP ${cli_SETUP})
@@ -31,150 +31,150 @@ function (deformview_cli_test name)
 endfunction ()
 
 # ---- synth
-deformview_cli_test(SynthFig2 EXIT 0 SETUP fig2_vti
+deformcast_cli_test(SynthFig2 EXIT 0 SETUP fig2_vti
   ARGS synth --preset fig2 -o "${cli_dir}/fig2.vti"
   OUTPUT "${cli_dir}/fig2.vti"
   CONTAINS "WholeExtent=\"0 63 0 63 0 63\"" "Name=\"Displacement\"" "Name=\"AnalyticDeterminant\""
     "Name=\"AnalyticGrowth\"")
-deformview_cli_test(SynthFig2Mhd EXIT 0 SETUP fig2_mhd
+deformcast_cli_test(SynthFig2Mhd EXIT 0 SETUP fig2_mhd
   ARGS synth --preset fig2 -o "${cli_dir}/fig2.mhd"
   OUTPUT "${cli_dir}/fig2.mhd"
   CONTAINS "DimSize = 64 64 64" "ElementNumberOfChannels = 3" "ElementType = MET_FLOAT"
     "ElementDataFile = fig2.raw")
-deformview_cli_test(SynthFig2Nifti EXIT 0 SETUP fig2_nii
+deformcast_cli_test(SynthFig2Nifti EXIT 0 SETUP fig2_nii
   ARGS synth --preset fig2 -o "${cli_dir}/fig2.nii.gz"
   OUTPUT "${cli_dir}/fig2.nii.gz")
-deformview_cli_test(SynthHelp EXIT 0 ARGS synth --help)
-deformview_cli_test(SynthUnknownPreset EXIT 2 STDERR "unknown preset 'fig9'"
+deformcast_cli_test(SynthHelp EXIT 0 ARGS synth --help)
+deformcast_cli_test(SynthUnknownPreset EXIT 2 STDERR "unknown preset 'fig9'"
   ARGS synth --preset fig9 -o "${cli_dir}/fig9.vti")
-deformview_cli_test(SynthMissingPreset EXIT 2 STDERR "missing --preset"
+deformcast_cli_test(SynthMissingPreset EXIT 2 STDERR "missing --preset"
   ARGS synth -o "${cli_dir}/none.vti")
-deformview_cli_test(SynthMissingOutput EXIT 2 STDERR "missing -o" ARGS synth --preset fig2)
-deformview_cli_test(SynthOptionWithoutValue EXIT 2 STDERR "--preset needs a value"
+deformcast_cli_test(SynthMissingOutput EXIT 2 STDERR "missing -o" ARGS synth --preset fig2)
+deformcast_cli_test(SynthOptionWithoutValue EXIT 2 STDERR "--preset needs a value"
   ARGS synth -o "${cli_dir}/none.vti" --preset)
-deformview_cli_test(SynthUnknownOption EXIT 2 STDERR "unknown option '--bogus'"
+deformcast_cli_test(SynthUnknownOption EXIT 2 STDERR "unknown option '--bogus'"
   ARGS synth --bogus --preset fig2 -o "${cli_dir}/none.vti")
-deformview_cli_test(SynthUnknownExtension EXIT 2 STDERR "'${cli_dir}/fig2.png': unknown extension"
+deformcast_cli_test(SynthUnknownExtension EXIT 2 STDERR "'${cli_dir}/fig2.png': unknown extension"
   ARGS synth --preset fig2 -o "${cli_dir}/fig2.png")
-deformview_cli_test(SynthUnwritable EXIT 2 STDERR "'${cli_dir}/no/such/directory/fig2.vti'"
+deformcast_cli_test(SynthUnwritable EXIT 2 STDERR "'${cli_dir}/no/such/directory/fig2.vti'"
   ARGS synth --preset fig2 -o "${cli_dir}/no/such/directory/fig2.vti")
 
 # ---- measures
-deformview_cli_test(MeasuresVti EXIT 0 REQUIRES fig2_vti
+deformcast_cli_test(MeasuresVti EXIT 0 REQUIRES fig2_vti
   ARGS measures --field "${cli_dir}/fig2.vti" -o "${cli_dir}/measures.vti"
   OUTPUT "${cli_dir}/measures.vti"
   CONTAINS "Name=\"Displacement\"" "Name=\"Growth\"" "Name=\"Determinant\"" "Name=\"Magnitude\""
     "Name=\"FoldMask\"")
-deformview_cli_test(MeasuresGaussianMhd EXIT 0 REQUIRES fig2_mhd SETUP growth_mhd
+deformcast_cli_test(MeasuresGaussianMhd EXIT 0 REQUIRES fig2_mhd SETUP growth_mhd
   ARGS measures --field "${cli_dir}/fig2.mhd" --method gaussian --sigma 4,4,0.6 --array Growth
     -o "${cli_dir}/growth.mhd"
   OUTPUT "${cli_dir}/growth.mhd"
   CONTAINS "DimSize = 64 64 64" "ElementType = MET_FLOAT" "ElementDataFile = growth.raw")
-deformview_cli_test(MeasuresNiftiTiming EXIT 0 REQUIRES fig2_nii
+deformcast_cli_test(MeasuresNiftiTiming EXIT 0 REQUIRES fig2_nii
   ARGS measures --field "${cli_dir}/fig2.nii.gz" --scale 2.5 --reverse --timing --array Determinant
     -o "${cli_dir}/determinant.nii.gz"
   STDERR "^compute_seconds=[0-9.e+-]+\n$"
   OUTPUT "${cli_dir}/determinant.nii.gz")
-deformview_cli_test(MeasuresFoldMaskMha EXIT 0 REQUIRES fig2_vti
+deformcast_cli_test(MeasuresFoldMaskMha EXIT 0 REQUIRES fig2_vti
   ARGS measures --field "${cli_dir}/fig2.vti" --array FoldMask -o "${cli_dir}/folds.mha"
   OUTPUT "${cli_dir}/folds.mha"
   CONTAINS "ElementType = MET_UCHAR" "ElementDataFile = LOCAL")
-deformview_cli_test(MeasuresHelp EXIT 0 ARGS measures --help)
+deformcast_cli_test(MeasuresHelp EXIT 0 ARGS measures --help)
 
 # Bad input: each names the file.
-deformview_cli_test(MeasuresMissingField EXIT 2 STDERR "'${cli_dir}/missing.mhd': no such file"
+deformcast_cli_test(MeasuresMissingField EXIT 2 STDERR "'${cli_dir}/missing.mhd': no such file"
   ARGS measures --field "${cli_dir}/missing.mhd" -o "${cli_dir}/none.vti")
-deformview_cli_test(MeasuresGarbageField EXIT 2
+deformcast_cli_test(MeasuresGarbageField EXIT 2
   STDERR "'${cli_dir}/garbage.mha': .*not a MetaImage header"
   MAKE_FILE "${cli_dir}/garbage.mha" MAKE_CONTENT "this is not an image\n"
   ARGS measures --field "${cli_dir}/garbage.mha" -o "${cli_dir}/none.vti")
-deformview_cli_test(MeasuresGarbageVti EXIT 2 STDERR "'${cli_dir}/garbage.vti': "
+deformcast_cli_test(MeasuresGarbageVti EXIT 2 STDERR "'${cli_dir}/garbage.vti': "
   MAKE_FILE "${cli_dir}/garbage.vti" MAKE_CONTENT "<VTKFile type=\"ImageData\"><ImageData"
   ARGS measures --field "${cli_dir}/garbage.vti" -o "${cli_dir}/none.vti")
-deformview_cli_test(MeasuresEmptyField EXIT 2 STDERR "'${cli_dir}/empty.nii': the file is empty"
+deformcast_cli_test(MeasuresEmptyField EXIT 2 STDERR "'${cli_dir}/empty.nii': the file is empty"
   MAKE_FILE "${cli_dir}/empty.nii" MAKE_CONTENT ""
   ARGS measures --field "${cli_dir}/empty.nii" -o "${cli_dir}/none.vti")
 set(cli_header "NDims = 3\nDimSize = 8 8 8\nElementNumberOfChannels = 3\nElementType = MET_FLOAT\n")
-deformview_cli_test(MeasuresTruncatedField EXIT 2 STDERR "'${cli_dir}/truncated.mha': truncated"
+deformcast_cli_test(MeasuresTruncatedField EXIT 2 STDERR "'${cli_dir}/truncated.mha': truncated"
   MAKE_FILE "${cli_dir}/truncated.mha" MAKE_CONTENT "${cli_header}ElementDataFile = LOCAL\nabc"
   ARGS measures --field "${cli_dir}/truncated.mha" -o "${cli_dir}/none.vti")
-deformview_cli_test(MeasuresZeroSpacing EXIT 2
+deformcast_cli_test(MeasuresZeroSpacing EXIT 2
   STDERR "'${cli_dir}/flat.mhd': ElementSpacing must be positive"
   MAKE_FILE "${cli_dir}/flat.mhd"
   MAKE_CONTENT "${cli_header}ElementSpacing = 1 0 1\nElementDataFile = fig2.raw\n"
   ARGS measures --field "${cli_dir}/flat.mhd" -o "${cli_dir}/none.vti")
-deformview_cli_test(MeasuresScalarField EXIT 2 REQUIRES growth_mhd
+deformcast_cli_test(MeasuresScalarField EXIT 2 REQUIRES growth_mhd
   STDERR "'${cli_dir}/growth.mhd': no 3-component point array"
   ARGS measures --field "${cli_dir}/growth.mhd" -o "${cli_dir}/none.vti")
-deformview_cli_test(MeasuresHugeSigma EXIT 2 REQUIRES fig2_vti STDERR "'${cli_dir}/fig2.vti': "
+deformcast_cli_test(MeasuresHugeSigma EXIT 2 REQUIRES fig2_vti STDERR "'${cli_dir}/fig2.vti': "
   ARGS measures --field "${cli_dir}/fig2.vti" --method gaussian --sigma 1e7 -o "${cli_dir}/none.vti")
 
 # Bad usage.
-deformview_cli_test(MeasuresNeedsArray EXIT 2
+deformcast_cli_test(MeasuresNeedsArray EXIT 2
   STDERR "'${cli_dir}/growth.nii' holds one array: choose it with --array"
   ARGS measures --field "${cli_dir}/fig2.vti" -o "${cli_dir}/growth.nii")
-deformview_cli_test(MeasuresBadArray EXIT 2 STDERR "--array needs Growth, .* not 'Jacobian'"
+deformcast_cli_test(MeasuresBadArray EXIT 2 STDERR "--array needs Growth, .* not 'Jacobian'"
   ARGS measures --field "${cli_dir}/fig2.vti" --array Jacobian -o "${cli_dir}/jacobian.mhd")
-deformview_cli_test(MeasuresBadMethod EXIT 2 STDERR "--method needs central or gaussian, not 'sobel'"
+deformcast_cli_test(MeasuresBadMethod EXIT 2 STDERR "--method needs central or gaussian, not 'sobel'"
   ARGS measures --field "${cli_dir}/fig2.vti" --method sobel -o "${cli_dir}/none.vti")
-deformview_cli_test(MeasuresScaleBelowOne EXIT 2 STDERR "--scale needs H >= 1, not '0.5'"
+deformcast_cli_test(MeasuresScaleBelowOne EXIT 2 STDERR "--scale needs H >= 1, not '0.5'"
   ARGS measures --field "${cli_dir}/fig2.vti" --scale 0.5 -o "${cli_dir}/none.vti")
-deformview_cli_test(MeasuresNanScale EXIT 2 STDERR "--scale needs a finite number, not 'nan'"
+deformcast_cli_test(MeasuresNanScale EXIT 2 STDERR "--scale needs a finite number, not 'nan'"
   ARGS measures --field "${cli_dir}/fig2.vti" --scale nan -o "${cli_dir}/none.vti")
-deformview_cli_test(MeasuresNegativeSigma EXIT 2 STDERR "--sigma needs sigmas >= 0"
+deformcast_cli_test(MeasuresNegativeSigma EXIT 2 STDERR "--sigma needs sigmas >= 0"
   ARGS measures --field "${cli_dir}/fig2.vti" --method gaussian --sigma 2,-1,1 -o "${cli_dir}/none.vti")
-deformview_cli_test(MeasuresTwoSigmas EXIT 2 STDERR "--sigma needs X,Y,Z or one number, not '1,2'"
+deformcast_cli_test(MeasuresTwoSigmas EXIT 2 STDERR "--sigma needs X,Y,Z or one number, not '1,2'"
   ARGS measures --field "${cli_dir}/fig2.vti" --method gaussian --sigma 1,2 -o "${cli_dir}/none.vti")
-deformview_cli_test(MeasuresScaleWithGaussian EXIT 2 STDERR "--scale does not apply to --method gaussian"
+deformcast_cli_test(MeasuresScaleWithGaussian EXIT 2 STDERR "--scale does not apply to --method gaussian"
   ARGS measures --field "${cli_dir}/fig2.vti" --method gaussian --scale 2 -o "${cli_dir}/none.vti")
-deformview_cli_test(MeasuresMissingFieldOption EXIT 2 STDERR "missing --field"
+deformcast_cli_test(MeasuresMissingFieldOption EXIT 2 STDERR "missing --field"
   ARGS measures -o "${cli_dir}/none.vti")
-deformview_cli_test(MeasuresMissingOutput EXIT 2 STDERR "missing -o"
+deformcast_cli_test(MeasuresMissingOutput EXIT 2 STDERR "missing -o"
   ARGS measures --field "${cli_dir}/fig2.vti")
-deformview_cli_test(MeasuresUnknownOutput EXIT 2 STDERR "'${cli_dir}/growth.png': unknown extension"
+deformcast_cli_test(MeasuresUnknownOutput EXIT 2 STDERR "'${cli_dir}/growth.png': unknown extension"
   ARGS measures --field "${cli_dir}/fig2.vti" -o "${cli_dir}/growth.png")
-deformview_cli_test(MeasuresUnwritable EXIT 2 REQUIRES fig2_vti
+deformcast_cli_test(MeasuresUnwritable EXIT 2 REQUIRES fig2_vti
   STDERR "'${cli_dir}/no/such/directory/m.vti'"
   ARGS measures --field "${cli_dir}/fig2.vti" -o "${cli_dir}/no/such/directory/m.vti")
 
 # ---- render (needs X: the test command runs ctest under Xvfb)
-function (deformview_render_test name)
-  deformview_cli_test(${name} ${ARGN})
+function (deformcast_render_test name)
+  deformcast_cli_test(${name} ${ARGN})
   set_tests_properties(Cli.${name} PROPERTIES LABELS "render")
 endfunction ()
-deformview_render_test(RenderDefaultScene EXIT 0
+deformcast_render_test(RenderDefaultScene EXIT 0
   ARGS render -o "${cli_dir}/default.png" OUTPUT "${cli_dir}/default.png")
-deformview_render_test(RenderFieldAndScalarFiles EXIT 0 REQUIRES "fig2_vti;growth_mhd"
+deformcast_render_test(RenderFieldAndScalarFiles EXIT 0 REQUIRES "fig2_vti;growth_mhd"
   ARGS render --scalar "${cli_dir}/growth.mhd" --field "${cli_dir}/fig2.vti" --focus magnitude
     --method gaussian --sigma 1.5,1.5,1 --reverse --no-folds --jitter --size 120,100
     -o "${cli_dir}/field-and-scalar.png"
   OUTPUT "${cli_dir}/field-and-scalar.png")
-deformview_render_test(RenderPresetFig6 EXIT 0
+deformcast_render_test(RenderPresetFig6 EXIT 0
   ARGS render --preset fig6 --scale 2 --limb-darkening 0 --threshold 0.05 --size 64,64
     -o "${cli_dir}/fig6.png"
   OUTPUT "${cli_dir}/fig6.png")
-deformview_cli_test(RenderHelp EXIT 0 ARGS render --help)
-deformview_cli_test(RenderMissingOutput EXIT 2 STDERR "missing -o" ARGS render --preset fig2)
-deformview_cli_test(RenderFieldAndPreset EXIT 2 STDERR "not both"
+deformcast_cli_test(RenderHelp EXIT 0 ARGS render --help)
+deformcast_cli_test(RenderMissingOutput EXIT 2 STDERR "missing -o" ARGS render --preset fig2)
+deformcast_cli_test(RenderFieldAndPreset EXIT 2 STDERR "not both"
   ARGS render --field "${cli_dir}/fig2.vti" --preset fig2 -o "${cli_dir}/none.png")
-deformview_cli_test(RenderUnknownPreset EXIT 2 STDERR "unknown preset 'fig9'"
+deformcast_cli_test(RenderUnknownPreset EXIT 2 STDERR "unknown preset 'fig9'"
   ARGS render --preset fig9 -o "${cli_dir}/none.png")
-deformview_cli_test(RenderBadFocus EXIT 2 STDERR "--focus needs growth or magnitude"
+deformcast_cli_test(RenderBadFocus EXIT 2 STDERR "--focus needs growth or magnitude"
   ARGS render --focus shear -o "${cli_dir}/none.png")
-deformview_cli_test(RenderScaleWithGaussian EXIT 2 STDERR "--scale does not apply"
+deformcast_cli_test(RenderScaleWithGaussian EXIT 2 STDERR "--scale does not apply"
   ARGS render --method gaussian --scale 2 -o "${cli_dir}/none.png")
-deformview_cli_test(RenderBadColor EXIT 2 STDERR "--grow-color needs R,G,B"
+deformcast_cli_test(RenderBadColor EXIT 2 STDERR "--grow-color needs R,G,B"
   ARGS render --grow-color 2,0,0 -o "${cli_dir}/none.png")
-deformview_cli_test(RenderBadSize EXIT 2 STDERR "--size needs W,H"
+deformcast_cli_test(RenderBadSize EXIT 2 STDERR "--size needs W,H"
   ARGS render --size 10x10 -o "${cli_dir}/none.png")
-deformview_cli_test(RenderMissingField EXIT 2 STDERR "'${cli_dir}/absent.vti'"
+deformcast_cli_test(RenderMissingField EXIT 2 STDERR "'${cli_dir}/absent.vti'"
   ARGS render --field "${cli_dir}/absent.vti" -o "${cli_dir}/none.png")
-deformview_cli_test(RenderScalarAsField EXIT 2 STDERR "no 3-component point array"
+deformcast_cli_test(RenderScalarAsField EXIT 2 STDERR "no 3-component point array"
   REQUIRES growth_mhd
   ARGS render --field "${cli_dir}/growth.mhd" -o "${cli_dir}/none.png")
-deformview_cli_test(RenderFieldAsScalar EXIT 2 STDERR "no 1-component point scalars"
+deformcast_cli_test(RenderFieldAsScalar EXIT 2 STDERR "no 1-component point scalars"
   REQUIRES fig2_mhd
   ARGS render --scalar "${cli_dir}/fig2.mhd" -o "${cli_dir}/none.png")
-deformview_cli_test(RenderMalformedField EXIT 2 STDERR "'${cli_dir}/garbage.mhd'"
+deformcast_cli_test(RenderMalformedField EXIT 2 STDERR "'${cli_dir}/garbage.mhd'"
   MAKE_FILE "${cli_dir}/garbage.mhd" MAKE_CONTENT "this is not a MetaImage header"
   ARGS render --field "${cli_dir}/garbage.mhd" -o "${cli_dir}/none.png")

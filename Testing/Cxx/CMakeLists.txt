@@ -1,6 +1,6 @@
 # VTK-style C++ tests: each TestName.cxx defines int TestName(int, char*[]);
 # create_test_sourcelist gathers them into one driver, run as
-#   DeformViewCxxTests TestName [-V baseline.png] -T output_dir
+#   DeformCastCxxTests TestName [-V baseline.png] -T output_dir
 # Render tests compare with Data/Baseline/TestName.png through
 # vtkRegressionTestImage and VTK's default threshold.
 
@@ -34,37 +34,37 @@ set(render_tests
 set(harness_tests
   TestGLSLAgreement.cxx)
 
-create_test_sourcelist(test_sources DeformViewCxxTests.cxx
+create_test_sourcelist(test_sources DeformCastCxxTests.cxx
   ${unit_tests} ${render_tests} ${harness_tests})
-add_executable(DeformViewCxxTests ${test_sources})
-target_include_directories(DeformViewCxxTests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
-target_link_libraries(DeformViewCxxTests PRIVATE
-  DeformView::DeformView
+add_executable(DeformCastCxxTests ${test_sources})
+target_include_directories(DeformCastCxxTests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(DeformCastCxxTests PRIVATE
+  DeformCast::DeformCast
   VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::CommonMath
   VTK::FiltersGeneral VTK::FiltersSources VTK::IOCore VTK::IOImage VTK::IOXML VTK::ImagingCore
   VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingVolume
   VTK::RenderingVolumeOpenGL2 VTK::TestingRendering VTK::InteractionStyle)
-vtk_module_autoinit(TARGETS DeformViewCxxTests MODULES
+vtk_module_autoinit(TARGETS DeformCastCxxTests MODULES
   VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::InteractionStyle)
 
 foreach (test_file IN LISTS unit_tests)
   get_filename_component(test_name "${test_file}" NAME_WE)
   add_test(NAME ${test_name}
-    COMMAND DeformViewCxxTests ${test_name} -T "${deformview_test_output_dir}")
+    COMMAND DeformCastCxxTests ${test_name} -T "${deformcast_test_output_dir}")
   set_tests_properties(${test_name} PROPERTIES LABELS "unit")
 endforeach ()
 
 foreach (test_file IN LISTS render_tests)
   get_filename_component(test_name "${test_file}" NAME_WE)
   add_test(NAME ${test_name}
-    COMMAND DeformViewCxxTests ${test_name}
+    COMMAND DeformCastCxxTests ${test_name}
       -D "${PROJECT_SOURCE_DIR}/Testing/Data"
-      -T "${deformview_test_output_dir}"
-      -V "${deformview_baseline_dir}/${test_name}.png")
+      -T "${deformcast_test_output_dir}"
+      -V "${deformcast_baseline_dir}/${test_name}.png")
   set_tests_properties(${test_name} PROPERTIES LABELS "render")
 endforeach ()
 
 add_test(NAME TestGLSLAgreement
-  COMMAND DeformViewCxxTests TestGLSLAgreement
-    "${deformview_glsl_harness}" "${deformview_growth_kernel}" "${deformview_test_output_dir}")
+  COMMAND DeformCastCxxTests TestGLSLAgreement
+    "${deformcast_glsl_harness}" "${deformcast_growth_kernel}" "${deformcast_test_output_dir}")
 set_tests_properties(TestGLSLAgreement PROPERTIES LABELS "shader")

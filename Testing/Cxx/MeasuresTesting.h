@@ -22,8 +22,8 @@
 
 namespace measures_testing
 {
-using Vec3d = deformview::Vec3<double>;
-using Mat3d = deformview::Mat3<double>;
+using Vec3d = deformcast::Vec3<double>;
+using Mat3d = deformcast::Mat3<double>;
 
 /// Displacement at a physical position.
 using Field = std::function<Vec3d(const Vec3d& position)>;

@@ -3,7 +3,7 @@
 // grid, so the filter must match the closed form there, for a perspective
 // and a parallel camera and for several sharpnesses. The CPU function
 // matches hand-computed values, and bad input fails without crashing.
-#include "DeformViewTesting.h"
+#include "DeformCastTesting.h"
 #include "DeformationMath.h"
 #include "vtkDeformationContourness.h"
 #include "vtkDeformationMessageCapture.h"
@@ -104,7 +104,7 @@ void CheckInterior(vtkDeformationContourness* filter, vtkImageData* input,
   filter->Update();
   vtkDataArray* contourness = filter->GetOutput()->GetPointData()->GetArray(
     vtkDeformationContourness::ContournessArrayName());
-  DV_CHECK(contourness && contourness->GetDataType() == VTK_FLOAT);
+  DC_CHECK(contourness && contourness->GetDataType() == VTK_FLOAT);
   if (!contourness)
   {
     return;
@@ -124,12 +124,12 @@ void CheckInterior(vtkDeformationContourness* filter, vtkImageData* input,
         const double expected =
           ExpectedContourness(Position(input, index), range, filter->GetSharpness(), towardsCamera);
         const double actual = contourness->GetComponent(input->ComputePointId(index), 0);
-        DV_CHECK_NEAR(actual, expected, 1e-6 * (1.0 + expected));
+        DC_CHECK_NEAR(actual, expected, 1e-6 * (1.0 + expected));
         largest = std::max(largest, expected);
       }
     }
   }
-  DV_CHECK(largest > 0.05); // the comparison is not between zeros
+  DC_CHECK(largest > 0.05); // the comparison is not between zeros
 }
 
 void TestPerspectiveAndParallel()
@@ -149,7 +149,7 @@ void TestPerspectiveAndParallel()
   filter->SetSharpness(3.0);
   CheckInterior(filter, sphere, [&](const Vec&) { return Vec{ -view[0], -view[1], -view[2] }; });
   filter->SetSharpness(0.5);
-  DV_CHECK(filter->GetSharpness() == 1.0);
+  DC_CHECK(filter->GetSharpness() == 1.0);
 }
 
 /// The same volume in short integers (any numeric type) and a larger kappa
@@ -183,12 +183,12 @@ void TestSharpnessAndTypes()
   double broadSum = 0.0, sharpSum = 0.0;
   for (vtkIdType id = 0; id < broadValues->GetNumberOfTuples(); ++id)
   {
-    DV_CHECK(sharpValues->GetComponent(id, 0) <= broadValues->GetComponent(id, 0) + 1e-7);
+    DC_CHECK(sharpValues->GetComponent(id, 0) <= broadValues->GetComponent(id, 0) + 1e-7);
     broadSum += broadValues->GetComponent(id, 0);
     sharpSum += sharpValues->GetComponent(id, 0);
   }
-  DV_CHECK(sharpSum < 0.5 * broadSum);
-  DV_CHECK(broad->GetOutput()->GetPointData()->GetScalars() == shorts.Get());
+  DC_CHECK(sharpSum < 0.5 * broadSum);
+  DC_CHECK(broad->GetOutput()->GetPointData()->GetScalars() == shorts.Get());
 }
 
 /// Zero gradient, zero contourness: a constant volume, and the sphere's centre.
@@ -203,31 +203,31 @@ void TestZeroGradient()
   filter->Update();
   double range[2];
   filter->GetOutput()->GetPointData()->GetArray("Contourness")->GetRange(range);
-  DV_CHECK(range[0] == 0.0 && range[1] == 0.0);
+  DC_CHECK(range[0] == 0.0 && range[1] == 0.0);
 
-  const deformview::Vec3<double> e(0.0, 0.0, 1.0);
-  DV_CHECK(deformview::contourness(0.5, deformview::Vec3<double>(0.0), e, 2.0) == 0.0);
-  DV_CHECK(deformview::contourness(0.5, deformview::Vec3<double>(std::nan("")), e, 2.0) == 0.0);
+  const deformcast::Vec3<double> e(0.0, 0.0, 1.0);
+  DC_CHECK(deformcast::contourness(0.5, deformcast::Vec3<double>(0.0), e, 2.0) == 0.0);
+  DC_CHECK(deformcast::contourness(0.5, deformcast::Vec3<double>(std::nan("")), e, 2.0) == 0.0);
 }
 
 /// The CPU function against values computed by hand.
 void TestFunction()
 {
-  using V = deformview::Vec3<double>;
+  using V = deformcast::Vec3<double>;
   // |grad s| = 5, n = (0.6, 0.8, 0).
   const V gradient(3.0, 4.0, 0.0);
-  DV_CHECK_NEAR(deformview::contourness(0.4, gradient, V(0, 0, 1), 1.0), 0.4 * 5.0, 1e-15);
-  DV_CHECK_NEAR(deformview::contourness(0.4, gradient, V(0.6, 0.8, 0), 3.0), 0.0, 1e-15);
-  DV_CHECK_NEAR(deformview::contourness(0.4, gradient, V(-0.6, -0.8, 0), 3.0), 0.0, 1e-15);
+  DC_CHECK_NEAR(deformcast::contourness(0.4, gradient, V(0, 0, 1), 1.0), 0.4 * 5.0, 1e-15);
+  DC_CHECK_NEAR(deformcast::contourness(0.4, gradient, V(0.6, 0.8, 0), 3.0), 0.0, 1e-15);
+  DC_CHECK_NEAR(deformcast::contourness(0.4, gradient, V(-0.6, -0.8, 0), 3.0), 0.0, 1e-15);
   // |n . e| = 0.96: (1 - 0.96)^2 = 0.0016.
-  DV_CHECK_NEAR(deformview::contourness(0.4, gradient, V(0.8, 0.6, 0), 2.0), 2.0 * 0.0016, 1e-15);
-  DV_CHECK_NEAR(deformview::contourness(0.4f, deformview::Vec3<float>(3.0f, 4.0f, 0.0f),
-                  deformview::Vec3<float>(0.8f, 0.6f, 0.0f), 2.0f),
+  DC_CHECK_NEAR(deformcast::contourness(0.4, gradient, V(0.8, 0.6, 0), 2.0), 2.0 * 0.0016, 1e-15);
+  DC_CHECK_NEAR(deformcast::contourness(0.4f, deformcast::Vec3<float>(3.0f, 4.0f, 0.0f),
+                  deformcast::Vec3<float>(0.8f, 0.6f, 0.0f), 2.0f),
     2.0 * 0.0016, 1e-6);
 
-  const V towards = deformview::directionTowardsCamera(V(1, 2, 3), V(1, 2, 7));
-  DV_CHECK(towards == V(0, 0, 1));
-  DV_CHECK(deformview::directionTowardsCamera(V(1, 2, 3), V(1, 2, 3)) == V(0.0));
+  const V towards = deformcast::directionTowardsCamera(V(1, 2, 3), V(1, 2, 7));
+  DC_CHECK(towards == V(0, 0, 1));
+  DC_CHECK(deformcast::directionTowardsCamera(V(1, 2, 3), V(1, 2, 3)) == V(0.0));
 }
 
 /// The filter computes the same numbers as the function it is built on.
@@ -247,12 +247,12 @@ void TestFilterMatchesFunction()
   int index[3] = { 4, 7, 3 };
   const Vec x = Position(sphere, index);
   const Vec r = Minus(x, SphereCenter);
-  using V = deformview::Vec3<double>;
+  using V = deformcast::Vec3<double>;
   const V position(x[0], x[1], x[2]);
-  const double expected = deformview::contourness((Dot(r, r) - range[0]) * scale,
+  const double expected = deformcast::contourness((Dot(r, r) - range[0]) * scale,
     V(2.0 * r[0], 2.0 * r[1], 2.0 * r[2]) * scale,
-    deformview::directionTowardsCamera(position, V(camera[0], camera[1], camera[2])), 2.0);
-  DV_CHECK_NEAR(contourness->GetComponent(sphere->ComputePointId(index), 0), expected, 1e-6);
+    deformcast::directionTowardsCamera(position, V(camera[0], camera[1], camera[2])), 2.0);
+  DC_CHECK_NEAR(contourness->GetComponent(sphere->ComputePointId(index), 0), expected, 1e-6);
 }
 
 /// Runs the filter on bad input: the request fails with an error, nothing crashes.
@@ -267,8 +267,8 @@ void CheckRejected(vtkImageData* input, const char* expectedWords, bool parallel
   }
   vtkDeformationMessageCapture capture;
   filter->Update();
-  DV_CHECK(capture.HasError());
-  DV_CHECK(capture.GetFirstMessage().find(expectedWords) != std::string::npos);
+  DC_CHECK(capture.HasError());
+  DC_CHECK(capture.GetFirstMessage().find(expectedWords) != std::string::npos);
   if (capture.GetFirstMessage().find(expectedWords) == std::string::npos)
   {
     std::cerr << "  message: " << capture.GetFirstMessage() << "\n";
@@ -305,5 +305,5 @@ int TestDeformationContourness(int, char*[])
   TestFunction();
   TestFilterMatchesFunction();
   TestBadInput();
-  return deformview_testing::Result();
+  return deformcast_testing::Result();
 }

@@ -2,7 +2,7 @@
 // with their geometry; a transformix-style MetaImage header written by hand
 // reads with its direction, origin and vectors; NIfTI's RAS becomes LPS;
 // malformed input of every kind yields one line that names the file.
-#include "DeformViewTesting.h"
+#include "DeformCastTesting.h"
 #include "vtkDeformationIO.h"
 
 #include <vtkDoubleArray.h>
@@ -75,29 +75,29 @@ void CheckGeometry(vtkImageData* actual, vtkImageData* expected, double toleranc
   expected->GetDimensions(expectedDimensions);
   for (int axis = 0; axis < 3; ++axis)
   {
-    DV_CHECK(actualDimensions[axis] == expectedDimensions[axis]);
-    DV_CHECK_NEAR(actual->GetSpacing()[axis], expected->GetSpacing()[axis], tolerance);
-    DV_CHECK_NEAR(actual->GetOrigin()[axis], expected->GetOrigin()[axis], 10 * tolerance);
+    DC_CHECK(actualDimensions[axis] == expectedDimensions[axis]);
+    DC_CHECK_NEAR(actual->GetSpacing()[axis], expected->GetSpacing()[axis], tolerance);
+    DC_CHECK_NEAR(actual->GetOrigin()[axis], expected->GetOrigin()[axis], 10 * tolerance);
   }
   for (int entry = 0; entry < 9; ++entry)
   {
-    DV_CHECK_NEAR(actual->GetDirectionMatrix()->GetData()[entry],
+    DC_CHECK_NEAR(actual->GetDirectionMatrix()->GetData()[entry],
       expected->GetDirectionMatrix()->GetData()[entry], tolerance);
   }
 }
 
 void CheckValues(vtkDataArray* actual, vtkDataArray* expected)
 {
-  DV_CHECK(actual && actual->GetDataType() == expected->GetDataType());
-  DV_CHECK(actual && actual->GetNumberOfComponents() == expected->GetNumberOfComponents());
-  DV_CHECK(actual && actual->GetNumberOfTuples() == expected->GetNumberOfTuples());
+  DC_CHECK(actual && actual->GetDataType() == expected->GetDataType());
+  DC_CHECK(actual && actual->GetNumberOfComponents() == expected->GetNumberOfComponents());
+  DC_CHECK(actual && actual->GetNumberOfTuples() == expected->GetNumberOfTuples());
   if (!actual || actual->GetNumberOfValues() != expected->GetNumberOfValues())
   {
     return;
   }
   for (vtkIdType i = 0; i < expected->GetNumberOfValues(); ++i)
   {
-    DV_CHECK(actual->GetComponent(i / expected->GetNumberOfComponents(),
+    DC_CHECK(actual->GetComponent(i / expected->GetNumberOfComponents(),
                static_cast<int>(i % expected->GetNumberOfComponents())) ==
       expected->GetComponent(i / expected->GetNumberOfComponents(),
         static_cast<int>(i % expected->GetNumberOfComponents())));
@@ -108,7 +108,7 @@ void WriteOrReport(vtkImageData* image, const std::string& path, const std::stri
 {
   std::string error;
   const bool written = vtkDeformationIO::Write(image, path, error, arrayName);
-  DV_CHECK(written);
+  DC_CHECK(written);
   if (!written)
   {
     std::cerr << "  " << error << "\n";
@@ -119,8 +119,8 @@ vtkSmartPointer<vtkImageData> ReadOrReport(const std::string& path)
 {
   std::string error;
   vtkSmartPointer<vtkImageData> image = vtkDeformationIO::Read(path, error);
-  DV_CHECK(image != nullptr);
-  DV_CHECK(error.empty());
+  DC_CHECK(image != nullptr);
+  DC_CHECK(error.empty());
   if (!image)
   {
     std::cerr << "  " << error << "\n";
@@ -145,7 +145,7 @@ void CheckSingleArrayRoundTrip(
     vector ? read->GetPointData()->GetVectors() : read->GetPointData()->GetScalars();
   CheckGeometry(read, image, tolerance);
   CheckValues(active, written);
-  DV_CHECK(active ==
+  DC_CHECK(active ==
     read->GetPointData()->GetArray(
       vector ? vtkDeformationIO::VectorArrayName() : vtkDeformationIO::ScalarArrayName()));
 }
@@ -216,31 +216,31 @@ void CheckTransformixField(const std::string& path, const std::vector<float>& va
   }
   int dimensions[3];
   image->GetDimensions(dimensions);
-  DV_CHECK(dimensions[0] == 4 && dimensions[1] == 3 && dimensions[2] == 2);
-  DV_CHECK(image->GetSpacing()[0] == 0.5 && image->GetSpacing()[1] == 0.75 &&
+  DC_CHECK(dimensions[0] == 4 && dimensions[1] == 3 && dimensions[2] == 2);
+  DC_CHECK(image->GetSpacing()[0] == 0.5 && image->GetSpacing()[1] == 0.75 &&
     image->GetSpacing()[2] == 2.0);
-  DV_CHECK(image->GetOrigin()[0] == -10.5 && image->GetOrigin()[1] == 4.0 &&
+  DC_CHECK(image->GetOrigin()[0] == -10.5 && image->GetOrigin()[1] == 4.0 &&
     image->GetOrigin()[2] == 2.25);
   const double expectedDirection[9] = { 0, -1, 0, 1, 0, 0, 0, 0, 1 };
   for (int entry = 0; entry < 9; ++entry)
   {
-    DV_CHECK(image->GetDirectionMatrix()->GetData()[entry] == expectedDirection[entry]);
+    DC_CHECK(image->GetDirectionMatrix()->GetData()[entry] == expectedDirection[entry]);
   }
   // Index (1, 0, 0) lies one spacing along +y from the origin.
   double position[3];
   image->TransformIndexToPhysicalPoint(1, 0, 0, position);
-  DV_CHECK_NEAR(position[0], -10.5, 1e-15);
-  DV_CHECK_NEAR(position[1], 4.5, 1e-15);
+  DC_CHECK_NEAR(position[0], -10.5, 1e-15);
+  DC_CHECK_NEAR(position[1], 4.5, 1e-15);
   vtkDataArray* field = image->GetPointData()->GetVectors();
-  DV_CHECK(field && field->GetNumberOfComponents() == 3 && field->GetDataType() == VTK_FLOAT);
+  DC_CHECK(field && field->GetNumberOfComponents() == 3 && field->GetDataType() == VTK_FLOAT);
   if (!field || field->GetNumberOfValues() != static_cast<vtkIdType>(values.size()))
   {
-    DV_CHECK(!"wrong number of field values");
+    DC_CHECK(!"wrong number of field values");
     return;
   }
   for (size_t i = 0; i < values.size(); ++i)
   {
-    DV_CHECK(
+    DC_CHECK(
       field->GetComponent(static_cast<vtkIdType>(i / 3), static_cast<int>(i % 3)) == values[i]);
   }
 }
@@ -303,12 +303,12 @@ void TestNIfTIFrame(const std::string& directory)
   {
     return;
   }
-  DV_CHECK(image->GetOrigin()[0] == -10.0 && image->GetOrigin()[1] == -20.0 &&
+  DC_CHECK(image->GetOrigin()[0] == -10.0 && image->GetOrigin()[1] == -20.0 &&
     image->GetOrigin()[2] == 30.0);
   const double lps[9] = { -1, 0, 0, 0, -1, 0, 0, 0, 1 };
   for (int entry = 0; entry < 9; ++entry)
   {
-    DV_CHECK(image->GetDirectionMatrix()->GetData()[entry] == lps[entry]);
+    DC_CHECK(image->GetDirectionMatrix()->GetData()[entry] == lps[entry]);
   }
 }
 
@@ -317,10 +317,10 @@ void CheckRejected(const std::string& path, const std::string& expectedWords)
 {
   std::string error;
   vtkSmartPointer<vtkImageData> image = vtkDeformationIO::Read(path, error);
-  DV_CHECK(image == nullptr);
-  DV_CHECK(error.find("'" + path + "'") != std::string::npos);
-  DV_CHECK(error.find('\n') == std::string::npos);
-  DV_CHECK(error.find(expectedWords) != std::string::npos);
+  DC_CHECK(image == nullptr);
+  DC_CHECK(error.find("'" + path + "'") != std::string::npos);
+  DC_CHECK(error.find('\n') == std::string::npos);
+  DC_CHECK(error.find(expectedWords) != std::string::npos);
   if (error.find(expectedWords) == std::string::npos)
   {
     std::cerr << "  expected '" << expectedWords << "' in: " << error << "\n";
@@ -405,7 +405,7 @@ void TestMalformedOtherFormats(const std::string& directory)
     CheckRejected(bad + "Missing" + extension, "no such file");
     // A file that Write made, cut in its header or in its data.
     const std::string content = ReadAll(directory + "/RoundTripField" + extension);
-    DV_CHECK(content.size() > 100);
+    DC_CHECK(content.size() > 100);
     WriteText(bad + "Truncated" + extension, content.substr(0, content.size() / 2));
     CheckRejected(bad + "Truncated" + extension, "");
     WriteText(bad + "TruncatedData" + extension, content.substr(0, content.size() * 9 / 10));
@@ -460,26 +460,26 @@ void TestWriteErrors(const std::string& directory)
 {
   vtkSmartPointer<vtkImageData> image = MakeImage();
   std::string error;
-  DV_CHECK(!vtkDeformationIO::Write(image, directory + "/out.png", error));
-  DV_CHECK(error.find("unknown extension") != std::string::npos);
-  DV_CHECK(!vtkDeformationIO::Write(image, directory + "/two.mhd", error));
-  DV_CHECK(
+  DC_CHECK(!vtkDeformationIO::Write(image, directory + "/out.png", error));
+  DC_CHECK(error.find("unknown extension") != std::string::npos);
+  DC_CHECK(!vtkDeformationIO::Write(image, directory + "/two.mhd", error));
+  DC_CHECK(
     error.find("name one") != std::string::npos && error.find("Labels") != std::string::npos);
-  DV_CHECK(!vtkDeformationIO::Write(image, directory + "/two.nii", error, "Growth"));
-  DV_CHECK(error.find("'Growth'") != std::string::npos);
+  DC_CHECK(!vtkDeformationIO::Write(image, directory + "/two.nii", error, "Growth"));
+  DC_CHECK(error.find("'Growth'") != std::string::npos);
   const std::string unwritable = directory + "/no/such/directory/out";
   for (const char* extension : { ".vti", ".mhd", ".mha", ".nii", ".nii.gz" })
   {
     error.clear();
-    DV_CHECK(!vtkDeformationIO::Write(image, unwritable + extension, error, "Labels"));
-    DV_CHECK(error.find("'" + unwritable + extension + "'") != std::string::npos);
-    DV_CHECK(error.find('\n') == std::string::npos);
+    DC_CHECK(!vtkDeformationIO::Write(image, unwritable + extension, error, "Labels"));
+    DC_CHECK(error.find("'" + unwritable + extension + "'") != std::string::npos);
+    DC_CHECK(error.find('\n') == std::string::npos);
   }
   vtkNew<vtkImageData> empty;
-  DV_CHECK(!vtkDeformationIO::Write(empty, directory + "/empty.vti", error));
-  DV_CHECK(
+  DC_CHECK(!vtkDeformationIO::Write(empty, directory + "/empty.vti", error));
+  DC_CHECK(
     vtkDeformationIO::HoldsOneArray("a.NII.GZ") && !vtkDeformationIO::HoldsOneArray("a.vti"));
-  DV_CHECK(vtkDeformationIO::IsSupportedFileName("a.MHA") &&
+  DC_CHECK(vtkDeformationIO::IsSupportedFileName("a.MHA") &&
     !vtkDeformationIO::IsSupportedFileName("a.gz"));
 }
 }
@@ -493,5 +493,5 @@ int TestDeformationIO(int argc, char* argv[])
   TestMalformedMetaImage(directory);
   TestMalformedOtherFormats(directory);
   TestWriteErrors(directory);
-  return deformview_testing::Result();
+  return deformcast_testing::Result();
 }

@@ -2,8 +2,8 @@
 // 3-component array, zero spacing, an empty field, a field one voxel thick,
 // NaN displacements and a folding registration (both drawn in the fold
 // colour), a blend mode other than composite.
-#include "DeformViewTestScene.h"
-#include "DeformViewTesting.h"
+#include "DeformCastTestScene.h"
+#include "DeformCastTesting.h"
 
 #include <vtkFloatArray.h>
 #include <vtkPointData.h>
@@ -23,7 +23,7 @@ vtkSmartPointer<vtkImageData> Field(int nx, int ny, int nz, int components, floa
   return field;
 }
 
-bool RenderReports(DeformViewTestScene& scene, vtkImageData* field, const std::string& message)
+bool RenderReports(DeformCastTestScene& scene, vtkImageData* field, const std::string& message)
 {
   vtkNew<vtkTest::ErrorObserver> errors;
   scene.Mapper->AddObserver(vtkCommand::ErrorEvent, errors);
@@ -43,18 +43,18 @@ bool RenderReports(DeformViewTestScene& scene, vtkImageData* field, const std::s
 
 int TestDeformationMapperBadInput(int, char*[])
 {
-  DeformViewTestScene scene("fig2", 64);
+  DeformCastTestScene scene("fig2", 64);
   // Without inputs the volume has no bounds and VTK does not ask the
   // mapper to render: nothing happens, and nothing breaks.
   scene.Mapper->SetFieldInputData(nullptr);
   scene.Window->Render();
 
-  DV_CHECK(RenderReports(scene, Field(8, 8, 8, 1, 0.0f), "no 3-component point array"));
-  DV_CHECK(RenderReports(scene, Field(8, 8, 8, 4, 0.0f), "no 3-component point array"));
+  DC_CHECK(RenderReports(scene, Field(8, 8, 8, 1, 0.0f), "no 3-component point array"));
+  DC_CHECK(RenderReports(scene, Field(8, 8, 8, 4, 0.0f), "no 3-component point array"));
   vtkSmartPointer<vtkImageData> flat = Field(8, 8, 8, 3, 0.0f);
   flat->SetSpacing(1.0, 0.0, 1.0);
-  DV_CHECK(RenderReports(scene, flat, "spacing along y is 0"));
-  DV_CHECK(RenderReports(scene, Field(0, 0, 0, 3, 0.0f), "empty"));
+  DC_CHECK(RenderReports(scene, flat, "spacing along y is 0"));
+  DC_CHECK(RenderReports(scene, Field(0, 0, 0, 3, 0.0f), "empty"));
 
   // One voxel thick: nothing to see, nothing to report, no crash.
   scene.Mapper->SetFieldInputData(Field(16, 16, 1, 3, 0.5f));
@@ -78,7 +78,7 @@ int TestDeformationMapperBadInput(int, char*[])
   scene.Window->Render();
   const double center[3] = { 7.5, 7.5, 7.5 };
   const std::array<double, 3> fold = scene.ColorAt(center);
-  DV_CHECK(fold[0] > 0.5 && fold[2] > 0.5 && fold[1] < 0.3);
+  DC_CHECK(fold[0] > 0.5 && fold[2] > 0.5 && fold[1] < 0.3);
 
   // A sink stronger than 1 turns space inside out (det J < 0 at its centre):
   // flagged, not shown as shrinkage.
@@ -90,14 +90,14 @@ int TestDeformationMapperBadInput(int, char*[])
   scene.Renderer->ResetCamera(0.0, 23.0, 0.0, 23.0, 0.0, 23.0);
   scene.Window->Render();
   const std::array<double, 3> folded = scene.ColorAt(middle);
-  DV_CHECK(folded[0] > 0.5 && folded[2] > 0.5 && folded[1] < 0.3);
+  DC_CHECK(folded[0] > 0.5 && folded[2] > 0.5 && folded[1] < 0.3);
   scene.Property()->ShowFoldsOff();
   scene.Window->Render();
   const std::array<double, 3> unflagged = scene.ColorAt(middle);
-  DV_CHECK(!(unflagged[0] > 0.5 && unflagged[2] > 0.5 && unflagged[1] < 0.3));
+  DC_CHECK(!(unflagged[0] > 0.5 && unflagged[2] > 0.5 && unflagged[1] < 0.3));
   scene.Property()->ShowFoldsOn();
 
   scene.Mapper->SetBlendModeToMaximumIntensity();
-  DV_CHECK(RenderReports(scene, broken, "COMPOSITE_BLEND"));
-  return deformview_testing::Result();
+  DC_CHECK(RenderReports(scene, broken, "COMPOSITE_BLEND"));
+  return deformcast_testing::Result();
 }

@@ -3,8 +3,8 @@
 // same picture, because every sample reads the field at its physical point;
 // adding a transparent scalar volume on a third grid (whose rays and sample
 // distance then drive the ray caster) changes nothing either.
-#include "DeformViewTestScene.h"
-#include "DeformViewTesting.h"
+#include "DeformCastTestScene.h"
+#include "DeformCastTesting.h"
 
 #include <vtkFloatArray.h>
 #include <vtkPiecewiseFunction.h>
@@ -38,7 +38,7 @@ vtkSmartPointer<vtkImageData> Transparent(
 
 int TestDeformationMapperGrids(int, char*[])
 {
-  DeformViewTestScene aligned("fig2", 120);
+  DeformCastTestScene aligned("fig2", 120);
   aligned.Source->SetDimensions(48, 48, 48);
   AddFeatures(aligned.Source);
   aligned.Renderer->ResetCamera(0.0, 47.0, 0.0, 47.0, 0.0, 47.0);
@@ -51,9 +51,9 @@ int TestDeformationMapperGrids(int, char*[])
   aligned.Window->Render();
   const double shiftedDifference = FractionDiffering(aligned.Pixels(), reference, 24);
   std::cout << "shifted feature: " << shiftedDifference << " of channels differ by > 24\n";
-  DV_CHECK(shiftedDifference > 0.01);
+  DC_CHECK(shiftedDifference > 0.01);
 
-  DeformViewTestScene rotated("fig2", 120);
+  DeformCastTestScene rotated("fig2", 120);
   rotated.Source->SetDimensions(60, 44, 70);
   rotated.Source->SetSpacing(0.9, 1.3, 0.75);
   const double c = std::cos(0.4), s = std::sin(0.4);
@@ -65,7 +65,7 @@ int TestDeformationMapperGrids(int, char*[])
   rotated.Window->Render();
   const double rotatedDifference = FractionDiffering(rotated.Pixels(), reference, 24);
   std::cout << "rotated grid: " << rotatedDifference << " of channels differ by > 24\n";
-  DV_CHECK(rotatedDifference < 0.01);
+  DC_CHECK(rotatedDifference < 0.01);
 
   const int dimensions[3] = { 40, 40, 40 };
   const double spacing[3] = { 1.5, 1.5, 1.5 }, origin[3] = { -4.0, -6.0, -5.0 };
@@ -77,12 +77,12 @@ int TestDeformationMapperGrids(int, char*[])
   rotated.Window->Render();
   const double contextDifference = FractionDiffering(rotated.Pixels(), reference, 24);
   std::cout << "with a scalar grid: " << contextDifference << " of channels differ by > 24\n";
-  DV_CHECK(contextDifference < 0.01);
-  DV_CHECK(rotated.Mapper->GetShaderVariant().ScalarContext);
+  DC_CHECK(contextDifference < 0.01);
+  DC_CHECK(rotated.Mapper->GetShaderVariant().ScalarContext);
 
   // And the picture is not empty.
   vtkSmartPointer<vtkUnsignedCharArray> white = aligned.Pixels();
   white->FillValue(255);
-  DV_CHECK(FractionDiffering(reference, white, 24) > 0.1);
-  return deformview_testing::Result();
+  DC_CHECK(FractionDiffering(reference, white, 24) > 0.1);
+  return deformcast_testing::Result();
 }

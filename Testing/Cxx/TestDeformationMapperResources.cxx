@@ -2,8 +2,8 @@
 // gives the same image in each, survives one of them being destroyed, and
 // ReleaseGraphicsResources frees the field texture (the next frame uploads
 // it again) without changing what is drawn.
-#include "DeformViewTestScene.h"
-#include "DeformViewTesting.h"
+#include "DeformCastTestScene.h"
+#include "DeformCastTesting.h"
 
 namespace
 {
@@ -13,7 +13,7 @@ struct SecondView
   vtkNew<vtkRenderer> Renderer;
   vtkNew<vtkRenderWindow> Window;
 
-  explicit SecondView(DeformViewTestScene& scene)
+  explicit SecondView(DeformCastTestScene& scene)
   {
     this->Volume->SetMapper(scene.Mapper);
     this->Renderer->AddVolume(this->Volume);
@@ -38,30 +38,30 @@ struct SecondView
 
 int TestDeformationMapperResources(int, char*[])
 {
-  DeformViewTestScene scene("fig2", 96);
+  DeformCastTestScene scene("fig2", 96);
   scene.ResetCamera();
   scene.Window->Render();
   vtkSmartPointer<vtkUnsignedCharArray> reference = scene.Pixels();
-  DV_CHECK(FractionDiffering(reference, reference, 0) == 0.0);
+  DC_CHECK(FractionDiffering(reference, reference, 0) == 0.0);
 
   {
     SecondView second(scene);
-    DV_CHECK(FractionDiffering(second.Render(), reference, 2) < 0.001);
+    DC_CHECK(FractionDiffering(second.Render(), reference, 2) < 0.001);
     scene.Window->Render();
-    DV_CHECK(FractionDiffering(scene.Pixels(), reference, 2) < 0.001);
-    DV_CHECK(FractionDiffering(second.Render(), reference, 2) < 0.001);
+    DC_CHECK(FractionDiffering(scene.Pixels(), reference, 2) < 0.001);
+    DC_CHECK(FractionDiffering(second.Render(), reference, 2) < 0.001);
     // The second window is destroyed here, the mapper lives on.
   }
   scene.Window->Render();
-  DV_CHECK(FractionDiffering(scene.Pixels(), reference, 2) < 0.001);
+  DC_CHECK(FractionDiffering(scene.Pixels(), reference, 2) < 0.001);
 
   const int uploads = scene.Mapper->GetNumberOfFieldUploads();
   scene.Mapper->ReleaseGraphicsResources(scene.Window);
   scene.Window->Render();
-  DV_CHECK(scene.Mapper->GetNumberOfFieldUploads() == uploads + 1);
-  DV_CHECK(FractionDiffering(scene.Pixels(), reference, 2) < 0.001);
+  DC_CHECK(scene.Mapper->GetNumberOfFieldUploads() == uploads + 1);
+  DC_CHECK(FractionDiffering(scene.Pixels(), reference, 2) < 0.001);
 
   SecondView third(scene);
-  DV_CHECK(FractionDiffering(third.Render(), reference, 2) < 0.001);
-  return deformview_testing::Result();
+  DC_CHECK(FractionDiffering(third.Render(), reference, 2) < 0.001);
+  return deformcast_testing::Result();
 }

@@ -2,8 +2,8 @@
 // camera cost nothing; an opacity function re-uploads its table; a variant
 // switch rebuilds the shader once; sigma recomputes the measure texture; a
 // new field re-uploads the field. And each change shows in the image.
-#include "DeformViewTestScene.h"
-#include "DeformViewTesting.h"
+#include "DeformCastTestScene.h"
+#include "DeformCastTesting.h"
 
 #include <vtkPiecewiseFunction.h>
 
@@ -39,15 +39,15 @@ bool Yellowish(const std::array<double, 3>& rgb)
 
 int TestDeformationMapperUpdates(int, char*[])
 {
-  DeformViewTestScene scene("fig2", 120);
+  DeformCastTestScene scene("fig2", 120);
   vtkDeformationVolumeMapper* mapper = scene.Mapper;
   vtkDeformationVolumeProperty* property = scene.Property();
   const double source[3] = { 18.0, 18.0, 32.0 };
   scene.ResetCamera();
   scene.Window->Render();
   Counts last = Snapshot(mapper);
-  DV_CHECK(last.Builds == 1 && last.Fields == 1 && last.Tables == 1 && last.Measures == 0);
-  DV_CHECK(Bluish(scene.ColorAt(source)));
+  DC_CHECK(last.Builds == 1 && last.Fields == 1 && last.Tables == 1 && last.Measures == 0);
+  DC_CHECK(Bluish(scene.ColorAt(source)));
 
   auto expect = [&](const char* change, int builds, int fields, int measures, int tables)
   {
@@ -61,7 +61,7 @@ int TestDeformationMapperUpdates(int, char*[])
                 << now.Measures << " tables " << now.Tables << ", expected " << expected.Builds
                 << " " << expected.Fields << " " << expected.Measures << " " << expected.Tables
                 << "\n";
-      ++deformview_testing::FailureCount();
+      ++deformcast_testing::FailureCount();
     }
     last = now;
   };
@@ -69,12 +69,12 @@ int TestDeformationMapperUpdates(int, char*[])
   property->SetGrowthColor(0.0, 1.0, 0.0);
   expect("colour", 0, 0, 0, 0);
   const std::array<double, 3> green = scene.ColorAt(source);
-  DV_CHECK(green[1] > green[0] + 0.2 && green[1] > green[2] + 0.2);
+  DC_CHECK(green[1] > green[0] + 0.2 && green[1] > green[2] + 0.2);
   property->SetGrowthColor(0.2, 0.4, 1.0);
 
   property->SetReverseSemantics(true);
   expect("reverse", 0, 0, 0, 0);
-  DV_CHECK(Yellowish(scene.ColorAt(source)));
+  DC_CHECK(Yellowish(scene.ColorAt(source)));
   property->SetReverseSemantics(false);
 
   property->SetScale(3.0);
@@ -101,7 +101,7 @@ int TestDeformationMapperUpdates(int, char*[])
 
   property->SetDerivativeMethod(vtkDeformationMeasures::GAUSSIAN);
   expect("gaussian", 1, 0, 1, 0);
-  DV_CHECK(Bluish(scene.ColorAt(source)));
+  DC_CHECK(Bluish(scene.ColorAt(source)));
   property->SetScale(2.0);
   expect("scale under gaussian", 0, 0, 0, 0);
   property->SetSigma(2.0, 2.0, 1.0);
@@ -110,7 +110,7 @@ int TestDeformationMapperUpdates(int, char*[])
   // Jittering is VTK's: its own shader changes, the features stay.
   scene.Mapper->SetUseJittering(true);
   expect("jittering", 1, 0, 0, 0);
-  DV_CHECK(Bluish(scene.ColorAt(source)));
+  DC_CHECK(Bluish(scene.ColorAt(source)));
   scene.Mapper->SetUseJittering(false);
   expect("no jittering", 1, 0, 0, 0);
 
@@ -118,6 +118,6 @@ int TestDeformationMapperUpdates(int, char*[])
   scene.Source->RemoveAllPrimitives();
   scene.Source->AddPrimitive(vtkSyntheticDeformationSource::SINK, center, 0.25, 8.0, nullptr);
   expect("new field", 0, 1, 1, 0);
-  DV_CHECK(Yellowish(scene.ColorAt(source)));
-  return deformview_testing::Result();
+  DC_CHECK(Yellowish(scene.ColorAt(source)));
+  return deformcast_testing::Result();
 }

@@ -3,7 +3,7 @@
 // component or tuple counts, spacing that is not positive, an empty extent,
 // a singular direction matrix, a bad Sigma. Afterwards the same filter still
 // works on good input.
-#include "DeformViewTesting.h"
+#include "DeformCastTesting.h"
 #include "MeasuresTesting.h"
 
 #include "vtkCellData.h"
@@ -28,12 +28,12 @@ void CheckFails(vtkDeformationMeasures* measures, const std::string& expected)
   recorder->Watch(measures);
   recorder->Watch(measures->GetExecutive());
   const int status = measures->GetExecutive()->Update();
-  DV_CHECK(status == 0);
+  DC_CHECK(status == 0);
   if (recorder->Errors.find(expected) == std::string::npos)
   {
     std::cerr << "expected an error containing '" << expected << "', got: " << recorder->Errors
               << "\n";
-    DV_CHECK(recorder->Errors.find(expected) != std::string::npos);
+    DC_CHECK(recorder->Errors.find(expected) != std::string::npos);
   }
   recorder->Unwatch(measures);
   recorder->Unwatch(measures->GetExecutive());
@@ -161,8 +161,8 @@ void TestRecovery()
   measures->SetInputData(WithOnlyArray(4));
   CheckFails(measures, "components");
   measures->SetInputData(Good());
-  DV_CHECK(measures->GetExecutive()->Update() == 1);
-  DV_CHECK_NEAR(measures->GetOutput()->GetPointData()->GetArray("Growth")->GetComponent(0, 0),
+  DC_CHECK(measures->GetExecutive()->Update() == 1);
+  DC_CHECK_NEAR(measures->GetOutput()->GetPointData()->GetArray("Growth")->GetComponent(0, 0),
     1.0 - 1.0 / std::pow(1.1, 3.0), 1e-6);
 }
 }
@@ -175,5 +175,5 @@ int TestDeformationMeasuresBadInput(int, char*[])
   TestGrids();
   TestParameters();
   TestRecovery();
-  return deformview_testing::Result();
+  return deformcast_testing::Result();
 }

@@ -2,7 +2,7 @@
 // exactness where the stencil is exact (linear fields everywhere, quadratic
 // ones in the interior, also at fractional h), and the documented one-sided
 // differences at the boundary.
-#include "DeformViewTesting.h"
+#include "DeformCastTesting.h"
 #include "MeasuresTesting.h"
 
 #include <algorithm>
@@ -64,9 +64,9 @@ void TestSecondOrderConvergence()
   // Error = k^3 h^2 / 6 + O(h^4): the ratio tends to 4 as k h -> 0.
   for (int index = 0; index + 1 < 4; ++index)
   {
-    DV_CHECK_NEAR(errors[index + 1] / errors[index], 4.0, 0.25);
+    DC_CHECK_NEAR(errors[index + 1] / errors[index], 4.0, 0.25);
   }
-  DV_CHECK(errors[0] < 2e-3);
+  DC_CHECK(errors[0] < 2e-3);
 }
 
 void TestExactStencils()
@@ -96,9 +96,9 @@ void TestExactStencils()
   vtkSmartPointer<vtkImageData> quadraticInput = MakeField(Cube(12), quadratic);
   for (double h : { 1.0, 1.5, 2.0, 2.5, 3.7 })
   {
-    DV_CHECK_NEAR(MaxJacobianError(CentralJacobian(linearInput, h), linearInput, 0, linearJacobian),
+    DC_CHECK_NEAR(MaxJacobianError(CentralJacobian(linearInput, h), linearInput, 0, linearJacobian),
       0.0, 1e-13);
-    DV_CHECK_NEAR(MaxJacobianError(CentralJacobian(quadraticInput, h), quadraticInput,
+    DC_CHECK_NEAR(MaxJacobianError(CentralJacobian(quadraticInput, h), quadraticInput,
                     static_cast<int>(std::ceil(h)), quadraticJacobian),
       0.0, 1e-13);
   }
@@ -114,21 +114,21 @@ void TestBoundary()
   { return JacobianAt(output, i, 4, 4)[0][0] - 1.0; };
 
   vtkSmartPointer<vtkImageData> unit = CentralJacobian(input, 1.0);
-  DV_CHECK_NEAR(dudx(unit, 0), (1.0 - 0.0) / 1.0, 1e-14);
-  DV_CHECK_NEAR(dudx(unit, 9), (81.0 - 64.0) / 1.0, 1e-14);
-  DV_CHECK_NEAR(dudx(unit, 5), (36.0 - 16.0) / 2.0, 1e-14);
+  DC_CHECK_NEAR(dudx(unit, 0), (1.0 - 0.0) / 1.0, 1e-14);
+  DC_CHECK_NEAR(dudx(unit, 9), (81.0 - 64.0) / 1.0, 1e-14);
+  DC_CHECK_NEAR(dudx(unit, 5), (36.0 - 16.0) / 2.0, 1e-14);
 
   // h = 1.5 at i = 0: plus at 1.5 interpolates 1 and 4 to 2.5, minus clamps to 0.
   vtkSmartPointer<vtkImageData> fractional = CentralJacobian(input, 1.5);
-  DV_CHECK_NEAR(dudx(fractional, 0), 2.5 / 1.5, 1e-14);
+  DC_CHECK_NEAR(dudx(fractional, 0), 2.5 / 1.5, 1e-14);
   // i = 1: plus at 2.5 (6.5), minus at 0 (clamped from -0.5): distance 2.5.
-  DV_CHECK_NEAR(dudx(fractional, 1), 6.5 / 2.5, 1e-14);
+  DC_CHECK_NEAR(dudx(fractional, 1), 6.5 / 2.5, 1e-14);
   // i = 9: plus clamps to 9 (81), minus at 7.5 (56.5).
-  DV_CHECK_NEAR(dudx(fractional, 9), (81.0 - 56.5) / 1.5, 1e-14);
+  DC_CHECK_NEAR(dudx(fractional, 9), (81.0 - 56.5) / 1.5, 1e-14);
 
   // h larger than the grid: both samples clamp to the faces.
   vtkSmartPointer<vtkImageData> wide = CentralJacobian(input, 100.0);
-  DV_CHECK_NEAR(dudx(wide, 3), 81.0 / 9.0, 1e-14);
+  DC_CHECK_NEAR(dudx(wide, 3), 81.0 / 9.0, 1e-14);
 }
 }
 
@@ -137,5 +137,5 @@ int TestDeformationMeasuresCentralDifferences(int, char*[])
   TestSecondOrderConvergence();
   TestExactStencils();
   TestBoundary();
-  return deformview_testing::Result();
+  return deformcast_testing::Result();
 }

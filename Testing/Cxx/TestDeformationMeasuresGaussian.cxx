@@ -3,7 +3,7 @@
 // times prod_a exp(-w_a^2 sigma_a^2 / 2). Isotropic and anisotropic sigma,
 // sigma 0 along an axis (central differences there), and the kernels'
 // normalisation (constant and linear fields exact, edges replicated).
-#include "DeformViewTesting.h"
+#include "DeformCastTesting.h"
 #include "MeasuresTesting.h"
 
 #include <algorithm>
@@ -80,12 +80,12 @@ void TestAgainstSmoothedWaves()
       static_cast<int>(std::ceil(6.0 * std::max({ sigma[0], sigma[1], sigma[2] })));
     // Truncation at 6 sigma leaves only the sampling of the Gaussian
     // (aliasing ~ exp(-2 pi^2 sigma^2), negligible for sigma >= 1).
-    DV_CHECK_NEAR(MaxJacobianError(GaussianJacobian(input, sigma, 6.0), input, margin, truth), 0.0,
+    DC_CHECK_NEAR(MaxJacobianError(GaussianJacobian(input, sigma, 6.0), input, margin, truth), 0.0,
       1e-6 * Slope);
     // The default truncation at 3 sigma drops 0.3% of the Gaussian's mass and
     // 2.9% of its derivative's first moment: renormalised away for linear
     // fields, not entirely for waves (about 0.8% of the slope here).
-    DV_CHECK_NEAR(
+    DC_CHECK_NEAR(
       MaxJacobianError(GaussianJacobian(input, sigma), input, margin, truth), 0.0, 1.5e-2 * Slope);
   }
 }
@@ -145,7 +145,7 @@ void TestZeroSigmaIsCentralDifference()
             std::abs(a->GetComponent(value / components, value % components) -
               b->GetComponent(value / components, value % components)));
         }
-        DV_CHECK_NEAR(worst, 0.0, 0.0);
+        DC_CHECK_NEAR(worst, 0.0, 0.0);
       }
     }
   }
@@ -164,9 +164,9 @@ void TestNormalisation()
     MakeField(Cube(14), [&](const Vec3d& x) { return gradient * x; });
   const auto identity = [](const Vec3d&) { return Mat3d(1.0); };
   const auto linearTruth = [&](const Vec3d&) { return Mat3d(1.0) + gradient; };
-  DV_CHECK_NEAR(
+  DC_CHECK_NEAR(
     MaxJacobianError(GaussianJacobian(constant, sigma), constant, 0, identity), 0.0, 0.0);
-  DV_CHECK_NEAR(
+  DC_CHECK_NEAR(
     MaxJacobianError(GaussianJacobian(linear, sigma), linear, 6, linearTruth), 0.0, 1e-13);
 }
 }
@@ -176,5 +176,5 @@ int TestDeformationMeasuresGaussian(int, char*[])
   TestAgainstSmoothedWaves();
   TestZeroSigmaIsCentralDifference();
   TestNormalisation();
-  return deformview_testing::Result();
+  return deformcast_testing::Result();
 }

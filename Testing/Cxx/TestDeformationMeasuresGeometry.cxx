@@ -2,7 +2,7 @@
 // rotated (and a sheared) direction matrix give the physical-space Jacobian
 // of an analytic field defined in physical space; the origin plays no part
 // (1e6 mm gives the same numbers as 0).
-#include "DeformViewTesting.h"
+#include "DeformCastTesting.h"
 #include "MeasuresTesting.h"
 
 #include <algorithm>
@@ -94,7 +94,7 @@ void TestOrientations()
   const double flippedSheared[9] = { 1, 0.3, 0, 0, -1, 0, 0.2, 0, 1 };
   for (const double* direction : { identity, rotated, flippedSheared })
   {
-    DV_CHECK_NEAR(MaxInteriorJacobianError(direction), 0.0, 1e-12);
+    DC_CHECK_NEAR(MaxInteriorJacobianError(direction), 0.0, 1e-12);
   }
 }
 
@@ -117,7 +117,7 @@ void TestDirectionMatters()
         std::max(difference, std::abs(ignoringDirection[column][row] - jacobian[column][row]));
     }
   }
-  DV_CHECK(difference > 1e-2);
+  DC_CHECK(difference > 1e-2);
 }
 
 // The origin only places the grid: the same field relative to the origin
@@ -143,11 +143,11 @@ void TestFarOrigin()
     {
       worst = std::max(worst, std::abs(near->GetComponent(point, 0) - far->GetComponent(point, 0)));
     }
-    DV_CHECK_NEAR(worst, 0.0, 0.0);
+    DC_CHECK_NEAR(worst, 0.0, 0.0);
   }
   double origin[3];
   outputs[1]->GetOrigin(origin);
-  DV_CHECK_NEAR(origin[0], 10.0 + 1e6, 0.0);
+  DC_CHECK_NEAR(origin[0], 10.0 + 1e6, 0.0);
 }
 }
 
@@ -156,5 +156,5 @@ int TestDeformationMeasuresGeometry(int, char*[])
   TestOrientations();
   TestDirectionMatters();
   TestFarOrigin();
-  return deformview_testing::Result();
+  return deformcast_testing::Result();
 }

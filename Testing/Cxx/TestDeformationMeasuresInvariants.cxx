@@ -3,7 +3,7 @@
 // rotation keeps det J = 1 (to a discretisation error that converges at
 // second order), a linearised one has det J = 1 + |w|^2; ReverseSemantics
 // negates growth and nothing else.
-#include "DeformViewTesting.h"
+#include "DeformCastTesting.h"
 #include "MeasuresTesting.h"
 
 #include "vtkDataArray.h"
@@ -45,9 +45,9 @@ void TestTranslation()
          std::function<void(vtkDeformationMeasures*)>(Gaussian) })
   {
     vtkSmartPointer<vtkImageData> output = Measure(input, method);
-    DV_CHECK_NEAR(MaxAbs(output, GrowthName), 0.0, 0.0);
-    DV_CHECK_NEAR(MaxAbs(output, DeterminantName, 1.0), 0.0, 0.0);
-    DV_CHECK_NEAR(MaxAbs(output, vtkDeformationMeasures::FoldMaskArrayName()), 0.0, 0.0);
+    DC_CHECK_NEAR(MaxAbs(output, GrowthName), 0.0, 0.0);
+    DC_CHECK_NEAR(MaxAbs(output, DeterminantName, 1.0), 0.0, 0.0);
+    DC_CHECK_NEAR(MaxAbs(output, vtkDeformationMeasures::FoldMaskArrayName()), 0.0, 0.0);
   }
 }
 
@@ -74,11 +74,11 @@ void TestInversePairs()
       worst =
         std::max(worst, std::abs(g->GetComponent(point, 0) + gInverse->GetComponent(point, 0)));
     }
-    DV_CHECK_NEAR(worst, 0.0, 1e-14);
-    DV_CHECK_NEAR(
+    DC_CHECK_NEAR(worst, 0.0, 1e-14);
+    DC_CHECK_NEAR(
       Value(forward, DeterminantName, 3, 4, 5) * Value(backward, DeterminantName, 3, 4, 5), 1.0,
       1e-14);
-    DV_CHECK(std::abs(Value(forward, GrowthName, 3, 4, 5)) > 0.1);
+    DC_CHECK(std::abs(Value(forward, GrowthName, 3, 4, 5)) > 0.1);
   }
 }
 
@@ -101,8 +101,8 @@ void TestRigidRotation()
     MakeField(Cube(13), [&](const Vec3d& x) { return rotation * (x - center) - (x - center); }));
   const double eps = std::numeric_limits<double>::epsilon();
   const double bound = 6.0 * eps * (3.0 * 2.0 + 3.0 * 4.0 + 8.0);
-  DV_CHECK_NEAR(MaxAbs(output, DeterminantName, 1.0), 0.0, bound);
-  DV_CHECK_NEAR(MaxAbs(output, GrowthName), 0.0, bound);
+  DC_CHECK_NEAR(MaxAbs(output, DeterminantName, 1.0), 0.0, bound);
+  DC_CHECK_NEAR(MaxAbs(output, GrowthName), 0.0, bound);
 }
 
 // A swirl about z, angle a exp(-rho^2 / (2 R^2)) falling off with the distance
@@ -131,8 +131,8 @@ void TestSwirl()
   };
   const double errorUnit = interiorError(1.0);
   const double errorDouble = interiorError(2.0);
-  DV_CHECK(errorUnit < 5e-3);
-  DV_CHECK_NEAR(errorDouble / errorUnit, 4.0, 0.4);
+  DC_CHECK(errorUnit < 5e-3);
+  DC_CHECK_NEAR(errorDouble / errorUnit, 4.0, 0.4);
 }
 
 // u = w x r: J = I + [w]x, det J = 1 + |w|^2 (not 1: the linearisation of a
@@ -143,8 +143,8 @@ void TestLinearisedRotation()
   const Vec3d center(5.0, 6.0, 7.0);
   vtkSmartPointer<vtkImageData> output =
     Measure(MakeField(Cube(12), [&](const Vec3d& x) { return glm::cross(w, x - center); }));
-  DV_CHECK_NEAR(MaxAbs(output, DeterminantName, 1.0 + glm::dot(w, w)), 0.0, 1e-15);
-  DV_CHECK_NEAR(Value(output, GrowthName, 2, 3, 4), 1.0 - 1.0 / (1.0 + glm::dot(w, w)), 1e-15);
+  DC_CHECK_NEAR(MaxAbs(output, DeterminantName, 1.0 + glm::dot(w, w)), 0.0, 1e-15);
+  DC_CHECK_NEAR(Value(output, GrowthName, 2, 3, 4), 1.0 - 1.0 / (1.0 + glm::dot(w, w)), 1e-15);
 }
 
 void TestReverseSemantics()
@@ -173,9 +173,9 @@ void TestReverseSemantics()
       determinantMismatch = std::max(
         determinantMismatch, std::abs(at(forward, DeterminantName) - at(reverse, DeterminantName)));
     }
-    DV_CHECK_NEAR(growthMismatch, 0.0, 0.0);
-    DV_CHECK_NEAR(determinantMismatch, 0.0, 0.0);
-    DV_CHECK(MaxAbs(forward, GrowthName) > 0.01);
+    DC_CHECK_NEAR(growthMismatch, 0.0, 0.0);
+    DC_CHECK_NEAR(determinantMismatch, 0.0, 0.0);
+    DC_CHECK(MaxAbs(forward, GrowthName) > 0.01);
   }
 }
 }
@@ -188,5 +188,5 @@ int TestDeformationMeasuresInvariants(int, char*[])
   TestSwirl();
   TestLinearisedRotation();
   TestReverseSemantics();
-  return deformview_testing::Result();
+  return deformcast_testing::Result();
 }

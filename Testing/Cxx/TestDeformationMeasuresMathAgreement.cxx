@@ -4,7 +4,7 @@
 // differences at h = 1 in the interior), every output array equals the math
 // functions applied to the analytic gradient, bit for bit; and every numeric
 // input type, and a non-AOS array, gives the same result.
-#include "DeformViewTesting.h"
+#include "DeformCastTesting.h"
 #include "MeasuresTesting.h"
 
 #include "vtkSOADataArrayTemplate.h"
@@ -60,14 +60,14 @@ void TestAgainstMath(int precision)
     [&](int i, int j, int k)
     {
       const Mat3d gradient = IntegerFieldGradient(i, j, k);
-      const double d = deformview::determinantMinusOne(gradient);
+      const double d = deformcast::determinantMinusOne(gradient);
       const Vec3d u = IntegerField(Vec3d(i, j, k));
       const auto same = [&](const char* name, double expected, int component = 0)
       { mismatches += Value(output, name, i, j, k, component) == asOutput(expected) ? 0 : 1; };
-      same(vtkDeformationMeasures::GrowthArrayName(), deformview::growth(gradient));
+      same(vtkDeformationMeasures::GrowthArrayName(), deformcast::growth(gradient));
       same(vtkDeformationMeasures::DeterminantArrayName(), 1.0 + d);
       same(vtkDeformationMeasures::MagnitudeArrayName(), glm::length(u));
-      same(vtkDeformationMeasures::FoldMaskArrayName(), deformview::isFolded(d) ? 1.0 : 0.0);
+      same(vtkDeformationMeasures::FoldMaskArrayName(), deformcast::isFolded(d) ? 1.0 : 0.0);
       for (int row = 0; row < 3; ++row)
       {
         for (int column = 0; column < 3; ++column)
@@ -76,11 +76,11 @@ void TestAgainstMath(int precision)
             (row == column ? 1.0 : 0.0) + gradient[column][row], 3 * row + column);
         }
       }
-      folded += deformview::isFolded(d) ? 1 : 0;
+      folded += deformcast::isFolded(d) ? 1 : 0;
     });
-  DV_CHECK(mismatches == 0);
-  DV_CHECK(folded > 0); // the field exercises folds and non-folds alike
-  DV_CHECK(folded < (Size[0] - 2) * (Size[1] - 2) * (Size[2] - 2));
+  DC_CHECK(mismatches == 0);
+  DC_CHECK(folded > 0); // the field exercises folds and non-folds alike
+  DC_CHECK(folded < (Size[0] - 2) * (Size[1] - 2) * (Size[2] - 2));
 }
 
 template <typename ArrayT>
@@ -143,7 +143,7 @@ void TestValueTypes()
       {
         std::cerr << "different growth from a " << displacement->GetClassName() << "\n";
       }
-      DV_CHECK(identical);
+      DC_CHECK(identical);
     }
   }
 }
@@ -154,5 +154,5 @@ int TestDeformationMeasuresMathAgreement(int, char*[])
   TestAgainstMath(vtkAlgorithm::DOUBLE_PRECISION);
   TestAgainstMath(vtkAlgorithm::SINGLE_PRECISION);
   TestValueTypes();
-  return deformview_testing::Result();
+  return deformcast_testing::Result();
 }

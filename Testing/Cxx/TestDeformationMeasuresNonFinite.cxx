@@ -1,7 +1,7 @@
 // NaN and Inf components: determinant and growth are NaN, and FoldMask 1,
 // exactly at the voxels whose derivative stencil reads a bad sample; every
 // other voxel is untouched, and nothing aborts.
-#include "DeformViewTesting.h"
+#include "DeformCastTesting.h"
 #include "MeasuresTesting.h"
 
 #include <algorithm>
@@ -104,8 +104,8 @@ void CheckAffected(vtkImageData* output, const std::vector<BadSample>& bad,
       }
     }
   }
-  DV_CHECK(wrong == 0);
-  DV_CHECK(affected > 0);
+  DC_CHECK(wrong == 0);
+  DC_CHECK(affected > 0);
 }
 
 void TestCentralDifferences()
@@ -122,15 +122,15 @@ void TestCentralDifferences()
     vtkSmartPointer<vtkImageData> output = Measure(
       input, [&](vtkDeformationMeasures* measures) { measures->SetOutputPrecision(precision); });
     CheckAffected(output, bad, CentralStencilReads);
-    DV_CHECK(std::isnan(Value(output, vtkDeformationMeasures::MagnitudeArrayName(), 5, 5, 5)));
-    DV_CHECK(std::isinf(Value(output, vtkDeformationMeasures::MagnitudeArrayName(), 2, 8, 3)));
+    DC_CHECK(std::isnan(Value(output, vtkDeformationMeasures::MagnitudeArrayName(), 5, 5, 5)));
+    DC_CHECK(std::isinf(Value(output, vtkDeformationMeasures::MagnitudeArrayName(), 2, 8, 3)));
   }
   // Fractional h and float input: no crash, the bad samples still poison
   // their neighbours.
   vtkSmartPointer<vtkImageData> output =
     Measure(input, [](vtkDeformationMeasures* measures) { measures->SetScale(1.5); });
-  DV_CHECK(std::isnan(Value(output, vtkDeformationMeasures::GrowthArrayName(), 4, 5, 5)));
-  DV_CHECK(std::isfinite(Value(output, vtkDeformationMeasures::GrowthArrayName(), 10, 10, 1)));
+  DC_CHECK(std::isnan(Value(output, vtkDeformationMeasures::GrowthArrayName(), 4, 5, 5)));
+  DC_CHECK(std::isfinite(Value(output, vtkDeformationMeasures::GrowthArrayName(), 10, 10, 1)));
 }
 
 void TestGaussian()
@@ -147,7 +147,7 @@ void TestGaussian()
     });
   CheckAffected(
     output, bad, [](const int* q, const int* p) { return GaussianStencilReads(q, p, 2); });
-  DV_CHECK(std::isfinite(Value(output, vtkDeformationMeasures::GrowthArrayName(), 5, 6, 5)));
+  DC_CHECK(std::isfinite(Value(output, vtkDeformationMeasures::GrowthArrayName(), 5, 6, 5)));
 }
 }
 
@@ -155,5 +155,5 @@ int TestDeformationMeasuresNonFinite(int, char*[])
 {
   TestCentralDifferences();
   TestGaussian();
-  return deformview_testing::Result();
+  return deformcast_testing::Result();
 }

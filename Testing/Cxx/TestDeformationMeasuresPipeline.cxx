@@ -1,7 +1,7 @@
 // The filter as a pipeline citizen: which array it reads, what it passes
 // through, progress events, PrintSelf, the whole extent it asks for, and
 // re-execution.
-#include "DeformViewTesting.h"
+#include "DeformCastTesting.h"
 #include "MeasuresTesting.h"
 
 #include "vtkDoubleArray.h"
@@ -58,13 +58,13 @@ void TestArraySelection()
   image->GetPointData()->AddArray(stretch);
 
   // No active vectors: the first 3-component point array.
-  DV_CHECK_NEAR(CentreGrowth(Measure(image)), 0.0, 0.0);
+  DC_CHECK_NEAR(CentreGrowth(Measure(image)), 0.0, 0.0);
   // The active vectors win over array order.
   image->GetPointData()->SetVectors(stretch);
   vtkSmartPointer<vtkImageData> output = Measure(image);
-  DV_CHECK_NEAR(CentreGrowth(output), StretchGrowth, 1e-15);
+  DC_CHECK_NEAR(CentreGrowth(output), StretchGrowth, 1e-15);
   // A named array wins over the active vectors.
-  DV_CHECK_NEAR(CentreGrowth(Measure(image,
+  DC_CHECK_NEAR(CentreGrowth(Measure(image,
                   [](vtkDeformationMeasures* measures)
                   {
                     measures->SetInputArrayToProcess(
@@ -74,18 +74,18 @@ void TestArraySelection()
 
   // Input arrays pass through (shallow: the same arrays), measures are added,
   // and the active attributes stay the input's.
-  DV_CHECK(output->GetPointData()->GetArray("Translation") == translation.Get());
-  DV_CHECK(output->GetPointData()->GetArray("Scalar") == scalar.Get());
-  DV_CHECK(output->GetPointData()->GetVectors() == stretch.Get());
+  DC_CHECK(output->GetPointData()->GetArray("Translation") == translation.Get());
+  DC_CHECK(output->GetPointData()->GetArray("Scalar") == scalar.Get());
+  DC_CHECK(output->GetPointData()->GetVectors() == stretch.Get());
   for (const char* name :
     { vtkDeformationMeasures::MagnitudeArrayName(), vtkDeformationMeasures::DeterminantArrayName(),
       vtkDeformationMeasures::GrowthArrayName(), vtkDeformationMeasures::FoldMaskArrayName() })
   {
-    DV_CHECK(output->GetPointData()->GetArray(name) != nullptr);
+    DC_CHECK(output->GetPointData()->GetArray(name) != nullptr);
   }
-  DV_CHECK(
+  DC_CHECK(
     output->GetPointData()->GetArray(vtkDeformationMeasures::JacobianArrayName()) == nullptr);
-  DV_CHECK(output->GetNumberOfPoints() == image->GetNumberOfPoints());
+  DC_CHECK(output->GetNumberOfPoints() == image->GetNumberOfPoints());
 }
 
 class ProgressRecorder : public vtkCommand
@@ -114,10 +114,10 @@ void TestProgress()
       vtkNew<ProgressRecorder> progress;
       measures->AddObserver(vtkCommand::ProgressEvent, progress);
       measures->Update();
-      DV_CHECK(progress->Values.size() >= 2);
-      DV_CHECK(std::is_sorted(progress->Values.begin(), progress->Values.end()));
-      DV_CHECK_NEAR(progress->Values.front(), 0.0, 0.0);
-      DV_CHECK_NEAR(progress->Values.back(), 1.0, 0.0);
+      DC_CHECK(progress->Values.size() >= 2);
+      DC_CHECK(std::is_sorted(progress->Values.begin(), progress->Values.end()));
+      DC_CHECK_NEAR(progress->Values.front(), 0.0, 0.0);
+      DC_CHECK_NEAR(progress->Values.back(), 1.0, 0.0);
     }
   }
 }
@@ -134,7 +134,7 @@ void TestPrintSelf()
     { "DerivativeMethod: Gaussian", "Scale: 1", "Sigma: 4 4 0.6", "KernelRadiusFactor: 3",
       "ReverseSemantics: On", "ComputeJacobian: Off", "OutputPrecision: Single" })
   {
-    DV_CHECK(text.str().find(expected) != std::string::npos);
+    DC_CHECK(text.str().find(expected) != std::string::npos);
   }
 }
 
@@ -175,7 +175,7 @@ void TestWholeExtentRequest()
   vtkSmartPointer<vtkImageData> wholeOutput = WaveletMeasures(nullptr);
   const int voxel[3] = { 4, 6, 9 }; // on the piece's faces
   const char* growth = vtkDeformationMeasures::GrowthArrayName();
-  DV_CHECK_NEAR(Value(pieceOutput, growth, voxel[0], voxel[1], voxel[2]),
+  DC_CHECK_NEAR(Value(pieceOutput, growth, voxel[0], voxel[1], voxel[2]),
     Value(wholeOutput, growth, voxel[0], voxel[1], voxel[2]), 0.0);
 }
 
@@ -201,8 +201,8 @@ void TestReexecution()
 
   measures->SetScale(2.0);
   measures->Update();
-  DV_CHECK(growthArray() != held.Get());
-  DV_CHECK_NEAR(held->GetComponent(123, 0), before, 0.0);
+  DC_CHECK(growthArray() != held.Get());
+  DC_CHECK_NEAR(held->GetComponent(123, 0), before, 0.0);
 
   // Not held: written again, and each execution's values are those of a
   // fresh filter.
@@ -213,29 +213,29 @@ void TestReexecution()
   {
     measures->SetScale(h);
     measures->Update();
-    DV_CHECK(growthArray() == reused && growthArray()->GetVoidPointer(0) == reusedValues);
+    DC_CHECK(growthArray() == reused && growthArray()->GetVoidPointer(0) == reusedValues);
     vtkSmartPointer<vtkImageData> fresh = Measure(input,
       [h](vtkDeformationMeasures* other)
       {
         other->SetScale(h);
         other->SetOutputPrecision(vtkAlgorithm::SINGLE_PRECISION);
       });
-    DV_CHECK_NEAR(growthArray()->GetComponent(123, 0),
+    DC_CHECK_NEAR(growthArray()->GetComponent(123, 0),
       fresh->GetPointData()->GetArray("Growth")->GetComponent(123, 0), 0.0);
   }
 
   // Another layout gets new arrays.
   measures->SetOutputPrecision(vtkAlgorithm::DOUBLE_PRECISION);
   measures->Update();
-  DV_CHECK(growthArray()->GetDataType() == VTK_DOUBLE);
+  DC_CHECK(growthArray()->GetDataType() == VTK_DOUBLE);
 
   // The filter holds the output arrays besides the output, with
   // ReleaseDataFlag not.
-  DV_CHECK(growthArray()->GetReferenceCount() == 2);
+  DC_CHECK(growthArray()->GetReferenceCount() == 2);
   measures->ReleaseDataFlagOn();
   measures->Modified();
   measures->Update();
-  DV_CHECK(growthArray()->GetReferenceCount() == 1);
+  DC_CHECK(growthArray()->GetReferenceCount() == 1);
 }
 }
 
@@ -246,5 +246,5 @@ int TestDeformationMeasuresPipeline(int, char*[])
   TestPrintSelf();
   TestWholeExtentRequest();
   TestReexecution();
-  return deformview_testing::Result();
+  return deformcast_testing::Result();
 }

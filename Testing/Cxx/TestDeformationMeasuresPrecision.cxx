@@ -1,7 +1,7 @@
 // Numerical stress: |J| - 1 from 1e-7 to 1e3 in float and double input
 // within DeformationMath.h's documented bound, det J -> 0, folds always
 // flagged, displacements of 1e6 voxels, and float against double output.
-#include "DeformViewTesting.h"
+#include "DeformCastTesting.h"
 #include "MeasuresTesting.h"
 
 #include <algorithm>
@@ -92,11 +92,11 @@ void TestExpansionBound(int inputType, int outputPrecision, double target, const
     worst = std::max(
       worst, static_cast<double>(std::fabs(growth->GetComponent(voxel, 0) - exact.Growth())));
   }
-  DV_CHECK_NEAR(worst, 0.0, growthBound);
+  DC_CHECK_NEAR(worst, 0.0, growthBound);
   // Same-sign stretches: S(A) = |det J - 1|, so the bound is relative.
   if (target > 0)
   {
-    DV_CHECK(
+    DC_CHECK(
       worst <= (8.0 * eps + outputRounding) * std::fabs(static_cast<double>(exact.Growth())));
   }
 }
@@ -126,9 +126,9 @@ void TestVanishingDeterminant()
   {
     vtkSmartPointer<vtkImageData> output = Measure(
       MakeField(Cube(6), [&](const Vec3d& x) { return Vec3d((epsilon - 1.0) * x.x, 0.0, 0.0); }));
-    DV_CHECK_NEAR(Value(output, DeterminantName, 2, 3, 1), epsilon, 1e-15);
-    DV_CHECK_NEAR(Value(output, GrowthName, 2, 3, 1), epsilon - 1.0, 1e-15);
-    DV_CHECK_NEAR(Value(output, FoldMaskName, 2, 3, 1), epsilon > 0.0 ? 0.0 : 1.0, 0.0);
+    DC_CHECK_NEAR(Value(output, DeterminantName, 2, 3, 1), epsilon, 1e-15);
+    DC_CHECK_NEAR(Value(output, GrowthName, 2, 3, 1), epsilon - 1.0, 1e-15);
+    DC_CHECK_NEAR(Value(output, FoldMaskName, 2, 3, 1), epsilon > 0.0 ? 0.0 : 1.0, 0.0);
   }
 }
 
@@ -160,11 +160,11 @@ void TestFolds()
       vtkDataArray* mask = output->GetPointData()->GetArray(FoldMaskName);
       for (vtkIdType point = 0; point < mask->GetNumberOfTuples(); ++point)
       {
-        DV_CHECK(mask->GetComponent(point, 0) == 1.0);
+        DC_CHECK(mask->GetComponent(point, 0) == 1.0);
         worst = std::max(worst,
           std::abs(output->GetPointData()->GetArray(GrowthName)->GetComponent(point, 0) - growth));
       }
-      DV_CHECK_NEAR(worst, 0.0, 1e-6);
+      DC_CHECK_NEAR(worst, 0.0, 1e-6);
     }
   }
 
@@ -181,7 +181,7 @@ void TestFolds()
       const double analytic = 1.0 + 2.0 * std::cos(0.5 * i);
       if (std::abs(analytic) > 0.3)
       {
-        DV_CHECK(Value(output, FoldMaskName, i, 5, 5) == (analytic < 0.0 ? 1.0 : 0.0));
+        DC_CHECK(Value(output, FoldMaskName, i, 5, 5) == (analytic < 0.0 ? 1.0 : 0.0));
       }
     }
   }
@@ -196,15 +196,15 @@ void TestHugeDisplacements()
   {
     vtkSmartPointer<vtkImageData> output = Measure(MakeField(
       Cube(8), [](const Vec3d&) { return Vec3d(1e6, -1e6, 5e5); }, inputType));
-    DV_CHECK_NEAR(Value(output, GrowthName, 3, 4, 5), 0.0, 0.0);
-    DV_CHECK_NEAR(Value(output, vtkDeformationMeasures::MagnitudeArrayName(), 3, 4, 5),
+    DC_CHECK_NEAR(Value(output, GrowthName, 3, 4, 5), 0.0, 0.0);
+    DC_CHECK_NEAR(Value(output, vtkDeformationMeasures::MagnitudeArrayName(), 3, 4, 5),
       std::sqrt(2.25e12), 1e-3);
   }
   const double a = 0.05;
   vtkSmartPointer<vtkImageData> output =
     Measure(MakeField(Cube(8), [a](const Vec3d& x) { return Vec3d(1e6, -1e6, 5e5) + a * x; }));
   const double d = std::pow(1.0 + a, 3.0) - 1.0;
-  DV_CHECK_NEAR(Value(output, GrowthName, 3, 4, 5), d / (1.0 + d), 1e-8);
+  DC_CHECK_NEAR(Value(output, GrowthName, 3, 4, 5), d / (1.0 + d), 1e-8);
 }
 
 // Float output is the double output rounded once.
@@ -236,8 +236,8 @@ void TestOutputPrecision()
       vtkDataArray* single =
         outputs[vtkAlgorithm::SINGLE_PRECISION]->GetPointData()->GetArray(name);
       vtkDataArray* twice = outputs[vtkAlgorithm::DOUBLE_PRECISION]->GetPointData()->GetArray(name);
-      DV_CHECK(single->GetDataType() == VTK_FLOAT);
-      DV_CHECK(twice->GetDataType() == VTK_DOUBLE);
+      DC_CHECK(single->GetDataType() == VTK_FLOAT);
+      DC_CHECK(twice->GetDataType() == VTK_DOUBLE);
       bool rounded = true;
       for (vtkIdType value = 0; value < single->GetNumberOfValues(); ++value)
       {
@@ -247,10 +247,10 @@ void TestOutputPrecision()
           single->GetComponent(value / components, value % components) ==
             static_cast<double>(static_cast<float>(d));
       }
-      DV_CHECK(rounded);
+      DC_CHECK(rounded);
     }
     vtkDataArray* mask = outputs[0]->GetPointData()->GetArray(FoldMaskName);
-    DV_CHECK(mask->GetDataType() == VTK_UNSIGNED_CHAR);
+    DC_CHECK(mask->GetDataType() == VTK_UNSIGNED_CHAR);
   }
 }
 }
@@ -262,5 +262,5 @@ int TestDeformationMeasuresPrecision(int, char*[])
   TestFolds();
   TestHugeDisplacements();
   TestOutputPrecision();
-  return deformview_testing::Result();
+  return deformcast_testing::Result();
 }

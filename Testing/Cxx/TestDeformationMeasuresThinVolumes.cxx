@@ -2,7 +2,7 @@
 // derivative (both methods); two voxels give the one-sided difference
 // (central differences) or, through edge replication, the folded Gaussian
 // derivative kernel; a single voxel is identity.
-#include "DeformViewTesting.h"
+#include "DeformCastTesting.h"
 #include "MeasuresTesting.h"
 
 #include <cmath>
@@ -71,10 +71,10 @@ void TestOneVoxelThick()
       });
     // Interior in x and y: linear fields are exact there for both methods.
     const Mat3d jacobian = JacobianAt(output, 6, 5, 0);
-    DV_CHECK_NEAR(jacobian[2][2], 1.0, 0.0);
-    DV_CHECK_NEAR(jacobian[2][0], 0.0, 0.0);
-    DV_CHECK_NEAR(jacobian[0][2], Shear, 1e-14);
-    DV_CHECK_NEAR(
+    DC_CHECK_NEAR(jacobian[2][2], 1.0, 0.0);
+    DC_CHECK_NEAR(jacobian[2][0], 0.0, 0.0);
+    DC_CHECK_NEAR(jacobian[0][2], Shear, 1e-14);
+    DC_CHECK_NEAR(
       Value(output, vtkDeformationMeasures::DeterminantArrayName(), 6, 5, 0), expected, 1e-14);
   }
 }
@@ -86,8 +86,8 @@ void TestTwoVoxelsThick()
     Measure(input, [](vtkDeformationMeasures* measures) { measures->ComputeJacobianOn(); });
   for (int k = 0; k < 2; ++k)
   {
-    DV_CHECK_NEAR(JacobianAt(central, 6, 5, k)[2][2], 1.0 + C, 1e-14);
-    DV_CHECK_NEAR(Value(central, vtkDeformationMeasures::DeterminantArrayName(), 6, 5, k),
+    DC_CHECK_NEAR(JacobianAt(central, 6, 5, k)[2][2], 1.0 + C, 1e-14);
+    DC_CHECK_NEAR(Value(central, vtkDeformationMeasures::DeterminantArrayName(), 6, 5, k),
       (1.0 + A) * (1.0 + B) * (1.0 + C), 1e-14);
   }
   vtkSmartPointer<vtkImageData> gaussian = Measure(input,
@@ -96,8 +96,8 @@ void TestTwoVoxelsThick()
       Gaussian(measures);
       measures->ComputeJacobianOn();
     });
-  DV_CHECK_NEAR(JacobianAt(gaussian, 6, 5, 1)[2][2], 1.0 + FoldedDerivativeWeight() * C, 1e-14);
-  DV_CHECK_NEAR(JacobianAt(gaussian, 6, 5, 0)[0][0], 1.0 + A, 1e-14);
+  DC_CHECK_NEAR(JacobianAt(gaussian, 6, 5, 1)[2][2], 1.0 + FoldedDerivativeWeight() * C, 1e-14);
+  DC_CHECK_NEAR(JacobianAt(gaussian, 6, 5, 0)[0][0], 1.0 + A, 1e-14);
 }
 
 void TestSingleVoxel()
@@ -110,9 +110,9 @@ void TestSingleVoxel()
          std::function<void(vtkDeformationMeasures*)>(Gaussian) })
   {
     vtkSmartPointer<vtkImageData> output = Measure(input, configure);
-    DV_CHECK_NEAR(Value(output, vtkDeformationMeasures::DeterminantArrayName(), 0, 0, 0), 1.0, 0.0);
-    DV_CHECK_NEAR(Value(output, vtkDeformationMeasures::GrowthArrayName(), 0, 0, 0), 0.0, 0.0);
-    DV_CHECK_NEAR(
+    DC_CHECK_NEAR(Value(output, vtkDeformationMeasures::DeterminantArrayName(), 0, 0, 0), 1.0, 0.0);
+    DC_CHECK_NEAR(Value(output, vtkDeformationMeasures::GrowthArrayName(), 0, 0, 0), 0.0, 0.0);
+    DC_CHECK_NEAR(
       Value(output, vtkDeformationMeasures::MagnitudeArrayName(), 0, 0, 0), std::sqrt(14.0), 1e-15);
   }
 }
@@ -125,13 +125,13 @@ void TestLinesAndPlanes()
   line.Size[0] = line.Size[1] = 1;
   line.Size[2] = 9;
   vtkSmartPointer<vtkImageData> output = Measure(MakeField(line, Linear));
-  DV_CHECK_NEAR(
+  DC_CHECK_NEAR(
     Value(output, vtkDeformationMeasures::DeterminantArrayName(), 0, 0, 4), 1.0 + C, 1e-14);
 
   GridSpec plane;
   plane.Size[2] = 1;
   output = Measure(MakeField(plane, Linear), Gaussian);
-  DV_CHECK_NEAR(Value(output, vtkDeformationMeasures::DeterminantArrayName(), 8, 8, 0),
+  DC_CHECK_NEAR(Value(output, vtkDeformationMeasures::DeterminantArrayName(), 8, 8, 0),
     (1.0 + A) * (1.0 + B), 1e-14);
 }
 }
@@ -142,5 +142,5 @@ int TestDeformationMeasuresThinVolumes(int, char*[])
   TestTwoVoxelsThick();
   TestSingleVoxel();
   TestLinesAndPlanes();
-  return deformview_testing::Result();
+  return deformcast_testing::Result();
 }

@@ -1,6 +1,6 @@
 // vtkDeformationMessageCapture collects VTK's errors and warnings as one
 // undecorated line, nests, and puts the previous output window back.
-#include "DeformViewTesting.h"
+#include "DeformCastTesting.h"
 #include "vtkDeformationContourness.h"
 #include "vtkDeformationMessageCapture.h"
 
@@ -13,25 +13,25 @@ int TestDeformationMessageCapture(int, char*[])
   vtkOutputWindow* before = vtkOutputWindow::GetInstance();
   {
     vtkDeformationMessageCapture outer;
-    DV_CHECK(vtkOutputWindow::GetInstance() != before);
-    DV_CHECK(!outer.HasError() && outer.GetFirstMessage().empty());
+    DC_CHECK(vtkOutputWindow::GetInstance() != before);
+    DC_CHECK(!outer.HasError() && outer.GetFirstMessage().empty());
 
     vtkGenericWarningMacro("first warning\nover two lines");
-    DV_CHECK(!outer.HasError());
-    DV_CHECK(outer.GetFirstMessage() == "first warning over two lines");
+    DC_CHECK(!outer.HasError());
+    DC_CHECK(outer.GetFirstMessage() == "first warning over two lines");
     {
       vtkDeformationMessageCapture inner;
       vtkNew<vtkDeformationContourness> filter;
       vtkNew<vtkImageData> empty;
       filter->SetInputData(empty);
       filter->Update();
-      DV_CHECK(inner.HasError());
-      DV_CHECK(inner.GetFirstMessage() == "the input image is empty");
+      DC_CHECK(inner.HasError());
+      DC_CHECK(inner.GetFirstMessage() == "the input image is empty");
     }
     // The inner capture collected the error; the outer one keeps its warning.
-    DV_CHECK(!outer.HasError());
-    DV_CHECK(outer.GetFirstMessage() == "first warning over two lines");
+    DC_CHECK(!outer.HasError());
+    DC_CHECK(outer.GetFirstMessage() == "first warning over two lines");
   }
-  DV_CHECK(vtkOutputWindow::GetInstance() == before);
-  return deformview_testing::Result();
+  DC_CHECK(vtkOutputWindow::GetInstance() == before);
+  return deformcast_testing::Result();
 }

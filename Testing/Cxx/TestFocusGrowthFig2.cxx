@@ -1,13 +1,13 @@
 // Paper fig. 2(b): growth features of the fig2 field, yellow shrinkage (the
 // sink) and blue growth (the source); the rotation and the translation move
 // tissue without changing its volume and stay invisible.
-#include "DeformViewTestScene.h"
+#include "DeformCastTestScene.h"
 
 #include <vtkRegressionTestImage.h>
 
 int TestFocusGrowthFig2(int argc, char* argv[])
 {
-  DeformViewTestScene scene;
+  DeformCastTestScene scene;
   scene.ResetCamera();
   scene.Window->Render();
   const int result = vtkRegressionTestImage(scene.Window);

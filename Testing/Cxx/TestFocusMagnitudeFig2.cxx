@@ -1,13 +1,13 @@
 // Paper fig. 2(a): displacement magnitude of the fig2 field in orange: all
 // four primitives show, the rotation as a ring around its still axis, but
 // not what kind of deformation each is.
-#include "DeformViewTestScene.h"
+#include "DeformCastTestScene.h"
 
 #include <vtkRegressionTestImage.h>
 
 int TestFocusMagnitudeFig2(int argc, char* argv[])
 {
-  DeformViewTestScene scene;
+  DeformCastTestScene scene;
   scene.Property()->SetFocusMeasureToMagnitude();
   scene.ResetCamera();
   scene.Window->Render();

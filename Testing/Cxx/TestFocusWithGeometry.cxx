@@ -1,7 +1,7 @@
 // Opaque geometry intermixed with the deformation volume: a sphere pierces
 // the source's growth feature and a plane cuts through the sink's, so the
 // features must end at the geometry's depth, in front and behind.
-#include "DeformViewTestScene.h"
+#include "DeformCastTestScene.h"
 
 #include <vtkActor.h>
 #include <vtkPlaneSource.h>
@@ -12,7 +12,7 @@
 
 int TestFocusWithGeometry(int argc, char* argv[])
 {
-  DeformViewTestScene scene;
+  DeformCastTestScene scene;
 
   vtkNew<vtkSphereSource> sphere;
   sphere->SetCenter(18.0, 18.0, 32.0);

@@ -2,7 +2,7 @@
 // path (Shaders/ functions, run by the OSMesa harness at every voxel) equal
 // vtkDeformationMeasures to 1e-4, for integer and fractional scales, on an
 // anisotropic, rotated grid where boundaries, spacing and direction matter.
-#include "DeformViewTesting.h"
+#include "DeformCastTesting.h"
 #include "vtkDeformationMeasures.h"
 #include "vtkDeformationShaderLibrary.h"
 
@@ -141,7 +141,7 @@ int TestGLSLAgreement(int argc, char* argv[])
   for (double scale : { 1.0, 1.5, 2.0 })
   {
     std::vector<float> gpu;
-    DV_CHECK(RunHarness(argv[1], argv[2], argv[3], field, scale, gpu));
+    DC_CHECK(RunHarness(argv[1], argv[2], argv[3], field, scale, gpu));
     vtkNew<vtkDeformationMeasures> cpu;
     cpu->SetInputData(field);
     cpu->SetScale(scale);
@@ -162,16 +162,16 @@ int TestGLSLAgreement(int argc, char* argv[])
       worstMagnitude =
         std::max(worstMagnitude, std::abs(sample[3] - magnitude->GetComponent(i, 0)));
       largestGrowth = std::max(largestGrowth, std::abs(growth->GetComponent(i, 0)));
-      DV_CHECK(sample[2] == folds->GetComponent(i, 0));
+      DC_CHECK(sample[2] == folds->GetComponent(i, 0));
     }
     std::cout << "h = " << scale << ": max |g_gpu - g_cpu| = " << worstGrowth
               << ", max |det_gpu - det_cpu| = " << worstDeterminant
               << ", max ||u|_gpu - |u|_cpu| = " << worstMagnitude << "\n";
-    DV_CHECK_NEAR(worstGrowth, 0.0, 1e-4);
-    DV_CHECK_NEAR(worstDeterminant, 0.0, 1e-4);
-    DV_CHECK_NEAR(worstMagnitude, 0.0, 1e-4);
+    DC_CHECK_NEAR(worstGrowth, 0.0, 1e-4);
+    DC_CHECK_NEAR(worstDeterminant, 0.0, 1e-4);
+    DC_CHECK_NEAR(worstMagnitude, 0.0, 1e-4);
   }
   // The field must exercise the measure, not agree on zeros.
-  DV_CHECK(largestGrowth > 0.2);
-  return deformview_testing::Result();
+  DC_CHECK(largestGrowth > 0.2);
+  return deformcast_testing::Result();
 }

@@ -2,7 +2,7 @@
 // generates (Richardson-extrapolated central differences on a fine grid, in
 // double), its determinants are the closed forms of SPEC and the header, and
 // its grid is x = origin + D diag(spacing) index.
-#include "DeformViewTesting.h"
+#include "DeformCastTesting.h"
 #include "vtkSyntheticDeformationSource.h"
 
 #include <vtkDataArray.h>
@@ -111,7 +111,7 @@ void CheckJacobianAgainstNumerical(Source* source, const double center[3])
   for (int entry = 0; entry < 9; ++entry)
   {
     const double identity = entry % 4 == 0 ? 1.0 : 0.0;
-    DV_CHECK_NEAR(analytic[entry] - identity, numerical[entry], 1e-8);
+    DC_CHECK_NEAR(analytic[entry] - identity, numerical[entry], 1e-8);
   }
 }
 
@@ -169,9 +169,9 @@ void TestClosedFormDeterminants()
     vtkImageData* image = Generate(translation, vtkAlgorithm::SINGLE_PRECISION);
     const auto determinant = Range(image, Source::DeterminantArrayName());
     const auto growth = Range(image, Source::GrowthArrayName());
-    DV_CHECK(determinant[0] == 1.0 && determinant[1] == 1.0);
-    DV_CHECK(growth[0] == 0.0 && growth[1] == 0.0);
-    DV_CHECK(Array(image, Source::DisplacementArrayName())->GetDataType() == VTK_FLOAT);
+    DC_CHECK(determinant[0] == 1.0 && determinant[1] == 1.0);
+    DC_CHECK(growth[0] == 0.0 && growth[1] == 0.0);
+    DC_CHECK(Array(image, Source::DisplacementArrayName())->GetDataType() == VTK_FLOAT);
   }
   for (double falloffRadius : { 0.0, 3.0 })
   {
@@ -180,9 +180,9 @@ void TestClosedFormDeterminants()
     vtkImageData* image = Generate(rotation);
     const auto determinant = Range(image, Source::DeterminantArrayName());
     const auto growth = Range(image, Source::GrowthArrayName());
-    DV_CHECK_NEAR(determinant[0], 1.0, 1e-13);
-    DV_CHECK_NEAR(determinant[1], 1.0, 1e-13);
-    DV_CHECK_NEAR(std::max(-growth[0], growth[1]), 0.0, 1e-13);
+    DC_CHECK_NEAR(determinant[0], 1.0, 1e-13);
+    DC_CHECK_NEAR(determinant[1], 1.0, 1e-13);
+    DC_CHECK_NEAR(std::max(-growth[0], growth[1]), 0.0, 1e-13);
   }
   {
     const double strength = 0.7;
@@ -190,8 +190,8 @@ void TestClosedFormDeterminants()
     vtkNew<Source> linearized;
     linearized->AddPrimitive(Source::LINEARIZED_ROTATION, center, strength, 0.0, longAxis);
     const auto determinant = Range(Generate(linearized), Source::DeterminantArrayName());
-    DV_CHECK_NEAR(determinant[0], 1.0 + strength * strength, 1e-13);
-    DV_CHECK_NEAR(determinant[1], 1.0 + strength * strength, 1e-13);
+    DC_CHECK_NEAR(determinant[0], 1.0 + strength * strength, 1e-13);
+    DC_CHECK_NEAR(determinant[1], 1.0 + strength * strength, 1e-13);
   }
 }
 
@@ -211,11 +211,11 @@ void TestSourceAndSinkSigns()
     const vtkIdType id = image->ComputePointId(centerIndex);
     const double sign = type == Source::SOURCE ? 1.0 : -1.0;
     const double determinant = std::pow(1.0 + sign * strength, 3);
-    DV_CHECK_NEAR(
+    DC_CHECK_NEAR(
       Array(image, Source::DeterminantArrayName())->GetComponent(id, 0), determinant, 1e-6);
     const double growth = Array(image, Source::GrowthArrayName())->GetComponent(id, 0);
-    DV_CHECK(sign * growth > 0.0);
-    DV_CHECK_NEAR(growth, sign > 0 ? 1.0 - 1.0 / determinant : determinant - 1.0, 1e-6);
+    DC_CHECK(sign * growth > 0.0);
+    DC_CHECK_NEAR(growth, sign > 0 ? 1.0 - 1.0 / determinant : determinant - 1.0, 1e-6);
   }
 }
 
@@ -228,11 +228,11 @@ void TestGridGeometry()
   vtkImageData* image = Generate(identityField);
   int dimensions[3];
   image->GetDimensions(dimensions);
-  DV_CHECK(dimensions[0] == 12 && dimensions[1] == 10 && dimensions[2] == 8);
-  DV_CHECK(image->GetSpacing()[2] == 1.3 && image->GetOrigin()[1] == -5.0);
+  DC_CHECK(dimensions[0] == 12 && dimensions[1] == 10 && dimensions[2] == 8);
+  DC_CHECK(image->GetSpacing()[2] == 1.3 && image->GetOrigin()[1] == -5.0);
   for (int entry = 0; entry < 9; ++entry)
   {
-    DV_CHECK(image->GetDirectionMatrix()->GetData()[entry] == TiltedDirection[entry]);
+    DC_CHECK(image->GetDirectionMatrix()->GetData()[entry] == TiltedDirection[entry]);
   }
   int probes[][3] = { { 0, 0, 0 }, { 11, 0, 0 }, { 3, 9, 7 }, { 11, 9, 7 } };
   for (auto& index : probes)
@@ -246,7 +246,7 @@ void TestGridGeometry()
       {
         expected += TiltedDirection[3 * row + column] * image->GetSpacing()[column] * index[column];
       }
-      DV_CHECK_NEAR(displacement[row], expected, 1e-12);
+      DC_CHECK_NEAR(displacement[row], expected, 1e-12);
     }
   }
 }
@@ -254,30 +254,30 @@ void TestGridGeometry()
 void TestPresets()
 {
   const std::vector<std::string> names = Source::GetPresetNames();
-  DV_CHECK(std::find(names.begin(), names.end(), "fig2") != names.end());
-  DV_CHECK(std::find(names.begin(), names.end(), "fig6") != names.end());
+  DC_CHECK(std::find(names.begin(), names.end(), "fig2") != names.end());
+  DC_CHECK(std::find(names.begin(), names.end(), "fig6") != names.end());
   vtkNew<Source> source;
-  DV_CHECK(!source->ApplyPreset("no-such-preset"));
+  DC_CHECK(!source->ApplyPreset("no-such-preset"));
 
-  DV_CHECK(source->ApplyPreset("fig2"));
-  DV_CHECK(source->GetNumberOfPrimitives() == 4);
+  DC_CHECK(source->ApplyPreset("fig2"));
+  DC_CHECK(source->GetNumberOfPrimitives() == 4);
   source->Update();
   vtkImageData* fig2 = source->GetOutput();
   int dimensions[3];
   fig2->GetDimensions(dimensions);
-  DV_CHECK(dimensions[0] == 64 && dimensions[1] == 64 && dimensions[2] == 64);
+  DC_CHECK(dimensions[0] == 64 && dimensions[1] == 64 && dimensions[2] == 64);
   const auto growth = Range(fig2, Source::GrowthArrayName());
-  DV_CHECK(growth[0] < -0.3 && growth[0] > -0.65);
-  DV_CHECK(growth[1] > 0.3 && growth[1] < 0.65);
-  DV_CHECK(Range(fig2, Source::DeterminantArrayName())[0] > 0.0); // no folding
+  DC_CHECK(growth[0] < -0.3 && growth[0] > -0.65);
+  DC_CHECK(growth[1] > 0.3 && growth[1] < 0.65);
+  DC_CHECK(Range(fig2, Source::DeterminantArrayName())[0] > 0.0); // no folding
 
-  DV_CHECK(source->ApplyPreset("fig6"));
+  DC_CHECK(source->ApplyPreset("fig6"));
   source->Update();
   source->GetOutput()->GetDimensions(dimensions);
-  DV_CHECK(dimensions[0] == 128 && dimensions[1] == 128 && dimensions[2] == 128);
+  DC_CHECK(dimensions[0] == 128 && dimensions[1] == 128 && dimensions[2] == 128);
   const auto fig6Growth = Range(source->GetOutput(), Source::GrowthArrayName());
-  DV_CHECK(fig6Growth[0] < -0.1 && fig6Growth[1] > 0.1);
-  DV_CHECK(Range(source->GetOutput(), Source::DeterminantArrayName())[0] > 0.0);
+  DC_CHECK(fig6Growth[0] < -0.1 && fig6Growth[1] > 0.1);
+  DC_CHECK(Range(source->GetOutput(), Source::DeterminantArrayName())[0] > 0.0);
 }
 
 void TestRejectedPrimitives()
@@ -287,16 +287,16 @@ void TestRejectedPrimitives()
   const double zeroAxis[3] = { 0.0, 0.0, 0.0 };
   const bool display = vtkObject::GetGlobalWarningDisplay();
   vtkObject::GlobalWarningDisplayOff();
-  DV_CHECK(source->AddPrimitive(Source::SADDLE + 1, center, 1.0, 1.0, TiltedAxis) == -1);
-  DV_CHECK(source->AddPrimitive(Source::ROTATION, center, 1.0, 1.0, zeroAxis) == -1);
-  DV_CHECK(source->AddPrimitive(Source::TRANSLATION, center, 1.0, 1.0, nullptr) == -1);
-  DV_CHECK(source->AddPrimitive(Source::SOURCE, center, std::nan(""), 1.0, nullptr) == -1);
+  DC_CHECK(source->AddPrimitive(Source::SADDLE + 1, center, 1.0, 1.0, TiltedAxis) == -1);
+  DC_CHECK(source->AddPrimitive(Source::ROTATION, center, 1.0, 1.0, zeroAxis) == -1);
+  DC_CHECK(source->AddPrimitive(Source::TRANSLATION, center, 1.0, 1.0, nullptr) == -1);
+  DC_CHECK(source->AddPrimitive(Source::SOURCE, center, std::nan(""), 1.0, nullptr) == -1);
   vtkObject::SetGlobalWarningDisplay(display);
-  DV_CHECK(source->GetNumberOfPrimitives() == 0);
-  DV_CHECK(source->AddPrimitive(Source::SINK, center, 1.0, 1.0, nullptr) == 0);
+  DC_CHECK(source->GetNumberOfPrimitives() == 0);
+  DC_CHECK(source->AddPrimitive(Source::SINK, center, 1.0, 1.0, nullptr) == 0);
   const double axis[3] = { 0.0, 3.0, 4.0 };
-  DV_CHECK(source->AddPrimitive(Source::SADDLE, center, 1.0, 1.0, axis) == 1);
-  DV_CHECK_NEAR(source->GetPrimitives()[1].Axis[2], 0.8, 1e-15);
+  DC_CHECK(source->AddPrimitive(Source::SADDLE, center, 1.0, 1.0, axis) == 1);
+  DC_CHECK_NEAR(source->GetPrimitives()[1].Axis[2], 0.8, 1e-15);
 }
 }
 
@@ -308,5 +308,5 @@ int TestSyntheticDeformationSource(int, char*[])
   TestGridGeometry();
   TestPresets();
   TestRejectedPrimitives();
-  return deformview_testing::Result();
+  return deformcast_testing::Result();
 }

@@ -1,8 +1,8 @@
-// deformview-glsl-harness: runs DeformView's GLSL measure functions on every
+// deformcast-glsl-harness: runs DeformCast's GLSL measure functions on every
 // voxel of a field in a headless OSMesa OpenGL 4.5 core context (no X, no
 // VTK) and writes growth, det J - 1, the fold flag and |u| per voxel.
 //
-//   deformview-glsl-harness SHADER.glsl KERNEL.comp FIELD.raw NX NY NZ SCALE
+//   deformcast-glsl-harness SHADER.glsl KERNEL.comp FIELD.raw NX NY NZ SCALE
 //     M00 M10 M20 M01 M11 M21 M02 M12 M22 OUT.raw
 // SHADER.glsl is the composed Shaders/ code, KERNEL.comp the compute main,
 // FIELD.raw float32 xyz per voxel (x fastest), M the column-major
@@ -59,7 +59,7 @@ int main(int argc, char* argv[])
 {
   if (argc != 18)
   {
-    std::cerr << "usage: deformview-glsl-harness SHADER KERNEL FIELD NX NY NZ SCALE M(9) OUT\n";
+    std::cerr << "usage: deformcast-glsl-harness SHADER KERNEL FIELD NX NY NZ SCALE M(9) OUT\n";
     return 2;
   }
   const int nx = std::atoi(argv[4]), ny = std::atoi(argv[5]), nz = std::atoi(argv[6]);
@@ -104,11 +104,11 @@ int main(int argc, char* argv[])
   glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
   glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
 
-  glUniform1i(glGetUniformLocation(program, "dv_field"), 0);
-  glUniform3f(glGetUniformLocation(program, "dv_fieldDimensions"), float(nx), float(ny), float(nz));
-  glUniform1f(glGetUniformLocation(program, "dv_scale"), scale);
+  glUniform1i(glGetUniformLocation(program, "dc_field"), 0);
+  glUniform3f(glGetUniformLocation(program, "dc_fieldDimensions"), float(nx), float(ny), float(nz));
+  glUniform1f(glGetUniformLocation(program, "dc_scale"), scale);
   glUniformMatrix3fv(
-    glGetUniformLocation(program, "dv_physicalToIndex"), 1, GL_FALSE, physicalToIndex);
+    glGetUniformLocation(program, "dc_physicalToIndex"), 1, GL_FALSE, physicalToIndex);
 
   GLuint buffer = 0;
   glGenBuffers(1, &buffer);

@@ -11,12 +11,12 @@ layout(std430, binding = 0) buffer Results
 void main()
 {
   uvec3 voxel = gl_GlobalInvocationID;
-  uvec3 dimensions = uvec3(dv_fieldDimensions);
+  uvec3 dimensions = uvec3(dc_fieldDimensions);
   if (any(greaterThanEqual(voxel, dimensions)))
   {
     return;
   }
-  vec3 fieldTexture = (vec3(voxel) + 0.5) / dv_fieldDimensions;
+  vec3 fieldTexture = (vec3(voxel) + 0.5) / dc_fieldDimensions;
   bool folded;
   float g = sampleGrowth(fieldTexture, folded);
   float d = determinantMinusOne(displacementGradientCentral(fieldTexture));

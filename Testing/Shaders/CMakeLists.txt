@@ -3,13 +3,13 @@
 # names VTK's ray caster provides (RaycasterInterface.glsl).
 find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
 
-add_executable(deformview-shader-unit ShaderUnit.cxx)
-target_link_libraries(deformview-shader-unit PRIVATE DeformView::DeformView)
+add_executable(deformcast-shader-unit ShaderUnit.cxx)
+target_link_libraries(deformcast-shader-unit PRIVATE DeformCast::DeformCast)
 
-function (deformview_add_glslang_test name expectation)
+function (deformcast_add_glslang_test name expectation)
   add_test(NAME ${name}
     COMMAND "${CMAKE_COMMAND}"
-      -DUNIT_TOOL=$<TARGET_FILE:deformview-shader-unit>
+      -DUNIT_TOOL=$<TARGET_FILE:deformcast-shader-unit>
       -DVALIDATOR=${GLSLANG_VALIDATOR}
       -DINTERFACE=${CMAKE_CURRENT_SOURCE_DIR}/RaycasterInterface.glsl
       -DUNIT=${CMAKE_CURRENT_BINARY_DIR}/${name}.frag
@@ -23,24 +23,24 @@ file(GLOB shader_files CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/Shaders/*.glsl")
 foreach (shader_file IN LISTS shader_files)
   get_filename_component(shader_name "${shader_file}" NAME)
   get_filename_component(shader_stem "${shader_file}" NAME_WE)
-  deformview_add_glslang_test(Glslang.${shader_stem} pass -DSHADER=${shader_name})
+  deformcast_add_glslang_test(Glslang.${shader_stem} pass -DSHADER=${shader_name})
 endforeach ()
 
 # The check must be able to fail: a snippet with a type error is rejected.
-deformview_add_glslang_test(Glslang.RejectsBrokenSnippet fail
+deformcast_add_glslang_test(Glslang.RejectsBrokenSnippet fail
   -DSHADER=growth.glsl -DEXTRA=${CMAKE_CURRENT_SOURCE_DIR}/BrokenSnippet.glsl)
 
 # Every variant the mapper can compose, as VTK compiles it: one frame each,
 # captured and validated.
-add_executable(deformview-shader-variants DumpVariants.cxx)
-target_link_libraries(deformview-shader-variants PRIVATE
-  DeformView::DeformView VTK::CommonCore VTK::CommonDataModel VTK::RenderingCore
+add_executable(deformcast-shader-variants DumpVariants.cxx)
+target_link_libraries(deformcast-shader-variants PRIVATE
+  DeformCast::DeformCast VTK::CommonCore VTK::CommonDataModel VTK::RenderingCore
   VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2)
-vtk_module_autoinit(TARGETS deformview-shader-variants MODULES
+vtk_module_autoinit(TARGETS deformcast-shader-variants MODULES
   VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2)
 add_test(NAME Glslang.ComposedVariants
   COMMAND "${CMAKE_COMMAND}"
-    -DDUMPER=$<TARGET_FILE:deformview-shader-variants>
+    -DDUMPER=$<TARGET_FILE:deformcast-shader-variants>
     -DVALIDATOR=${GLSLANG_VALIDATOR}
     -DOUTPUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/variants
     -P "${CMAKE_CURRENT_SOURCE_DIR}/ValidateVariants.cmake")

@@ -1,4 +1,4 @@
-// deformview-shader-variants OUTDIR: renders one tiny frame per shader
+// deformcast-shader-variants OUTDIR: renders one tiny frame per shader
 // variant the mapper can produce and writes the fragment shader VTK compiled
 // for it to OUTDIR/<variant>.frag, for glslangValidator. Needs X (Xvfb).
 #include "vtkDeformationShaderVariant.h"
@@ -61,7 +61,7 @@ int main(int argc, char* argv[])
 {
   if (argc != 2)
   {
-    std::cerr << "usage: deformview-shader-variants OUTDIR\n";
+    std::cerr << "usage: deformcast-shader-variants OUTDIR\n";
     return 2;
   }
   const std::string directory = argv[1];

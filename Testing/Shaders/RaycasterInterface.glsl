@@ -1,6 +1,6 @@
 // What VTK's raycasterfs.glsl and vtkVolumeShaderComposer.h declare before
-// DeformView's snippets, reduced to the names those snippets use. Keeping the
-// list here documents exactly which VTK internals DeformView depends on.
+// DeformCast's snippets, reduced to the names those snippets use. Keeping the
+// list here documents exactly which VTK internals DeformCast depends on.
 out vec4 fragOutput0;
 vec3 g_dataPos;
 vec3 g_dirStep;

@@ -1,4 +1,4 @@
-// deformview-shader-unit: prints one fragment-shader translation unit for
+// deformcast-shader-unit: prints one fragment-shader translation unit for
 // glslangValidator: #version, VTK's interface stub, a Shaders/ file with its
 // requirements, an optional extra snippet, and an empty main.
 #include "vtkDeformationShaderLibrary.h"
@@ -42,7 +42,7 @@ int main(int argc, char* argv[])
   if (shader.empty() || !ReadFile(interfacePath, interfaceText) ||
     (!extraPath.empty() && !ReadFile(extraPath, extraText)))
   {
-    std::cerr << "usage: deformview-shader-unit --interface FILE [--extra FILE] SHADER.glsl\n";
+    std::cerr << "usage: deformcast-shader-unit --interface FILE [--extra FILE] SHADER.glsl\n";
     return 2;
   }
   const std::string composed = vtkDeformationShaderLibrary::Compose({ shader }, &error);

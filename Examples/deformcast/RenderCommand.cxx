@@ -1,4 +1,4 @@
-// deformview render: an offscreen render of a deformation scene to a PNG.
+// deformcast render: an offscreen render of a deformation scene to a PNG.
 #include "CommandLine.h"
 
 #include "vtkDeformationIO.h"
@@ -25,7 +25,7 @@
 #include <cstdlib>
 #include <iostream>
 
-namespace deformview
+namespace deformcast
 {
 namespace
 {
@@ -239,7 +239,7 @@ int RunRender(const std::vector<std::string>& arguments)
   const ParsedOptions options("render", RenderOptions, arguments);
   if (options.Has("--help"))
   {
-    std::cout << "usage: deformview render [--scalar FILE] [--field FILE | --preset NAME] "
+    std::cout << "usage: deformcast render [--scalar FILE] [--field FILE | --preset NAME] "
                  "[options] -o OUT.png\n\nWith no input it renders the fig2 preset.\n\n"
               << DescribeOptions(RenderOptions);
     return 0;

@@ -1,4 +1,4 @@
-// deformview synth: a synthetic deformation field (paper section 4) with its
+// deformcast synth: a synthetic deformation field (paper section 4) with its
 // analytic determinant and growth, for checks and for the paper's figures.
 #include "CommandLine.h"
 
@@ -9,7 +9,7 @@
 
 #include <iostream>
 
-namespace deformview
+namespace deformcast
 {
 namespace
 {
@@ -41,7 +41,7 @@ int RunSynth(const std::vector<std::string>& arguments)
   const ParsedOptions options("synth", specs, arguments);
   if (options.Has("--help"))
   {
-    std::cout << "usage: deformview synth --preset NAME -o OUT.vti\n\n" << DescribeOptions(specs);
+    std::cout << "usage: deformcast synth --preset NAME -o OUT.vti\n\n" << DescribeOptions(specs);
     return 0;
   }
   if (!options.Has("--preset"))

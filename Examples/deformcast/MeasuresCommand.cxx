@@ -1,4 +1,4 @@
-// deformview measures: growth, determinant, magnitude and fold mask of a
+// deformcast measures: growth, determinant, magnitude and fold mask of a
 // displacement field (vtkDeformationMeasures), written to a file.
 #include "CommandLine.h"
 
@@ -14,7 +14,7 @@
 #include <chrono>
 #include <iostream>
 
-namespace deformview
+namespace deformcast
 {
 namespace
 {
@@ -80,7 +80,7 @@ int RunMeasures(const std::vector<std::string>& arguments)
   const ParsedOptions options("measures", MeasuresOptions, arguments);
   if (options.Has("--help"))
   {
-    std::cout << "usage: deformview measures --field FILE [options] -o OUT\n\n"
+    std::cout << "usage: deformcast measures --field FILE [options] -o OUT\n\n"
               << DescribeOptions(MeasuresOptions);
     return 0;
   }

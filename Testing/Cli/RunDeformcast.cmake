@@ -22,7 +22,7 @@ execute_process(
   OUTPUT_VARIABLE standard_output
   ERROR_VARIABLE standard_error
   TIMEOUT 120)
-set(report "deformview ${arguments}\nexit: ${status}\nstdout: ${standard_output}\nstderr: ${standard_error}")
+set(report "deformcast ${arguments}\nexit: ${status}\nstdout: ${standard_output}\nstderr: ${standard_error}")
 
 if (NOT "${status}" STREQUAL "${EXIT}")
   message(FATAL_ERROR "expected exit status ${EXIT}\n${report}")

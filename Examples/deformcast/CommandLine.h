@@ -1,6 +1,6 @@
-// The deformview command line: options, usage errors and their exit status.
-#ifndef DeformViewCommandLine_h
-#define DeformViewCommandLine_h
+// The deformcast command line: options, usage errors and their exit status.
+#ifndef DeformCastCommandLine_h
+#define DeformCastCommandLine_h
 
 #include "vtkDeformationMeasures.h" // For DerivativeOptions::ApplyTo
 
@@ -12,7 +12,7 @@
 class vtkDataArray;
 class vtkImageData;
 
-namespace deformview
+namespace deformcast
 {
 /// Exit status for bad usage or bad input (SPEC "Command line").
 constexpr int ExitBadUsage = 2;

@@ -8,7 +8,7 @@
 #include <cstdlib>
 #include <sstream>
 
-namespace deformview
+namespace deformcast
 {
 ParsedOptions::ParsedOptions(const std::string& command, const std::vector<OptionSpec>& specs,
   const std::vector<std::string>& arguments)
@@ -28,7 +28,7 @@ ParsedOptions::ParsedOptions(const std::string& command, const std::vector<Optio
     if (!spec)
     {
       throw UsageError(
-        command + ": unknown option '" + name + "' (see deformview " + command + " --help)");
+        command + ": unknown option '" + name + "' (see deformcast " + command + " --help)");
     }
     if (spec->ValueName.empty())
     {

@@ -1,12 +1,12 @@
 // Assertions for the VTK-style tests: report every failed check with its
 // values, and make the test return EXIT_FAILURE at the end.
-#ifndef DeformViewTesting_h
-#define DeformViewTesting_h
+#ifndef DeformCastTesting_h
+#define DeformCastTesting_h
 
 #include <cmath>
 #include <iostream>
 
-namespace deformview_testing
+namespace deformcast_testing
 {
 inline int& FailureCount()
 {
@@ -20,26 +20,26 @@ inline int Result()
 }
 }
 
-#define DV_CHECK(condition)                                                                        \
+#define DC_CHECK(condition)                                                                        \
   do                                                                                               \
   {                                                                                                \
     if (!(condition))                                                                              \
     {                                                                                              \
       std::cerr << __FILE__ << ":" << __LINE__ << ": check failed: " #condition "\n";              \
-      ++deformview_testing::FailureCount();                                                        \
+      ++deformcast_testing::FailureCount();                                                        \
     }                                                                                              \
   } while (0)
 
-#define DV_CHECK_NEAR(actual, expected, tolerance)                                                 \
+#define DC_CHECK_NEAR(actual, expected, tolerance)                                                 \
   do                                                                                               \
   {                                                                                                \
-    const double dvActual = static_cast<double>(actual);                                           \
-    const double dvExpected = static_cast<double>(expected);                                       \
-    if (!(std::abs(dvActual - dvExpected) <= static_cast<double>(tolerance)))                      \
+    const double dcActual = static_cast<double>(actual);                                           \
+    const double dcExpected = static_cast<double>(expected);                                       \
+    if (!(std::abs(dcActual - dcExpected) <= static_cast<double>(tolerance)))                      \
     {                                                                                              \
-      std::cerr << __FILE__ << ":" << __LINE__ << ": " #actual " = " << dvActual << ", expected "  \
-                << dvExpected << " within " << (tolerance) << "\n";                                \
-      ++deformview_testing::FailureCount();                                                        \
+      std::cerr << __FILE__ << ":" << __LINE__ << ": " #actual " = " << dcActual << ", expected "  \
+                << dcExpected << " within " << (tolerance) << "\n";                                \
+      ++deformcast_testing::FailureCount();                                                        \
     }                                                                                              \
   } while (0)
 

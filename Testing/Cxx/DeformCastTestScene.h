@@ -1,8 +1,8 @@
 // The scene the render tests share: a synthetic preset through
-// vtkDeformationVolumeMapper, seen as `deformview render` sees it by default
+// vtkDeformationVolumeMapper, seen as `deformcast render` sees it by default
 // (azimuth 30, elevation 20, zoom 1.2), offscreen at 300 x 300.
-#ifndef DeformViewTestScene_h
-#define DeformViewTestScene_h
+#ifndef DeformCastTestScene_h
+#define DeformCastTestScene_h
 
 #include "vtkDeformationVolumeMapper.h"
 #include "vtkDeformationVolumeProperty.h"
@@ -20,7 +20,7 @@
 #include <cmath>
 #include <string>
 
-struct DeformViewTestScene
+struct DeformCastTestScene
 {
   vtkNew<vtkSyntheticDeformationSource> Source;
   vtkNew<vtkDeformationVolumeMapper> Mapper;
@@ -28,7 +28,7 @@ struct DeformViewTestScene
   vtkNew<vtkRenderer> Renderer;
   vtkNew<vtkRenderWindow> Window;
 
-  explicit DeformViewTestScene(const std::string& preset = "fig2", int size = 300)
+  explicit DeformCastTestScene(const std::string& preset = "fig2", int size = 300)
   {
     this->Source->ApplyPreset(preset);
     this->Mapper->SetFieldInputConnection(this->Source->GetOutputPort());
