@@ -1,5 +1,6 @@
 set(classes
   vtkDeformationContourness
+  vtkDeformationFieldReader
   vtkDeformationMeasures
   vtkDeformationVolumeMapper
   vtkDeformationVolumeProperty
@@ -38,6 +39,7 @@ set(private_headers
   DeformationNIfTI.h
   DeformationProgress.h
   DeformationUnitScaleDifferences.h
+  DeformationVectorConventions.h
   DeformationVectorisation.h)
 set(private_sources
   DeformationCentralDifferences.cxx
@@ -50,7 +52,8 @@ set(private_sources
   DeformationMetaImage.cxx
   DeformationNIfTI.cxx
   DeformationProgress.cxx
-  DeformationUnitScaleDifferences.cxx)
+  DeformationUnitScaleDifferences.cxx
+  DeformationVectorConventions.cxx)
 
 # Every file in Shaders/ is compiled into the library as a C string, and a
 # table maps file names to those strings: nothing is read from disk at run

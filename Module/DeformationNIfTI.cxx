@@ -1,5 +1,7 @@
 #include "DeformationNIfTI.h"
 
+#include "DeformationVectorConventions.h"
+
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
 #include "vtkMatrix3x3.h"
@@ -103,14 +105,20 @@ std::string Summarize(const std::string& path, HeaderSummary& summary)
   return "";
 }
 
+/// X x Y x Z x 3 (the layout nibabel and VoxelMorph users often write), not
+/// the standard X x Y x Z x 1 x 3.
+bool IsFourDimensionalField(const HeaderSummary& summary)
+{
+  return summary.Dim[0] == 4 && summary.Dim[4] == 3;
+}
+
 /**
  * What VTK 9.1's reader does not survive (an unknown datatype reads past
  * its type table, a zero dimension writes through a null buffer) or would
  * allocate for without the data to fill it.
  */
-std::string HeaderProblem(const std::string& path)
+std::string HeaderProblem(const std::string& path, HeaderSummary& summary)
 {
-  HeaderSummary summary;
   std::string problem = Summarize(path, summary);
   if (!problem.empty())
   {
@@ -142,7 +150,9 @@ std::string HeaderProblem(const std::string& path)
     text << "vox_offset is " << summary.VoxOffset;
     return text.str();
   }
-  const double vectorSize = dimensions >= 5 ? summary.Dim[5] : 1.0;
+  const double vectorSize = dimensions >= 5 ? summary.Dim[5]
+    : IsFourDimensionalField(summary)       ? summary.Dim[4]
+                                            : 1.0;
   const double needed = summary.Dim[1] * (dimensions >= 2 ? summary.Dim[2] : 1.0) *
       (dimensions >= 3 ? summary.Dim[3] : 1.0) * vectorSize * voxelBytes +
     summary.VoxOffset;
@@ -155,6 +165,21 @@ std::string HeaderProblem(const std::string& path)
     return text.str();
   }
   return "";
+}
+
+deformcast::NIfTIVectorHeader VectorHeader(vtkNIFTIImageReader* reader)
+{
+  vtkNIFTIImageHeader* header = reader->GetNIFTIHeader();
+  deformcast::NIfTIVectorHeader facts;
+  facts.IntentCode = header->GetIntentCode();
+  facts.IntentName = header->GetIntentName() ? header->GetIntentName() : "";
+  facts.IntentP1 = header->GetIntentP1();
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    facts.PixDim[axis] = header->GetPixDim(axis + 1);
+  }
+  facts.QFac = reader->GetQFac();
+  return facts;
 }
 
 /// Whether @a direction (row-major) is a rotation, which a NIfTI qform can hold.
@@ -188,15 +213,19 @@ namespace deformcast
  * world matrix maps VTK's data coordinates (spacing * index, origin 0) to
  * RAS; its columns times the spacing are the physical steps per index.
  */
-vtkSmartPointer<vtkImageData> ReadNIfTI(const std::string& path, std::string& problem)
+vtkSmartPointer<vtkImageData> ReadNIfTI(const std::string& path,
+  vtkDeformationIO::VectorFrame frame, std::vector<std::string>& warnings, std::string& problem)
 {
-  problem = HeaderProblem(path);
+  HeaderSummary summary;
+  problem = HeaderProblem(path, summary);
   if (!problem.empty())
   {
     return nullptr;
   }
   vtkNew<vtkNIFTIImageReader> reader;
   reader->SetFileName(path.c_str());
+  const bool timeAsVector = IsFourDimensionalField(summary);
+  reader->SetTimeAsVector(timeAsVector);
   reader->Update();
   if (reader->GetErrorCode() != 0)
   {
@@ -238,6 +267,22 @@ vtkSmartPointer<vtkImageData> ReadNIfTI(const std::string& path, std::string& pr
   image->SetSpacing(spacing);
   image->SetOrigin(origin);
   image->SetDirectionMatrix(direction);
+  if (image->GetNumberOfScalarComponents() != 3)
+  {
+    return image;
+  }
+  if (timeAsVector)
+  {
+    warnings.push_back("a 4-D X x Y x Z x 3 image, read as a vector field (the NIfTI standard "
+                       "stores vectors as 5-D X x Y x Z x 1 x 3)");
+  }
+  deformcast::VectorConvention convention;
+  if (!deformcast::ChooseNIfTIVectorConvention(
+        VectorHeader(reader), image, frame, convention, warnings, problem))
+  {
+    return nullptr;
+  }
+  deformcast::ConvertVectors(image, convention);
   return image;
 }
 
@@ -271,6 +316,13 @@ bool WriteNIfTI(vtkImageData* image, vtkDataArray* array, const std::string& pat
   writer->SetInputData(data);
   writer->SetFileName(path.c_str());
   writer->SetSFormMatrix(world);
+  if (array->GetNumberOfComponents() == 3)
+  {
+    vtkNew<vtkNIFTIImageHeader> header;
+    header->SetIntentCode(vtkNIFTIImageHeader::IntentVector);
+    header->SetSclSlope(1.0);
+    writer->SetNIFTIHeader(header);
+  }
   if (IsRotation(rasDirection))
   {
     writer->SetQFormMatrix(world);

@@ -10,8 +10,15 @@
  * with pixdim as spacing), else the pixdim grid, maps VTK's data coordinates
  * through it and stores the result as spacing (column lengths), direction
  * (unit columns) and origin. Writing stores the sform and, where the
- * direction is a rotation, the qform. Vector components are not changed:
- * like ITK, DeformCast takes a NIfTI displacement to hold LPS vectors.
+ * direction is a rotation, the qform.
+ *
+ * Vectors (three components, as X x Y x Z x 1 x 3 or, with a warning,
+ * X x Y x Z x 3) follow the header's intent code, or the frame the caller
+ * names (DeformationVectorConventions.h has the table). Writing stores a
+ * field as ITK and ANTs do: intent 1007 (NIFTI_INTENT_VECTOR), 5-D, LPS
+ * components as they are, which every ITK version, ANTs and DeformCast
+ * read back unchanged. (1006 with RAS components is the standard's other
+ * reading, but ITK before 5.4 takes 1006 as LPS and would flip it.)
  *
  * VTK 9.1's reader crashes on some malformed headers (an unknown datatype,
  * a zero dimension) and allocates whatever the header claims, so the header
@@ -21,18 +28,24 @@
 #ifndef DeformationNIfTI_h
 #define DeformationNIfTI_h
 
+#include "vtkDeformationIO.h"
 #include "vtkSmartPointer.h"
 
 #include <string>
+#include <vector>
 
 class vtkDataArray;
 class vtkImageData;
 
 namespace deformcast
 {
-/// The image (its one point array unnamed), or null; @a problem says why
-/// unless VTK reported it.
-vtkSmartPointer<vtkImageData> ReadNIfTI(const std::string& path, std::string& problem);
+/**
+ * The image (its one point array unnamed; vectors as DeformCast's LPS
+ * displacements), or null; @a problem says why unless VTK reported it.
+ * Assumptions the header leaves open are appended to @a warnings.
+ */
+vtkSmartPointer<vtkImageData> ReadNIfTI(const std::string& path,
+  vtkDeformationIO::VectorFrame frame, std::vector<std::string>& warnings, std::string& problem);
 
 /// Writes @a array with @a image's geometry; failures are reported by VTK.
 bool WriteNIfTI(vtkImageData* image, vtkDataArray* array, const std::string& path);

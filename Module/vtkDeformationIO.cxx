@@ -2,6 +2,7 @@
 
 #include "DeformationMetaImage.h"
 #include "DeformationNIfTI.h"
+#include "DeformationVectorConventions.h"
 #include "vtkDeformationMessageCapture.h"
 
 #include "vtkDataArray.h"
@@ -130,18 +131,44 @@ vtkSmartPointer<vtkImageData> ReadXMLImage(const std::string& path)
   return reader->GetErrorCode() == 0 ? vtkSmartPointer<vtkImageData>(reader->GetOutput()) : nullptr;
 }
 
-vtkSmartPointer<vtkImageData> ReadFormat(
-  Format format, const std::string& path, std::string& problem)
+/**
+ * Takes a named frame for the formats whose vectors are LPS by definition:
+ * their active vectors (else the first 3-component point array).
+ */
+void ApplyNamedFrame(vtkImageData* image, vtkDeformationIO::VectorFrame frame)
 {
-  switch (format)
+  if (!image || frame != vtkDeformationIO::VectorFrame::RAS)
   {
-    case Format::XMLImage:
-      return ReadXMLImage(path);
-    case Format::MetaImage:
-      return NameSingleArray(deformcast::ReadMetaImage(path, problem));
-    default:
-      return NameSingleArray(deformcast::ReadNIfTI(path, problem));
+    return;
   }
+  vtkDataArray* vectors = image->GetPointData()->GetVectors();
+  for (int i = 0; !vectors && i < image->GetPointData()->GetNumberOfArrays(); ++i)
+  {
+    vtkDataArray* array = image->GetPointData()->GetArray(i);
+    vectors = array && array->GetNumberOfComponents() == 3 ? array : nullptr;
+  }
+  if (vectors && vectors->GetNumberOfComponents() == 3)
+  {
+    vtkNew<vtkImageData> carrier;
+    carrier->CopyStructure(image);
+    carrier->GetPointData()->SetScalars(vectors);
+    deformcast::ConvertVectors(carrier, deformcast::ConventionOfFrame(frame));
+    image->GetPointData()->SetVectors(carrier->GetPointData()->GetScalars());
+  }
+}
+
+vtkSmartPointer<vtkImageData> ReadFormat(Format format, const std::string& path,
+  vtkDeformationIO::VectorFrame frame, std::vector<std::string>& warnings, std::string& problem)
+{
+  if (format == Format::NIfTI)
+  {
+    return NameSingleArray(deformcast::ReadNIfTI(path, frame, warnings, problem));
+  }
+  vtkSmartPointer<vtkImageData> image = format == Format::XMLImage
+    ? ReadXMLImage(path)
+    : NameSingleArray(deformcast::ReadMetaImage(path, problem));
+  ApplyNamedFrame(image, frame);
+  return image;
 }
 
 /// Why @a path cannot be read at all; empty when it is a non-empty file.
@@ -208,7 +235,8 @@ std::string Located(const std::string& path, const std::string& problem)
 }
 
 //------------------------------------------------------------------------------
-vtkSmartPointer<vtkImageData> vtkDeformationIO::Read(const std::string& path, std::string& error)
+vtkSmartPointer<vtkImageData> vtkDeformationIO::Read(const std::string& path, std::string& error,
+  VectorFrame frame, std::vector<std::string>* warnings)
 {
   const Format format = FormatOf(path);
   std::string problem = format == Format::Unknown
@@ -219,15 +247,34 @@ vtkSmartPointer<vtkImageData> vtkDeformationIO::Read(const std::string& path, st
     error = Located(path, problem);
     return nullptr;
   }
-  vtkDeformationMessageCapture capture;
-  vtkSmartPointer<vtkImageData> image = ReadFormat(format, path, problem);
-  if (image && !capture.HasError())
+  std::vector<std::string> assumptions;
+  vtkSmartPointer<vtkImageData> image;
+  bool vtkFailed = false;
+  std::string vtkMessage;
+  {
+    vtkDeformationMessageCapture capture;
+    image = ReadFormat(format, path, frame, assumptions, problem);
+    vtkFailed = capture.HasError();
+    vtkMessage = capture.GetFirstMessage();
+  }
+  for (const std::string& assumption : assumptions)
+  {
+    if (warnings)
+    {
+      warnings->push_back(Located(path, assumption));
+    }
+    else
+    {
+      vtkGenericWarningMacro(<< Located(path, assumption));
+    }
+  }
+  if (image && !vtkFailed)
   {
     problem = ImageProblem(image);
   }
   else if (problem.empty())
   {
-    problem = capture.GetFirstMessage().empty() ? "cannot be read" : capture.GetFirstMessage();
+    problem = vtkMessage.empty() ? "cannot be read" : vtkMessage;
   }
   if (!problem.empty())
   {
@@ -274,6 +321,17 @@ bool vtkDeformationIO::Write(
     return false;
   }
   return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkDeformationIO::ParseVectorFrame(const std::string& word, VectorFrame& frame)
+{
+  if (word == "ras" || word == "lps")
+  {
+    frame = word == "ras" ? VectorFrame::RAS : VectorFrame::LPS;
+    return true;
+  }
+  return false;
 }
 
 //------------------------------------------------------------------------------

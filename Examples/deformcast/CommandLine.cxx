@@ -1,11 +1,13 @@
 #include "CommandLine.h"
 
 #include <vtkDataArray.h>
+#include <vtkDeformationIO.h>
 #include <vtkImageData.h>
 #include <vtkPointData.h>
 
 #include <cmath>
 #include <cstdlib>
+#include <iostream>
 #include <sstream>
 
 namespace deformcast
@@ -165,6 +167,36 @@ DerivativeOptions DerivativeOptions::Parse(const ParsedOptions& options, const s
   }
   parsed.Reverse = options.Has("--reverse");
   return parsed;
+}
+
+OptionSpec VectorFrameSpec()
+{
+  return { "--vector-frame", "ras|lps",
+    "frame of the field's vector components (default: the file's; NIfTI by intent "
+    "code: 1006 RAS, 1007 LPS, others LPS with a warning)" };
+}
+
+vtkSmartPointer<vtkImageData> ReadInput(
+  const ParsedOptions& options, const std::string& path, const std::string& command)
+{
+  vtkDeformationIO::VectorFrame frame = vtkDeformationIO::VectorFrame::FromHeader;
+  const std::string word = options.Get("--vector-frame");
+  if (options.Has("--vector-frame") && !vtkDeformationIO::ParseVectorFrame(word, frame))
+  {
+    throw UsageError(command + ": option --vector-frame needs ras or lps, not '" + word + "'");
+  }
+  std::string error;
+  std::vector<std::string> warnings;
+  vtkSmartPointer<vtkImageData> image = vtkDeformationIO::Read(path, error, frame, &warnings);
+  for (const std::string& warning : warnings)
+  {
+    std::cerr << "deformcast: warning: " << warning << "\n";
+  }
+  if (!image)
+  {
+    throw UsageError(command + ": " + error);
+  }
+  return image;
 }
 
 vtkDataArray* FindDisplacement(

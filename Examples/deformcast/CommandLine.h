@@ -3,6 +3,7 @@
 #define DeformCastCommandLine_h
 
 #include "vtkDeformationMeasures.h" // For DerivativeOptions::ApplyTo
+#include "vtkSmartPointer.h"        // For ReadInput
 
 #include <map>
 #include <stdexcept>
@@ -78,6 +79,17 @@ struct DerivativeOptions
     target->SetReverseSemantics(this->Reverse);
   }
 };
+
+/// --vector-frame ras|lps, for every command that reads a field.
+OptionSpec VectorFrameSpec();
+
+/**
+ * The image in @a path, its vectors in the frame --vector-frame names (the
+ * file's own by default). The reader's warnings go to stderr as
+ * "deformcast: warning: ..." lines; a failure is a UsageError.
+ */
+vtkSmartPointer<vtkImageData> ReadInput(
+  const ParsedOptions& options, const std::string& path, const std::string& command);
 
 /**
  * The displacement of the field read from @a path: its active vectors, else

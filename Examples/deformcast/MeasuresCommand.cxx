@@ -25,7 +25,9 @@ const std::vector<std::string> MeasureNames = { vtkDeformationMeasures::GrowthAr
 std::vector<OptionSpec> MakeMeasuresOptions()
 {
   std::vector<OptionSpec> specs = { { "--field", "FILE",
-    "the displacement field: .vti, .mhd, .mha, .nii, .nii.gz (required)" } };
+                                      "the displacement field: .vti, .mhd, .mha, .nii, .nii.gz "
+                                      "(required)" },
+    VectorFrameSpec() };
   for (const OptionSpec& spec : DerivativeOptions::Specs())
   {
     specs.push_back(spec);
@@ -98,12 +100,7 @@ int RunMeasures(const std::vector<std::string>& arguments)
   vtkNew<vtkDeformationMeasures> measures;
   Configure(options, measures);
 
-  std::string error;
-  vtkSmartPointer<vtkImageData> field = vtkDeformationIO::Read(fieldPath, error);
-  if (!field)
-  {
-    throw UsageError("measures: " + error);
-  }
+  vtkSmartPointer<vtkImageData> field = ReadInput(options, fieldPath, "measures");
   vtkDataArray* displacement = FindDisplacement(field, fieldPath, "measures");
   measures->SetInputData(field);
   if (displacement->GetName())
@@ -126,6 +123,7 @@ int RunMeasures(const std::vector<std::string>& arguments)
   {
     std::cerr << "compute_seconds=" << seconds << "\n";
   }
+  std::string error;
   if (!vtkDeformationIO::Write(measures->GetOutput(), output, error, arrayName))
   {
     throw UsageError("measures: " + error);

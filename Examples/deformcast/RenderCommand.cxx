@@ -1,7 +1,6 @@
 // deformcast render: an offscreen render of a deformation scene to a PNG.
 #include "CommandLine.h"
 
-#include "vtkDeformationIO.h"
 #include "vtkDeformationMeasures.h"
 #include "vtkDeformationMessageCapture.h"
 #include "vtkDeformationVolumeMapper.h"
@@ -34,6 +33,7 @@ std::vector<OptionSpec> MakeRenderOptions()
   std::vector<OptionSpec> specs = {
     { "--scalar", "FILE", "anatomy drawn by VTK in the same rays (.vti .mhd .mha .nii .nii.gz)" },
     { "--field", "FILE", "displacement field (3 components, physical units)" },
+    VectorFrameSpec(),
     { "--preset", "NAME", "synthetic field instead: fig2 (default scene), fig6" },
     { "--focus", "growth|magnitude", "what the focus shows (default growth)" },
   };
@@ -68,17 +68,6 @@ std::vector<OptionSpec> MakeRenderOptions()
 
 const std::vector<OptionSpec> RenderOptions = MakeRenderOptions();
 
-vtkSmartPointer<vtkImageData> ReadImage(const std::string& path)
-{
-  std::string error;
-  vtkSmartPointer<vtkImageData> image = vtkDeformationIO::Read(path, error);
-  if (!image)
-  {
-    throw UsageError("render: " + error);
-  }
-  return image;
-}
-
 vtkSmartPointer<vtkImageData> LoadField(const ParsedOptions& options)
 {
   if (options.Has("--field") && options.Has("--preset"))
@@ -88,7 +77,7 @@ vtkSmartPointer<vtkImageData> LoadField(const ParsedOptions& options)
   if (options.Has("--field"))
   {
     const std::string path = options.Get("--field");
-    vtkSmartPointer<vtkImageData> field = ReadImage(path);
+    vtkSmartPointer<vtkImageData> field = ReadInput(options, path, "render");
     // The mapper draws the active vectors: make them the array chosen here.
     field->GetPointData()->SetVectors(FindDisplacement(field, path, "render"));
     return field;
@@ -119,7 +108,7 @@ vtkSmartPointer<vtkImageData> LoadScalar(const ParsedOptions& options)
     return nullptr;
   }
   const std::string path = options.Get("--scalar");
-  vtkSmartPointer<vtkImageData> scalar = ReadImage(path);
+  vtkSmartPointer<vtkImageData> scalar = ReadInput(options, path, "render");
   vtkDataArray* values = scalar->GetPointData()->GetScalars();
   if (!values || values->GetNumberOfComponents() != 1)
   {

@@ -178,3 +178,32 @@ deformcast_cli_test(RenderFieldAsScalar EXIT 2 STDERR "no 1-component point scal
 deformcast_cli_test(RenderMalformedField EXIT 2 STDERR "'${cli_dir}/garbage.mhd'"
   MAKE_FILE "${cli_dir}/garbage.mhd" MAKE_CONTENT "this is not a MetaImage header"
   ARGS render --field "${cli_dir}/garbage.mhd" -o "${cli_dir}/none.png")
+
+# ---- NIfTI vector conventions (the files TestDeformationNIfTIConventions
+# writes): the frame follows the intent code; --vector-frame overrides it.
+set(conventions "${deformcast_test_output_dir}/convention")
+deformcast_cli_test(MeasuresNiftiDispvect EXIT 0 REQUIRES nifti_conventions
+  ARGS measures --field "${conventions}-dispvect.nii" -o "${cli_dir}/dispvect.vti"
+  OUTPUT "${cli_dir}/dispvect.vti"
+  CONTAINS "Name=\"Determinant\" format=\"appended\" RangeMin=\"0.934" "RangeMax=\"2.157")
+deformcast_cli_test(MeasuresNiftiNoIntentWarns EXIT 0 REQUIRES nifti_conventions
+  STDERR "^deformcast: warning: '[^']*convention-no-intent.nii': intent code 0 does not say the vectors' frame: read as ITK's LPS displacements"
+  ARGS measures --field "${conventions}-no-intent.nii" -o "${cli_dir}/no-intent.vti")
+deformcast_cli_test(MeasuresNiftiNamedFrame EXIT 0 REQUIRES nifti_conventions
+  ARGS measures --field "${conventions}-no-intent-named-ras.nii" --vector-frame ras
+    -o "${cli_dir}/named-ras.vti"
+  OUTPUT "${cli_dir}/named-ras.vti"
+  CONTAINS "RangeMax=\"2.157")
+deformcast_cli_test(MeasuresNiftiFourDimensionalWarns EXIT 0 REQUIRES nifti_conventions
+  STDERR "warning: '[^']*convention-dispvect-4d.nii': a 4-D X x Y x Z x 3 image, read as a vector field"
+  ARGS measures --field "${conventions}-dispvect-4d.nii" -o "${cli_dir}/dispvect-4d.vti")
+deformcast_cli_test(MeasuresNiftiFSLCoefficients EXIT 2 REQUIRES nifti_conventions
+  STDERR "'[^']*refused-fsl-cubic.nii': intent 2007 \\(FSL_CUBIC_SPLINE_COEFFICIENTS\\) holds FSL coefficients, not a displacement field: convert it with 'fnirtfileutils"
+  ARGS measures --field "${deformcast_test_output_dir}/refused-fsl-cubic.nii"
+    -o "${cli_dir}/refused.vti")
+deformcast_cli_test(MeasuresBadVectorFrame EXIT 2
+  STDERR "measures: option --vector-frame needs ras or lps, not 'xyz'"
+  ARGS measures --field "${conventions}-dispvect.nii" --vector-frame xyz -o "${cli_dir}/bad.vti")
+deformcast_render_test(RenderNiftiNamedFrame EXIT 0 REQUIRES nifti_conventions
+  ARGS render --field "${conventions}-dispvect.nii" --vector-frame ras -o "${cli_dir}/dispvect.png"
+  OUTPUT "${cli_dir}/dispvect.png")

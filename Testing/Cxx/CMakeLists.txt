@@ -18,6 +18,7 @@ set(unit_tests
   TestDeformationMeasuresPrecision.cxx
   TestDeformationMeasuresThinVolumes.cxx
   TestDeformationMessageCapture.cxx
+  TestDeformationNIfTIConventions.cxx
   TestShaderLibrary.cxx
   TestSyntheticDeformationSource.cxx)
 
@@ -53,6 +54,9 @@ foreach (test_file IN LISTS unit_tests)
     COMMAND DeformCastCxxTests ${test_name} -T "${deformcast_test_output_dir}")
   set_tests_properties(${test_name} PROPERTIES LABELS "unit")
 endforeach ()
+
+# Its NIfTI files serve the command-line tests of the conventions.
+set_tests_properties(TestDeformationNIfTIConventions PROPERTIES FIXTURES_SETUP nifti_conventions)
 
 foreach (test_file IN LISTS render_tests)
   get_filename_component(test_name "${test_file}" NAME_WE)

@@ -1,0 +1,256 @@
+#include "DeformationVectorConventions.h"
+
+#include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
+#include "vtkMatrix3x3.h"
+#include "vtkPointData.h"
+#include "vtkSMPTools.h"
+
+#include <cmath>
+#include <sstream>
+
+namespace
+{
+using Frame = vtkDeformationIO::VectorFrame;
+
+/// NIfTI's world is RAS, DeformCast's LPS: x and y change sign.
+const std::array<double, 9> RasToLps = { -1, 0, 0, 0, -1, 0, 0, 0, 1 };
+
+constexpr int IntentDisplacementVector = 1006;
+constexpr int IntentVector = 1007;
+constexpr int FNIRTDisplacementField = 2006;
+
+/// NiftyReg's transformation kinds, its intent_p1 in an NREG_TRANS file.
+enum NiftyRegKind
+{
+  NiftyRegDeformationField = 0,
+  NiftyRegDisplacementField = 1,
+  NiftyRegSplineGrid = 2,
+  NiftyRegDeformationVelocityField = 3,
+  NiftyRegDisplacementVelocityField = 4,
+  NiftyRegSplineVelocityGrid = 5,
+  NiftyRegLinearSplineGrid = 6
+};
+
+std::string FSLCoefficientName(int intent)
+{
+  switch (intent)
+  {
+    case 2007:
+      return "FSL_CUBIC_SPLINE_COEFFICIENTS";
+    case 2008:
+      return "FSL_DCT_COEFFICIENTS";
+    case 2009:
+      return "FSL_QUADRATIC_SPLINE_COEFFICIENTS";
+    case 2016:
+      return "FSL_TOPUP_CUBIC_SPLINE_COEFFICIENTS";
+    case 2017:
+      return "FSL_TOPUP_QUADRATIC_SPLINE_COEFFICIENTS";
+    default:
+      return "";
+  }
+}
+
+/// Why a NiftyReg file of @a kind holds no displacements; empty when it does.
+std::string NiftyRegProblem(double kind)
+{
+  if (kind == NiftyRegDeformationField || kind == NiftyRegDisplacementField)
+  {
+    return "";
+  }
+  const bool velocity = kind == NiftyRegDeformationVelocityField ||
+    kind == NiftyRegDisplacementVelocityField || kind == NiftyRegSplineVelocityGrid;
+  const bool grid = kind == NiftyRegSplineGrid || kind == NiftyRegLinearSplineGrid ||
+    kind == NiftyRegSplineVelocityGrid;
+  std::ostringstream text;
+  text << "a NiftyReg " << (velocity ? "velocity " : "")
+       << (grid          ? "control-point grid"
+              : velocity ? "field"
+                         : "transformation")
+       << " (NREG_TRANS, "
+       << "intent_p1 " << kind << "), not a displacement field: convert it with "
+       << "'reg_transform -ref REFERENCE -disp FILE FIELD.nii.gz'";
+  return text.str();
+}
+
+std::array<double, 9> Multiply(const std::array<double, 9>& a, const std::array<double, 9>& b)
+{
+  std::array<double, 9> product{};
+  for (int row = 0; row < 3; ++row)
+  {
+    for (int column = 0; column < 3; ++column)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        product[3 * row + column] += a[3 * row + k] * b[3 * k + column];
+      }
+    }
+  }
+  return product;
+}
+
+/// LPS step per VTK index: direction times spacing.
+std::array<double, 9> IndexToPhysical(vtkImageData* image)
+{
+  std::array<double, 9> steps{};
+  for (int row = 0; row < 3; ++row)
+  {
+    for (int column = 0; column < 3; ++column)
+    {
+      steps[3 * row + column] =
+        image->GetDirectionMatrix()->GetElement(row, column) * image->GetSpacing()[column];
+    }
+  }
+  return steps;
+}
+
+/**
+ * FSL's scaled-voxel displacements to LPS: to file voxels (x reversed for
+ * neurological storage, divided by |pixdim|), to VTK's voxels (k reversed
+ * where VTK reversed the slices), to LPS through the grid.
+ */
+std::array<double, 9> FSLScaledVoxelToLps(
+  const deformcast::NIfTIVectorHeader& header, vtkImageData* image)
+{
+  const std::array<double, 9> steps = IndexToPhysical(image);
+  const double fileDeterminant = image->GetDirectionMatrix()->Determinant() * header.QFac;
+  const double xOrder = fileDeterminant > 0.0 ? -1.0 : 1.0;
+  const std::array<double, 9> toVoxels = { xOrder / std::abs(header.PixDim[0]), 0, 0, 0,
+    1.0 / std::abs(header.PixDim[1]), 0, 0, 0, header.QFac / std::abs(header.PixDim[2]) };
+  return Multiply(steps, toVoxels);
+}
+
+template <typename Output>
+void Convert(vtkDataArray* input, Output* output, const deformcast::VectorConvention& convention,
+  vtkImageData* image)
+{
+  const std::array<double, 9>& m = convention.Linear;
+  const std::array<double, 9> steps = IndexToPhysical(image);
+  const double* origin = image->GetOrigin();
+  int dimensions[3];
+  image->GetDimensions(dimensions);
+  const vtkIdType rowLength = dimensions[0];
+  const vtkIdType sliceLength = rowLength * dimensions[1];
+  vtkSMPTools::For(0, input->GetNumberOfTuples(),
+    [&](vtkIdType begin, vtkIdType end)
+    {
+      for (vtkIdType id = begin; id < end; ++id)
+      {
+        double v[3];
+        input->GetTuple(id, v);
+        double u[3];
+        for (int row = 0; row < 3; ++row)
+        {
+          u[row] = m[3 * row] * v[0] + m[3 * row + 1] * v[1] + m[3 * row + 2] * v[2];
+        }
+        if (convention.Positions)
+        {
+          const double index[3] = { static_cast<double>(id % rowLength),
+            static_cast<double>((id / rowLength) % dimensions[1]),
+            static_cast<double>(id / sliceLength) };
+          for (int row = 0; row < 3; ++row)
+          {
+            u[row] -= origin[row] + steps[3 * row] * index[0] + steps[3 * row + 1] * index[1] +
+              steps[3 * row + 2] * index[2];
+          }
+        }
+        output->SetTypedTuple(id,
+          std::array<typename Output::ValueType, 3>{ static_cast<typename Output::ValueType>(u[0]),
+            static_cast<typename Output::ValueType>(u[1]),
+            static_cast<typename Output::ValueType>(u[2]) }
+            .data());
+      }
+    });
+}
+
+template <typename Output>
+vtkSmartPointer<vtkDataArray> Converted(
+  vtkDataArray* input, const deformcast::VectorConvention& convention, vtkImageData* image)
+{
+  auto output = vtkSmartPointer<Output>::New();
+  output->SetName(input->GetName());
+  output->SetNumberOfComponents(3);
+  output->SetNumberOfTuples(input->GetNumberOfTuples());
+  Convert(input, output.Get(), convention, image);
+  return output;
+}
+}
+
+namespace deformcast
+{
+bool VectorConvention::IsIdentity() const
+{
+  return !this->Positions && this->Linear == VectorConvention().Linear;
+}
+
+VectorConvention ConventionOfFrame(vtkDeformationIO::VectorFrame frame)
+{
+  VectorConvention convention;
+  if (frame == Frame::RAS)
+  {
+    convention.Linear = RasToLps;
+  }
+  return convention;
+}
+
+bool ChooseNIfTIVectorConvention(const NIfTIVectorHeader& header, vtkImageData* image,
+  vtkDeformationIO::VectorFrame frame, VectorConvention& convention,
+  std::vector<std::string>& warnings, std::string& problem)
+{
+  const int intent = header.IntentCode;
+  const std::string coefficients = FSLCoefficientName(intent);
+  if (!coefficients.empty())
+  {
+    problem = "intent " + std::to_string(intent) + " (" + coefficients +
+      ") holds FSL coefficients, not a displacement field: convert it with "
+      "'fnirtfileutils --in=FILE --ref=REFERENCE --out=FIELD'";
+    return false;
+  }
+  const bool niftyReg = intent == IntentVector && header.IntentName == "NREG_TRANS";
+  if (niftyReg)
+  {
+    problem = NiftyRegProblem(header.IntentP1);
+    if (!problem.empty())
+    {
+      return false;
+    }
+  }
+  convention = ConventionOfFrame(Frame::RAS);
+  convention.Positions = (niftyReg && header.IntentP1 == NiftyRegDeformationField) ||
+    (intent == IntentVector && header.IntentName == "Mapping");
+  if (frame != Frame::FromHeader)
+  {
+    convention.Linear = ConventionOfFrame(frame).Linear;
+  }
+  else if (intent == FNIRTDisplacementField)
+  {
+    convention.Linear = FSLScaledVoxelToLps(header, image);
+  }
+  else if (intent == IntentVector && !niftyReg && !convention.Positions)
+  {
+    convention.Linear = ConventionOfFrame(Frame::LPS).Linear;
+  }
+  else if (intent != IntentDisplacementVector && intent != IntentVector)
+  {
+    convention.Linear = ConventionOfFrame(Frame::LPS).Linear;
+    warnings.push_back("intent code " + std::to_string(intent) +
+      " does not say the vectors' frame: read as ITK's LPS displacements (name the frame, "
+      "e.g. --vector-frame ras, to say otherwise)");
+  }
+  return true;
+}
+
+void ConvertVectors(vtkImageData* image, const VectorConvention& convention)
+{
+  vtkDataArray* input = image->GetPointData()->GetScalars();
+  if (!input || input->GetNumberOfComponents() != 3 || convention.IsIdentity())
+  {
+    return;
+  }
+  image->GetPointData()->SetScalars(input->GetDataType() == VTK_DOUBLE
+      ? Converted<vtkDoubleArray>(input, convention, image)
+      : Converted<vtkFloatArray>(input, convention, image));
+}
+}
