@@ -13,6 +13,7 @@ packages=(
   libosmesa6-dev                  # headless GL for the GLSL harness
   xvfb xauth                      # an X server for VTK's render windows
   mricron-data                    # the Colin27 brain (ch2.nii.gz)
+  elastix                         # registration; transformix reads fields as ITK does
 )
 
 missing=()

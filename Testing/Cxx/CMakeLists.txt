@@ -33,6 +33,7 @@ set(render_tests
 
 # Tests with arguments of their own.
 set(harness_tests
+  TestDeformationNIfTIThroughITK.cxx
   TestGLSLAgreement.cxx)
 
 create_test_sourcelist(test_sources DeformCastCxxTests.cxx
@@ -67,6 +68,17 @@ foreach (test_file IN LISTS render_tests)
       -V "${deformcast_baseline_dir}/${test_name}.png")
   set_tests_properties(${test_name} PROPERTIES LABELS "render")
 endforeach ()
+
+# ITK's reading of what DeformCast writes, through Debian's transformix
+# (scripts/setup.sh installs elastix).
+find_program(DEFORMCAST_TRANSFORMIX transformix)
+if (NOT DEFORMCAST_TRANSFORMIX)
+  set(DEFORMCAST_TRANSFORMIX "transformix-not-found-run-scripts-setup.sh")
+endif ()
+add_test(NAME TestDeformationNIfTIThroughITK
+  COMMAND DeformCastCxxTests TestDeformationNIfTIThroughITK
+    "${DEFORMCAST_TRANSFORMIX}" "${deformcast_test_output_dir}")
+set_tests_properties(TestDeformationNIfTIThroughITK PROPERTIES LABELS "unit")
 
 add_test(NAME TestGLSLAgreement
   COMMAND DeformCastCxxTests TestGLSLAgreement
