@@ -4,6 +4,7 @@ set(classes
   vtkDeformationMeasures
   vtkDeformationVolumeMapper
   vtkDeformationVolumeProperty
+  vtkSyntheticAnatomySource
   vtkSyntheticDeformationSource)
 
 # The mapper's parts: not installed, not for embedding.

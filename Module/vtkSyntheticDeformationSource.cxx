@@ -28,7 +28,7 @@ using glm::dmat3;
 using glm::dvec3;
 
 const char* const PrimitiveTypeNames[] = { "TRANSLATION", "SOURCE", "SINK", "ROTATION",
-  "LINEARIZED_ROTATION", "SADDLE" };
+  "LINEARIZED_ROTATION", "SADDLE", "SHEAR" };
 
 bool NeedsAxis(int type)
 {
@@ -42,12 +42,18 @@ dmat3 CrossProductMatrix(const dvec3& a)
   return dmat3(dvec3(0.0, a.z, -a.y), dvec3(-a.z, 0.0, a.x), dvec3(a.y, -a.x, 0.0));
 }
 
+/// The frame (e1, e2) around @a axis of SADDLE and SHEAR.
+struct PerpendicularFrame
+{
+  dvec3 E1;
+  dvec3 E2;
+};
+
 /**
- * diag(1, -1, 0) in the frame (e1, e2, a): e2 is a crossed with the
- * coordinate axis least aligned with a, e1 = e2 x a, so that a = z gives
- * e1 = x and e2 = y (the saddle stretches along x and squeezes along y).
+ * e2 is the axis crossed with the coordinate axis least aligned with it,
+ * e1 = e2 x a, so that a = z gives e1 = x and e2 = y, and a = x gives e1 = y.
  */
-dmat3 SaddleMatrix(const dvec3& axis)
+PerpendicularFrame FrameAround(const dvec3& axis)
 {
   const dvec3 magnitudes = glm::abs(axis);
   int leastAligned = 0;
@@ -61,15 +67,28 @@ dmat3 SaddleMatrix(const dvec3& axis)
   dvec3 helper(0.0);
   helper[leastAligned] = 1.0;
   const dvec3 e2 = glm::normalize(glm::cross(axis, helper));
-  const dvec3 e1 = glm::cross(e2, axis);
-  return glm::outerProduct(e1, e1) - glm::outerProduct(e2, e2);
+  return { glm::cross(e2, axis), e2 };
+}
+
+/// diag(1, -1, 0) in the frame (e1, e2, a): the saddle stretches along e1, squeezes along e2.
+dmat3 SaddleMatrix(const dvec3& axis)
+{
+  const PerpendicularFrame frame = FrameAround(axis);
+  return glm::outerProduct(frame.E1, frame.E1) - glm::outerProduct(frame.E2, frame.E2);
+}
+
+/// a e1^T: displacement along a in proportion to the position along e1.
+dmat3 ShearMatrix(const dvec3& axis)
+{
+  return glm::outerProduct(axis, FrameAround(axis).E1);
 }
 
 /**
  * A primitive in the form the voxel loop evaluates: every primitive but the
  * exact rotation is u = s w (B r + t) with a constant matrix B and vector t
  * (translation: B = 0, t = a; source / sink: B = +-I; linearised rotation:
- * B = [a]x; saddle: B = P), so grad u = s w B + s (B r + t) grad w^T.
+ * B = [a]x; saddle: B = P; shear: B = a e1^T), so
+ * grad u = s w B + s (B r + t) grad w^T.
  * For the exact rotation B holds [a]x.
  */
 struct PreparedPrimitive
@@ -105,8 +124,11 @@ PreparedPrimitive Prepare(const vtkSyntheticDeformationSource::Primitive& primit
     case vtkSyntheticDeformationSource::LINEARIZED_ROTATION:
       prepared.Linear = CrossProductMatrix(axis);
       break;
-    default: // SADDLE
+    case vtkSyntheticDeformationSource::SADDLE:
       prepared.Linear = SaddleMatrix(axis);
+      break;
+    default: // SHEAR
+      prepared.Linear = ShearMatrix(axis);
       break;
   }
   return prepared;
@@ -254,11 +276,12 @@ void Generate(
   }
 }
 
-/// The paper's synthetic scenes; strengths and radii are in voxels (spacing 1).
+/// The paper's synthetic scenes; centres and radii in physical units (origin 0).
 struct Preset
 {
   const char* Name;
-  int Size;
+  int Dimensions[3];
+  double Spacing[3];
   std::vector<vtkSyntheticDeformationSource::Primitive> Primitives;
 };
 
@@ -275,15 +298,26 @@ const std::vector<Preset>& Presets()
   // fig6 (paper fig. 6): a saddle at the centre of 128^3 (growth lobes of
   // +-0.25 along its axes) with an exact rotation about the saddle's axis,
   // the rotational component that the stripes reveal.
+  // knee (paper fig. 4, after vtkSyntheticAnatomySource's knee: joint line
+  // y = 76 mm, leg along y, condyles at z = 79 +- 20 mm): an osteophyte-like
+  // growth blob on the lateral femoral condyle (det 1.22^3 = 1.82, g = 0.45
+  // at its centre), a cartilage-loss-like sink on the medial tibial plateau
+  // (det 0.85^3, g = -0.39) and a broad shear across the joint, the tibia
+  // sliding anteriorly against the femur (up to 1.5 mm, |g| < 0.06): motion
+  // without volume change, for the dynamic context.
   static const std::vector<Preset> presets = {
-    { "fig2", 64,
+    { "fig2", { 64, 64, 64 }, { 1, 1, 1 },
       { { Source::SOURCE, { 18, 18, 32 }, 0.25, 8.0, { 0, 0, 0 } },
         { Source::SINK, { 46, 46, 32 }, 0.25, 8.0, { 0, 0, 0 } },
         { Source::ROTATION, { 46, 18, 32 }, 0.45, 7.0, { 0, 0, 1 } },
         { Source::TRANSLATION, { 18, 46, 32 }, 1.2, 9.0, { 1, 1, 0 } } } },
-    { "fig6", 128,
+    { "fig6", { 128, 128, 128 }, { 1, 1, 1 },
       { { Source::SADDLE, { 63.5, 63.5, 63.5 }, 0.4, 24.0, { 0, 0, 1 } },
         { Source::ROTATION, { 63.5, 63.5, 63.5 }, 0.3, 30.0, { 0, 0, 1 } } } },
+    { "knee", { 256, 256, 80 }, { 0.6, 0.6, 2.0 },
+      { { Source::SOURCE, { 90.0, 96.0, 99.0 }, 0.22, 7.0, { 0, 0, 0 } },
+        { Source::SINK, { 76.8, 70.0, 59.0 }, 0.15, 6.0, { 0, 0, 0 } },
+        { Source::SHEAR, { 76.8, 76.0, 79.0 }, 0.08, 30.0, { 1, 0, 0 } } } },
   };
   return presets;
 }
@@ -310,7 +344,7 @@ void vtkSyntheticDeformationSource::SetDirectionMatrix(const double direction[9]
 int vtkSyntheticDeformationSource::AddPrimitive(
   int type, const double center[3], double strength, double falloffRadius, const double axis[3])
 {
-  if (type < TRANSLATION || type > SADDLE)
+  if (type < TRANSLATION || type > SHEAR)
   {
     vtkErrorMacro("AddPrimitive: unknown primitive type " << type);
     return -1;
@@ -365,8 +399,8 @@ bool vtkSyntheticDeformationSource::ApplyPreset(const std::string& name)
     return false;
   }
   const double identity[9] = { 1, 0, 0, 0, 1, 0, 0, 0, 1 };
-  this->SetDimensions(preset->Size, preset->Size, preset->Size);
-  this->SetSpacing(1.0, 1.0, 1.0);
+  this->SetDimensions(preset->Dimensions[0], preset->Dimensions[1], preset->Dimensions[2]);
+  this->SetSpacing(preset->Spacing[0], preset->Spacing[1], preset->Spacing[2]);
   this->SetOrigin(0.0, 0.0, 0.0);
   this->SetDirectionMatrix(identity);
   this->RemoveAllPrimitives();

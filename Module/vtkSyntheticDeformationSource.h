@@ -15,6 +15,9 @@
  *                        (e1, e2, a), e2 = a x (the coordinate axis least
  *                        aligned with a, normalised), e1 = e2 x a: for
  *                        a = z, stretch along x and squeeze along y
+ *   SHEAR                u = s w (e1 . r) a, e1 as for SADDLE: sliding
+ *                        along a that grows along e1 (for a = x, e1 = y);
+ *                        det J = 1 where w = 1
  * s is a length for TRANSLATION, an angle in radians for the rotations and
  * dimensionless otherwise (a SOURCE without falloff has det J = (1 + s)^3).
  * The field is the sum of the primitives (additive, [WH91]); the analytic
@@ -31,7 +34,11 @@
  * broad translation, well apart in the plane z = 32; growth from -0.58 to
  * 0.49, magnitude up to 2 voxels) and "fig6" (128^3: a saddle with an exact
  * rotation about its axis; growth from -0.27 to 0.24, magnitude up to 11
- * voxels). The parameters are in the .cxx beside their reasons.
+ * voxels); "knee" (paper fig. 4) lies on the grid of
+ * vtkSyntheticAnatomySource's knee at half its in-plane resolution
+ * (256 x 256 x 80, spacing 0.6 x 0.6 x 2 mm): a growth blob on a femoral
+ * condyle, a shrinking patch of tibial cartilage and a shear across the
+ * joint. The parameters are in the .cxx beside their reasons.
  *
  * Threaded with vtkSMPTools; the arithmetic is double either way.
  */
@@ -58,7 +65,8 @@ public:
     SINK,
     ROTATION,
     LINEARIZED_ROTATION,
-    SADDLE
+    SADDLE,
+    SHEAR
   };
 
   ///@{

@@ -5,6 +5,7 @@
 #include "vtkDeformationMessageCapture.h"
 #include "vtkDeformationVolumeMapper.h"
 #include "vtkDeformationVolumeProperty.h"
+#include "vtkSyntheticAnatomySource.h"
 #include "vtkSyntheticDeformationSource.h"
 
 #include <vtkCamera.h>
@@ -34,7 +35,9 @@ std::vector<OptionSpec> MakeRenderOptions()
     { "--scalar", "FILE", "anatomy drawn by VTK in the same rays (.vti .mhd .mha .nii .nii.gz)" },
     { "--field", "FILE", "displacement field (3 components, physical units)" },
     VectorFrameSpec(),
-    { "--preset", "NAME", "synthetic field instead: fig2 (default scene), fig6" },
+    { "--preset", "NAME",
+      "synthetic scene instead: fig2 (default scene), fig6, knee (with its anatomy unless "
+      "--scalar)" },
     { "--focus", "growth|magnitude", "what the focus shows (default growth)" },
   };
   for (const OptionSpec& spec : DerivativeOptions::Specs())
@@ -105,6 +108,12 @@ vtkSmartPointer<vtkImageData> LoadScalar(const ParsedOptions& options)
 {
   if (!options.Has("--scalar"))
   {
+    vtkNew<vtkSyntheticAnatomySource> anatomy;
+    if (!options.Has("--field") && anatomy->ApplyPreset(options.Get("--preset")))
+    {
+      anatomy->Update();
+      return anatomy->GetOutput();
+    }
     return nullptr;
   }
   const std::string path = options.Get("--scalar");

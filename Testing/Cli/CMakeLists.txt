@@ -207,3 +207,7 @@ deformcast_cli_test(MeasuresBadVectorFrame EXIT 2
 deformcast_render_test(RenderNiftiNamedFrame EXIT 0 REQUIRES nifti_conventions
   ARGS render --field "${conventions}-dispvect.nii" --vector-frame ras -o "${cli_dir}/dispvect.png"
   OUTPUT "${cli_dir}/dispvect.png")
+
+# ---- the knee scene: anatomy and field from the presets
+deformcast_render_test(RenderKneePreset EXIT 0
+  ARGS render --preset knee -o "${cli_dir}/knee.png" OUTPUT "${cli_dir}/knee.png")

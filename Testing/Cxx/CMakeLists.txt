@@ -20,6 +20,7 @@ set(unit_tests
   TestDeformationMessageCapture.cxx
   TestDeformationNIfTIConventions.cxx
   TestShaderLibrary.cxx
+  TestSyntheticAnatomySource.cxx
   TestSyntheticDeformationSource.cxx)
 
 set(render_tests

@@ -118,10 +118,10 @@ void CheckJacobianAgainstNumerical(Source* source, const double center[3])
 void TestJacobianOfEveryPrimitive()
 {
   const double center[3] = { 0.3, -0.2, 0.5 };
-  const double strengths[] = { 0.8, 0.6, 0.5, 1.1, 0.7, 0.9 };
+  const double strengths[] = { 0.8, 0.6, 0.5, 1.1, 0.7, 0.9, 0.75 };
   const double points[][3] = { { 0.3, -0.2, 0.5 }, { 1.1, 0.4, -0.3 }, { -0.9, 1.6, 1.2 } };
   vtkNew<Source> everything;
-  for (int type = Source::TRANSLATION; type <= Source::SADDLE; ++type)
+  for (int type = Source::TRANSLATION; type <= Source::SHEAR; ++type)
   {
     for (double falloffRadius : { 1.5, 0.0 })
     {
@@ -196,6 +196,28 @@ void TestClosedFormDeterminants()
 }
 
 /// Source and sink at a grid point: det (1 +- s)^3 there, growth of their sign.
+/// A shear without falloff is a simple shear: det J = 1, u = s (e1 . r) a.
+void TestShearIsVolumePreserving()
+{
+  vtkNew<Source> shear;
+  const double center[3] = { 1.0, -2.0, 0.5 };
+  const double alongX[3] = { 1.0, 0.0, 0.0 };
+  shear->AddPrimitive(Source::SHEAR, center, 0.4, 0.0, alongX);
+  vtkImageData* image = Generate(shear);
+  const auto determinant = Range(image, Source::DeterminantArrayName());
+  DC_CHECK_NEAR(determinant[0], 1.0, 1e-12);
+  DC_CHECK_NEAR(determinant[1], 1.0, 1e-12);
+  double u[3], x[3];
+  const int index[3] = { 7, 2, 5 };
+  Array(image, Source::DisplacementArrayName())
+    ->GetTuple(image->ComputePointId(const_cast<int*>(index)), u);
+  image->TransformIndexToPhysicalPoint(index[0], index[1], index[2], x);
+  // For a = x, e1 = y: u = 0.4 (y - c_y) x-hat.
+  DC_CHECK_NEAR(u[0], 0.4 * (x[1] - center[1]), 1e-12);
+  DC_CHECK_NEAR(u[1], 0.0, 1e-15);
+  DC_CHECK_NEAR(u[2], 0.0, 1e-15);
+}
+
 void TestSourceAndSinkSigns()
 {
   const double strength = 0.25;
@@ -278,6 +300,30 @@ void TestPresets()
   const auto fig6Growth = Range(source->GetOutput(), Source::GrowthArrayName());
   DC_CHECK(fig6Growth[0] < -0.1 && fig6Growth[1] > 0.1);
   DC_CHECK(Range(source->GetOutput(), Source::DeterminantArrayName())[0] > 0.0);
+
+  // knee: on vtkSyntheticAnatomySource's box at half its in-plane
+  // resolution; the blob's and the sink's centres reach g = 1 - 1/1.22^3
+  // and 0.85^3 - 1 (the shear adds little there); the shear moves the joint
+  // by up to 0.08 * 30 mm * exp(-1/2) = 1.46 mm.
+  DC_CHECK(source->ApplyPreset("knee"));
+  DC_CHECK(source->GetNumberOfPrimitives() == 3);
+  source->Update();
+  vtkImageData* knee = source->GetOutput();
+  knee->GetDimensions(dimensions);
+  DC_CHECK(dimensions[0] == 256 && dimensions[1] == 256 && dimensions[2] == 80);
+  DC_CHECK(knee->GetSpacing()[0] == 0.6 && knee->GetSpacing()[2] == 2.0);
+  const auto kneeGrowth = Range(knee, Source::GrowthArrayName());
+  DC_CHECK_NEAR(kneeGrowth[1], 1.0 - 1.0 / (1.22 * 1.22 * 1.22), 0.02);
+  DC_CHECK_NEAR(kneeGrowth[0], 0.85 * 0.85 * 0.85 - 1.0, 0.02);
+  double magnitude = 0.0;
+  vtkDataArray* displacement = Array(knee, Source::DisplacementArrayName());
+  for (vtkIdType id = 0; id < displacement->GetNumberOfTuples(); ++id)
+  {
+    double u[3];
+    displacement->GetTuple(id, u);
+    magnitude = std::max(magnitude, std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]));
+  }
+  DC_CHECK(magnitude > 1.4 && magnitude < 2.0);
 }
 
 void TestRejectedPrimitives()
@@ -287,7 +333,7 @@ void TestRejectedPrimitives()
   const double zeroAxis[3] = { 0.0, 0.0, 0.0 };
   const bool display = vtkObject::GetGlobalWarningDisplay();
   vtkObject::GlobalWarningDisplayOff();
-  DC_CHECK(source->AddPrimitive(Source::SADDLE + 1, center, 1.0, 1.0, TiltedAxis) == -1);
+  DC_CHECK(source->AddPrimitive(Source::SHEAR + 1, center, 1.0, 1.0, TiltedAxis) == -1);
   DC_CHECK(source->AddPrimitive(Source::ROTATION, center, 1.0, 1.0, zeroAxis) == -1);
   DC_CHECK(source->AddPrimitive(Source::TRANSLATION, center, 1.0, 1.0, nullptr) == -1);
   DC_CHECK(source->AddPrimitive(Source::SOURCE, center, std::nan(""), 1.0, nullptr) == -1);
@@ -308,5 +354,6 @@ int TestSyntheticDeformationSource(int, char*[])
   TestGridGeometry();
   TestPresets();
   TestRejectedPrimitives();
+  TestShearIsVolumePreserving();
   return deformcast_testing::Result();
 }
