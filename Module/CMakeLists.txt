@@ -1,60 +1,65 @@
+# One module, its sources grouped by concern: core/ (the grid and the CPU
+# twins of the shader math, shared by all), measures/ (the CPU reference
+# filters), io/ (files), sources/ (synthetic scenes), rendering/ (the mapper
+# and the parts it splices into VTK's ray caster).
 set(classes
-  vtkDeformationContourness
-  vtkDeformationFieldReader
-  vtkDeformationMeasures
-  vtkDeformationVolumeMapper
-  vtkDeformationVolumeProperty
-  vtkSyntheticAnatomySource
-  vtkSyntheticDeformationSource)
+  measures/vtkDeformationContourness
+  measures/vtkDeformationMeasures
+  io/vtkDeformationFieldReader
+  rendering/vtkDeformationVolumeMapper
+  rendering/vtkDeformationVolumeProperty
+  sources/vtkSyntheticAnatomySource
+  sources/vtkSyntheticDeformationSource)
 
 # The mapper's parts: not installed, not for embedding.
 set(private_classes
-  vtkDeformationFieldTexture
-  vtkDeformationFocusMode
-  vtkDeformationGrowthMeasure
-  vtkDeformationProxyVolume
-  vtkDeformationShaderPass
-  vtkDeformationTexture
-  vtkDeformationTransferTable)
+  rendering/vtkDeformationFieldTexture
+  rendering/vtkDeformationFocusMode
+  rendering/vtkDeformationGrowthMeasure
+  rendering/vtkDeformationProxyVolume
+  rendering/vtkDeformationShaderPass
+  rendering/vtkDeformationTexture
+  rendering/vtkDeformationTransferTable)
 
 # Not vtkObjects: nothing for VTK's wrappers to parse (GLM templates would
 # cost them minutes).
 set(nowrap_classes
-  vtkDeformationIO
-  vtkDeformationMessageCapture
-  vtkDeformationShaderLibrary
-  vtkDeformationShaderVariant)
+  core/vtkDeformationMessageCapture
+  io/vtkDeformationIO
+  rendering/vtkDeformationShaderLibrary
+  rendering/vtkDeformationShaderVariant)
 set(nowrap_headers
-  DeformationMath.h)
-# Shared by the filters' implementations, not installed.
+  core/DeformationMath.h)
+# Shared by the implementations, not installed.
 set(private_headers
-  DeformationCentralDifferences.h
-  DeformationFieldValues.h
-  DeformationGaussianDerivatives.h
-  DeformationGaussianKernels.h
-  DeformationGrid.h
-  DeformationLargeAllocation.h
-  DeformationMeasureOutputs.h
-  DeformationMeasureWriter.h
-  DeformationMetaImage.h
-  DeformationNIfTI.h
-  DeformationProgress.h
-  DeformationUnitScaleDifferences.h
-  DeformationVectorConventions.h
-  DeformationVectorisation.h)
+  core/DeformationGrid.h
+  io/DeformationMetaImage.h
+  io/DeformationNIfTI.h
+  io/DeformationVectorConventions.h
+  measures/DeformationCentralDifferences.h
+  measures/DeformationFieldValues.h
+  measures/DeformationGaussianDerivatives.h
+  measures/DeformationGaussianKernels.h
+  measures/DeformationLargeAllocation.h
+  measures/DeformationMeasureOutputs.h
+  measures/DeformationMeasureWriter.h
+  measures/DeformationProgress.h
+  measures/DeformationUnitScaleDifferences.h
+  measures/DeformationVectorisation.h)
 set(private_sources
-  DeformationCentralDifferences.cxx
-  DeformationGaussianDerivatives.cxx
-  DeformationGaussianKernels.cxx
-  DeformationGrid.cxx
-  DeformationLargeAllocation.cxx
-  DeformationMeasureOutputs.cxx
-  DeformationMeasureWriter.cxx
-  DeformationMetaImage.cxx
-  DeformationNIfTI.cxx
-  DeformationProgress.cxx
-  DeformationUnitScaleDifferences.cxx
-  DeformationVectorConventions.cxx)
+  core/DeformationGrid.cxx
+  io/DeformationMetaImage.cxx
+  io/DeformationNIfTI.cxx
+  io/DeformationVectorConventions.cxx
+  measures/DeformationCentralDifferences.cxx
+  measures/DeformationGaussianDerivatives.cxx
+  measures/DeformationGaussianKernels.cxx
+  measures/DeformationLargeAllocation.cxx
+  measures/DeformationMeasureOutputs.cxx
+  measures/DeformationMeasureWriter.cxx
+  measures/DeformationProgress.cxx
+  measures/DeformationUnitScaleDifferences.cxx)
+set(source_folders core io measures rendering sources)
 
 # Every file in Shaders/ is compiled into the library as a C string, and a
 # table maps file names to those strings: nothing is read from disk at run
@@ -77,7 +82,7 @@ foreach (shader_file IN LISTS shader_files)
   string(APPEND shader_table_includes "#include \"${shader_symbol}.h\"\n")
   string(APPEND shader_table_entries "  { \"${shader_file_name}\", ${shader_symbol} },\n")
 endforeach ()
-configure_file(DeformationShaderTable.h.in
+configure_file(rendering/DeformationShaderTable.h.in
   "${CMAKE_CURRENT_BINARY_DIR}/DeformationShaderTable.h" @ONLY)
 
 vtk_module_add_module(DeformCast::DeformCast
@@ -96,12 +101,19 @@ vtk_module_add_module(DeformCast::DeformCast
 # (DeformationVectorisation.h) takes them.
 if (CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   set_source_files_properties(
-    DeformationCentralDifferences.cxx
-    DeformationGaussianDerivatives.cxx
-    DeformationMeasureWriter.cxx
-    DeformationUnitScaleDifferences.cxx
+    measures/DeformationCentralDifferences.cxx
+    measures/DeformationGaussianDerivatives.cxx
+    measures/DeformationMeasureWriter.cxx
+    measures/DeformationUnitScaleDifferences.cxx
     PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math;-ffp-contract=off")
 endif ()
+
+# Headers include each other by name, whatever their folder (installed
+# headers land in one directory).
+foreach (folder IN LISTS source_folders)
+  vtk_module_include(DeformCast::DeformCast
+    PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/${folder}>")
+endforeach ()
 
 vtk_module_find_package(PACKAGE glm)
 vtk_module_link(DeformCast::DeformCast PUBLIC glm::glm)
