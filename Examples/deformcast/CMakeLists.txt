@@ -2,6 +2,7 @@ add_executable(deformcast
   deformcast.cxx
   CommandLine.cxx
   MeasuresCommand.cxx
+  ProbeCommand.cxx
   RenderCommand.cxx
   SynthCommand.cxx)
 target_link_libraries(deformcast PRIVATE

@@ -105,6 +105,7 @@ std::string DescribeOptions(const std::vector<OptionSpec>& specs);
 int RunRender(const std::vector<std::string>& arguments);
 int RunSynth(const std::vector<std::string>& arguments);
 int RunMeasures(const std::vector<std::string>& arguments);
+int RunProbe(const std::vector<std::string>& arguments);
 }
 
 #endif

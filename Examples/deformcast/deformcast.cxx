@@ -12,11 +12,13 @@ const char* const Usage =
   "commands:\n"
   "  render     render a deformation field (and its anatomy) to a PNG\n"
   "  measures   compute growth, determinant, magnitude and fold mask\n"
+  "  probe      print u, J, det J, growth and the fold flag at a physical point\n"
   "  synth      write a synthetic deformation field with its analytic measures\n"
   "\n"
   "  deformcast render [--scalar FILE] [--field FILE | --preset NAME] [options] -o OUT.png\n"
-  "  deformcast measures --field FILE [--method central|gaussian] [--scale H] [--sigma S]\n"
-  "                      [--reverse] [--timing] [--array NAME] -o OUT\n"
+  "  deformcast measures --field FILE [--vector-frame ras|lps] [--method central|gaussian]\n"
+  "                      [--scale H] [--sigma S] [--reverse] [--timing] [--array NAME] -o OUT\n"
+  "  deformcast probe --field FILE --point X,Y,Z [derivative options as for measures]\n"
   "  deformcast synth --preset NAME -o OUT.vti\n"
   "\n"
   "Files: .vti, .mhd/.mha (MetaImage, incl. transformix deformationField.mhd), .nii/.nii.gz.\n"
@@ -48,6 +50,10 @@ int main(int argc, char* argv[])
     if (command == "measures")
     {
       return deformcast::RunMeasures(arguments);
+    }
+    if (command == "probe")
+    {
+      return deformcast::RunProbe(arguments);
     }
     if (command == "synth")
     {

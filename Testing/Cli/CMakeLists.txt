@@ -4,16 +4,16 @@
 set(cli_dir "${deformcast_test_output_dir}/cli")
 file(MAKE_DIRECTORY "${cli_dir}")
 
-# deformcast_cli_test(NAME EXIT status ARGS arg... [STDERR regex] [OUTPUT file]
+# deformcast_cli_test(NAME EXIT status ARGS arg... [STDERR regex] [STDOUT regex] [OUTPUT file]
 #   [CONTAINS string...] [MAKE_FILE file MAKE_CONTENT text] [SETUP fixture]
 #   [REQUIRES fixture...])
 function (deformcast_cli_test name)
-  cmake_parse_arguments(PARSE_ARGV 1 cli "" "EXIT;STDERR;OUTPUT;MAKE_FILE;MAKE_CONTENT;SETUP"
+  cmake_parse_arguments(PARSE_ARGV 1 cli "" "EXIT;STDERR;STDOUT;OUTPUT;MAKE_FILE;MAKE_CONTENT;SETUP"
     "ARGS;CONTAINS;REQUIRES")
   string(REPLACE ";" "|" joined_arguments "${cli_ARGS}")
   string(REPLACE ";" "|" joined_contains "${cli_CONTAINS}")
   set(options "-DTOOL=$<TARGET_FILE:deformcast>" "-DARGS=${joined_arguments}" "-DEXIT=${cli_EXIT}")
-  foreach (option STDERR OUTPUT MAKE_FILE MAKE_CONTENT)
+  foreach (option STDERR STDOUT OUTPUT MAKE_FILE MAKE_CONTENT)
     if (DEFINED cli_${option})
       list(APPEND options "-D${option}=${cli_${option}}")
     endif ()
@@ -211,3 +211,23 @@ deformcast_render_test(RenderNiftiNamedFrame EXIT 0 REQUIRES nifti_conventions
 # ---- the knee scene: anatomy and field from the presets
 deformcast_render_test(RenderKneePreset EXIT 0
   ARGS render --preset knee -o "${cli_dir}/knee.png" OUTPUT "${cli_dir}/knee.png")
+
+# ---- probe: the reference filter's values at the grid point nearest to a
+# physical point. The expected values are those `measures` writes for the
+# whole field there (float), so computing on a block around the point, as
+# probe does, must change nothing, at a face too (the Gaussian at (1, 2, 3)).
+deformcast_cli_test(ProbeSourceCentre EXIT 0 REQUIRES fig2_vti
+  STDOUT "voxel: 18 18 32 \\(at 18 18 32, 0 away\\)\nu_at_point: [^\n]*\nu: [^\n]*\nJ: 1\\.248068[^\n]*\ndet_J: 1\\.947731[^\n]*\ngrowth: 0\\.486582[^\n]*\nfold: 0\n"
+  ARGS probe --field "${cli_dir}/fig2.vti" --point 18,18,32)
+deformcast_cli_test(ProbeGaussianNearFace EXIT 0 REQUIRES fig2_vti
+  STDOUT "voxel: 1 2 3 .*det_J: 0\\.999861[^\n]*\ngrowth: -0\\.000138158"
+  ARGS probe --field "${cli_dir}/fig2.vti" --point 1.2,1.9,3 --method gaussian --sigma 2)
+deformcast_cli_test(ProbeBetweenVoxels EXIT 0 REQUIRES fig2_vti
+  STDOUT "voxel: 18 18 32 \\(at 18 18 32, 0\\.4 away\\)\nu_at_point: 0\\.10595"
+  ARGS probe --field "${cli_dir}/fig2.vti" --point 18.4,18,32)
+deformcast_cli_test(ProbeOutside EXIT 2 REQUIRES fig2_vti
+  STDERR "probe: '[^']*fig2.vti': the point \\(100 18 32\\) lies outside the field's grid"
+  ARGS probe --field "${cli_dir}/fig2.vti" --point 100,18,32)
+deformcast_cli_test(ProbeMissingPoint EXIT 2 STDERR "probe: missing --point X,Y,Z"
+  ARGS probe --field "${cli_dir}/fig2.vti")
+deformcast_cli_test(ProbeHelp EXIT 0 STDOUT "--point X,Y,Z" ARGS probe --help)

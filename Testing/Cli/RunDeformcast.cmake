@@ -3,6 +3,7 @@
 #   EXIT       the exit status it must return (0 or 2)
 #   STDERR     a regular expression stderr must match; with EXIT 2 stderr
 #              must also be exactly one line
+#   STDOUT     a regular expression stdout must match
 #   OUTPUT     a file it must write (removed first, so a stale one fails)
 #   CONTAINS   "|"-separated strings the text lines in the first 64 KiB of
 #              OUTPUT must hold (the XML or MetaImage header)
@@ -36,6 +37,9 @@ if ("${EXIT}" STREQUAL "2")
 endif ()
 if (DEFINED STDERR AND NOT standard_error MATCHES "${STDERR}")
   message(FATAL_ERROR "stderr does not match '${STDERR}'\n${report}")
+endif ()
+if (DEFINED STDOUT AND NOT standard_output MATCHES "${STDOUT}")
+  message(FATAL_ERROR "stdout does not match '${STDOUT}'\n${report}")
 endif ()
 if (OUTPUT)
   if (NOT EXISTS "${OUTPUT}")
