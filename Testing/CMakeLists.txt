@@ -5,11 +5,23 @@
 #   shader  glslang validation of Shaders/ and of every composed variant, and
 #           the OSMesa GLSL harness
 #   slow    builds outside this tree (install consumer, ParaView's VTK)
+#   sanitized  every test of a DEFORMCAST_SANITIZE build (scripts/sanitize.sh)
 # The README's test command runs them all.
 
 set(deformcast_baseline_dir "${CMAKE_CURRENT_SOURCE_DIR}/Data/Baseline")
 set(deformcast_test_output_dir "${CMAKE_CURRENT_BINARY_DIR}/Temporary")
 file(MAKE_DIRECTORY "${deformcast_test_output_dir}")
+
+# Each test folder calls this last: in a DEFORMCAST_SANITIZE build its tests
+# carry the label "sanitized" too.
+function (deformcast_label_sanitized_tests)
+  if (DEFORMCAST_SANITIZE)
+    get_property(folder_tests DIRECTORY PROPERTY TESTS)
+    foreach (test IN LISTS folder_tests)
+      set_property(TEST "${test}" APPEND PROPERTY LABELS "sanitized")
+    endforeach ()
+  endif ()
+endfunction ()
 
 add_subdirectory(GLSL)
 add_subdirectory(Cxx)
@@ -17,3 +29,4 @@ add_subdirectory(Cli)
 add_subdirectory(Shaders)
 add_subdirectory(OutsideBuilds)
 add_subdirectory(Benchmarks)
+

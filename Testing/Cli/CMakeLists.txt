@@ -231,3 +231,5 @@ deformcast_cli_test(ProbeOutside EXIT 2 REQUIRES fig2_vti
 deformcast_cli_test(ProbeMissingPoint EXIT 2 STDERR "probe: missing --point X,Y,Z"
   ARGS probe --field "${cli_dir}/fig2.vti")
 deformcast_cli_test(ProbeHelp EXIT 0 STDOUT "--point X,Y,Z" ARGS probe --help)
+
+deformcast_label_sanitized_tests()

@@ -85,3 +85,5 @@ add_test(NAME TestGLSLAgreement
   COMMAND DeformCastCxxTests TestGLSLAgreement
     "${deformcast_glsl_harness}" "${deformcast_growth_kernel}" "${deformcast_test_output_dir}")
 set_tests_properties(TestGLSLAgreement PROPERTIES LABELS "shader")
+
+deformcast_label_sanitized_tests()

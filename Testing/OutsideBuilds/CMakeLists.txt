@@ -22,3 +22,5 @@ add_test(NAME ParaViewModuleBuild
     -DGENERATOR=${CMAKE_GENERATOR}
     -P "${CMAKE_CURRENT_SOURCE_DIR}/BuildParaViewModule.cmake")
 set_tests_properties(ParaViewModuleBuild PROPERTIES LABELS "slow" TIMEOUT 1800)
+
+deformcast_label_sanitized_tests()

@@ -45,3 +45,5 @@ add_test(NAME Glslang.ComposedVariants
     -DOUTPUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/variants
     -P "${CMAKE_CURRENT_SOURCE_DIR}/ValidateVariants.cmake")
 set_tests_properties(Glslang.ComposedVariants PROPERTIES LABELS "shader;render")
+
+deformcast_label_sanitized_tests()
