@@ -11,6 +11,7 @@ set(private_classes
   vtkDeformationFocusMode
   vtkDeformationGrowthMeasure
   vtkDeformationProxyVolume
+  vtkDeformationRayCoverage
   vtkDeformationShaderPass
   vtkDeformationTexture
   vtkDeformationTransferTable)

@@ -7,6 +7,7 @@
 #include "vtkDeformationFocusMode.h"
 #include "vtkDeformationGrowthMeasure.h"
 #include "vtkDeformationProxyVolume.h"
+#include "vtkDeformationRayCoverage.h"
 #include "vtkDeformationShaderPass.h"
 #include "vtkDeformationVolumeProperty.h"
 #include "vtkImageData.h"
@@ -26,6 +27,7 @@ struct vtkDeformationVolumeMapper::Resources
     vtkSmartPointer<vtkDeformationVolumeProperty>::New();
   vtkNew<vtkDeformationShaderPass> Pass;
   vtkNew<vtkDeformationProxyVolume> Proxy;
+  vtkNew<vtkDeformationRayCoverage> Coverage;
   bool ScalarConnected = false;
   vtkDeformationFieldTexture Field;
   vtkDeformationGrowthMeasure Growth;
@@ -82,7 +84,11 @@ void vtkDeformationVolumeMapper::SetInputConnection(int port, vtkAlgorithmOutput
     // Not through the superclass: it would make the field a second volume
     // for VTK to upload and shade.
     this->vtkAlgorithm::SetInputConnection(port, input);
-    if (!this->Internals->ScalarConnected)
+    if (this->Internals->ScalarConnected)
+    {
+      this->Internals->Coverage->SetInputConnection(1, input);
+    }
+    else
     {
       this->ConnectProxyVolume();
     }
@@ -92,11 +98,20 @@ void vtkDeformationVolumeMapper::SetInputConnection(int port, vtkAlgorithmOutput
     this->Internals->ScalarConnected = input != nullptr;
     if (input)
     {
+      // The rays cover the union of both boxes (vtkDeformationRayCoverage).
       this->Internals->Proxy->SetInputConnection(nullptr);
-      this->Superclass::SetInputConnection(SCALAR_PORT, input);
+      this->Internals->Coverage->SetInputConnection(0, input);
+      this->Internals->Coverage->SetInputConnection(1,
+        this->GetNumberOfInputConnections(FIELD_PORT) > 0
+          ? this->GetInputConnection(FIELD_PORT, 0)
+          : nullptr);
+      this->Superclass::SetInputConnection(
+        SCALAR_PORT, this->Internals->Coverage->GetOutputPort());
     }
     else
     {
+      this->Internals->Coverage->RemoveAllInputConnections(0);
+      this->Internals->Coverage->RemoveAllInputConnections(1);
       this->ConnectProxyVolume();
     }
   }

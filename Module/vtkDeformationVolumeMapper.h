@@ -9,9 +9,11 @@
  * extent, spacing, origin and direction may all differ; a sample at physical
  * point x reads each volume at x. Either may be absent: a field alone renders
  * its focus without context (the rays then cover the field's grid), a scalar
- * alone renders as plain VTK. With both, the rays cover the scalar volume,
- * which VTK draws with the vtkVolume's own transfer functions in the same
- * rays, after the focus sample at each step.
+ * alone renders as plain VTK. With both, the rays cover the union of the two
+ * boxes (vtkDeformationRayCoverage pads the scalar where the field reaches
+ * beyond it, and warns where the grids overlap only partly); VTK draws the
+ * scalar with the vtkVolume's own transfer functions in the same rays,
+ * after the focus sample at each step.
  *
  * All deformation parameters live in one vtkDeformationVolumeProperty.
  * Everything VTK's mapper offers stays: depth compositing with opaque

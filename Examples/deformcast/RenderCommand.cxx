@@ -291,25 +291,30 @@ int RunRender(const std::vector<std::string>& arguments)
     options.GetColor("--background", background);
   }
   renderer->SetBackground(background);
-  renderer->ResetCamera();
-  vtkCamera* camera = renderer->GetActiveCamera();
-  camera->Azimuth(options.GetNumber("--azimuth", 30.0));
-  camera->Elevation(options.GetNumber("--elevation", 20.0));
-  camera->OrthogonalizeViewUp();
-  camera->Zoom(options.GetNumber("--zoom", 1.2));
-  renderer->ResetCameraClippingRange();
-
   vtkNew<vtkRenderWindow> window;
   window->SetOffScreenRendering(1);
   window->SetSize(size[0], size[1]);
   window->AddRenderer(renderer);
   {
-    // What the mapper finds wrong with the data becomes one line and exit 2.
+    // What the mapper finds wrong with the data becomes one line and exit 2;
+    // the camera's reset already runs the mapper's input pipeline.
     vtkDeformationMessageCapture capture;
+    renderer->ResetCamera();
+    vtkCamera* camera = renderer->GetActiveCamera();
+    camera->Azimuth(options.GetNumber("--azimuth", 30.0));
+    camera->Elevation(options.GetNumber("--elevation", 20.0));
+    camera->OrthogonalizeViewUp();
+    camera->Zoom(options.GetNumber("--zoom", 1.2));
+    renderer->ResetCameraClippingRange();
     window->Render();
     if (capture.HasError())
     {
       throw UsageError("render: " + capture.GetFirstMessage());
+    }
+    // Warnings (grids that overlap only partly) still yield the image.
+    if (!capture.GetFirstMessage().empty())
+    {
+      std::cerr << "render: warning: " << capture.GetFirstMessage() << "\n";
     }
   }
 

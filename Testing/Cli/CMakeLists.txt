@@ -149,6 +149,17 @@ deformcast_render_test(RenderFieldAndScalarFiles EXIT 0 REQUIRES "fig2_vti;growt
     --method gaussian --sigma 1.5,1.5,1 --reverse --no-folds --jitter --size 120,100
     -o "${cli_dir}/field-and-scalar.png"
   OUTPUT "${cli_dir}/field-and-scalar.png")
+# The scalar's grid starts 30 voxels along x: rays cover both boxes, and a
+# warning (the image still written, exit 0) says the grids overlap partly.
+string(CONCAT shifted_header "ObjectType = Image\nNDims = 3\nBinaryData = True\n"
+  "BinaryDataByteOrderMSB = False\nOffset = 30 0 0\nElementSpacing = 1 1 1\n"
+  "DimSize = 64 64 64\nElementType = MET_FLOAT\nElementDataFile = growth.raw\n")
+deformcast_render_test(RenderPartlyOverlappingScalar EXIT 0 REQUIRES "growth_mhd"
+  MAKE_FILE "${cli_dir}/shifted-growth.mhd" MAKE_CONTENT "${shifted_header}"
+  ARGS render --scalar "${cli_dir}/shifted-growth.mhd" --preset fig2 --size 64,64
+    -o "${cli_dir}/partly-overlapping.png"
+  STDERR "^render: warning: The scalar volume and the displacement field overlap only partly"
+  OUTPUT "${cli_dir}/partly-overlapping.png")
 deformcast_render_test(RenderPresetFig6 EXIT 0
   ARGS render --preset fig6 --scale 2 --limb-darkening 0 --threshold 0.05 --size 64,64
     -o "${cli_dir}/fig6.png"

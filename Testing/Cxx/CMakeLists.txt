@@ -23,6 +23,7 @@ set(unit_tests
 
 set(render_tests
   TestDeformationMapperBadInput.cxx
+  TestDeformationMapperCoverage.cxx
   TestDeformationMapperGrids.cxx
   TestDeformationMapperResources.cxx
   TestDeformationMapperUpdates.cxx
