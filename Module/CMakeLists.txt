@@ -3,10 +3,12 @@ set(classes
   vtkDeformationMeasures
   vtkDeformationVolumeMapper
   vtkDeformationVolumeProperty
-  vtkSyntheticDeformationSource)
+  vtkSyntheticDeformationSource
+  vtkSyntheticKneeSource)
 
 # The mapper's parts: not installed, not for embedding.
 set(private_classes
+  vtkDeformationContextMode
   vtkDeformationFieldTexture
   vtkDeformationFocusMode
   vtkDeformationGrowthMeasure

@@ -138,6 +138,46 @@ inline T contourness(T sNormalised, const Vec3<T>& gradient, const Vec3<T>& towa
   return sNormalised * gradientLength * glm::pow(T(1) - glm::min(T(1), alignment), kappa);
 }
 
+// -------------------------------------------------------------- interest.glsl
+
+/** The modes of paper 3.3, as interest.glsl numbers them. */
+enum InterestMode
+{
+  NoMode = -1,
+  StaticContextMode = 0,
+  FocusMode = 1,
+  DynamicContextMode = 2
+};
+
+/**
+ * The double-threshold ramp I = clamp((d - a) / (b - a), 0, 1) of the domain
+ * value @a value over @a thresholds (a, b); a = b (or b < a) is a step at a.
+ */
+template <typename T>
+inline T interest(T value, const glm::vec<2, T, glm::defaultp>& thresholds)
+{
+  const T width = thresholds.y - thresholds.x;
+  return width > T(0) ? glm::clamp((value - thresholds.x) / width, T(0), T(1))
+                      : (value >= thresholds.x ? T(1) : T(0));
+}
+
+/**
+ * The mode with the highest weighted interest; ties go to static context,
+ * then focus; nothing of interest anywhere selects NoMode (the sample adds
+ * nothing).
+ */
+template <typename T>
+inline int strongestMode(T staticContext, T focus, T dynamicContext)
+{
+  const T strongest = glm::max(staticContext, glm::max(focus, dynamicContext));
+  if (!(strongest > T(0)))
+  {
+    return NoMode;
+  }
+  return staticContext == strongest ? StaticContextMode
+                                    : (focus == strongest ? FocusMode : DynamicContextMode);
+}
+
 } // namespace deformcast
 
 #endif

@@ -25,7 +25,7 @@ bool Splice(std::string& source, const std::string& tag, const std::string& code
 }
 
 vtkDeformationShaderVariant vtkDeformationShaderVariant::FromProperty(
-  vtkDeformationVolumeProperty* property, bool scalarContext)
+  vtkDeformationVolumeProperty* property, bool scalarConnected)
 {
   vtkDeformationShaderVariant variant;
   if (property->GetFocusMeasure() == vtkDeformationVolumeProperty::MAGNITUDE)
@@ -42,7 +42,8 @@ vtkDeformationShaderVariant vtkDeformationShaderVariant::FromProperty(
   }
   variant.LimbDarkening = property->GetLimbDarkening() > 0.0;
   variant.FoldFlag = property->GetShowFolds() != 0;
-  variant.ScalarContext = scalarContext;
+  variant.ScalarContext = scalarConnected && property->GetScalarTransferFunction();
+  variant.StaticContext = scalarConnected && property->GetStaticContext();
   return variant;
 }
 
@@ -58,7 +59,10 @@ std::vector<vtkDeformationShaderVariant> vtkDeformationShaderVariant::Enumerate(
       {
         for (bool scalarContext : { false, true })
         {
-          variants.push_back({ focus, limbDarkening, foldFlag, scalarContext });
+          for (bool staticContext : { false, true })
+          {
+            variants.push_back({ focus, limbDarkening, foldFlag, scalarContext, staticContext });
+          }
         }
       }
     }
@@ -83,6 +87,7 @@ std::string vtkDeformationShaderVariant::GetName() const
   }
   name += this->LimbDarkening ? "+limb" : "";
   name += this->FoldFlag ? "+folds" : "";
+  name += this->StaticContext ? "+contours" : "";
   name += this->ScalarContext ? "+scalar" : "";
   return name;
 }
@@ -104,7 +109,8 @@ std::vector<std::string> vtkDeformationShaderVariant::GetShaderFiles() const
   }
   files.push_back(this->LimbDarkening ? "limb_darkening.glsl" : "limb_darkening_off.glsl");
   files.push_back(this->FoldFlag ? "fold_flag.glsl" : "fold_flag_off.glsl");
-  files.push_back("deformation_sample.glsl");
+  files.push_back(
+    this->StaticContext ? "deformation_sample_context.glsl" : "deformation_sample.glsl");
   return files;
 }
 
@@ -137,5 +143,6 @@ bool vtkDeformationShaderVariant::InjectInto(std::string& fragmentShader, std::s
 bool vtkDeformationShaderVariant::operator==(const vtkDeformationShaderVariant& other) const
 {
   return this->Focus == other.Focus && this->LimbDarkening == other.LimbDarkening &&
-    this->FoldFlag == other.FoldFlag && this->ScalarContext == other.ScalarContext;
+    this->FoldFlag == other.FoldFlag && this->ScalarContext == other.ScalarContext &&
+    this->StaticContext == other.StaticContext;
 }

@@ -14,9 +14,11 @@
  *   //VTK::DepthPeeling::Dec  the last declaration tag: DeformCast's uniforms
  *                             and functions follow all of VTK's
  *   //VTK::Shading::Init      per ray, before the loop: the ray-to-field map
- *   //VTK::Shading::Impl      per step: the focus sample, composited before
- *                             VTK's own scalar sample (kept only when there
- *                             is a scalar volume)
+ *   //VTK::Shading::Impl      per step: the focus sample, or with static
+ *                             context the integrated sample (focus and
+ *                             contours by interest), composited before VTK's
+ *                             own scalar sample (kept only when the scalar's
+ *                             transfer functions are to show)
  *   //VTK::Shading::Exit      per ray, after the loop: folds laid over all
  * Each tag is kept after the inserted code so that VTK (and render passes
  * such as dual depth peeling) still find it.
@@ -44,17 +46,19 @@ public:
   FocusKind Focus = FocusKind::GrowthCentralDifferences;
   bool LimbDarkening = true;
   bool FoldFlag = true;
-  /// A scalar volume is rendered by VTK in the same rays.
+  /// VTK renders the scalar volume with its transfer functions in the same rays.
   bool ScalarContext = false;
+  /// Contours of the scalar volume, merged with the focus by interest.
+  bool StaticContext = false;
 
-  /// The variant a property selects.
+  /// The variant a property selects; without a scalar, no context at all.
   static vtkDeformationShaderVariant FromProperty(
-    vtkDeformationVolumeProperty* property, bool scalarContext);
+    vtkDeformationVolumeProperty* property, bool scalarConnected);
 
   /// Every distinct variant the mapper can produce.
   static std::vector<vtkDeformationShaderVariant> Enumerate();
 
-  /// A readable, unique name, e.g. "growth-central+limb+folds+scalar".
+  /// A readable, unique name, e.g. "growth-central+limb+folds+contours+scalar".
   std::string GetName() const;
 
   /// The Shaders/ files this variant asks for (requirements follow from them).

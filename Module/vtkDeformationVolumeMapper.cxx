@@ -2,7 +2,9 @@
 
 #include "DeformationGrid.h"
 
+#include "vtkCamera.h"
 #include "vtkDataArray.h"
+#include "vtkDeformationContextMode.h"
 #include "vtkDeformationFieldTexture.h"
 #include "vtkDeformationFocusMode.h"
 #include "vtkDeformationGrowthMeasure.h"
@@ -32,6 +34,9 @@ struct vtkDeformationVolumeMapper::Resources
   vtkDeformationFieldTexture Field;
   vtkDeformationGrowthMeasure Growth;
   vtkDeformationFocusMode Focus;
+  vtkDeformationContextMode Context;
+  /// The camera's projection this frame: static context's e follows it.
+  bool ParallelProjection = false;
   /// Checked in Render(), drawn in GPURender().
   vtkImageData* FrameField = nullptr;
   vtkDataArray* FrameDisplacement = nullptr;
@@ -46,6 +51,7 @@ struct vtkDeformationVolumeMapper::Resources
     this->Field.Bind(program);
     this->Growth.Bind(program, variant, this->Property, this->Field);
     this->Focus.Bind(program, variant, this->Property);
+    this->Context.Bind(program, variant, this->Property, this->ParallelProjection);
   }
 
   void Unbind()
@@ -53,6 +59,7 @@ struct vtkDeformationVolumeMapper::Resources
     this->Field.Unbind();
     this->Growth.Unbind();
     this->Focus.Unbind();
+    this->Context.Unbind();
   }
 };
 
@@ -240,6 +247,8 @@ bool vtkDeformationVolumeMapper::PrepareResources(vtkRenderer* renderer, vtkImag
   }
   internals.Focus.Prepare(
     window, variant, internals.Property, internals.Field.GetMaximumMagnitude());
+  internals.Context.Prepare(window, variant, internals.Property);
+  internals.ParallelProjection = renderer->GetActiveCamera()->GetParallelProjection() != 0;
   return true;
 }
 
@@ -290,6 +299,7 @@ void vtkDeformationVolumeMapper::ReleaseGraphicsResources(vtkWindow* window)
   this->Internals->Field.ReleaseGraphicsResources();
   this->Internals->Growth.ReleaseGraphicsResources();
   this->Internals->Focus.ReleaseGraphicsResources();
+  this->Internals->Context.ReleaseGraphicsResources();
   this->Superclass::ReleaseGraphicsResources(window);
 }
 
@@ -310,7 +320,8 @@ int vtkDeformationVolumeMapper::GetNumberOfMeasureComputations() const
 
 int vtkDeformationVolumeMapper::GetNumberOfTableUploads() const
 {
-  return this->Internals->Focus.GetNumberOfTableUploads();
+  return this->Internals->Focus.GetNumberOfTableUploads() +
+    this->Internals->Context.GetNumberOfTableUploads();
 }
 
 void vtkDeformationVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)

@@ -11,9 +11,13 @@
  * its focus without context (the rays then cover the field's grid), a scalar
  * alone renders as plain VTK. With both, the rays cover the union of the two
  * boxes (vtkDeformationRayCoverage pads the scalar where the field reaches
- * beyond it, and warns where the grids overlap only partly); VTK draws the
- * scalar with the vtkVolume's own transfer functions in the same rays,
- * after the focus sample at each step.
+ * beyond it, and warns where the grids overlap only partly). The scalar is
+ * then the context: contours (static context), sampled through VTK's own
+ * texture at the morphed position, merged with the focus per sample by the
+ * interest functions (vtkDeformationVolumeProperty). VTK's own drawing of
+ * the scalar with the vtkVolume's transfer functions is one more context
+ * style (ScalarTransferFunction, off by default), composited after
+ * DeformCast's sample at each step.
  *
  * All deformation parameters live in one vtkDeformationVolumeProperty.
  * Everything VTK's mapper offers stays: depth compositing with opaque

@@ -20,10 +20,25 @@ vtkSmartPointer<vtkPiecewiseFunction> DefaultGrowthOpacity()
   opacity->AddPoint(1.0, 0.5);
   return opacity;
 }
+
+// Contourness of a tissue boundary a few millimetres wide, seen edge-on,
+// reaches 0.02 to 0.2 per mm; the ramp keeps the faint, oblique parts out,
+// and the low opacity keeps silhouettes thin, since a ray grazing a surface
+// runs inside its boundary for a long way.
+vtkSmartPointer<vtkPiecewiseFunction> DefaultContourOpacity()
+{
+  auto opacity = vtkSmartPointer<vtkPiecewiseFunction>::New();
+  opacity->AddPoint(0.0, 0.0);
+  opacity->AddPoint(0.01, 0.0);
+  opacity->AddPoint(0.05, 0.3);
+  opacity->AddPoint(1.0, 0.3);
+  return opacity;
+}
 }
 
 vtkDeformationVolumeProperty::vtkDeformationVolumeProperty()
   : GrowthOpacity(DefaultGrowthOpacity())
+  , ContourOpacity(DefaultContourOpacity())
 {
   this->SigmaTime.Modified();
 }
@@ -71,10 +86,26 @@ void vtkDeformationVolumeProperty::SetMagnitudeOpacity(vtkPiecewiseFunction* fun
   }
 }
 
+void vtkDeformationVolumeProperty::SetContourOpacity(vtkPiecewiseFunction* function)
+{
+  if (!function || function != this->ContourOpacity)
+  {
+    this->ContourOpacity =
+      function ? vtkSmartPointer<vtkPiecewiseFunction>(function) : DefaultContourOpacity();
+    this->Modified();
+  }
+}
+
+vtkPiecewiseFunction* vtkDeformationVolumeProperty::GetContourOpacity()
+{
+  return this->ContourOpacity;
+}
+
 vtkMTimeType vtkDeformationVolumeProperty::GetMTime()
 {
   vtkMTimeType time = this->Superclass::GetMTime();
-  for (vtkPiecewiseFunction* function : { this->GrowthOpacity.Get(), this->MagnitudeOpacity.Get() })
+  for (vtkPiecewiseFunction* function :
+    { this->GrowthOpacity.Get(), this->MagnitudeOpacity.Get(), this->ContourOpacity.Get() })
   {
     if (function)
     {
@@ -112,4 +143,18 @@ void vtkDeformationVolumeProperty::PrintSelf(ostream& os, vtkIndent indent)
   printTriple(this->FoldColor);
   os << indent << "FoldOpacity: " << this->FoldOpacity << "\n";
   os << indent << "OpacityUnitDistance: " << this->OpacityUnitDistance << "\n";
+  os << indent << "StaticContext: " << (this->StaticContext ? "On" : "Off") << "\n";
+  os << indent << "ContourSharpness: " << this->ContourSharpness << "\n";
+  os << indent << "ContourColor: ";
+  printTriple(this->ContourColor);
+  os << indent << "ContourOpacity: " << this->ContourOpacity.Get() << "\n";
+  os << indent << "Morph: " << this->Morph << "\n";
+  os << indent << "ScalarTransferFunction: " << (this->ScalarTransferFunction ? "On" : "Off")
+     << "\n";
+  os << indent << "FocusInterest: " << this->FocusInterest[0] << ", " << this->FocusInterest[1]
+     << "\n";
+  os << indent << "StaticContextInterest: " << this->StaticContextInterest[0] << ", "
+     << this->StaticContextInterest[1] << "\n";
+  os << indent << "FocusWeight: " << this->FocusWeight << "\n";
+  os << indent << "StaticContextWeight: " << this->StaticContextWeight << "\n";
 }

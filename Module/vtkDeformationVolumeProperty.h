@@ -16,13 +16,33 @@
  *   FoldOpacity.
  * - LimbDarkening in [0, 1] (paper 3.4): rims of features darken where
  *   their transfer function is soft; 0 compiles it out.
+ *
+ * Context (paper 3.2), with a scalar volume on the mapper's port 0:
+ * - StaticContext (fig. 3b): contours where the scalar's boundaries are seen
+ *   edge-on, contourness c = s |grad s| (1 - min(1, |n . e|))^kappa
+ *   (vtkDeformationContourness) with kappa = ContourSharpness, drawn in
+ *   ContourColor with opacity ContourOpacity(c).
+ * - Morph (dynamic context): the context is sampled at p + t u(p), t free;
+ *   outside [0, 1] it exaggerates the deformation (caricature).
+ * - ScalarTransferFunction: VTK's own rendering of the scalar with the
+ *   vtkVolume's transfer functions, composited after DeformCast's sample
+ *   (off by default: the contours are the context).
+ *
+ * Integration (paper 3.3): each mode has an interest function, the ramp
+ * I = clamp((d - a) / (b - a), 0, 1) over its thresholds (a, b), with d = |g|
+ * for focus (|u| for the MAGNITUDE focus) and d = c for static context; per
+ * sample the mode of highest Weight * I supplies colour and opacity (ties go
+ * to static context). FocusInterest starting below the focus opacity ramp
+ * leaves an empty shell around features, where no contour shows.
+ *
  * Opacities are per OpacityUnitDistance of ray length, as VTK's scalar
  * opacity unit distance.
  *
- * Changing a colour, opacity, Scale or ReverseSemantics re-uploads at most a
- * small table; changing FocusMeasure, DerivativeMethod, ShowFolds or whether
- * LimbDarkening is zero selects another shader variant; changing Sigma
- * recomputes the measure texture.
+ * Changing a colour, opacity, Scale, ReverseSemantics, ContourSharpness, an
+ * interest threshold or weight, or Morph re-uploads at most a small table;
+ * changing FocusMeasure, DerivativeMethod, ShowFolds, StaticContext,
+ * ScalarTransferFunction or whether LimbDarkening is zero selects another
+ * shader variant; changing Sigma recomputes the measure texture.
  */
 #ifndef vtkDeformationVolumeProperty_h
 #define vtkDeformationVolumeProperty_h
@@ -124,6 +144,63 @@ public:
   ///@}
 
   ///@{
+  /// Contours of the scalar as static context (default on; needs a scalar).
+  vtkSetMacro(StaticContext, vtkTypeBool);
+  vtkGetMacro(StaticContext, vtkTypeBool);
+  vtkBooleanMacro(StaticContext, vtkTypeBool);
+  ///@}
+
+  ///@{
+  /// Contourness exponent kappa, higher is thinner (default 8).
+  vtkSetClampMacro(ContourSharpness, double, 1.0, 1.0e3);
+  vtkGetMacro(ContourSharpness, double);
+  ///@}
+
+  ///@{
+  /// Contour colour (default near-black: thin dark silhouettes).
+  vtkSetVector3Macro(ContourColor, double);
+  vtkGetVector3Macro(ContourColor, double);
+  ///@}
+
+  ///@{
+  /// Opacity per unit length as a function of contourness; null restores
+  /// the default (none below 0.01, rising to 0.3 at 0.05).
+  void SetContourOpacity(vtkPiecewiseFunction* function);
+  vtkPiecewiseFunction* GetContourOpacity();
+  ///@}
+
+  ///@{
+  /// The morph's t: context sampled at p + t u(p) (default 0).
+  vtkSetClampMacro(Morph, double, -1.0e3, 1.0e3);
+  vtkGetMacro(Morph, double);
+  ///@}
+
+  ///@{
+  /// VTK's own transfer-function rendering of the scalar (default off).
+  vtkSetMacro(ScalarTransferFunction, vtkTypeBool);
+  vtkGetMacro(ScalarTransferFunction, vtkTypeBool);
+  vtkBooleanMacro(ScalarTransferFunction, vtkTypeBool);
+  ///@}
+
+  ///@{
+  /// Interest thresholds (a, b) of the focus on |g| (or |u|) (default 0.1,
+  /// 0.3, the default opacity ramp) and of static context on contourness
+  /// (default 0.01, 0.05).
+  vtkSetVector2Macro(FocusInterest, double);
+  vtkGetVector2Macro(FocusInterest, double);
+  vtkSetVector2Macro(StaticContextInterest, double);
+  vtkGetVector2Macro(StaticContextInterest, double);
+  ///@}
+
+  ///@{
+  /// Interest weights (defaults: static context 1 above focus 0.8).
+  vtkSetClampMacro(FocusWeight, double, 0.0, 1.0e6);
+  vtkGetMacro(FocusWeight, double);
+  vtkSetClampMacro(StaticContextWeight, double, 0.0, 1.0e6);
+  vtkGetMacro(StaticContextWeight, double);
+  ///@}
+
+  ///@{
   /// Ray length over which the opacities above apply (default 1).
   vtkSetClampMacro(OpacityUnitDistance, double, 1.0e-6, 1.0e6);
   vtkGetMacro(OpacityUnitDistance, double);
@@ -153,6 +230,16 @@ protected:
   double FoldColor[3] = { 1.0, 0.0, 1.0 };
   double FoldOpacity = 0.8;
   double OpacityUnitDistance = 1.0;
+  vtkTypeBool StaticContext = true;
+  double ContourSharpness = 8.0;
+  double ContourColor[3] = { 0.1, 0.1, 0.1 };
+  vtkSmartPointer<vtkPiecewiseFunction> ContourOpacity;
+  double Morph = 0.0;
+  vtkTypeBool ScalarTransferFunction = false;
+  double FocusInterest[2] = { 0.1, 0.3 };
+  double StaticContextInterest[2] = { 0.01, 0.05 };
+  double FocusWeight = 0.8;
+  double StaticContextWeight = 1.0;
   vtkTimeStamp SigmaTime;
 
 private:

@@ -254,11 +254,14 @@ void Generate(
   }
 }
 
-/// The paper's synthetic scenes; strengths and radii are in voxels (spacing 1).
+/// The paper's synthetic scenes; strengths and radii are in physical units
+/// (voxels where the spacing is 1).
 struct Preset
 {
   const char* Name;
-  int Size;
+  int Dimensions[3];
+  double Spacing[3];
+  double Origin[3];
   std::vector<vtkSyntheticDeformationSource::Primitive> Primitives;
 };
 
@@ -275,15 +278,22 @@ const std::vector<Preset>& Presets()
   // fig6 (paper fig. 6): a saddle at the centre of 128^3 (growth lobes of
   // +-0.25 along its axes) with an exact rotation about the saddle's axis,
   // the rotational component that the stripes reveal.
+  // knee (paper fig. 4): on vtkSyntheticKneeSource's box (points 0.6 to
+  // 153 mm across, 2 to 158 mm along z; 3.175 x 3.175 x 4 mm), a growth blob
+  // (det 1.3^3 at its centre) in the muscle beside the joint, and a shear:
+  // a 4 mm translation along x with a Gaussian falloff around the femur.
   static const std::vector<Preset> presets = {
-    { "fig2", 64,
+    { "fig2", { 64, 64, 64 }, { 1, 1, 1 }, { 0, 0, 0 },
       { { Source::SOURCE, { 18, 18, 32 }, 0.25, 8.0, { 0, 0, 0 } },
         { Source::SINK, { 46, 46, 32 }, 0.25, 8.0, { 0, 0, 0 } },
         { Source::ROTATION, { 46, 18, 32 }, 0.45, 7.0, { 0, 0, 1 } },
         { Source::TRANSLATION, { 18, 46, 32 }, 1.2, 9.0, { 1, 1, 0 } } } },
-    { "fig6", 128,
+    { "fig6", { 128, 128, 128 }, { 1, 1, 1 }, { 0, 0, 0 },
       { { Source::SADDLE, { 63.5, 63.5, 63.5 }, 0.4, 24.0, { 0, 0, 1 } },
         { Source::ROTATION, { 63.5, 63.5, 63.5 }, 0.3, 30.0, { 0, 0, 1 } } } },
+    { "knee", { 49, 49, 40 }, { 3.175, 3.175, 4.0 }, { 0.6, 0.6, 2.0 },
+      { { Source::SOURCE, { 118.0, 76.8, 76.0 }, 0.3, 7.0, { 0, 0, 0 } },
+        { Source::TRANSLATION, { 76.8, 76.8, 115.0 }, 4.0, 18.0, { 1, 0, 0 } } } },
   };
   return presets;
 }
@@ -365,9 +375,9 @@ bool vtkSyntheticDeformationSource::ApplyPreset(const std::string& name)
     return false;
   }
   const double identity[9] = { 1, 0, 0, 0, 1, 0, 0, 0, 1 };
-  this->SetDimensions(preset->Size, preset->Size, preset->Size);
-  this->SetSpacing(1.0, 1.0, 1.0);
-  this->SetOrigin(0.0, 0.0, 0.0);
+  this->SetDimensions(preset->Dimensions[0], preset->Dimensions[1], preset->Dimensions[2]);
+  this->SetSpacing(preset->Spacing[0], preset->Spacing[1], preset->Spacing[2]);
+  this->SetOrigin(preset->Origin[0], preset->Origin[1], preset->Origin[2]);
   this->SetDirectionMatrix(identity);
   this->RemoveAllPrimitives();
   for (const Primitive& primitive : preset->Primitives)

@@ -13,11 +13,13 @@ float sampleGrowth(vec3 fieldTexture, out bool folded);
 vec3 limbDarkened(vec3 color, float opacity);
 vec4 foldAware(vec4 color, bool folded);
 
-// Colour and opacity per unit length, not premultiplied.
-vec4 focusColor(vec3 fieldTexture)
+// Colour and opacity per unit length, not premultiplied; |g| is the
+// interest functions' domain value.
+vec4 focusColor(vec3 fieldTexture, out float measure)
 {
   bool folded;
   float g = dc_growthSign * sampleGrowth(fieldTexture, folded);
+  measure = abs(g);
   float opacity = lookUpOpacity(dc_growthOpacityTable, dc_growthOpacityDomain, abs(g));
   vec3 color = g < 0.0 ? dc_shrinkageColor : dc_growthColor;
   return foldAware(vec4(limbDarkened(color, opacity), opacity), folded);

@@ -8,9 +8,10 @@ uniform vec3 dc_magnitudeColor;
 vec3 limbDarkened(vec3 color, float opacity);
 vec4 foldAware(vec4 color, bool folded);
 
-vec4 focusColor(vec3 fieldTexture)
+vec4 focusColor(vec3 fieldTexture, out float measure)
 {
   float magnitude = length(sampleDisplacement(fieldTexture));
+  measure = magnitude;
   float opacity = lookUpOpacity(dc_magnitudeOpacityTable, dc_magnitudeOpacityDomain, magnitude);
   // NaN magnitude (bad input) is flagged like a fold.
   return foldAware(vec4(limbDarkened(dc_magnitudeColor, opacity), opacity), !(magnitude >= 0.0));

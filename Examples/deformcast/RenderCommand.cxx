@@ -7,6 +7,7 @@
 #include "vtkDeformationVolumeMapper.h"
 #include "vtkDeformationVolumeProperty.h"
 #include "vtkSyntheticDeformationSource.h"
+#include "vtkSyntheticKneeSource.h"
 
 #include <vtkCamera.h>
 #include <vtkColorTransferFunction.h>
@@ -22,6 +23,8 @@
 #include <vtkVolumeProperty.h>
 #include <vtkWindowToImageFilter.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <iostream>
 
@@ -32,9 +35,11 @@ namespace
 std::vector<OptionSpec> MakeRenderOptions()
 {
   std::vector<OptionSpec> specs = {
-    { "--scalar", "FILE", "anatomy drawn by VTK in the same rays (.vti .mhd .mha .nii .nii.gz)" },
+    { "--scalar", "FILE", "anatomy, the context (.vti .mhd .mha .nii .nii.gz)" },
     { "--field", "FILE", "displacement field (3 components, physical units)" },
-    { "--preset", "NAME", "synthetic field instead: fig2 (default scene), fig6" },
+    { "--preset", "NAME",
+      "synthetic field instead: fig2 (default scene), fig6, knee (with its anatomy "
+      "unless --scalar is given)" },
     { "--focus", "growth|magnitude", "what the focus shows (default growth)" },
   };
   for (const OptionSpec& spec : DerivativeOptions::Specs())
@@ -52,7 +57,23 @@ std::vector<OptionSpec> MakeRenderOptions()
       { "--shrink-color", "R,G,B", "shrinkage colour (default yellow)" },
       { "--grow-color", "R,G,B", "growth colour (default blue)" },
       { "--magnitude-color", "R,G,B", "magnitude colour (default orange)" },
-      { "--scalar-opacity", "A", "largest opacity of the anatomy (default 0.05)" },
+      { "--no-contours", "", "no contours (static context) from the anatomy" },
+      { "--contour-sharpness", "K", "contourness exponent kappa >= 1 (default 8)" },
+      { "--contour-color", "R,G,B", "contour colour (default dark grey)" },
+      { "--contour-opacity", "A", "contour opacity per unit length (default 0.3)" },
+      { "--contour-threshold", "A,B",
+        "contourness where contours start and reach full opacity and interest "
+        "(default 0.01,0.05)" },
+      { "--morph", "T", "context sampled at p + T u(p); outside [0, 1] a caricature (default 0)" },
+      { "--focus-interest", "A,B",
+        "focus interest ramp on |g| (default 0.1,0.3; start it below --threshold for an empty "
+        "shell around features)" },
+      { "--focus-weight", "W", "focus interest weight (default 0.8)" },
+      { "--context-weight", "W", "contour interest weight (default 1, above the focus)" },
+      { "--scalar-transfer-function", "",
+        "also draw the anatomy with VTK's transfer functions (a faint grey ramp)" },
+      { "--scalar-opacity", "A",
+        "largest opacity of the anatomy's transfer function (default 0.05)" },
       { "--jitter", "", "jitter ray starts against wood-grain artefacts" },
       { "--sample-distance", "D", "ray step in physical units (default: VTK's, from the spacing)" },
       { "--azimuth", "DEG", "camera azimuth (default 30)" },
@@ -116,7 +137,13 @@ vtkSmartPointer<vtkImageData> LoadScalar(const ParsedOptions& options)
 {
   if (!options.Has("--scalar"))
   {
-    return nullptr;
+    if (options.Get("--preset", "") != "knee")
+    {
+      return nullptr;
+    }
+    vtkNew<vtkSyntheticKneeSource> knee;
+    knee->Update();
+    return knee->GetOutput();
   }
   const std::string path = options.Get("--scalar");
   vtkSmartPointer<vtkImageData> scalar = ReadImage(path);
@@ -145,8 +172,86 @@ void StyleScalar(vtkImageData* scalar, double opacity, vtkVolumeProperty* proper
   property->SetInterpolationTypeToLinear();
 }
 
+/// "a,b" with a <= b, both finite.
+void GetPair(const ParsedOptions& options, const std::string& name, double pair[2])
+{
+  const std::string text = options.Get(name);
+  const size_t comma = text.find(',');
+  char* end = nullptr;
+  bool ok = comma != std::string::npos;
+  if (ok)
+  {
+    pair[0] = std::strtod(text.c_str(), &end);
+    ok = end == text.c_str() + comma;
+  }
+  if (ok)
+  {
+    pair[1] = std::strtod(text.c_str() + comma + 1, &end);
+    ok = *end == '\0' && std::isfinite(pair[0]) && std::isfinite(pair[1]) && pair[0] <= pair[1];
+  }
+  if (!ok)
+  {
+    throw UsageError("render: option " + name + " needs A,B with A <= B, not '" + text + "'");
+  }
+}
+
+double GetBounded(const ParsedOptions& options, const std::string& name, double fallback,
+  double lowest, double highest, const std::string& what)
+{
+  const double value = options.GetNumber(name, fallback);
+  if (!(value >= lowest && value <= highest))
+  {
+    throw UsageError("render: option " + name + " needs " + what + ", not '" + options.Get(name) + "'");
+  }
+  return value;
+}
+
+void ConfigureContext(const ParsedOptions& options, vtkDeformationVolumeProperty* property)
+{
+  property->SetStaticContext(!options.Has("--no-contours"));
+  property->SetScalarTransferFunction(options.Has("--scalar-transfer-function"));
+  property->SetContourSharpness(GetBounded(options, "--contour-sharpness",
+    property->GetContourSharpness(), 1.0, 1.0e3, "K in [1, 1000]"));
+  double rgb[3];
+  if (options.Has("--contour-color"))
+  {
+    options.GetColor("--contour-color", rgb);
+    property->SetContourColor(rgb);
+  }
+  if (options.Has("--contour-threshold") || options.Has("--contour-opacity"))
+  {
+    double threshold[2] = { 0.01, 0.05 };
+    if (options.Has("--contour-threshold"))
+    {
+      GetPair(options, "--contour-threshold", threshold);
+    }
+    const double opacity =
+      GetBounded(options, "--contour-opacity", 0.3, 0.0, 1.0, "A in [0, 1]");
+    vtkNew<vtkPiecewiseFunction> ramp;
+    ramp->AddPoint(std::min(0.0, threshold[0]), 0.0);
+    ramp->AddPoint(threshold[0], 0.0);
+    ramp->AddPoint(std::max(threshold[1], threshold[0] + 1e-6), opacity);
+    ramp->AddPoint(std::max(1.0, threshold[1] + 1e-6), opacity);
+    property->SetContourOpacity(ramp);
+    property->SetStaticContextInterest(threshold);
+  }
+  property->SetMorph(
+    GetBounded(options, "--morph", 0.0, -1.0e3, 1.0e3, "T in [-1000, 1000]"));
+  if (options.Has("--focus-interest"))
+  {
+    double interest[2];
+    GetPair(options, "--focus-interest", interest);
+    property->SetFocusInterest(interest);
+  }
+  property->SetFocusWeight(GetBounded(
+    options, "--focus-weight", property->GetFocusWeight(), 0.0, 1.0e6, "W >= 0"));
+  property->SetStaticContextWeight(GetBounded(
+    options, "--context-weight", property->GetStaticContextWeight(), 0.0, 1.0e6, "W >= 0"));
+}
+
 void Configure(const ParsedOptions& options, vtkDeformationVolumeProperty* property)
 {
+  ConfigureContext(options, property);
   const std::string focus = options.Get("--focus", "growth");
   if (focus != "growth" && focus != "magnitude")
   {
@@ -299,8 +404,14 @@ int RunRender(const std::vector<std::string>& arguments)
     // What the mapper finds wrong with the data becomes one line and exit 2;
     // the camera's reset already runs the mapper's input pipeline.
     vtkDeformationMessageCapture capture;
-    renderer->ResetCamera();
     vtkCamera* camera = renderer->GetActiveCamera();
+    if (options.Get("--preset", "") == "knee")
+    {
+      // The leg stands along z: seen from the side, as the paper's fig. 4.
+      camera->SetPosition(0.0, -1.0, 0.0);
+      camera->SetViewUp(0.0, 0.0, 1.0);
+    }
+    renderer->ResetCamera();
     camera->Azimuth(options.GetNumber("--azimuth", 30.0));
     camera->Elevation(options.GetNumber("--elevation", 20.0));
     camera->OrthogonalizeViewUp();

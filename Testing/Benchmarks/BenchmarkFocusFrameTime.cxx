@@ -1,6 +1,8 @@
-// Frame time of the fig2 focus scenes against plain VTK volume rendering of
-// the same field's magnitude, on the same viewport and sample distance, in
-// one run (ratios, not absolute times, are what carries across machines).
+// Frame time of the fig2 focus scenes, alone and in the context of a scalar
+// volume (its contours; the scalar is the field's |u| on the same grid),
+// against plain VTK volume rendering of that |u|, on the same viewport and
+// sample distance, in one run (ratios, not absolute times, are what carries
+// across machines).
 //   BenchmarkFocusFrameTime [frames] [size]
 #include "vtkDeformationMeasures.h"
 #include "vtkDeformationVolumeMapper.h"
@@ -114,6 +116,7 @@ int main(int argc, char* argv[])
   {
     std::string Name;
     std::function<void(vtkDeformationVolumeProperty*)> Configure;
+    bool Context = false;
   };
   const std::vector<Mode> modes = {
     { "focus growth, central h=1", [](vtkDeformationVolumeProperty*) {} },
@@ -128,6 +131,11 @@ int main(int argc, char* argv[])
       [](vtkDeformationVolumeProperty* p)
       { p->SetDerivativeMethod(vtkDeformationMeasures::GAUSSIAN); } },
     { "focus magnitude", [](vtkDeformationVolumeProperty* p) { p->SetFocusMeasureToMagnitude(); } },
+    { "growth + contours", [](vtkDeformationVolumeProperty*) {}, true },
+    { "growth + contours, morph t=1", [](vtkDeformationVolumeProperty* p) { p->SetMorph(1.0); },
+      true },
+    { "growth + contours + VTK transfer fn",
+      [](vtkDeformationVolumeProperty* p) { p->SetScalarTransferFunction(true); }, true },
   };
 
   std::printf("fig2 (64^3), %dx%d pixels, sample distance %.2f, median of %d frames\n", size, size,
@@ -138,9 +146,15 @@ int main(int argc, char* argv[])
   {
     vtkNew<vtkDeformationVolumeMapper> mapper;
     mapper->SetFieldInputData(field);
+    if (mode.Context)
+    {
+      mapper->SetInputData(magnitude);
+    }
     FixSampling(mapper);
     mode.Configure(mapper->GetDeformationProperty());
     Scene scene(mapper, size);
+    scene.Volume->GetProperty()->SetScalarOpacity(opacity);
+    scene.Volume->GetProperty()->SetColor(color);
     const double seconds = TimeFrames(scene.Window, scene.Renderer, frames);
     std::printf("%-34s %12.2f %10.2f\n", mode.Name.c_str(), 1e3 * seconds, seconds / reference);
   }

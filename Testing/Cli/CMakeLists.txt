@@ -160,6 +160,15 @@ deformcast_render_test(RenderPartlyOverlappingScalar EXIT 0 REQUIRES "growth_mhd
     -o "${cli_dir}/partly-overlapping.png"
   STDERR "^render: warning: The scalar volume and the displacement field overlap only partly"
   OUTPUT "${cli_dir}/partly-overlapping.png")
+deformcast_render_test(RenderPresetKnee EXIT 0
+  ARGS render --preset knee --morph 1.5 --contour-sharpness 6 --contour-color 0.2,0.1,0.1
+    --contour-threshold 0.02,0.06 --contour-opacity 0.4 --focus-interest 0.05,0.3
+    --focus-weight 0.7 --context-weight 0.9 --size 48,48 -o "${cli_dir}/knee.png"
+  OUTPUT "${cli_dir}/knee.png")
+deformcast_cli_test(RenderBadInterest EXIT 2 STDERR "--focus-interest needs A,B with A <= B"
+  ARGS render --focus-interest 0.3,0.1 -o "${cli_dir}/none.png")
+deformcast_cli_test(RenderBadSharpness EXIT 2 STDERR "--contour-sharpness needs K in"
+  ARGS render --contour-sharpness 0.5 -o "${cli_dir}/none.png")
 deformcast_render_test(RenderPresetFig6 EXIT 0
   ARGS render --preset fig6 --scale 2 --limb-darkening 0 --threshold 0.05 --size 64,64
     -o "${cli_dir}/fig6.png"

@@ -29,11 +29,15 @@ set(render_tests
   TestDeformationMapperUpdates.cxx
   TestFocusGrowthFig2.cxx
   TestFocusMagnitudeFig2.cxx
-  TestFocusWithGeometry.cxx)
+  TestContextFig4.cxx
+  TestContextMorph.cxx
+  TestFocusWithGeometry.cxx
+  TestStaticContextFig3b.cxx)
 
 # Tests with arguments of their own.
 set(harness_tests
-  TestGLSLAgreement.cxx)
+  TestGLSLAgreement.cxx
+  TestGLSLContourness.cxx)
 
 create_test_sourcelist(test_sources DeformCastCxxTests.cxx
   ${unit_tests} ${render_tests} ${harness_tests})
@@ -69,3 +73,9 @@ add_test(NAME TestGLSLAgreement
   COMMAND DeformCastCxxTests TestGLSLAgreement
     "${deformcast_glsl_harness}" "${deformcast_growth_kernel}" "${deformcast_test_output_dir}")
 set_tests_properties(TestGLSLAgreement PROPERTIES LABELS "shader")
+
+add_test(NAME TestGLSLContourness
+  COMMAND DeformCastCxxTests TestGLSLContourness
+    "${deformcast_glsl_harness}" "${deformcast_contourness_interface}"
+    "${deformcast_contourness_kernel}" "${deformcast_test_output_dir}")
+set_tests_properties(TestGLSLContourness PROPERTIES LABELS "shader")

@@ -58,6 +58,10 @@ int TestDeformationMapperCoverage(int, char*[])
   const double spacing[3] = { 1.5, 1.5, 1.5 }, origin[3] = { -5.0, -3.0, -4.0 };
   vtkSmartPointer<vtkImageData> scalar = Scalar(dimensions, spacing, origin);
   scene.Mapper->SetInputData(scalar);
+  // The ramp's contours would show; VTK's own (transparent) rendering of it
+  // is what must leave the picture alone.
+  scene.Property()->StaticContextOff();
+  scene.Property()->ScalarTransferFunctionOn();
   vtkNew<vtkPiecewiseFunction> none;
   none->AddPoint(0.0, 0.0);
   none->AddPoint(2.0, 0.0);

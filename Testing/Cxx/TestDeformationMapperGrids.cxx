@@ -78,7 +78,7 @@ int TestDeformationMapperGrids(int, char*[])
   const double contextDifference = FractionDiffering(rotated.Pixels(), reference, 24);
   std::cout << "with a scalar grid: " << contextDifference << " of channels differ by > 24\n";
   DC_CHECK(contextDifference < 0.01);
-  DC_CHECK(rotated.Mapper->GetShaderVariant().ScalarContext);
+  DC_CHECK(rotated.Mapper->GetShaderVariant().StaticContext);
 
   // And the picture is not empty.
   vtkSmartPointer<vtkUnsignedCharArray> white = aligned.Pixels();

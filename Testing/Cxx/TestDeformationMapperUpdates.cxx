@@ -1,11 +1,16 @@
 // A parameter change costs only what it must: colours, scale, sign and
 // camera cost nothing; an opacity function re-uploads its table; a variant
 // switch rebuilds the shader once; sigma recomputes the measure texture; a
-// new field re-uploads the field. And each change shows in the image.
+// new field re-uploads the field. With a scalar: contours are a variant;
+// sharpness, contour colour, morph, interest thresholds and weights cost
+// nothing; the contour opacity function re-uploads its table. And each
+// change shows in the image.
 #include "DeformCastTestScene.h"
 #include "DeformCastTesting.h"
 
+#include <vtkFloatArray.h>
 #include <vtkPiecewiseFunction.h>
+#include <vtkPointData.h>
 
 namespace
 {
@@ -34,6 +39,31 @@ bool Bluish(const std::array<double, 3>& rgb)
 bool Yellowish(const std::array<double, 3>& rgb)
 {
   return rgb[0] > rgb[2] + 0.2 && rgb[1] > rgb[2] + 0.2;
+}
+
+bool Grey(const std::array<double, 3>& rgb)
+{
+  return std::abs(rgb[0] - rgb[1]) < 0.05 && std::abs(rgb[1] - rgb[2]) < 0.05 && rgb[1] < 0.9;
+}
+
+/// A ball of radius 20 around (32, 32, 32) on the field's grid: its
+/// silhouette passes through (32, 32 +- 20, 32) seen along z.
+vtkSmartPointer<vtkImageData> Ball()
+{
+  auto ball = vtkSmartPointer<vtkImageData>::New();
+  ball->SetDimensions(64, 64, 64);
+  vtkNew<vtkFloatArray> values;
+  values->SetNumberOfTuples(ball->GetNumberOfPoints());
+  for (vtkIdType id = 0; id < ball->GetNumberOfPoints(); ++id)
+  {
+    double x[3];
+    ball->GetPoint(id, x);
+    const double r = std::sqrt((x[0] - 32) * (x[0] - 32) + (x[1] - 32) * (x[1] - 32) +
+      (x[2] - 32) * (x[2] - 32));
+    values->SetValue(id, static_cast<float>(1.0 / (1.0 + std::exp((r - 20.0) / 0.8))));
+  }
+  ball->GetPointData()->SetScalars(values);
+  return ball;
 }
 }
 
@@ -119,5 +149,46 @@ int TestDeformationMapperUpdates(int, char*[])
   scene.Source->AddPrimitive(vtkSyntheticDeformationSource::SINK, center, 0.25, 8.0, nullptr);
   expect("new field", 0, 1, 1, 0);
   DC_CHECK(Yellowish(scene.ColorAt(source)));
+
+  // Context: a scalar volume, seen along z so its silhouette is a circle.
+  property->SetDerivativeMethod(vtkDeformationMeasures::CENTRAL_DIFFERENCES);
+  expect("central", 1, 0, 0, 0);
+  scene.Renderer->GetActiveCamera()->SetPosition(32.0, 32.0, 200.0);
+  scene.Renderer->GetActiveCamera()->SetFocalPoint(32.0, 32.0, 32.0);
+  scene.Renderer->GetActiveCamera()->SetViewUp(0.0, 1.0, 0.0);
+  scene.Renderer->ResetCameraClippingRange();
+  scene.Mapper->SetInputData(Ball());
+  expect("scalar: contours", 1, 0, 0, 1);
+  const double rim[3] = { 32.0, 12.0, 32.0 };
+  DC_CHECK(Grey(scene.ColorAt(rim)));
+  property->SetContourColor(0.9, 0.1, 0.1);
+  expect("contour colour", 0, 0, 0, 0);
+  const std::array<double, 3> red = scene.ColorAt(rim);
+  DC_CHECK(red[0] > red[1] + 0.2);
+  property->SetContourColor(0.1, 0.1, 0.1);
+  property->SetContourSharpness(2.0);
+  expect("sharpness", 0, 0, 0, 0);
+  property->SetMorph(1.5);
+  expect("morph", 0, 0, 0, 0);
+  property->SetMorph(0.0);
+  property->SetStaticContextInterest(0.5, 0.6);
+  expect("context interest", 0, 0, 0, 0);
+  DC_CHECK(scene.ColorAt(rim)[1] > 0.95);
+  property->SetStaticContextInterest(0.01, 0.05);
+  property->SetStaticContextWeight(0.0);
+  expect("context weight", 0, 0, 0, 0);
+  DC_CHECK(scene.ColorAt(rim)[1] > 0.95);
+  property->SetStaticContextWeight(1.0);
+  property->SetFocusInterest(0.0, 0.01);
+  property->SetFocusWeight(0.5);
+  expect("focus interest and weight", 0, 0, 0, 0);
+  property->GetContourOpacity()->AddPoint(0.5, 0.9);
+  expect("contour opacity function", 0, 0, 0, 1);
+  property->ScalarTransferFunctionOn();
+  expect("scalar transfer function", 1, 0, 0, 0);
+  property->StaticContextOff();
+  expect("contours off", 1, 0, 0, 0);
+  DC_CHECK(scene.Mapper->GetShaderVariant().ScalarContext);
+  DC_CHECK(!scene.Mapper->GetShaderVariant().StaticContext);
   return deformcast_testing::Result();
 }

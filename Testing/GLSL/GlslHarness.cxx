@@ -1,12 +1,21 @@
-// deformcast-glsl-harness: runs DeformCast's GLSL measure functions on every
-// voxel of a field in a headless OSMesa OpenGL 4.5 core context (no X, no
-// VTK) and writes growth, det J - 1, the fold flag and |u| per voxel.
+// deformcast-glsl-harness: runs DeformCast's GLSL functions on every voxel
+// of a volume in a headless OSMesa OpenGL 4.5 core context (no X, no VTK).
 //
+// Measures of a field: growth, det J - 1, the fold flag and |u| per voxel.
 //   deformcast-glsl-harness SHADER.glsl KERNEL.comp FIELD.raw NX NY NZ SCALE
 //     M00 M10 M20 M01 M11 M21 M02 M12 M22 OUT.raw
 // SHADER.glsl is the composed Shaders/ code, KERNEL.comp the compute main,
 // FIELD.raw float32 xyz per voxel (x fastest), M the column-major
 // physical-to-index matrix, OUT.raw four float32 per voxel.
+//
+// Contourness of a scalar, with VTK's ray-caster names declared by
+// INTERFACE.glsl and set here as VTK sets them:
+//   deformcast-glsl-harness --contourness INTERFACE.glsl SHADER.glsl KERNEL.comp
+//     SCALAR.raw NX NY NZ T(16) SCALE BIAS EX EY EZ VX VY VZ PARALLEL KAPPA OUT.raw
+// SCALAR.raw float32 per voxel, T the column-major physical-to-texture
+// matrix (ip_inverseTextureDataAdjusted), SCALE and BIAS VTK's in_volume_scale
+// and in_volume_bias, E the eye position, V the view direction (parallel
+// projection), PARALLEL 0 or 1, OUT.raw one float32 per voxel.
 #define GL_GLEXT_PROTOTYPES
 #include <GL/glcorearb.h>
 #include <GL/osmesa.h>
@@ -53,10 +62,119 @@ bool Compile(const std::string& source, GLuint& program)
   }
   return ok != 0;
 }
+
+bool MakeContext(OSMesaContext& context, std::vector<unsigned char>& pixels)
+{
+  const int attributes[] = { OSMESA_FORMAT, OSMESA_RGBA, OSMESA_PROFILE, OSMESA_CORE_PROFILE,
+    OSMESA_CONTEXT_MAJOR_VERSION, 4, OSMESA_CONTEXT_MINOR_VERSION, 5, 0 };
+  context = OSMesaCreateContextAttribs(attributes, nullptr);
+  pixels.assign(4 * 4 * 4, 0);
+  if (!context || !OSMesaMakeCurrent(context, pixels.data(), GL_UNSIGNED_BYTE, 4, 4))
+  {
+    std::cerr << "no OSMesa OpenGL 4.5 core context\n";
+    return false;
+  }
+  return true;
+}
+
+void Upload3D(GLenum internalFormat, GLenum format, int nx, int ny, int nz, const float* values)
+{
+  GLuint texture = 0;
+  glGenTextures(1, &texture);
+  glActiveTexture(GL_TEXTURE0);
+  glBindTexture(GL_TEXTURE_3D, texture);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  glTexImage3D(GL_TEXTURE_3D, 0, internalFormat, nx, ny, nz, 0, format, GL_FLOAT, values);
+  for (GLenum wrap : { GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R })
+  {
+    glTexParameteri(GL_TEXTURE_3D, wrap, GL_CLAMP_TO_EDGE);
+  }
+  glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+}
+
+/// Run the bound program over nx * ny * nz voxels into @a results.
+bool Dispatch(int nx, int ny, int nz, std::vector<float>& results)
+{
+  GLuint buffer = 0;
+  glGenBuffers(1, &buffer);
+  glBindBuffer(GL_SHADER_STORAGE_BUFFER, buffer);
+  glBufferData(GL_SHADER_STORAGE_BUFFER, results.size() * sizeof(float), nullptr, GL_DYNAMIC_READ);
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, buffer);
+  glDispatchCompute((nx + 3) / 4, (ny + 3) / 4, (nz + 3) / 4);
+  glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
+  glGetBufferSubData(GL_SHADER_STORAGE_BUFFER, 0, results.size() * sizeof(float), results.data());
+  if (glGetError() != GL_NO_ERROR)
+  {
+    std::cerr << "OpenGL error while running the kernel\n";
+    return false;
+  }
+  return true;
+}
+
+int RunContourness(int argc, char* argv[])
+{
+  if (argc != 36)
+  {
+    std::cerr << "usage: deformcast-glsl-harness --contourness INTERFACE SHADER KERNEL SCALAR "
+                 "NX NY NZ T(16) SCALE BIAS EX EY EZ VX VY VZ PARALLEL KAPPA OUT\n";
+    return 2;
+  }
+  auto number = [argv](int i) { return static_cast<float>(std::atof(argv[i])); };
+  const int nx = std::atoi(argv[6]), ny = std::atoi(argv[7]), nz = std::atoi(argv[8]);
+  float toTexture[16];
+  for (int i = 0; i < 16; ++i)
+  {
+    toTexture[i] = number(9 + i);
+  }
+  const size_t voxels = static_cast<size_t>(nx) * ny * nz;
+  std::vector<float> scalar(voxels);
+  std::ifstream(argv[5], std::ios::binary)
+    .read(reinterpret_cast<char*>(scalar.data()), scalar.size() * sizeof(float));
+
+  OSMesaContext context;
+  std::vector<unsigned char> pixels;
+  GLuint program = 0;
+  if (!MakeContext(context, pixels) ||
+    !Compile("#version 430 core\n" + ReadText(argv[2]) + ReadText(argv[3]) + ReadText(argv[4]),
+      program))
+  {
+    return 1;
+  }
+  glUseProgram(program);
+  Upload3D(GL_R32F, GL_RED, nx, ny, nz, scalar.data());
+  glUniform1i(glGetUniformLocation(program, "in_volume[0]"), 0);
+  glUniformMatrix4fv(
+    glGetUniformLocation(program, "ip_inverseTextureDataAdjusted"), 1, GL_FALSE, toTexture);
+  const float scale[4] = { number(25), 1.0f, 1.0f, 1.0f };
+  const float bias[4] = { number(26), 0.0f, 0.0f, 0.0f };
+  glUniform4fv(glGetUniformLocation(program, "in_volume_scale[0]"), 1, scale);
+  glUniform4fv(glGetUniformLocation(program, "in_volume_bias[0]"), 1, bias);
+  glUniform4f(
+    glGetUniformLocation(program, "g_eyePosObj"), number(27), number(28), number(29), 1.0f);
+  glUniform3f(
+    glGetUniformLocation(program, "dc_harnessViewDirection"), number(30), number(31), number(32));
+  glUniform1i(glGetUniformLocation(program, "dc_parallelProjection"), std::atoi(argv[33]));
+  glUniform1f(glGetUniformLocation(program, "dc_contourSharpness"), number(34));
+
+  std::vector<float> results(voxels);
+  if (!Dispatch(nx, ny, nz, results))
+  {
+    return 1;
+  }
+  std::ofstream(argv[35], std::ios::binary)
+    .write(reinterpret_cast<const char*>(results.data()), results.size() * sizeof(float));
+  OSMesaDestroyContext(context);
+  return 0;
+}
 }
 
 int main(int argc, char* argv[])
 {
+  if (argc > 1 && std::string(argv[1]) == "--contourness")
+  {
+    return RunContourness(argc, argv);
+  }
   if (argc != 18)
   {
     std::cerr << "usage: deformcast-glsl-harness SHADER KERNEL FIELD NX NY NZ SCALE M(9) OUT\n";
@@ -74,55 +192,25 @@ int main(int argc, char* argv[])
   std::ifstream(argv[3], std::ios::binary)
     .read(reinterpret_cast<char*>(field.data()), field.size() * sizeof(float));
 
-  const int attributes[] = { OSMESA_FORMAT, OSMESA_RGBA, OSMESA_PROFILE, OSMESA_CORE_PROFILE,
-    OSMESA_CONTEXT_MAJOR_VERSION, 4, OSMESA_CONTEXT_MINOR_VERSION, 5, 0 };
-  OSMesaContext context = OSMesaCreateContextAttribs(attributes, nullptr);
-  std::vector<unsigned char> pixels(4 * 4 * 4);
-  if (!context || !OSMesaMakeCurrent(context, pixels.data(), GL_UNSIGNED_BYTE, 4, 4))
-  {
-    std::cerr << "no OSMesa OpenGL 4.5 core context\n";
-    return 1;
-  }
-
+  OSMesaContext context;
+  std::vector<unsigned char> pixels;
   GLuint program = 0;
-  if (!Compile("#version 430 core\n" + ReadText(argv[1]) + ReadText(argv[2]), program))
+  if (!MakeContext(context, pixels) ||
+    !Compile("#version 430 core\n" + ReadText(argv[1]) + ReadText(argv[2]), program))
   {
     return 1;
   }
   glUseProgram(program);
-
-  GLuint texture = 0;
-  glGenTextures(1, &texture);
-  glActiveTexture(GL_TEXTURE0);
-  glBindTexture(GL_TEXTURE_3D, texture);
-  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  glTexImage3D(GL_TEXTURE_3D, 0, GL_RGB32F, nx, ny, nz, 0, GL_RGB, GL_FLOAT, field.data());
-  for (GLenum wrap : { GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R })
-  {
-    glTexParameteri(GL_TEXTURE_3D, wrap, GL_CLAMP_TO_EDGE);
-  }
-  glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-  glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-
+  Upload3D(GL_RGB32F, GL_RGB, nx, ny, nz, field.data());
   glUniform1i(glGetUniformLocation(program, "dc_field"), 0);
   glUniform3f(glGetUniformLocation(program, "dc_fieldDimensions"), float(nx), float(ny), float(nz));
   glUniform1f(glGetUniformLocation(program, "dc_scale"), scale);
   glUniformMatrix3fv(
     glGetUniformLocation(program, "dc_physicalToIndex"), 1, GL_FALSE, physicalToIndex);
 
-  GLuint buffer = 0;
-  glGenBuffers(1, &buffer);
-  glBindBuffer(GL_SHADER_STORAGE_BUFFER, buffer);
-  glBufferData(GL_SHADER_STORAGE_BUFFER, 4 * voxels * sizeof(float), nullptr, GL_DYNAMIC_READ);
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, buffer);
-  glDispatchCompute((nx + 3) / 4, (ny + 3) / 4, (nz + 3) / 4);
-  glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
-
   std::vector<float> results(4 * voxels);
-  glGetBufferSubData(GL_SHADER_STORAGE_BUFFER, 0, results.size() * sizeof(float), results.data());
-  if (glGetError() != GL_NO_ERROR)
+  if (!Dispatch(nx, ny, nz, results))
   {
-    std::cerr << "OpenGL error while running the kernel\n";
     return 1;
   }
   std::ofstream(argv[17], std::ios::binary)

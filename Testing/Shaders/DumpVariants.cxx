@@ -54,6 +54,8 @@ void Select(vtkDeformationVolumeProperty* property, const vtkDeformationShaderVa
       : vtkDeformationMeasures::CENTRAL_DIFFERENCES);
   property->SetLimbDarkening(variant.LimbDarkening ? 0.5 : 0.0);
   property->SetShowFolds(variant.FoldFlag);
+  property->SetStaticContext(variant.StaticContext);
+  property->SetScalarTransferFunction(variant.ScalarContext);
 }
 }
 
@@ -75,7 +77,7 @@ int main(int argc, char* argv[])
   {
     vtkNew<vtkDeformationVolumeMapper> mapper;
     mapper->SetFieldInputData(MakeImage(3));
-    if (variant.ScalarContext)
+    if (variant.ScalarContext || variant.StaticContext)
     {
       mapper->SetInputData(MakeImage(1));
     }

@@ -1,0 +1,42 @@
+/**
+ * @class vtkDeformationContextMode
+ * @brief The context modes and their integration with the focus on the GPU
+ * (static_context.glsl, interest.glsl, deformation_sample_context.glsl):
+ * the contour opacity table and the sharpness, colour, camera, morph,
+ * interest and weight uniforms, all of them bound each frame, so changing
+ * any of them rebuilds no shader and uploads no volume.
+ */
+#ifndef vtkDeformationContextMode_h
+#define vtkDeformationContextMode_h
+
+#include "vtkDeformationShaderVariant.h" // For variants
+#include "vtkDeformationTransferTable.h" // For members
+
+class vtkDeformationVolumeProperty;
+class vtkOpenGLRenderWindow;
+class vtkShaderProgram;
+
+class vtkDeformationContextMode
+{
+public:
+  vtkDeformationContextMode();
+  ~vtkDeformationContextMode();
+
+  /// Upload the contour opacity table if the variant has contours and it changed.
+  void Prepare(vtkOpenGLRenderWindow* window, const vtkDeformationShaderVariant& variant,
+    vtkDeformationVolumeProperty* property);
+
+  /// @a parallelProjection: the camera's, which decides e (static_context.glsl).
+  void Bind(vtkShaderProgram* program, const vtkDeformationShaderVariant& variant,
+    vtkDeformationVolumeProperty* property, bool parallelProjection);
+  void Unbind();
+  void ReleaseGraphicsResources();
+
+  int GetNumberOfTableUploads() const { return this->ContourTable.GetNumberOfUploads(); }
+
+private:
+  vtkDeformationTransferTable ContourTable;
+  bool Bound = false;
+};
+
+#endif

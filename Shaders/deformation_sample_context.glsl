@@ -1,0 +1,49 @@
+//! DeformCast: one ray step in context (paper 3.3): the focus at the ray
+//! position and the static context (contours) at the morphed position
+//! p + t u(p); the mode of highest weighted interest supplies the colour and
+//! opacity of the step.
+//! requires: ray_to_field.glsl field_texture.glsl front_to_back.glsl static_context.glsl interest.glsl
+
+// Interest thresholds (a, b) of each mode's domain value: |g| (or |u| for
+// the magnitude focus) for focus, contourness for static context.
+uniform vec2 dc_focusInterest;
+uniform vec2 dc_staticContextInterest;
+uniform float dc_focusWeight;
+uniform float dc_staticContextWeight;
+uniform vec3 dc_contourColor;
+// The morph's t: 0 the scalar as it is, 1 moved by the whole field, beyond
+// [0, 1] a caricature. Outside the field the context does not move.
+uniform float dc_morph;
+
+vec4 focusColor(vec3 fieldTexture, out float measure);
+
+void compositeDeformationSample()
+{
+  if (g_skip)
+  {
+    return;
+  }
+  vec3 physical = physicalPosition(g_dataPos);
+  vec3 fieldTexture = fieldTextureCoordinate(g_dataPos);
+  vec4 focus = vec4(0.0);
+  float focusInterest = 0.0;
+  vec3 contextPosition = physical;
+  if (insideField(fieldTexture))
+  {
+    float measure;
+    focus = focusColor(fieldTexture, measure);
+    focusInterest = dc_focusWeight * interest(measure, dc_focusInterest);
+    contextPosition += dc_morph * sampleDisplacement(fieldTexture);
+  }
+  float c = contournessAt(contextPosition, physical);
+  float staticInterest = dc_staticContextWeight * interest(c, dc_staticContextInterest);
+  int mode = strongestMode(staticInterest, focusInterest, 0.0);
+  if (mode == FocusMode)
+  {
+    compositeFrontToBack(focus);
+  }
+  else if (mode == StaticContextMode)
+  {
+    compositeFrontToBack(contourColor(c, dc_contourColor));
+  }
+}

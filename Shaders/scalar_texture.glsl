@@ -1,0 +1,30 @@
+//! DeformCast: the scalar (context) volume read from VTK's own texture at
+//! any physical point, not only at the ray position, so that the morph can
+//! move where the context is sampled. Contours, overlay and morph all read
+//! the scalar through these functions.
+
+// VTK's dataset-to-texture map of its volume (for point data grid point i of
+// N lands on the texel centre (i + 0.5) / N). VTK binds only the current
+// brick of a partitioned volume: DeformCast samples volumes of one brick.
+vec3 scalarTextureCoordinate(vec3 physical)
+{
+  return (ip_inverseTextureDataAdjusted * vec4(physical, 1.0)).xyz;
+}
+
+// Between the outermost texel centres; outside, the scalar is undefined.
+bool insideScalar(vec3 scalarTexture)
+{
+  // A thousandth of a texel of round-off is let in: reads there clamp to
+  // the outermost texel anyway.
+  vec3 halfTexel = 0.499 / vec3(textureSize(in_volume[0], 0));
+  return all(greaterThanEqual(scalarTexture, halfTexel)) &&
+    all(lessThanEqual(scalarTexture, 1.0 - halfTexel));
+}
+
+// The first component normalised to its range: VTK's scale and bias take
+// the texel to (value - minimum) / (maximum - minimum), as
+// vtkDeformationContourness normalises s.
+float sampleScalar(vec3 scalarTexture)
+{
+  return texture(in_volume[0], scalarTexture).r * in_volume_scale[0].r + in_volume_bias[0].r;
+}

@@ -1,0 +1,15 @@
+// What static_context.glsl and the files it requires read from VTK's ray
+// caster, as uniforms that the harness sets the way VTK sets them (a compute
+// shader has no vertex stage to pass ip_inverseTextureDataAdjusted on).
+uniform sampler3D in_volume[1];
+uniform vec4 in_volume_scale[1];
+uniform vec4 in_volume_bias[1];
+uniform mat4 ip_inverseTextureDataAdjusted;
+uniform vec4 g_eyePosObj;
+uniform vec3 dc_harnessViewDirection;
+
+vec3 computeRayDirection()
+{
+  // Unit length, as VTK's.
+  return normalize(dc_harnessViewDirection);
+}
