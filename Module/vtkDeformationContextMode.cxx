@@ -38,6 +38,11 @@ void vtkDeformationContextMode::Bind(vtkShaderProgram* program,
   program->SetUniform3f("dc_contourColor", property->GetContourColor());
   program->SetUniformi("dc_parallelProjection", parallelProjection ? 1 : 0);
   program->SetUniformf("dc_morph", static_cast<float>(property->GetMorph()));
+  if (variant.Overlay)
+  {
+    program->SetUniformf("dc_overlayMorph", static_cast<float>(property->GetOverlayMorph()));
+    program->SetUniform3f("dc_overlayColor", property->GetOverlayColor());
+  }
   auto setPair = [program](const char* name, const double* pair)
   {
     const float values[2] = { static_cast<float>(pair[0]), static_cast<float>(pair[1]) };

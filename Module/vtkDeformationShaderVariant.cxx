@@ -44,6 +44,7 @@ vtkDeformationShaderVariant vtkDeformationShaderVariant::FromProperty(
   variant.FoldFlag = property->GetShowFolds() != 0;
   variant.ScalarContext = scalarConnected && property->GetScalarTransferFunction();
   variant.StaticContext = scalarConnected && property->GetStaticContext();
+  variant.Overlay = variant.StaticContext && property->GetOverlay();
   return variant;
 }
 
@@ -59,9 +60,10 @@ std::vector<vtkDeformationShaderVariant> vtkDeformationShaderVariant::Enumerate(
       {
         for (bool scalarContext : { false, true })
         {
-          for (bool staticContext : { false, true })
+          variants.push_back({ focus, limbDarkening, foldFlag, scalarContext, false, false });
+          for (bool overlay : { false, true })
           {
-            variants.push_back({ focus, limbDarkening, foldFlag, scalarContext, staticContext });
+            variants.push_back({ focus, limbDarkening, foldFlag, scalarContext, true, overlay });
           }
         }
       }
@@ -88,6 +90,7 @@ std::string vtkDeformationShaderVariant::GetName() const
   name += this->LimbDarkening ? "+limb" : "";
   name += this->FoldFlag ? "+folds" : "";
   name += this->StaticContext ? "+contours" : "";
+  name += this->Overlay ? "+overlay" : "";
   name += this->ScalarContext ? "+scalar" : "";
   return name;
 }
@@ -109,8 +112,15 @@ std::vector<std::string> vtkDeformationShaderVariant::GetShaderFiles() const
   }
   files.push_back(this->LimbDarkening ? "limb_darkening.glsl" : "limb_darkening_off.glsl");
   files.push_back(this->FoldFlag ? "fold_flag.glsl" : "fold_flag_off.glsl");
-  files.push_back(
-    this->StaticContext ? "deformation_sample_context.glsl" : "deformation_sample.glsl");
+  if (this->StaticContext)
+  {
+    files.push_back(this->Overlay ? "overlay.glsl" : "overlay_off.glsl");
+    files.push_back("deformation_sample_context.glsl");
+  }
+  else
+  {
+    files.push_back("deformation_sample.glsl");
+  }
   return files;
 }
 
@@ -144,5 +154,5 @@ bool vtkDeformationShaderVariant::operator==(const vtkDeformationShaderVariant& 
 {
   return this->Focus == other.Focus && this->LimbDarkening == other.LimbDarkening &&
     this->FoldFlag == other.FoldFlag && this->ScalarContext == other.ScalarContext &&
-    this->StaticContext == other.StaticContext;
+    this->StaticContext == other.StaticContext && this->Overlay == other.Overlay;
 }

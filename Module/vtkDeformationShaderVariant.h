@@ -50,6 +50,8 @@ public:
   bool ScalarContext = false;
   /// Contours of the scalar volume, merged with the focus by interest.
   bool StaticContext = false;
+  /// With the contours, the deformed ones in their own colour.
+  bool Overlay = false;
 
   /// The variant a property selects; without a scalar, no context at all.
   static vtkDeformationShaderVariant FromProperty(

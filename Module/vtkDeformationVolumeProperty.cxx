@@ -149,6 +149,10 @@ void vtkDeformationVolumeProperty::PrintSelf(ostream& os, vtkIndent indent)
   printTriple(this->ContourColor);
   os << indent << "ContourOpacity: " << this->ContourOpacity.Get() << "\n";
   os << indent << "Morph: " << this->Morph << "\n";
+  os << indent << "Overlay: " << (this->Overlay ? "On" : "Off") << "\n";
+  os << indent << "OverlayMorph: " << this->OverlayMorph << "\n";
+  os << indent << "OverlayColor: ";
+  printTriple(this->OverlayColor);
   os << indent << "ScalarTransferFunction: " << (this->ScalarTransferFunction ? "On" : "Off")
      << "\n";
   os << indent << "FocusInterest: " << this->FocusInterest[0] << ", " << this->FocusInterest[1]

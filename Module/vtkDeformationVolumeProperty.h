@@ -21,9 +21,14 @@
  * - StaticContext (fig. 3b): contours where the scalar's boundaries are seen
  *   edge-on, contourness c = s |grad s| (1 - min(1, |n . e|))^kappa
  *   (vtkDeformationContourness) with kappa = ContourSharpness, drawn in
- *   ContourColor with opacity ContourOpacity(c).
+ *   ContourColor with opacity ContourOpacity(c). The scalar is read from
+ *   VTK's texture with the vtkVolume property's interpolation: set it to
+ *   linear (VTK's default is nearest, which makes contours blocky).
  * - Morph (dynamic context): the context is sampled at p + t u(p), t free;
  *   outside [0, 1] it exaggerates the deformation (caricature).
+ * - Overlay (dynamic context, the static alternative to morphing): the
+ *   contours at t = OverlayMorph drawn in OverlayColor in the same frame as
+ *   those at t = Morph; where both meet, their colours mix by strength.
  * - ScalarTransferFunction: VTK's own rendering of the scalar with the
  *   vtkVolume's transfer functions, composited after DeformCast's sample
  *   (off by default: the contours are the context).
@@ -39,8 +44,8 @@
  * opacity unit distance.
  *
  * Changing a colour, opacity, Scale, ReverseSemantics, ContourSharpness, an
- * interest threshold or weight, or Morph re-uploads at most a small table;
- * changing FocusMeasure, DerivativeMethod, ShowFolds, StaticContext,
+ * interest threshold or weight, Morph or OverlayMorph re-uploads at most a small table;
+ * changing FocusMeasure, DerivativeMethod, ShowFolds, StaticContext, Overlay,
  * ScalarTransferFunction or whether LimbDarkening is zero selects another
  * shader variant; changing Sigma recomputes the measure texture.
  */
@@ -176,6 +181,18 @@ public:
   ///@}
 
   ///@{
+  /// Deformed-contour overlay (default off), its t1 (default 1) and colour
+  /// (default orange-red).
+  vtkSetMacro(Overlay, vtkTypeBool);
+  vtkGetMacro(Overlay, vtkTypeBool);
+  vtkBooleanMacro(Overlay, vtkTypeBool);
+  vtkSetClampMacro(OverlayMorph, double, -1.0e3, 1.0e3);
+  vtkGetMacro(OverlayMorph, double);
+  vtkSetVector3Macro(OverlayColor, double);
+  vtkGetVector3Macro(OverlayColor, double);
+  ///@}
+
+  ///@{
   /// VTK's own transfer-function rendering of the scalar (default off).
   vtkSetMacro(ScalarTransferFunction, vtkTypeBool);
   vtkGetMacro(ScalarTransferFunction, vtkTypeBool);
@@ -235,6 +252,9 @@ protected:
   double ContourColor[3] = { 0.1, 0.1, 0.1 };
   vtkSmartPointer<vtkPiecewiseFunction> ContourOpacity;
   double Morph = 0.0;
+  vtkTypeBool Overlay = false;
+  double OverlayMorph = 1.0;
+  double OverlayColor[3] = { 0.9, 0.3, 0.1 };
   vtkTypeBool ScalarTransferFunction = false;
   double FocusInterest[2] = { 0.1, 0.3 };
   double StaticContextInterest[2] = { 0.01, 0.05 };

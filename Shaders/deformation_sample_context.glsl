@@ -1,7 +1,8 @@
 //! DeformCast: one ray step in context (paper 3.3): the focus at the ray
 //! position and the static context (contours) at the morphed position
-//! p + t u(p); the mode of highest weighted interest supplies the colour and
-//! opacity of the step.
+//! p + t u(p), with the overlay's deformed contours where it is compiled in;
+//! the mode of highest weighted interest supplies the colour and opacity of
+//! the step.
 //! requires: ray_to_field.glsl field_texture.glsl front_to_back.glsl static_context.glsl interest.glsl
 
 // Interest thresholds (a, b) of each mode's domain value: |g| (or |u| for
@@ -16,6 +17,7 @@ uniform vec3 dc_contourColor;
 uniform float dc_morph;
 
 vec4 focusColor(vec3 fieldTexture, out float measure);
+void overlayContours(vec3 physical, vec3 displacement, inout float c, inout vec3 color);
 
 void compositeDeformationSample()
 {
@@ -27,15 +29,17 @@ void compositeDeformationSample()
   vec3 fieldTexture = fieldTextureCoordinate(g_dataPos);
   vec4 focus = vec4(0.0);
   float focusInterest = 0.0;
-  vec3 contextPosition = physical;
+  vec3 displacement = vec3(0.0);
   if (insideField(fieldTexture))
   {
     float measure;
     focus = focusColor(fieldTexture, measure);
     focusInterest = dc_focusWeight * interest(measure, dc_focusInterest);
-    contextPosition += dc_morph * sampleDisplacement(fieldTexture);
+    displacement = sampleDisplacement(fieldTexture);
   }
-  float c = contournessAt(contextPosition, physical);
+  float c = contournessAt(physical + dc_morph * displacement, physical);
+  vec3 contour = dc_contourColor;
+  overlayContours(physical, displacement, c, contour);
   float staticInterest = dc_staticContextWeight * interest(c, dc_staticContextInterest);
   int mode = strongestMode(staticInterest, focusInterest, 0.0);
   if (mode == FocusMode)
@@ -44,6 +48,6 @@ void compositeDeformationSample()
   }
   else if (mode == StaticContextMode)
   {
-    compositeFrontToBack(contourColor(c, dc_contourColor));
+    compositeFrontToBack(contourColor(c, contour));
   }
 }

@@ -65,6 +65,8 @@ std::vector<OptionSpec> MakeRenderOptions()
         "contourness where contours start and reach full opacity and interest "
         "(default 0.01,0.05)" },
       { "--morph", "T", "context sampled at p + T u(p); outside [0, 1] a caricature (default 0)" },
+      { "--overlay", "T1", "also the contours at p + T1 u(p), in their own colour" },
+      { "--overlay-color", "R,G,B", "colour of the overlaid contours (default orange-red)" },
       { "--focus-interest", "A,B",
         "focus interest ramp on |g| (default 0.1,0.3; start it below --threshold for an empty "
         "shell around features)" },
@@ -237,6 +239,14 @@ void ConfigureContext(const ParsedOptions& options, vtkDeformationVolumeProperty
   }
   property->SetMorph(
     GetBounded(options, "--morph", 0.0, -1.0e3, 1.0e3, "T in [-1000, 1000]"));
+  property->SetOverlay(options.Has("--overlay"));
+  property->SetOverlayMorph(
+    GetBounded(options, "--overlay", 1.0, -1.0e3, 1.0e3, "T1 in [-1000, 1000]"));
+  if (options.Has("--overlay-color"))
+  {
+    options.GetColor("--overlay-color", rgb);
+    property->SetOverlayColor(rgb);
+  }
   if (options.Has("--focus-interest"))
   {
     double interest[2];

@@ -30,7 +30,9 @@ set(render_tests
   TestFocusGrowthFig2.cxx
   TestFocusMagnitudeFig2.cxx
   TestContextFig4.cxx
+  TestContextInterestProbe.cxx
   TestContextMorph.cxx
+  TestContextOverlay.cxx
   TestFocusWithGeometry.cxx
   TestStaticContextFig3b.cxx)
 

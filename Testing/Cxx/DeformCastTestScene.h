@@ -1,6 +1,7 @@
 // The scene the render tests share: a synthetic preset through
 // vtkDeformationVolumeMapper, seen as `deformcast render` sees it by default
-// (azimuth 30, elevation 20, zoom 1.2), offscreen at 300 x 300.
+// (azimuth 30, elevation 20, zoom 1.2), offscreen at 300 x 300, with linear
+// interpolation of a scalar volume (as the command line sets it).
 #ifndef DeformCastTestScene_h
 #define DeformCastTestScene_h
 
@@ -15,6 +16,7 @@
 #include <vtkRenderer.h>
 #include <vtkUnsignedCharArray.h>
 #include <vtkVolume.h>
+#include <vtkVolumeProperty.h>
 
 #include <array>
 #include <cmath>
@@ -33,6 +35,8 @@ struct DeformCastTestScene
     this->Source->ApplyPreset(preset);
     this->Mapper->SetFieldInputConnection(this->Source->GetOutputPort());
     this->Volume->SetMapper(this->Mapper);
+    // Contours read the scalar through VTK's texture, with its filtering.
+    this->Volume->GetProperty()->SetInterpolationTypeToLinear();
     this->Renderer->AddVolume(this->Volume);
     this->Renderer->SetBackground(1.0, 1.0, 1.0);
     this->Window->SetOffScreenRendering(1);

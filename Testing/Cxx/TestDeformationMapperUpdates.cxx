@@ -2,8 +2,8 @@
 // camera cost nothing; an opacity function re-uploads its table; a variant
 // switch rebuilds the shader once; sigma recomputes the measure texture; a
 // new field re-uploads the field. With a scalar: contours are a variant;
-// sharpness, contour colour, morph, interest thresholds and weights cost
-// nothing; the contour opacity function re-uploads its table. And each
+// sharpness, contour colour, morph, interest thresholds and weights, the
+// overlay's t and colour cost nothing; the overlay is a variant; the contour opacity function re-uploads its table. And each
 // change shows in the image.
 #include "DeformCastTestScene.h"
 #include "DeformCastTesting.h"
@@ -182,6 +182,13 @@ int TestDeformationMapperUpdates(int, char*[])
   property->SetFocusInterest(0.0, 0.01);
   property->SetFocusWeight(0.5);
   expect("focus interest and weight", 0, 0, 0, 0);
+  property->OverlayOn();
+  expect("overlay", 1, 0, 0, 0);
+  property->SetOverlayMorph(2.0);
+  property->SetOverlayColor(0.0, 0.8, 0.0);
+  expect("overlay t and colour", 0, 0, 0, 0);
+  property->OverlayOff();
+  expect("overlay off", 1, 0, 0, 0);
   property->GetContourOpacity()->AddPoint(0.5, 0.9);
   expect("contour opacity function", 0, 0, 0, 1);
   property->ScalarTransferFunctionOn();

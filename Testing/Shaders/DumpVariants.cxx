@@ -55,6 +55,7 @@ void Select(vtkDeformationVolumeProperty* property, const vtkDeformationShaderVa
   property->SetLimbDarkening(variant.LimbDarkening ? 0.5 : 0.0);
   property->SetShowFolds(variant.FoldFlag);
   property->SetStaticContext(variant.StaticContext);
+  property->SetOverlay(variant.Overlay);
   property->SetScalarTransferFunction(variant.ScalarContext);
 }
 }
