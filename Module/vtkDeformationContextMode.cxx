@@ -50,6 +50,12 @@ void vtkDeformationContextMode::Bind(vtkShaderProgram* program,
   };
   setPair("dc_focusInterest", property->GetFocusInterest());
   setPair("dc_staticContextInterest", property->GetStaticContextInterest());
+  if (variant.Overlay)
+  {
+    setPair("dc_dynamicContextInterest", property->GetDynamicContextInterest());
+    program->SetUniformf(
+      "dc_dynamicContextWeight", static_cast<float>(property->GetDynamicContextWeight()));
+  }
   program->SetUniformf("dc_focusWeight", static_cast<float>(property->GetFocusWeight()));
   program->SetUniformf(
     "dc_staticContextWeight", static_cast<float>(property->GetStaticContextWeight()));

@@ -159,6 +159,9 @@ void vtkDeformationVolumeProperty::PrintSelf(ostream& os, vtkIndent indent)
      << "\n";
   os << indent << "StaticContextInterest: " << this->StaticContextInterest[0] << ", "
      << this->StaticContextInterest[1] << "\n";
+  os << indent << "DynamicContextInterest: " << this->DynamicContextInterest[0] << ", "
+     << this->DynamicContextInterest[1] << "\n";
+  os << indent << "DynamicContextWeight: " << this->DynamicContextWeight << "\n";
   os << indent << "FocusWeight: " << this->FocusWeight << "\n";
   os << indent << "StaticContextWeight: " << this->StaticContextWeight << "\n";
 }

@@ -28,16 +28,17 @@
  *   outside [0, 1] it exaggerates the deformation (caricature).
  * - Overlay (dynamic context, the static alternative to morphing): the
  *   contours at t = OverlayMorph drawn in OverlayColor in the same frame as
- *   those at t = Morph; where both meet, their colours mix by strength.
+ *   those at t = Morph, as a mode of their own.
  * - ScalarTransferFunction: VTK's own rendering of the scalar with the
  *   vtkVolume's transfer functions, composited after DeformCast's sample
  *   (off by default: the contours are the context).
  *
  * Integration (paper 3.3): each mode has an interest function, the ramp
  * I = clamp((d - a) / (b - a), 0, 1) over its thresholds (a, b), with d = |g|
- * for focus (|u| for the MAGNITUDE focus) and d = c for static context; per
- * sample the mode of highest Weight * I supplies colour and opacity (ties go
- * to static context). FocusInterest starting below the focus opacity ramp
+ * for focus (|u| for the MAGNITUDE focus), d = c for static context and
+ * d = |u| for dynamic context (the overlay); per sample the mode of highest
+ * Weight * I supplies colour and opacity (ties go to static context, then
+ * focus). Defaults: static context above focus above dynamic context. FocusInterest starting below the focus opacity ramp
  * leaves an empty shell around features, where no contour shows.
  *
  * Opacities are per OpacityUnitDistance of ray length, as VTK's scalar
@@ -210,7 +211,17 @@ public:
   ///@}
 
   ///@{
-  /// Interest weights (defaults: static context 1 above focus 0.8).
+  /// Interest thresholds of dynamic context on |u|, physical units
+  /// (default 0.5, 2).
+  vtkSetVector2Macro(DynamicContextInterest, double);
+  vtkGetVector2Macro(DynamicContextInterest, double);
+  ///@}
+
+  ///@{
+  /// Interest weights (defaults: static context 1 above focus 0.8 above
+  /// dynamic context 0.6).
+  vtkSetClampMacro(DynamicContextWeight, double, 0.0, 1.0e6);
+  vtkGetMacro(DynamicContextWeight, double);
   vtkSetClampMacro(FocusWeight, double, 0.0, 1.0e6);
   vtkGetMacro(FocusWeight, double);
   vtkSetClampMacro(StaticContextWeight, double, 0.0, 1.0e6);
@@ -258,6 +269,8 @@ protected:
   vtkTypeBool ScalarTransferFunction = false;
   double FocusInterest[2] = { 0.1, 0.3 };
   double StaticContextInterest[2] = { 0.01, 0.05 };
+  double DynamicContextInterest[2] = { 0.5, 2.0 };
+  double DynamicContextWeight = 0.6;
   double FocusWeight = 0.8;
   double StaticContextWeight = 1.0;
   vtkTimeStamp SigmaTime;

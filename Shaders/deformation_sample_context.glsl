@@ -1,8 +1,8 @@
 //! DeformCast: one ray step in context (paper 3.3): the focus at the ray
 //! position and the static context (contours) at the morphed position
-//! p + t u(p), with the overlay's deformed contours where it is compiled in;
-//! the mode of highest weighted interest supplies the colour and opacity of
-//! the step.
+//! p + t u(p), and the dynamic context (the overlay's deformed contours)
+//! where it is compiled in; the mode of highest weighted interest supplies
+//! the colour and opacity of the step.
 //! requires: ray_to_field.glsl field_texture.glsl front_to_back.glsl static_context.glsl interest.glsl
 
 // Interest thresholds (a, b) of each mode's domain value: |g| (or |u| for
@@ -17,7 +17,7 @@ uniform vec3 dc_contourColor;
 uniform float dc_morph;
 
 vec4 focusColor(vec3 fieldTexture, out float measure);
-void overlayContours(vec3 physical, vec3 displacement, inout float c, inout vec3 color);
+float dynamicContext(vec3 physical, vec3 displacement, out vec4 color);
 
 void compositeDeformationSample()
 {
@@ -38,16 +38,20 @@ void compositeDeformationSample()
     displacement = sampleDisplacement(fieldTexture);
   }
   float c = contournessAt(physical + dc_morph * displacement, physical);
-  vec3 contour = dc_contourColor;
-  overlayContours(physical, displacement, c, contour);
   float staticInterest = dc_staticContextWeight * interest(c, dc_staticContextInterest);
-  int mode = strongestMode(staticInterest, focusInterest, 0.0);
+  vec4 dynamic;
+  float dynamicInterest = dynamicContext(physical, displacement, dynamic);
+  int mode = strongestMode(staticInterest, focusInterest, dynamicInterest);
   if (mode == FocusMode)
   {
     compositeFrontToBack(focus);
   }
   else if (mode == StaticContextMode)
   {
-    compositeFrontToBack(contourColor(c, contour));
+    compositeFrontToBack(contourColor(c, dc_contourColor));
+  }
+  else if (mode == DynamicContextMode)
+  {
+    compositeFrontToBack(dynamic);
   }
 }

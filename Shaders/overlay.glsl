@@ -1,21 +1,19 @@
-//! DeformCast: deformed-contour overlay (paper 3.2, the static alternative
-//! to morphing): the contours of the context moved by t1 u drawn in the same
-//! frame as the undeformed ones, each set in its own colour.
-//! requires: static_context.glsl
+//! DeformCast: dynamic context by deformed-contour overlay (paper 3.2, the
+//! static alternative to morphing): the contours of the context moved by
+//! t1 u, in their own colour, as a mode of its own whose interest grows with
+//! |u| (paper 3.3), so they show where the anatomy moves.
+//! requires: static_context.glsl interest.glsl
 
 uniform float dc_overlayMorph;
 uniform vec3 dc_overlayColor;
+uniform vec2 dc_dynamicContextInterest;
+uniform float dc_dynamicContextWeight;
 
-// The stronger contourness of the two sets, in their colours mixed by
-// strength: apart, each set keeps its own colour; where they coincide (a
-// field too small to move them) neither flickers in and out of the other.
-void overlayContours(vec3 physical, vec3 displacement, inout float c, inout vec3 color)
+// The weighted interest of the deformed contours, and their colour and
+// opacity per unit length.
+float dynamicContext(vec3 physical, vec3 displacement, out vec4 color)
 {
   float deformed = contournessAt(physical + dc_overlayMorph * displacement, physical);
-  float total = c + deformed;
-  if (total > 0.0)
-  {
-    color = mix(color, dc_overlayColor, deformed / total);
-    c = max(c, deformed);
-  }
+  color = contourColor(deformed, dc_overlayColor);
+  return dc_dynamicContextWeight * interest(length(displacement), dc_dynamicContextInterest);
 }

@@ -1,5 +1,7 @@
-//! DeformCast: deformed-contour overlay disabled (no uniform, no cost).
+//! DeformCast: dynamic context disabled (no uniform, no cost).
 
-void overlayContours(vec3 physical, vec3 displacement, inout float c, inout vec3 color)
+float dynamicContext(vec3 physical, vec3 displacement, out vec4 color)
 {
+  color = vec4(0.0);
+  return 0.0;
 }

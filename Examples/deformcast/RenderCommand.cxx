@@ -72,6 +72,9 @@ std::vector<OptionSpec> MakeRenderOptions()
         "shell around features)" },
       { "--focus-weight", "W", "focus interest weight (default 0.8)" },
       { "--context-weight", "W", "contour interest weight (default 1, above the focus)" },
+      { "--dynamic-interest", "A,B",
+        "overlay (dynamic context) interest ramp on |u|, physical units (default 0.5,2)" },
+      { "--dynamic-weight", "W", "overlay interest weight (default 0.6, below the focus)" },
       { "--scalar-transfer-function", "",
         "also draw the anatomy with VTK's transfer functions (a faint grey ramp)" },
       { "--scalar-opacity", "A",
@@ -257,6 +260,14 @@ void ConfigureContext(const ParsedOptions& options, vtkDeformationVolumeProperty
     options, "--focus-weight", property->GetFocusWeight(), 0.0, 1.0e6, "W >= 0"));
   property->SetStaticContextWeight(GetBounded(
     options, "--context-weight", property->GetStaticContextWeight(), 0.0, 1.0e6, "W >= 0"));
+  if (options.Has("--dynamic-interest"))
+  {
+    double interest[2];
+    GetPair(options, "--dynamic-interest", interest);
+    property->SetDynamicContextInterest(interest);
+  }
+  property->SetDynamicContextWeight(GetBounded(
+    options, "--dynamic-weight", property->GetDynamicContextWeight(), 0.0, 1.0e6, "W >= 0"));
 }
 
 void Configure(const ParsedOptions& options, vtkDeformationVolumeProperty* property)

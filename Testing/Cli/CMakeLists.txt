@@ -164,7 +164,8 @@ deformcast_render_test(RenderPresetKnee EXIT 0
   ARGS render --preset knee --morph 1.5 --overlay 3 --overlay-color 0,0.6,0
     --contour-sharpness 6 --contour-color 0.2,0.1,0.1
     --contour-threshold 0.02,0.06 --contour-opacity 0.4 --focus-interest 0.05,0.3
-    --focus-weight 0.7 --context-weight 0.9 --size 48,48 -o "${cli_dir}/knee.png"
+    --focus-weight 0.7 --context-weight 0.9 --dynamic-interest 1,3 --dynamic-weight 0.5
+    --size 48,48 -o "${cli_dir}/knee.png"
   OUTPUT "${cli_dir}/knee.png")
 deformcast_cli_test(RenderBadInterest EXIT 2 STDERR "--focus-interest needs A,B with A <= B"
   ARGS render --focus-interest 0.3,0.1 -o "${cli_dir}/none.png")

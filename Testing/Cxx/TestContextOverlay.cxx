@@ -1,8 +1,10 @@
 // Deformed-contour overlay (paper 3.2): the contours at t = 0 and at t = t1
-// in the same frame, each in its own colour. Under a broad translation
-// along x a ball's left rim shows dark at its place and green where
-// p + t1 u(p) reaches it (u read from the field itself), each within half a
-// voxel. The image: the knee with its shear's contours overlaid at t1 = 3.
+// in the same frame, each in its own colour, the deformed ones as dynamic
+// context (interest on |u|, below static context). Under a broad
+// translation along x a ball's left rim shows dark at its place and green
+// where p + t1 u(p) reaches it (u read from the field itself), each within
+// half a voxel. The image: the knee with its shear's contours overlaid at
+// t1 = 3, where the shear moves them.
 #include "DeformCastKneeScene.h"
 #include "DeformCastTesting.h"
 

@@ -187,6 +187,9 @@ int TestDeformationMapperUpdates(int, char*[])
   property->SetOverlayMorph(2.0);
   property->SetOverlayColor(0.0, 0.8, 0.0);
   expect("overlay t and colour", 0, 0, 0, 0);
+  property->SetDynamicContextInterest(1.0, 3.0);
+  property->SetDynamicContextWeight(0.3);
+  expect("dynamic interest and weight", 0, 0, 0, 0);
   property->OverlayOff();
   expect("overlay off", 1, 0, 0, 0);
   property->GetContourOpacity()->AddPoint(0.5, 0.9);
