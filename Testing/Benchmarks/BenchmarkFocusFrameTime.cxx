@@ -134,6 +134,8 @@ int main(int argc, char* argv[])
     { "growth + contours", [](vtkDeformationVolumeProperty*) {}, true },
     { "growth + contours, morph t=1", [](vtkDeformationVolumeProperty* p) { p->SetMorph(1.0); },
       true },
+    { "growth + contours + overlay t1=1",
+      [](vtkDeformationVolumeProperty* p) { p->SetOverlay(true); }, true },
     { "growth + contours + VTK transfer fn",
       [](vtkDeformationVolumeProperty* p) { p->SetScalarTransferFunction(true); }, true },
   };

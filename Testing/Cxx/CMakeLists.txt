@@ -19,6 +19,7 @@ set(unit_tests
   TestDeformationMeasuresThinVolumes.cxx
   TestDeformationMessageCapture.cxx
   TestShaderLibrary.cxx
+  TestShaderVariants.cxx
   TestSyntheticDeformationSource.cxx)
 
 set(render_tests
