@@ -3,8 +3,8 @@
  * @brief The context modes and their integration with the focus on the GPU
  * (static_context.glsl, overlay.glsl, interest.glsl,
  * deformation_sample_context.glsl): the contour opacity table and the
- * sharpness, colour, camera, morph, overlay, interest and weight uniforms, all of them bound each frame, so changing
- * any of them rebuilds no shader and uploads no volume.
+ * sharpness, colour, camera, morph, overlay, interest and weight uniforms, all of them bound each
+ * frame, so changing any of them rebuilds no shader and uploads no volume.
  */
 #ifndef vtkDeformationContextMode_h
 #define vtkDeformationContextMode_h

@@ -109,11 +109,9 @@ void vtkDeformationVolumeMapper::SetInputConnection(int port, vtkAlgorithmOutput
       this->Internals->Proxy->SetInputConnection(nullptr);
       this->Internals->Coverage->SetInputConnection(0, input);
       this->Internals->Coverage->SetInputConnection(1,
-        this->GetNumberOfInputConnections(FIELD_PORT) > 0
-          ? this->GetInputConnection(FIELD_PORT, 0)
-          : nullptr);
-      this->Superclass::SetInputConnection(
-        SCALAR_PORT, this->Internals->Coverage->GetOutputPort());
+        this->GetNumberOfInputConnections(FIELD_PORT) > 0 ? this->GetInputConnection(FIELD_PORT, 0)
+                                                          : nullptr);
+      this->Superclass::SetInputConnection(SCALAR_PORT, this->Internals->Coverage->GetOutputPort());
     }
     else
     {

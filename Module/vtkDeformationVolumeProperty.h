@@ -38,8 +38,8 @@
  * for focus (|u| for the MAGNITUDE focus), d = c for static context and
  * d = |u| for dynamic context (the overlay); per sample the mode of highest
  * Weight * I supplies colour and opacity (ties go to static context, then
- * focus). Defaults: static context above focus above dynamic context. FocusInterest starting below the focus opacity ramp
- * leaves an empty shell around features, where no contour shows.
+ * focus). Defaults: static context above focus above dynamic context. FocusInterest starting below
+ * the focus opacity ramp leaves an empty shell around features, where no contour shows.
  *
  * Opacities are per OpacityUnitDistance of ray length, as VTK's scalar
  * opacity unit distance.

@@ -64,9 +64,9 @@ double vtkSyntheticKneeSource::Evaluate(const double x[3])
   const double r = std::sqrt(dx * dx + dy * dy);
   // Layers from outside in; each one replaces what lies around it.
   double value = 0.0;
-  value += (0.55 - value) * Inside(r - 70.0);       // skin
-  value += (0.25 - value) * Inside(r - 69.0);       // fat
-  value += (0.45 - value) * Inside(r - 60.0);       // muscle
+  value += (0.55 - value) * Inside(r - 70.0); // skin
+  value += (0.25 - value) * Inside(r - 69.0); // fat
+  value += (0.45 - value) * Inside(r - 60.0); // muscle
   for (bool femur : { true, false })
   {
     const double end = femur ? JointHeight + HalfGap : JointHeight - HalfGap;
@@ -120,8 +120,8 @@ int vtkSyntheticKneeSource::RequestData(
       {
         const vtkIdType index[3] = { id % dimensions[0], (id / dimensions[0]) % dimensions[1],
           id / (static_cast<vtkIdType>(dimensions[0]) * dimensions[1]) };
-        const double x[3] = { origin[0] + spacing[0] * index[0],
-          origin[1] + spacing[1] * index[1], origin[2] + spacing[2] * index[2] };
+        const double x[3] = { origin[0] + spacing[0] * index[0], origin[1] + spacing[1] * index[1],
+          origin[2] + spacing[2] * index[2] };
         data[id] = static_cast<float>(Evaluate(x));
       }
     });

@@ -206,7 +206,8 @@ double GetBounded(const ParsedOptions& options, const std::string& name, double 
   const double value = options.GetNumber(name, fallback);
   if (!(value >= lowest && value <= highest))
   {
-    throw UsageError("render: option " + name + " needs " + what + ", not '" + options.Get(name) + "'");
+    throw UsageError(
+      "render: option " + name + " needs " + what + ", not '" + options.Get(name) + "'");
   }
   return value;
 }
@@ -215,8 +216,8 @@ void ConfigureContext(const ParsedOptions& options, vtkDeformationVolumeProperty
 {
   property->SetStaticContext(!options.Has("--no-contours"));
   property->SetScalarTransferFunction(options.Has("--scalar-transfer-function"));
-  property->SetContourSharpness(GetBounded(options, "--contour-sharpness",
-    property->GetContourSharpness(), 1.0, 1.0e3, "K in [1, 1000]"));
+  property->SetContourSharpness(GetBounded(
+    options, "--contour-sharpness", property->GetContourSharpness(), 1.0, 1.0e3, "K in [1, 1000]"));
   double rgb[3];
   if (options.Has("--contour-color"))
   {
@@ -230,8 +231,7 @@ void ConfigureContext(const ParsedOptions& options, vtkDeformationVolumeProperty
     {
       GetPair(options, "--contour-threshold", threshold);
     }
-    const double opacity =
-      GetBounded(options, "--contour-opacity", 0.3, 0.0, 1.0, "A in [0, 1]");
+    const double opacity = GetBounded(options, "--contour-opacity", 0.3, 0.0, 1.0, "A in [0, 1]");
     vtkNew<vtkPiecewiseFunction> ramp;
     ramp->AddPoint(std::min(0.0, threshold[0]), 0.0);
     ramp->AddPoint(threshold[0], 0.0);
@@ -240,8 +240,7 @@ void ConfigureContext(const ParsedOptions& options, vtkDeformationVolumeProperty
     property->SetContourOpacity(ramp);
     property->SetStaticContextInterest(threshold);
   }
-  property->SetMorph(
-    GetBounded(options, "--morph", 0.0, -1.0e3, 1.0e3, "T in [-1000, 1000]"));
+  property->SetMorph(GetBounded(options, "--morph", 0.0, -1.0e3, 1.0e3, "T in [-1000, 1000]"));
   property->SetOverlay(options.Has("--overlay"));
   property->SetOverlayMorph(
     GetBounded(options, "--overlay", 1.0, -1.0e3, 1.0e3, "T1 in [-1000, 1000]"));
@@ -256,8 +255,8 @@ void ConfigureContext(const ParsedOptions& options, vtkDeformationVolumeProperty
     GetPair(options, "--focus-interest", interest);
     property->SetFocusInterest(interest);
   }
-  property->SetFocusWeight(GetBounded(
-    options, "--focus-weight", property->GetFocusWeight(), 0.0, 1.0e6, "W >= 0"));
+  property->SetFocusWeight(
+    GetBounded(options, "--focus-weight", property->GetFocusWeight(), 0.0, 1.0e6, "W >= 0"));
   property->SetStaticContextWeight(GetBounded(
     options, "--context-weight", property->GetStaticContextWeight(), 0.0, 1.0e6, "W >= 0"));
   if (options.Has("--dynamic-interest"))

@@ -35,8 +35,8 @@ vtkSmartPointer<vtkImageData> Ball()
   {
     double x[3];
     ball->GetPoint(id, x);
-    const double r = std::sqrt((x[0] - 32) * (x[0] - 32) + (x[1] - 32) * (x[1] - 32) +
-      (x[2] - 32) * (x[2] - 32));
+    const double r =
+      std::sqrt((x[0] - 32) * (x[0] - 32) + (x[1] - 32) * (x[1] - 32) + (x[2] - 32) * (x[2] - 32));
     values->SetValue(id, static_cast<float>(1.0 / (1.0 + std::exp((r - 14.0) / 1.2))));
   }
   ball->GetPointData()->SetScalars(values);
@@ -109,7 +109,8 @@ std::array<double, 3> Predict(vtkDataArray* u, vtkDataArray* s, double range[2],
       case deformcast::FocusMode:
       {
         const double* rgb = g < 0.0 ? property->GetShrinkageColor() : property->GetGrowthColor();
-        sample = glm::dvec4(rgb[0], rgb[1], rgb[2], property->GetGrowthOpacity()->GetValue(std::abs(g)));
+        sample =
+          glm::dvec4(rgb[0], rgb[1], rgb[2], property->GetGrowthOpacity()->GetValue(std::abs(g)));
         break;
       }
       case deformcast::StaticContextMode:
@@ -121,8 +122,9 @@ std::array<double, 3> Predict(vtkDataArray* u, vtkDataArray* s, double range[2],
       default:
         break;
     }
-    const double opacity = 1.0 - std::pow(1.0 - glm::clamp(sample.a, 0.0, 1.0),
-      SampleDistance / property->GetOpacityUnitDistance());
+    const double opacity = 1.0 -
+      std::pow(
+        1.0 - glm::clamp(sample.a, 0.0, 1.0), SampleDistance / property->GetOpacityUnitDistance());
     color += (1.0 - color.a) * glm::dvec4(dvec3(sample) * opacity, opacity);
   }
   return { color.r + (1.0 - color.a), color.g + (1.0 - color.a), color.b + (1.0 - color.a) };

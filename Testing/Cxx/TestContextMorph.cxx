@@ -22,8 +22,8 @@ vtkSmartPointer<vtkImageData> Ball()
   {
     double x[3];
     ball->GetPoint(id, x);
-    const double r = std::sqrt((x[0] - 32) * (x[0] - 32) + (x[1] - 32) * (x[1] - 32) +
-      (x[2] - 32) * (x[2] - 32));
+    const double r =
+      std::sqrt((x[0] - 32) * (x[0] - 32) + (x[1] - 32) * (x[1] - 32) + (x[2] - 32) * (x[2] - 32));
     values->SetValue(id, static_cast<float>(1.0 / (1.0 + std::exp((r - 14.0) / 0.8))));
   }
   ball->GetPointData()->SetScalars(values);

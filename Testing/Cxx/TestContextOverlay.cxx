@@ -24,8 +24,8 @@ vtkSmartPointer<vtkImageData> Ball()
   {
     double x[3];
     ball->GetPoint(id, x);
-    const double r = std::sqrt((x[0] - 32) * (x[0] - 32) + (x[1] - 32) * (x[1] - 32) +
-      (x[2] - 32) * (x[2] - 32));
+    const double r =
+      std::sqrt((x[0] - 32) * (x[0] - 32) + (x[1] - 32) * (x[1] - 32) + (x[2] - 32) * (x[2] - 32));
     values->SetValue(id, static_cast<float>(1.0 / (1.0 + std::exp((r - 14.0) / 0.8))));
   }
   ball->GetPointData()->SetScalars(values);
@@ -96,8 +96,8 @@ int TestContextOverlay(int argc, char* argv[])
     {
       expected = still - t1 * DisplacementX(scene.Source->GetOutput(), expected);
     }
-    std::cout << "rim at t = 0: " << still << "; overlay: grey at " << undeformed
-              << ", green at " << deformed << " (expected " << expected << ")\n";
+    std::cout << "rim at t = 0: " << still << "; overlay: grey at " << undeformed << ", green at "
+              << deformed << " (expected " << expected << ")\n";
     DC_CHECK_NEAR(undeformed, still, 0.5);
     DC_CHECK_NEAR(deformed, expected, 0.5);
   }

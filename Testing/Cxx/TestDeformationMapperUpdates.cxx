@@ -3,8 +3,8 @@
 // switch rebuilds the shader once; sigma recomputes the measure texture; a
 // new field re-uploads the field. With a scalar: contours are a variant;
 // sharpness, contour colour, morph, interest thresholds and weights, the
-// overlay's t and colour cost nothing; the overlay is a variant; the contour opacity function re-uploads its table. And each
-// change shows in the image.
+// overlay's t and colour cost nothing; the overlay is a variant; the contour opacity function
+// re-uploads its table. And each change shows in the image.
 #include "DeformCastTestScene.h"
 #include "DeformCastTesting.h"
 
@@ -58,8 +58,8 @@ vtkSmartPointer<vtkImageData> Ball()
   {
     double x[3];
     ball->GetPoint(id, x);
-    const double r = std::sqrt((x[0] - 32) * (x[0] - 32) + (x[1] - 32) * (x[1] - 32) +
-      (x[2] - 32) * (x[2] - 32));
+    const double r =
+      std::sqrt((x[0] - 32) * (x[0] - 32) + (x[1] - 32) * (x[1] - 32) + (x[2] - 32) * (x[2] - 32));
     values->SetValue(id, static_cast<float>(1.0 / (1.0 + std::exp((r - 20.0) / 0.8))));
   }
   ball->GetPointData()->SetScalars(values);

@@ -86,8 +86,8 @@ bool RunHarness(char* argv[], vtkImageData* scalar, const Camera& camera, double
     { "static_context.glsl" }, &error);
   auto values = vtkFloatArray::SafeDownCast(scalar->GetPointData()->GetScalars());
   std::ofstream(scalarPath, std::ios::binary)
-    .write(reinterpret_cast<const char*>(values->GetPointer(0)),
-      values->GetDataSize() * sizeof(float));
+    .write(
+      reinterpret_cast<const char*>(values->GetPointer(0)), values->GetDataSize() * sizeof(float));
 
   // VTK's ip_inverseTextureDataAdjusted for point data: grid point i of N
   // at texture coordinate (i + 0.5) / N.
@@ -129,8 +129,8 @@ bool RunHarness(char* argv[], vtkImageData* scalar, const Camera& camera, double
   {
     command += " " + Number(value);
   }
-  command += std::string(camera.Parallel ? " 1 " : " 0 ") + Number(kappa) + " " +
-    Quoted(outputPath);
+  command +=
+    std::string(camera.Parallel ? " 1 " : " 0 ") + Number(kappa) + " " + Quoted(outputPath);
   if (std::system(command.c_str()) != 0)
   {
     std::cerr << "harness failed: " << command << "\n";

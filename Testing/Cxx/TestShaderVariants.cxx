@@ -37,8 +37,8 @@ int TestShaderVariants(int, char*[])
   DC_CHECK(!alone.StaticContext && !alone.Overlay && !alone.ScalarContext);
   const std::string aloneCode = Composed(alone);
   DC_CHECK(!aloneCode.empty());
-  DC_CHECK(!Has(aloneCode, "in_volume") && !Has(aloneCode, "dc_contour") &&
-    !Has(aloneCode, "dc_morph"));
+  DC_CHECK(
+    !Has(aloneCode, "in_volume") && !Has(aloneCode, "dc_contour") && !Has(aloneCode, "dc_morph"));
 
   property->OverlayOff();
   const vtkDeformationShaderVariant context =

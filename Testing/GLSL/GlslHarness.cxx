@@ -136,8 +136,8 @@ int RunContourness(int argc, char* argv[])
   std::vector<unsigned char> pixels;
   GLuint program = 0;
   if (!MakeContext(context, pixels) ||
-    !Compile("#version 430 core\n" + ReadText(argv[2]) + ReadText(argv[3]) + ReadText(argv[4]),
-      program))
+    !Compile(
+      "#version 430 core\n" + ReadText(argv[2]) + ReadText(argv[3]) + ReadText(argv[4]), program))
   {
     return 1;
   }
