@@ -101,6 +101,19 @@ struct GridInformation
   }
 };
 
+/// A field without a grid yet (or an empty one) has no box to cover.
+vtkInformation* FieldGrid(vtkInformationVector* fieldVector)
+{
+  vtkInformation* info = fieldVector->GetInformationObject(0);
+  if (!info || !info->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
+  {
+    return nullptr;
+  }
+  const int* extent = info->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT());
+  return extent[0] <= extent[1] && extent[2] <= extent[3] && extent[4] <= extent[5] ? info
+                                                                                    : nullptr;
+}
+
 bool Invertible(const GridInformation& grid)
 {
   const double determinant = glm::determinant(grid.Linear);
@@ -166,7 +179,7 @@ int vtkDeformationRayCoverage::RequestInformation(
   int extent[6];
   std::copy(scalar.Extent, scalar.Extent + 6, extent);
   this->Padded = false;
-  vtkInformation* fieldInfo = inputVector[1]->GetInformationObject(0);
+  vtkInformation* fieldInfo = FieldGrid(inputVector[1]);
   if (fieldInfo && Invertible(scalar))
   {
     const GridInformation field(fieldInfo);
@@ -211,7 +224,7 @@ int vtkDeformationRayCoverage::RequestData(
 {
   vtkImageData* scalar = vtkImageData::GetData(inputVector[0]);
   vtkImageData* output = vtkImageData::GetData(outputVector);
-  vtkInformation* fieldInfo = inputVector[1]->GetInformationObject(0);
+  vtkInformation* fieldInfo = FieldGrid(inputVector[1]);
   if (fieldInfo)
   {
     const GridInformation scalarGrid(inputVector[0]->GetInformationObject(0));

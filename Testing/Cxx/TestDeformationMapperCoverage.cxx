@@ -3,7 +3,8 @@
 // through the sink changes nothing in the picture of the field alone (the
 // sink was cut by a straight edge when rays covered the scalar only), and
 // the mapper warns about the partial overlap. A scalar that contains the
-// field is neither padded nor warned about; padding keeps the scalar range.
+// field is neither padded nor warned about, nor is one beside an empty
+// field; padding keeps the scalar range.
 #include "DeformCastTestScene.h"
 #include "DeformCastTesting.h"
 #include "vtkDeformationMessageCapture.h"
@@ -113,5 +114,16 @@ int TestDeformationMapperCoverage(int, char*[])
   padded = vtkImageData::SafeDownCast(scene.Mapper->GetInput());
   DC_CHECK(padded && padded->GetExtent()[1] == 49 && padded->GetExtent()[0] == 0);
   DC_CHECK(FractionDiffering(scene.Pixels(), reference, 24) < 0.01);
+
+  // A field without a grid: the mapper reports it, nothing is padded.
+  vtkNew<vtkImageData> empty;
+  scene.Mapper->SetFieldInputData(empty);
+  {
+    vtkDeformationMessageCapture capture;
+    scene.Window->Render();
+    DC_CHECK(capture.HasError());
+  }
+  padded = vtkImageData::SafeDownCast(scene.Mapper->GetInput());
+  DC_CHECK(padded && padded->GetExtent()[1] == 49 && padded->GetExtent()[0] == 0);
   return deformcast_testing::Result();
 }
