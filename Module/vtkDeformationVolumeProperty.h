@@ -38,14 +38,16 @@
  * for focus (|u| for the MAGNITUDE focus), d = c for static context and
  * d = |u| for dynamic context (the overlay); per sample the mode of highest
  * Weight * I supplies colour and opacity (ties go to static context, then
- * focus). Defaults: static context above focus above dynamic context. FocusInterest starting below
- * the focus opacity ramp leaves an empty shell around features, where no contour shows.
+ * focus). Defaults: static context above focus above dynamic context.
+ * FocusInterest starting below the focus opacity ramp leaves an empty shell
+ * around features, where no contour shows.
  *
  * Opacities are per OpacityUnitDistance of ray length, as VTK's scalar
  * opacity unit distance.
  *
  * Changing a colour, opacity, Scale, ReverseSemantics, ContourSharpness, an
- * interest threshold or weight, Morph or OverlayMorph re-uploads at most a small table;
+ * interest threshold or weight, Morph or OverlayMorph re-uploads at most a
+ * small table (an opacity function's);
  * changing FocusMeasure, DerivativeMethod, ShowFolds, StaticContext, Overlay,
  * ScalarTransferFunction or whether LimbDarkening is zero selects another
  * shader variant; changing Sigma recomputes the measure texture.
