@@ -8,15 +8,17 @@ set(classes
   io/vtkDeformationFieldReader
   rendering/vtkDeformationVolumeMapper
   rendering/vtkDeformationVolumeProperty
-  sources/vtkSyntheticAnatomySource
-  sources/vtkSyntheticDeformationSource)
+  sources/vtkSyntheticDeformationSource
+  sources/vtkSyntheticKneeSource)
 
 # The mapper's parts: not installed, not for embedding.
 set(private_classes
+  rendering/vtkDeformationContextMode
   rendering/vtkDeformationFieldTexture
   rendering/vtkDeformationFocusMode
   rendering/vtkDeformationGrowthMeasure
   rendering/vtkDeformationProxyVolume
+  rendering/vtkDeformationRayCoverage
   rendering/vtkDeformationShaderPass
   rendering/vtkDeformationTexture
   rendering/vtkDeformationTransferTable)

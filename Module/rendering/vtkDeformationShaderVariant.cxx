@@ -25,7 +25,7 @@ bool Splice(std::string& source, const std::string& tag, const std::string& code
 }
 
 vtkDeformationShaderVariant vtkDeformationShaderVariant::FromProperty(
-  vtkDeformationVolumeProperty* property, bool scalarContext)
+  vtkDeformationVolumeProperty* property, bool scalarConnected)
 {
   vtkDeformationShaderVariant variant;
   if (property->GetFocusMeasure() == vtkDeformationVolumeProperty::MAGNITUDE)
@@ -42,7 +42,9 @@ vtkDeformationShaderVariant vtkDeformationShaderVariant::FromProperty(
   }
   variant.LimbDarkening = property->GetLimbDarkening() > 0.0;
   variant.FoldFlag = property->GetShowFolds() != 0;
-  variant.ScalarContext = scalarContext;
+  variant.ScalarContext = scalarConnected && property->GetScalarTransferFunction();
+  variant.StaticContext = scalarConnected && property->GetStaticContext();
+  variant.Overlay = variant.StaticContext && property->GetOverlay();
   return variant;
 }
 
@@ -58,7 +60,11 @@ std::vector<vtkDeformationShaderVariant> vtkDeformationShaderVariant::Enumerate(
       {
         for (bool scalarContext : { false, true })
         {
-          variants.push_back({ focus, limbDarkening, foldFlag, scalarContext });
+          variants.push_back({ focus, limbDarkening, foldFlag, scalarContext, false, false });
+          for (bool overlay : { false, true })
+          {
+            variants.push_back({ focus, limbDarkening, foldFlag, scalarContext, true, overlay });
+          }
         }
       }
     }
@@ -83,6 +89,8 @@ std::string vtkDeformationShaderVariant::GetName() const
   }
   name += this->LimbDarkening ? "+limb" : "";
   name += this->FoldFlag ? "+folds" : "";
+  name += this->StaticContext ? "+contours" : "";
+  name += this->Overlay ? "+overlay" : "";
   name += this->ScalarContext ? "+scalar" : "";
   return name;
 }
@@ -104,7 +112,15 @@ std::vector<std::string> vtkDeformationShaderVariant::GetShaderFiles() const
   }
   files.push_back(this->LimbDarkening ? "limb_darkening.glsl" : "limb_darkening_off.glsl");
   files.push_back(this->FoldFlag ? "fold_flag.glsl" : "fold_flag_off.glsl");
-  files.push_back("deformation_sample.glsl");
+  if (this->StaticContext)
+  {
+    files.push_back(this->Overlay ? "overlay.glsl" : "overlay_off.glsl");
+    files.push_back("deformation_sample_context.glsl");
+  }
+  else
+  {
+    files.push_back("deformation_sample.glsl");
+  }
   return files;
 }
 
@@ -137,5 +153,6 @@ bool vtkDeformationShaderVariant::InjectInto(std::string& fragmentShader, std::s
 bool vtkDeformationShaderVariant::operator==(const vtkDeformationShaderVariant& other) const
 {
   return this->Focus == other.Focus && this->LimbDarkening == other.LimbDarkening &&
-    this->FoldFlag == other.FoldFlag && this->ScalarContext == other.ScalarContext;
+    this->FoldFlag == other.FoldFlag && this->ScalarContext == other.ScalarContext &&
+    this->StaticContext == other.StaticContext && this->Overlay == other.Overlay;
 }

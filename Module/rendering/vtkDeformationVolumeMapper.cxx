@@ -2,11 +2,14 @@
 
 #include "DeformationGrid.h"
 
+#include "vtkCamera.h"
 #include "vtkDataArray.h"
+#include "vtkDeformationContextMode.h"
 #include "vtkDeformationFieldTexture.h"
 #include "vtkDeformationFocusMode.h"
 #include "vtkDeformationGrowthMeasure.h"
 #include "vtkDeformationProxyVolume.h"
+#include "vtkDeformationRayCoverage.h"
 #include "vtkDeformationShaderPass.h"
 #include "vtkDeformationVolumeProperty.h"
 #include "vtkImageData.h"
@@ -26,10 +29,14 @@ struct vtkDeformationVolumeMapper::Resources
     vtkSmartPointer<vtkDeformationVolumeProperty>::New();
   vtkNew<vtkDeformationShaderPass> Pass;
   vtkNew<vtkDeformationProxyVolume> Proxy;
+  vtkNew<vtkDeformationRayCoverage> Coverage;
   bool ScalarConnected = false;
   vtkDeformationFieldTexture Field;
   vtkDeformationGrowthMeasure Growth;
   vtkDeformationFocusMode Focus;
+  vtkDeformationContextMode Context;
+  /// The camera's projection this frame: static context's e follows it.
+  bool ParallelProjection = false;
   /// Checked in Render(), drawn in GPURender().
   vtkImageData* FrameField = nullptr;
   vtkDataArray* FrameDisplacement = nullptr;
@@ -44,6 +51,7 @@ struct vtkDeformationVolumeMapper::Resources
     this->Field.Bind(program);
     this->Growth.Bind(program, variant, this->Property, this->Field);
     this->Focus.Bind(program, variant, this->Property);
+    this->Context.Bind(program, variant, this->Property, this->ParallelProjection);
   }
 
   void Unbind()
@@ -51,6 +59,7 @@ struct vtkDeformationVolumeMapper::Resources
     this->Field.Unbind();
     this->Growth.Unbind();
     this->Focus.Unbind();
+    this->Context.Unbind();
   }
 };
 
@@ -82,7 +91,11 @@ void vtkDeformationVolumeMapper::SetInputConnection(int port, vtkAlgorithmOutput
     // Not through the superclass: it would make the field a second volume
     // for VTK to upload and shade.
     this->vtkAlgorithm::SetInputConnection(port, input);
-    if (!this->Internals->ScalarConnected)
+    if (this->Internals->ScalarConnected)
+    {
+      this->Internals->Coverage->SetInputConnection(1, input);
+    }
+    else
     {
       this->ConnectProxyVolume();
     }
@@ -92,11 +105,18 @@ void vtkDeformationVolumeMapper::SetInputConnection(int port, vtkAlgorithmOutput
     this->Internals->ScalarConnected = input != nullptr;
     if (input)
     {
+      // The rays cover the union of both boxes (vtkDeformationRayCoverage).
       this->Internals->Proxy->SetInputConnection(nullptr);
-      this->Superclass::SetInputConnection(SCALAR_PORT, input);
+      this->Internals->Coverage->SetInputConnection(0, input);
+      this->Internals->Coverage->SetInputConnection(1,
+        this->GetNumberOfInputConnections(FIELD_PORT) > 0 ? this->GetInputConnection(FIELD_PORT, 0)
+                                                          : nullptr);
+      this->Superclass::SetInputConnection(SCALAR_PORT, this->Internals->Coverage->GetOutputPort());
     }
     else
     {
+      this->Internals->Coverage->RemoveAllInputConnections(0);
+      this->Internals->Coverage->RemoveAllInputConnections(1);
       this->ConnectProxyVolume();
     }
   }
@@ -225,6 +245,8 @@ bool vtkDeformationVolumeMapper::PrepareResources(vtkRenderer* renderer, vtkImag
   }
   internals.Focus.Prepare(
     window, variant, internals.Property, internals.Field.GetMaximumMagnitude());
+  internals.Context.Prepare(window, variant, internals.Property);
+  internals.ParallelProjection = renderer->GetActiveCamera()->GetParallelProjection() != 0;
   return true;
 }
 
@@ -275,6 +297,7 @@ void vtkDeformationVolumeMapper::ReleaseGraphicsResources(vtkWindow* window)
   this->Internals->Field.ReleaseGraphicsResources();
   this->Internals->Growth.ReleaseGraphicsResources();
   this->Internals->Focus.ReleaseGraphicsResources();
+  this->Internals->Context.ReleaseGraphicsResources();
   this->Superclass::ReleaseGraphicsResources(window);
 }
 
@@ -295,7 +318,8 @@ int vtkDeformationVolumeMapper::GetNumberOfMeasureComputations() const
 
 int vtkDeformationVolumeMapper::GetNumberOfTableUploads() const
 {
-  return this->Internals->Focus.GetNumberOfTableUploads();
+  return this->Internals->Focus.GetNumberOfTableUploads() +
+    this->Internals->Context.GetNumberOfTableUploads();
 }
 
 void vtkDeformationVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)

@@ -16,13 +16,41 @@
  *   FoldOpacity.
  * - LimbDarkening in [0, 1] (paper 3.4): rims of features darken where
  *   their transfer function is soft; 0 compiles it out.
+ *
+ * Context (paper 3.2), with a scalar volume on the mapper's port 0:
+ * - StaticContext (fig. 3b): contours where the scalar's boundaries are seen
+ *   edge-on, contourness c = s |grad s| (1 - min(1, |n . e|))^kappa
+ *   (vtkDeformationContourness) with kappa = ContourSharpness, drawn in
+ *   ContourColor with opacity ContourOpacity(c). The scalar is read from
+ *   VTK's texture with the vtkVolume property's interpolation: set it to
+ *   linear (VTK's default is nearest, which makes contours blocky).
+ * - Morph (dynamic context): the context is sampled at p + t u(p), t free;
+ *   outside [0, 1] it exaggerates the deformation (caricature).
+ * - Overlay (dynamic context, the static alternative to morphing): the
+ *   contours at t = OverlayMorph drawn in OverlayColor in the same frame as
+ *   those at t = Morph, as a mode of their own.
+ * - ScalarTransferFunction: VTK's own rendering of the scalar with the
+ *   vtkVolume's transfer functions, composited after DeformCast's sample
+ *   (off by default: the contours are the context).
+ *
+ * Integration (paper 3.3): each mode has an interest function, the ramp
+ * I = clamp((d - a) / (b - a), 0, 1) over its thresholds (a, b), with d = |g|
+ * for focus (|u| for the MAGNITUDE focus), d = c for static context and
+ * d = |u| for dynamic context (the overlay); per sample the mode of highest
+ * Weight * I supplies colour and opacity (ties go to static context, then
+ * focus). Defaults: static context above focus above dynamic context.
+ * FocusInterest starting below the focus opacity ramp leaves an empty shell
+ * around features, where no contour shows.
+ *
  * Opacities are per OpacityUnitDistance of ray length, as VTK's scalar
  * opacity unit distance.
  *
- * Changing a colour, opacity, Scale or ReverseSemantics re-uploads at most a
- * small table; changing FocusMeasure, DerivativeMethod, ShowFolds or whether
- * LimbDarkening is zero selects another shader variant; changing Sigma
- * recomputes the measure texture.
+ * Changing a colour, opacity, Scale, ReverseSemantics, ContourSharpness, an
+ * interest threshold or weight, Morph or OverlayMorph re-uploads at most a
+ * small table (an opacity function's);
+ * changing FocusMeasure, DerivativeMethod, ShowFolds, StaticContext, Overlay,
+ * ScalarTransferFunction or whether LimbDarkening is zero selects another
+ * shader variant; changing Sigma recomputes the measure texture.
  */
 #ifndef vtkDeformationVolumeProperty_h
 #define vtkDeformationVolumeProperty_h
@@ -124,6 +152,85 @@ public:
   ///@}
 
   ///@{
+  /// Contours of the scalar as static context (default on; needs a scalar).
+  vtkSetMacro(StaticContext, vtkTypeBool);
+  vtkGetMacro(StaticContext, vtkTypeBool);
+  vtkBooleanMacro(StaticContext, vtkTypeBool);
+  ///@}
+
+  ///@{
+  /// Contourness exponent kappa, higher is thinner (default 8).
+  vtkSetClampMacro(ContourSharpness, double, 1.0, 1.0e3);
+  vtkGetMacro(ContourSharpness, double);
+  ///@}
+
+  ///@{
+  /// Contour colour (default near-black: thin dark silhouettes).
+  vtkSetVector3Macro(ContourColor, double);
+  vtkGetVector3Macro(ContourColor, double);
+  ///@}
+
+  ///@{
+  /// Opacity per unit length as a function of contourness; null restores
+  /// the default (none below 0.01, rising to 0.3 at 0.05).
+  void SetContourOpacity(vtkPiecewiseFunction* function);
+  vtkPiecewiseFunction* GetContourOpacity();
+  ///@}
+
+  ///@{
+  /// The morph's t: context sampled at p + t u(p) (default 0).
+  vtkSetClampMacro(Morph, double, -1.0e3, 1.0e3);
+  vtkGetMacro(Morph, double);
+  ///@}
+
+  ///@{
+  /// Deformed-contour overlay (default off), its t1 (default 1) and colour
+  /// (default orange-red).
+  vtkSetMacro(Overlay, vtkTypeBool);
+  vtkGetMacro(Overlay, vtkTypeBool);
+  vtkBooleanMacro(Overlay, vtkTypeBool);
+  vtkSetClampMacro(OverlayMorph, double, -1.0e3, 1.0e3);
+  vtkGetMacro(OverlayMorph, double);
+  vtkSetVector3Macro(OverlayColor, double);
+  vtkGetVector3Macro(OverlayColor, double);
+  ///@}
+
+  ///@{
+  /// VTK's own transfer-function rendering of the scalar (default off).
+  vtkSetMacro(ScalarTransferFunction, vtkTypeBool);
+  vtkGetMacro(ScalarTransferFunction, vtkTypeBool);
+  vtkBooleanMacro(ScalarTransferFunction, vtkTypeBool);
+  ///@}
+
+  ///@{
+  /// Interest thresholds (a, b) of the focus on |g| (or |u|) (default 0.1,
+  /// 0.3, the default opacity ramp) and of static context on contourness
+  /// (default 0.01, 0.05).
+  vtkSetVector2Macro(FocusInterest, double);
+  vtkGetVector2Macro(FocusInterest, double);
+  vtkSetVector2Macro(StaticContextInterest, double);
+  vtkGetVector2Macro(StaticContextInterest, double);
+  ///@}
+
+  ///@{
+  /// Interest thresholds of dynamic context on |u|, physical units
+  /// (default 0.5, 2).
+  vtkSetVector2Macro(DynamicContextInterest, double);
+  vtkGetVector2Macro(DynamicContextInterest, double);
+  ///@}
+
+  ///@{
+  /// Interest weights (defaults: static context 1 above focus 0.8 above
+  /// dynamic context 0.6).
+  vtkSetClampMacro(DynamicContextWeight, double, 0.0, 1.0e6);
+  vtkGetMacro(DynamicContextWeight, double);
+  vtkSetClampMacro(FocusWeight, double, 0.0, 1.0e6);
+  vtkGetMacro(FocusWeight, double);
+  vtkSetClampMacro(StaticContextWeight, double, 0.0, 1.0e6);
+  vtkGetMacro(StaticContextWeight, double);
+  ///@}
+
+  ///@{
   /// Ray length over which the opacities above apply (default 1).
   vtkSetClampMacro(OpacityUnitDistance, double, 1.0e-6, 1.0e6);
   vtkGetMacro(OpacityUnitDistance, double);
@@ -153,6 +260,21 @@ protected:
   double FoldColor[3] = { 1.0, 0.0, 1.0 };
   double FoldOpacity = 0.8;
   double OpacityUnitDistance = 1.0;
+  vtkTypeBool StaticContext = true;
+  double ContourSharpness = 8.0;
+  double ContourColor[3] = { 0.1, 0.1, 0.1 };
+  vtkSmartPointer<vtkPiecewiseFunction> ContourOpacity;
+  double Morph = 0.0;
+  vtkTypeBool Overlay = false;
+  double OverlayMorph = 1.0;
+  double OverlayColor[3] = { 0.9, 0.3, 0.1 };
+  vtkTypeBool ScalarTransferFunction = false;
+  double FocusInterest[2] = { 0.1, 0.3 };
+  double StaticContextInterest[2] = { 0.01, 0.05 };
+  double DynamicContextInterest[2] = { 0.5, 2.0 };
+  double DynamicContextWeight = 0.6;
+  double FocusWeight = 0.8;
+  double StaticContextWeight = 1.0;
   vtkTimeStamp SigmaTime;
 
 private:

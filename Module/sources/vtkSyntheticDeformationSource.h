@@ -34,11 +34,11 @@
  * broad translation, well apart in the plane z = 32; growth from -0.58 to
  * 0.49, magnitude up to 2 voxels) and "fig6" (128^3: a saddle with an exact
  * rotation about its axis; growth from -0.27 to 0.24, magnitude up to 11
- * voxels); "knee" (paper fig. 4) lies on the grid of
- * vtkSyntheticAnatomySource's knee at half its in-plane resolution
- * (256 x 256 x 80, spacing 0.6 x 0.6 x 2 mm): a growth blob on a femoral
- * condyle, a shrinking patch of tibial cartilage and a shear across the
- * joint. The parameters are in the .cxx beside their reasons.
+ * voxels); "knee" (paper fig. 4) lies on vtkSyntheticKneeSource's box on a
+ * coarser grid of its own (49 x 49 x 40 at 3.175 x 3.175 x 4 mm): a growth
+ * blob in the muscle beside the joint and a shear, a translation with a
+ * Gaussian falloff around the femur. The parameters are in the .cxx beside
+ * their reasons.
  *
  * Threaded with vtkSMPTools; the arithmetic is double either way.
  */

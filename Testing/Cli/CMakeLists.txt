@@ -149,6 +149,28 @@ deformcast_render_test(RenderFieldAndScalarFiles EXIT 0 REQUIRES "fig2_vti;growt
     --method gaussian --sigma 1.5,1.5,1 --reverse --no-folds --jitter --size 120,100
     -o "${cli_dir}/field-and-scalar.png"
   OUTPUT "${cli_dir}/field-and-scalar.png")
+# The scalar's grid starts 30 voxels along x: rays cover both boxes, and a
+# warning (the image still written, exit 0) says the grids overlap partly.
+string(CONCAT shifted_header "ObjectType = Image\nNDims = 3\nBinaryData = True\n"
+  "BinaryDataByteOrderMSB = False\nOffset = 30 0 0\nElementSpacing = 1 1 1\n"
+  "DimSize = 64 64 64\nElementType = MET_FLOAT\nElementDataFile = growth.raw\n")
+deformcast_render_test(RenderPartlyOverlappingScalar EXIT 0 REQUIRES "growth_mhd"
+  MAKE_FILE "${cli_dir}/shifted-growth.mhd" MAKE_CONTENT "${shifted_header}"
+  ARGS render --scalar "${cli_dir}/shifted-growth.mhd" --preset fig2 --size 64,64
+    -o "${cli_dir}/partly-overlapping.png"
+  STDERR "^render: warning: The scalar volume and the displacement field overlap only partly"
+  OUTPUT "${cli_dir}/partly-overlapping.png")
+deformcast_render_test(RenderPresetKnee EXIT 0
+  ARGS render --preset knee --morph 1.5 --overlay 3 --overlay-color 0,0.6,0
+    --contour-sharpness 6 --contour-color 0.2,0.1,0.1
+    --contour-threshold 0.02,0.06 --contour-opacity 0.4 --focus-interest 0.05,0.3
+    --focus-weight 0.7 --context-weight 0.9 --dynamic-interest 1,3 --dynamic-weight 0.5
+    --size 48,48 -o "${cli_dir}/knee.png"
+  OUTPUT "${cli_dir}/knee.png")
+deformcast_cli_test(RenderBadInterest EXIT 2 STDERR "--focus-interest needs A,B with A <= B"
+  ARGS render --focus-interest 0.3,0.1 -o "${cli_dir}/none.png")
+deformcast_cli_test(RenderBadSharpness EXIT 2 STDERR "--contour-sharpness needs K in"
+  ARGS render --contour-sharpness 0.5 -o "${cli_dir}/none.png")
 deformcast_render_test(RenderPresetFig6 EXIT 0
   ARGS render --preset fig6 --scale 2 --limb-darkening 0 --threshold 0.05 --size 64,64
     -o "${cli_dir}/fig6.png"
@@ -207,10 +229,6 @@ deformcast_cli_test(MeasuresBadVectorFrame EXIT 2
 deformcast_render_test(RenderNiftiNamedFrame EXIT 0 REQUIRES nifti_conventions
   ARGS render --field "${conventions}-dispvect.nii" --vector-frame ras -o "${cli_dir}/dispvect.png"
   OUTPUT "${cli_dir}/dispvect.png")
-
-# ---- the knee scene: anatomy and field from the presets
-deformcast_render_test(RenderKneePreset EXIT 0
-  ARGS render --preset knee -o "${cli_dir}/knee.png" OUTPUT "${cli_dir}/knee.png")
 
 # ---- probe: the reference filter's values at the grid point nearest to a
 # physical point. The expected values are those `measures` writes for the

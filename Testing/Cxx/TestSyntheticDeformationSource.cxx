@@ -301,20 +301,22 @@ void TestPresets()
   DC_CHECK(fig6Growth[0] < -0.1 && fig6Growth[1] > 0.1);
   DC_CHECK(Range(source->GetOutput(), Source::DeterminantArrayName())[0] > 0.0);
 
-  // knee: on vtkSyntheticAnatomySource's box at half its in-plane
-  // resolution; the blob's and the sink's centres reach g = 1 - 1/1.22^3
-  // and 0.85^3 - 1 (the shear adds little there); the shear moves the joint
-  // by up to 0.08 * 30 mm * exp(-1/2) = 1.46 mm.
+  // knee: on vtkSyntheticKneeSource's box, origin (0.6, 0.6, 2) mm; the
+  // blob's centre reaches g = 1 - 1/1.3^3 (the broad translation adds a
+  // little), the translation moves up to 4 mm (the blob adds up to 0.4 mm).
   DC_CHECK(source->ApplyPreset("knee"));
-  DC_CHECK(source->GetNumberOfPrimitives() == 3);
+  DC_CHECK(source->GetNumberOfPrimitives() == 2);
   source->Update();
   vtkImageData* knee = source->GetOutput();
   knee->GetDimensions(dimensions);
-  DC_CHECK(dimensions[0] == 256 && dimensions[1] == 256 && dimensions[2] == 80);
-  DC_CHECK(knee->GetSpacing()[0] == 0.6 && knee->GetSpacing()[2] == 2.0);
+  DC_CHECK(dimensions[0] == 49 && dimensions[1] == 49 && dimensions[2] == 40);
+  DC_CHECK(knee->GetSpacing()[0] == 3.175 && knee->GetSpacing()[2] == 4.0);
+  DC_CHECK(knee->GetOrigin()[0] == 0.6 && knee->GetOrigin()[2] == 2.0);
   const auto kneeGrowth = Range(knee, Source::GrowthArrayName());
-  DC_CHECK_NEAR(kneeGrowth[1], 1.0 - 1.0 / (1.22 * 1.22 * 1.22), 0.02);
-  DC_CHECK_NEAR(kneeGrowth[0], 0.85 * 0.85 * 0.85 - 1.0, 0.02);
+  DC_CHECK_NEAR(kneeGrowth[1], 1.0 - 1.0 / (1.3 * 1.3 * 1.3), 0.03);
+  // The translation's falloff compresses ahead of it: du_x/dx down to
+  // -(4 / 18) exp(-1/2), det J about 1 - 0.135.
+  DC_CHECK_NEAR(kneeGrowth[0], -(4.0 / 18.0) * std::exp(-0.5), 0.02);
   double magnitude = 0.0;
   vtkDataArray* displacement = Array(knee, Source::DisplacementArrayName());
   for (vtkIdType id = 0; id < displacement->GetNumberOfTuples(); ++id)
@@ -323,7 +325,7 @@ void TestPresets()
     displacement->GetTuple(id, u);
     magnitude = std::max(magnitude, std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]));
   }
-  DC_CHECK(magnitude > 1.4 && magnitude < 2.0);
+  DC_CHECK(magnitude > 3.5 && magnitude < 4.5);
 }
 
 void TestRejectedPrimitives()

@@ -54,6 +54,9 @@ void Select(vtkDeformationVolumeProperty* property, const vtkDeformationShaderVa
       : vtkDeformationMeasures::CENTRAL_DIFFERENCES);
   property->SetLimbDarkening(variant.LimbDarkening ? 0.5 : 0.0);
   property->SetShowFolds(variant.FoldFlag);
+  property->SetStaticContext(variant.StaticContext);
+  property->SetOverlay(variant.Overlay);
+  property->SetScalarTransferFunction(variant.ScalarContext);
 }
 }
 
@@ -75,7 +78,7 @@ int main(int argc, char* argv[])
   {
     vtkNew<vtkDeformationVolumeMapper> mapper;
     mapper->SetFieldInputData(MakeImage(3));
-    if (variant.ScalarContext)
+    if (variant.ScalarContext || variant.StaticContext)
     {
       mapper->SetInputData(MakeImage(1));
     }
