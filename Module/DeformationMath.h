@@ -3,9 +3,10 @@
  * @brief The deformation measures as plain functions: the CPU reference.
  *
  * Every function here has a GLSL twin of the same name in Shaders/ (the file
- * is named beside each function), written with GLM so the two read alike.
- * The filters call these per voxel; the GPU shader calls the twins per
- * sample; the tests hold the two to each other.
+ * is named beside each function), written with GLM so the two read alike,
+ * except those under "CPU only" (outputs the renderer never shows). The
+ * filters call these per voxel; the GPU shader calls the twins per sample;
+ * the tests hold the two to each other.
  *
  * Conventions (SPEC): u(x) is the displacement, T(x) = x + u(x), the
  * Jacobian is J = I + A with A = grad u in physical coordinates; matrices are
@@ -28,6 +29,7 @@
 #include <glm/glm.hpp>
 
 #include <cmath>
+#include <limits>
 
 namespace deformcast
 {
@@ -79,6 +81,20 @@ template <typename T>
 inline bool isFolded(T d)
 {
   return !(d > T(-1));
+}
+
+// ------------------------------------------------------------------- CPU only
+
+/**
+ * ln det J from d = det J - 1 (tensor-based morphometry's statistic, as
+ * ANTs' CreateJacobianDeterminantImage offers it): log1p keeps the relative
+ * accuracy of d where det J is near 1, which ln(1 + d) would round away.
+ * NaN where J folds or has no determinant (isFolded): no logarithm exists.
+ */
+template <typename T>
+inline T logDeterminantFromDeterminantMinusOne(T d)
+{
+  return d > T(-1) ? std::log1p(d) : std::numeric_limits<T>::quiet_NaN();
 }
 
 // ------------------------------------------------- displacement_gradient.glsl

@@ -34,28 +34,33 @@ vtkSmartPointer<vtkDataArray> OutputArray(const vtkSmartPointer<vtkDataArray>& l
 }
 }
 
-bool MeasureOutputs::Allocate(int precision, bool jacobian, vtkIdType points)
+bool MeasureOutputs::Allocate(int precision, const MeasureSelection& selection, vtkIdType points)
 {
   const int real = precision == vtkAlgorithm::DOUBLE_PRECISION ? VTK_DOUBLE : VTK_FLOAT;
-  this->Magnitude =
-    OutputArray(this->Magnitude, real, vtkDeformationMeasures::MagnitudeArrayName(), 1, points);
-  this->Determinant =
-    OutputArray(this->Determinant, real, vtkDeformationMeasures::DeterminantArrayName(), 1, points);
-  this->Growth =
-    OutputArray(this->Growth, real, vtkDeformationMeasures::GrowthArrayName(), 1, points);
-  this->FoldMask = OutputArray(
-    this->FoldMask, VTK_UNSIGNED_CHAR, vtkDeformationMeasures::FoldMaskArrayName(), 1, points);
-  this->Jacobian = jacobian
-    ? OutputArray(this->Jacobian, real, vtkDeformationMeasures::JacobianArrayName(), 9, points)
-    : nullptr;
-  return this->Magnitude && this->Determinant && this->Growth && this->FoldMask &&
-    (this->Jacobian || !jacobian);
+  bool allocated = true;
+  const auto output = [&](vtkSmartPointer<vtkDataArray>& array, bool on, int dataType,
+                        const char* name, int components)
+  {
+    array = on ? OutputArray(array, dataType, name, components, points) : nullptr;
+    allocated = allocated && (array || !on);
+  };
+  output(
+    this->Magnitude, selection.Magnitude, real, vtkDeformationMeasures::MagnitudeArrayName(), 1);
+  output(this->Determinant, selection.Determinant, real,
+    vtkDeformationMeasures::DeterminantArrayName(), 1);
+  output(this->Growth, selection.Growth, real, vtkDeformationMeasures::GrowthArrayName(), 1);
+  output(this->LogDeterminant, selection.LogDeterminant, real,
+    vtkDeformationMeasures::LogDeterminantArrayName(), 1);
+  output(this->FoldMask, selection.FoldMask, VTK_UNSIGNED_CHAR,
+    vtkDeformationMeasures::FoldMaskArrayName(), 1);
+  output(this->Jacobian, selection.Jacobian, real, vtkDeformationMeasures::JacobianArrayName(), 9);
+  return allocated;
 }
 
 void MeasureOutputs::AddTo(vtkPointData* pointData) const
 {
-  for (vtkDataArray* array :
-    { this->Magnitude, this->Determinant, this->Growth, this->FoldMask, this->Jacobian })
+  for (vtkDataArray* array : { this->Magnitude, this->Determinant, this->Growth,
+         this->LogDeterminant, this->FoldMask, this->Jacobian })
   {
     if (array)
     {

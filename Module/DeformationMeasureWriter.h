@@ -20,14 +20,17 @@
 
 namespace deformcast
 {
-/// The output arrays of one precision as raw pointers.
+/// The output arrays of one precision as raw pointers, null where that
+/// output is off.
 template <typename Real>
 struct MeasureArrays
 {
   Real* Magnitude = nullptr;
   Real* Determinant = nullptr;
   Real* Growth = nullptr;
-  Real* Jacobian = nullptr; // null unless requested
+  Real* LogDeterminant = nullptr;
+  Real* Jacobian = nullptr;
+  unsigned char* FoldMask = nullptr;
 };
 
 /// One grid row between the derivative stage and the measures, as a
@@ -73,11 +76,6 @@ struct RowView
     }
   }
 
-  glm::dvec3 DisplacementAt(int i) const
-  {
-    return glm::dvec3(this->Displacement[0][i], this->Displacement[1][i], this->Displacement[2][i]);
-  }
-
   glm::dmat3 IndexGradientAt(int i) const
   {
     Value* const(&g)[3][3] = this->IndexGradient;
@@ -112,21 +110,17 @@ inline double FiniteOrNaN(double value)
   return std::isfinite(value) ? value : std::numeric_limits<double>::quiet_NaN();
 }
 
-/// Where one row's measures go, in the output precision: Write is
-/// DeformationMath.h applied to one voxel. The Jacobian is a compile-time
-/// choice so that the loops without it have no branch and vectorise.
+/// Where the per-voxel loop of a row puts what every measure derives from:
+/// det J - 1 into the row, and the Jacobian in the output precision. The
+/// Jacobian is a compile-time choice so that the loops without it have no
+/// branch and vectorise.
 template <typename Real, bool WithJacobian>
 struct RowTargets
 {
-  void Write(int i, const glm::dvec3& displacement, const glm::dmat3& indexGradient) const
+  void Write(int i, const glm::dmat3& indexGradient) const
   {
     const glm::dmat3 gradient = deformcast::physicalGradient(indexGradient, this->PhysicalToIndex);
-    const double d = FiniteOrNaN(deformcast::determinantMinusOne(gradient));
-    this->Magnitude[i] = static_cast<Real>(glm::length(displacement));
-    this->Determinant[i] = static_cast<Real>(1.0 + d);
-    this->Growth[i] =
-      static_cast<Real>(this->GrowthSign * deformcast::growthFromDeterminantMinusOne(d));
-    this->DeterminantMinusOne[i] = d;
+    this->DeterminantMinusOne[i] = FiniteOrNaN(deformcast::determinantMinusOne(gradient));
     if constexpr (WithJacobian)
     {
       for (int row = 0; row < 3; ++row)
@@ -154,78 +148,90 @@ struct RowTargets
     return scaled;
   }
 
-  Real* Magnitude;
-  Real* Determinant;
-  Real* Growth;
   Real* Jacobian;              // J = I + grad u, row-major, when WithJacobian
-  double* DeterminantMinusOne; // the row's, for the fold mask
+  double* DeterminantMinusOne; // the row's, for the measures that follow
   glm::dmat3 PhysicalToIndex;
-  double GrowthSign;
 };
 
-/// Voxels [begin, end) of a row whose gradients are in @a row.
+/// Voxels [begin, end) of a row whose gradients are in @a row, into @a targets.
 template <typename Targets>
-DEFORMCAST_VECTORISED void WriteMeasures(
+DEFORMCAST_VECTORISED void WriteRowTargets(
   const RowView<const double> row, int begin, int end, const Targets targets)
 {
   DEFORMCAST_INDEPENDENT_ITERATIONS
   for (int i = begin; i < end; ++i)
   {
-    targets.Write(i, row.DisplacementAt(i), row.IndexGradientAt(i));
+    targets.Write(i, row.IndexGradientAt(i));
   }
 }
 
-void WriteFoldMask(const double* determinantMinusOne, int length, unsigned char* foldMask);
+/// The measures of one row from its det J - 1, each into its own array in
+/// its own loop (DeformationMeasureWriter.cxx), so that an output that is
+/// off costs nothing and the per-voxel loop above stays branch-free.
+template <typename Real>
+void WriteRowMeasures(const MeasureArrays<Real>& arrays, vtkIdType firstPoint,
+  const double* const (&displacement)[3], const double* determinantMinusOne, int length,
+  double growthSign);
 
 /// The output arrays, in either precision, row by row.
 class MeasureWriter
 {
 public:
-  MeasureWriter(const glm::dmat3& physicalToIndex, bool reverseSemantics, unsigned char* foldMask)
+  MeasureWriter(const glm::dmat3& physicalToIndex, bool reverseSemantics)
     : PhysicalToIndex(physicalToIndex)
     , GrowthSign(reverseSemantics ? -1.0 : 1.0)
-    , FoldMask(foldMask)
   {
   }
 
-  void SetArrays(const MeasureArrays<float>& arrays) { this->Single = arrays; }
-  void SetArrays(const MeasureArrays<double>& arrays) { this->Double = arrays; }
+  void SetArrays(const MeasureArrays<float>& arrays)
+  {
+    this->Single = arrays;
+    this->OutputsDouble = false;
+  }
+  void SetArrays(const MeasureArrays<double>& arrays)
+  {
+    this->Double = arrays;
+    this->OutputsDouble = true;
+  }
 
   /// Calls @a write(targets) with the row's RowTargets in the output
-  /// precision (it must write every voxel of the row), then the fold mask.
+  /// precision (it must write every voxel of the row), then the measures
+  /// that are on, from det J - 1 and from @a displacement (the row's
+  /// components, one plane each).
   template <typename Write>
-  void WriteRow(vtkIdType firstPoint, RowGradients& row, const Write& write) const
+  void WriteRow(vtkIdType firstPoint, RowGradients& row, const double* const (&displacement)[3],
+    const Write& write) const
   {
-    if (this->Double.Magnitude)
+    if (this->OutputsDouble)
     {
-      this->WriteRowAs(this->Double, firstPoint, row, write);
+      this->WriteRowAs(this->Double, firstPoint, row, displacement, write);
     }
     else
     {
-      this->WriteRowAs(this->Single, firstPoint, row, write);
+      this->WriteRowAs(this->Single, firstPoint, row, displacement, write);
     }
-    WriteFoldMask(row.DeterminantMinusOne.data(), row.Length(), this->FoldMask + firstPoint);
   }
 
-  /// A row whose gradients are all in @a row.
+  /// A row whose displacements and gradients are all in @a row.
   void WriteRow(vtkIdType firstPoint, RowGradients& row) const
   {
-    this->WriteRow(firstPoint, row,
+    const double* const displacement[3] = { row.Displacement[0].data(), row.Displacement[1].data(),
+      row.Displacement[2].data() };
+    this->WriteRow(firstPoint, row, displacement,
       [&row](const auto& targets)
-      { WriteMeasures(RowView<const double>(row), 0, row.Length(), targets); });
+      { WriteRowTargets(RowView<const double>(row), 0, row.Length(), targets); });
   }
 
 private:
   template <typename Real, typename Write>
   void WriteRowAs(const MeasureArrays<Real>& arrays, vtkIdType firstPoint, RowGradients& row,
-    const Write& write) const
+    const double* const (&displacement)[3], const Write& write) const
   {
     Real* jacobian = arrays.Jacobian ? arrays.Jacobian + 9 * firstPoint : nullptr;
     const auto targets = [&](auto withJacobian)
     {
-      return RowTargets<Real, decltype(withJacobian)::value>{ arrays.Magnitude + firstPoint,
-        arrays.Determinant + firstPoint, arrays.Growth + firstPoint, jacobian,
-        row.DeterminantMinusOne.data(), this->PhysicalToIndex, this->GrowthSign };
+      return RowTargets<Real, decltype(withJacobian)::value>{ jacobian,
+        row.DeterminantMinusOne.data(), this->PhysicalToIndex };
     };
     if (jacobian)
     {
@@ -235,11 +241,13 @@ private:
     {
       write(targets(std::false_type()));
     }
+    WriteRowMeasures(arrays, firstPoint, displacement, row.DeterminantMinusOne.data(), row.Length(),
+      this->GrowthSign);
   }
 
   glm::dmat3 PhysicalToIndex;
   double GrowthSign;
-  unsigned char* FoldMask;
+  bool OutputsDouble = false;
   MeasureArrays<float> Single;
   MeasureArrays<double> Double;
 };

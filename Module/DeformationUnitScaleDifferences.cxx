@@ -107,8 +107,9 @@ struct UnitScaleRows
 
 // Every sample a plain offset and every derivative one subtraction: the
 // division by the distance spanned is in @a targets
-// (RowTargets::ForDifferencesSpanning). The measures follow in the same loop,
-// from registers. The two x faces difference against their one neighbour.
+// (RowTargets::ForDifferencesSpanning). The determinant follows in the same
+// loop, from registers. The two x faces difference against their one
+// neighbour.
 template <typename Targets>
 DEFORMCAST_VECTORISED void WriteUnitScaleRow(
   const UnitScaleRows rows, int length, const Targets targets)
@@ -116,13 +117,12 @@ DEFORMCAST_VECTORISED void WriteUnitScaleRow(
   DEFORMCAST_INDEPENDENT_ITERATIONS
   for (int i = 1; i + 1 < length; ++i)
   {
-    targets.Write(i, UnitScaleRows::At(rows.Center, i), rows.DifferencesAt(i, i + 1, i - 1, 1.0));
+    targets.Write(i, rows.DifferencesAt(i, i + 1, i - 1, 1.0));
   }
   // The faces' differences span one voxel (length >= 2).
   const int last = length - 1;
-  targets.Write(0, UnitScaleRows::At(rows.Center, 0), rows.DifferencesAt(0, 1, 0, 2.0));
-  targets.Write(
-    last, UnitScaleRows::At(rows.Center, last), rows.DifferencesAt(last, last, last - 1, 2.0));
+  targets.Write(0, rows.DifferencesAt(0, 1, 0, 2.0));
+  targets.Write(last, rows.DifferencesAt(last, last, last - 1, 2.0));
 }
 
 /// Slices in parallel, each from the ring, row by row.
@@ -145,7 +145,7 @@ void ComputeUnitScale(
         for (int j = 0; j < grid.Size[1]; ++j)
         {
           const UnitScaleRows rows(ring, grid, j, k);
-          writer.WriteRow(grid.Tuple(0, j, k), row,
+          writer.WriteRow(grid.Tuple(0, j, k), row, rows.Center,
             [&](const auto& targets) {
               WriteUnitScaleRow(rows, grid.Size[0], targets.ForDifferencesSpanning(rows.Distances));
             });

@@ -55,9 +55,8 @@ std::string ListPointArrays(vtkPointData* pointData)
 bool ComputeMeasures(vtkDeformationMeasures* filter, vtkImageData* input,
   vtkDataArray* displacement, const deformcast::MeasureOutputs& outputs)
 {
-  deformcast::MeasureWriter writer(glm::inverse(deformcast::IndexToPhysical(input)),
-    filter->GetReverseSemantics(),
-    static_cast<unsigned char*>(outputs.FoldMask->GetVoidPointer(0)));
+  deformcast::MeasureWriter writer(
+    glm::inverse(deformcast::IndexToPhysical(input)), filter->GetReverseSemantics());
   if (filter->GetOutputPrecision() == vtkAlgorithm::DOUBLE_PRECISION)
   {
     writer.SetArrays(outputs.Pointers<double>());
@@ -120,8 +119,14 @@ void vtkDeformationMeasures::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Sigma: " << this->Sigma[0] << " " << this->Sigma[1] << " " << this->Sigma[2]
      << "\n";
   os << indent << "KernelRadiusFactor: " << this->KernelRadiusFactor << "\n";
-  os << indent << "ReverseSemantics: " << (this->ReverseSemantics ? "On" : "Off") << "\n";
-  os << indent << "ComputeJacobian: " << (this->ComputeJacobian ? "On" : "Off") << "\n";
+  const auto onOff = [](vtkTypeBool on) { return on ? "On" : "Off"; };
+  os << indent << "ReverseSemantics: " << onOff(this->ReverseSemantics) << "\n";
+  os << indent << "ComputeMagnitude: " << onOff(this->ComputeMagnitude) << "\n";
+  os << indent << "ComputeDeterminant: " << onOff(this->ComputeDeterminant) << "\n";
+  os << indent << "ComputeGrowth: " << onOff(this->ComputeGrowth) << "\n";
+  os << indent << "ComputeFoldMask: " << onOff(this->ComputeFoldMask) << "\n";
+  os << indent << "ComputeLogDeterminant: " << onOff(this->ComputeLogDeterminant) << "\n";
+  os << indent << "ComputeJacobian: " << onOff(this->ComputeJacobian) << "\n";
   os << indent
      << "OutputPrecision: " << (this->OutputPrecision == DOUBLE_PRECISION ? "Double" : "Single")
      << "\n";
@@ -233,9 +238,16 @@ int vtkDeformationMeasures::RequestData(
     return 0;
   }
 
+  deformcast::MeasureSelection selection;
+  selection.Magnitude = this->ComputeMagnitude;
+  selection.Determinant = this->ComputeDeterminant;
+  selection.Growth = this->ComputeGrowth;
+  selection.LogDeterminant = this->ComputeLogDeterminant;
+  selection.FoldMask = this->ComputeFoldMask;
+  selection.Jacobian = this->ComputeJacobian;
   const vtkIdType points = input->GetNumberOfPoints();
   deformcast::MeasureOutputs& outputs = *this->LastOutputs;
-  if (!outputs.Allocate(this->OutputPrecision, this->ComputeJacobian, points) ||
+  if (!outputs.Allocate(this->OutputPrecision, selection, points) ||
     !ComputeMeasures(this, input, displacement, outputs))
   {
     outputs = deformcast::MeasureOutputs();

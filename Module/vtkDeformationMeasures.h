@@ -12,14 +12,20 @@
  * coordinates.
  *
  * Output: the input's geometry and point data, plus point arrays
- *   Magnitude    |u|
- *   Determinant  det J
- *   Growth       paper eq. 1 (negated with ReverseSemantics)
- *   FoldMask     1 where det J <= 0 or not finite, else 0 (unsigned char)
- *   Jacobian     J, 9 components, row-major (only with ComputeJacobian)
- * in float or double (OutputPrecision). The input's active attributes stay
- * active; Determinant is 1 + (det J - 1), so in float it cannot show
- * |J| - 1 below float round-off, while Growth can.
+ *   Magnitude       |u|
+ *   Determinant     det J
+ *   Growth          paper eq. 1 (negated with ReverseSemantics)
+ *   FoldMask        1 where det J <= 0 or not finite, else 0 (unsigned char)
+ *   LogDeterminant  ln det J, NaN where det J <= 0 or not finite
+ *   Jacobian        J, 9 components, row-major
+ * each with its switch (ComputeMagnitude, ComputeDeterminant, ...; the first
+ * four on by default, LogDeterminant and Jacobian off), in float or double
+ * (OutputPrecision). An output that is off is neither computed nor
+ * allocated, as with vtkGradientFilter's ComputeX switches. The input's
+ * active attributes stay active. Determinant is 1 + (det J - 1), so in
+ * float it cannot show |J| - 1 below float round-off, while Growth can, and
+ * so can LogDeterminant, log1p(det J - 1): tensor-based morphometry's
+ * statistic, as ANTs' CreateJacobianDeterminantImage offers it.
  *
  * Derivatives:
  * - CENTRAL_DIFFERENCES at scale h (Scale, voxels, h >= 1): samples at
@@ -127,7 +133,42 @@ public:
   ///@}
 
   ///@{
-  /// Also output the 9-component Jacobian (default off).
+  /// Output |u| as Magnitude (default on).
+  vtkSetMacro(ComputeMagnitude, vtkTypeBool);
+  vtkGetMacro(ComputeMagnitude, vtkTypeBool);
+  vtkBooleanMacro(ComputeMagnitude, vtkTypeBool);
+  ///@}
+
+  ///@{
+  /// Output det J as Determinant (default on).
+  vtkSetMacro(ComputeDeterminant, vtkTypeBool);
+  vtkGetMacro(ComputeDeterminant, vtkTypeBool);
+  vtkBooleanMacro(ComputeDeterminant, vtkTypeBool);
+  ///@}
+
+  ///@{
+  /// Output paper eq. 1 as Growth (default on).
+  vtkSetMacro(ComputeGrowth, vtkTypeBool);
+  vtkGetMacro(ComputeGrowth, vtkTypeBool);
+  vtkBooleanMacro(ComputeGrowth, vtkTypeBool);
+  ///@}
+
+  ///@{
+  /// Output the fold flag as FoldMask (default on).
+  vtkSetMacro(ComputeFoldMask, vtkTypeBool);
+  vtkGetMacro(ComputeFoldMask, vtkTypeBool);
+  vtkBooleanMacro(ComputeFoldMask, vtkTypeBool);
+  ///@}
+
+  ///@{
+  /// Output ln det J as LogDeterminant (default off).
+  vtkSetMacro(ComputeLogDeterminant, vtkTypeBool);
+  vtkGetMacro(ComputeLogDeterminant, vtkTypeBool);
+  vtkBooleanMacro(ComputeLogDeterminant, vtkTypeBool);
+  ///@}
+
+  ///@{
+  /// Output the 9-component Jacobian (default off).
   vtkSetMacro(ComputeJacobian, vtkTypeBool);
   vtkGetMacro(ComputeJacobian, vtkTypeBool);
   vtkBooleanMacro(ComputeJacobian, vtkTypeBool);
@@ -145,6 +186,7 @@ public:
   static const char* DeterminantArrayName() { return "Determinant"; }
   static const char* GrowthArrayName() { return "Growth"; }
   static const char* FoldMaskArrayName() { return "FoldMask"; }
+  static const char* LogDeterminantArrayName() { return "LogDeterminant"; }
   static const char* JacobianArrayName() { return "Jacobian"; }
 
 protected:
@@ -159,6 +201,11 @@ protected:
   double Sigma[3] = { 1.0, 1.0, 1.0 };
   double KernelRadiusFactor = 3.0;
   vtkTypeBool ReverseSemantics = false;
+  vtkTypeBool ComputeMagnitude = true;
+  vtkTypeBool ComputeDeterminant = true;
+  vtkTypeBool ComputeGrowth = true;
+  vtkTypeBool ComputeFoldMask = true;
+  vtkTypeBool ComputeLogDeterminant = false;
   vtkTypeBool ComputeJacobian = false;
   int OutputPrecision = SINGLE_PRECISION;
 

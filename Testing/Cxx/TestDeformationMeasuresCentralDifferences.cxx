@@ -1,9 +1,11 @@
 // Central differences at scale h: second-order convergence on a smooth field,
 // exactness where the stencil is exact (linear fields everywhere, quadratic
-// ones in the interior, also at fractional h), and the documented one-sided
-// differences at the boundary.
+// ones in the interior, also at fractional h), the documented one-sided
+// differences at the boundary, and the log determinant against ln of the
+// analytic det J (the waves, vtkSyntheticDeformationSource's fields).
 #include "DeformCastTesting.h"
 #include "MeasuresTesting.h"
+#include "vtkSyntheticDeformationSource.h"
 
 #include <algorithm>
 #include <cmath>
@@ -132,10 +134,113 @@ void TestBoundary()
 }
 }
 
+/// Largest |LogDeterminant - @a truth| (ln det J) at the voxels at least
+/// @a margin from every face.
+double MaxLogDeterminantError(vtkImageData* output, vtkImageData* input, int margin,
+  const std::function<double(int, int, int)>& truth)
+{
+  double worst = 0.0;
+  ForEachInterior(input->GetDimensions(), margin,
+    [&](int i, int j, int k)
+    {
+      worst = std::max(worst,
+        std::abs(Value(output, vtkDeformationMeasures::LogDeterminantArrayName(), i, j, k) -
+          truth(i, j, k)));
+    });
+  return worst;
+}
+
+vtkSmartPointer<vtkImageData> CentralLogDeterminant(vtkImageData* input, double h)
+{
+  return Measure(input,
+    [h](vtkDeformationMeasures* measures)
+    {
+      measures->SetScale(h);
+      measures->ComputeLogDeterminantOn();
+    });
+}
+
+void TestLogDeterminantConvergence()
+{
+  vtkSmartPointer<vtkImageData> input = MakeField(Cube(24), Waves);
+  const auto truth = [&](int i, int j, int k)
+  { return std::log(glm::determinant(WavesJacobian(PhysicalPoint(input, i, j, k)))); };
+  const int margin = 8;
+  double errors[4];
+  const double scales[4] = { 1.0, 2.0, 4.0, 8.0 };
+  for (int index = 0; index < 4; ++index)
+  {
+    errors[index] =
+      MaxLogDeterminantError(CentralLogDeterminant(input, scales[index]), input, margin, truth);
+  }
+  for (int index = 0; index + 1 < 4; ++index)
+  {
+    DC_CHECK_NEAR(errors[index + 1] / errors[index], 4.0, 0.5);
+  }
+  DC_CHECK(errors[0] < 2e-3);
+}
+
+// A source without falloff is linear, u = s r: det J = (1 + s)^3 at every
+// voxel, faces included, and the stencils are exact, so ln det J is
+// 3 log1p(s) to round-off (ln of the source's det J would lose s's digits
+// below 1e-16 / s). A sum of primitives
+// converges at second order: on a grid of half the spacing the error is a
+// quarter.
+void TestLogDeterminantOfSyntheticFields()
+{
+  using Source = vtkSyntheticDeformationSource;
+  const auto analytic = [](vtkImageData* field)
+  {
+    return [field](int i, int j, int k)
+    { return std::log(Value(field, Source::DeterminantArrayName(), i, j, k)); };
+  };
+  for (double strength : { 0.25, -0.2, 1e-6 })
+  {
+    vtkNew<Source> source;
+    source->SetDimensions(9, 10, 11);
+    source->SetOutputPrecision(vtkAlgorithm::DOUBLE_PRECISION);
+    const double center[3] = { 4.0, 4.5, 5.0 };
+    source->AddPrimitive(Source::SOURCE, center, strength, 0.0, nullptr);
+    source->Update();
+    vtkImageData* field = source->GetOutput();
+    DC_CHECK_NEAR(
+      Value(field, Source::DeterminantArrayName(), 0, 0, 0), std::pow(1.0 + strength, 3.0), 1e-15);
+    const double logDeterminant = 3.0 * std::log1p(strength);
+    const double error = MaxLogDeterminantError(CentralLogDeterminant(field, 1.0), field, 0,
+      [logDeterminant](int, int, int) { return logDeterminant; });
+    DC_CHECK_NEAR(error, 0.0, 1e-14 * std::abs(logDeterminant));
+  }
+
+  // A source and an exact rotation beside it, each with a falloff, on a grid
+  // and on one of half the spacing (the interior margin the same in space).
+  double errors[2];
+  for (int refinement = 0; refinement < 2; ++refinement)
+  {
+    vtkNew<Source> source;
+    source->SetOutputPrecision(vtkAlgorithm::DOUBLE_PRECISION);
+    const int size = refinement ? 47 : 24;
+    const double spacing = refinement ? 0.5 : 1.0;
+    source->SetDimensions(size, size, size);
+    source->SetSpacing(spacing, spacing, spacing);
+    const double sourceCenter[3] = { 10.0, 11.5, 12.0 };
+    const double rotationCenter[3] = { 14.0, 12.0, 11.0 };
+    const double axis[3] = { 0.0, 0.3, 1.0 };
+    source->AddPrimitive(Source::SOURCE, sourceCenter, 0.3, 3.0, nullptr);
+    source->AddPrimitive(Source::ROTATION, rotationCenter, 0.5, 4.0, axis);
+    source->Update();
+    vtkImageData* field = source->GetOutput();
+    errors[refinement] = MaxLogDeterminantError(
+      CentralLogDeterminant(field, 1.0), field, 2 << refinement, analytic(field));
+  }
+  DC_CHECK_NEAR(errors[0] / errors[1], 4.0, 0.5);
+}
+
 int TestDeformationMeasuresCentralDifferences(int, char*[])
 {
   TestSecondOrderConvergence();
   TestExactStencils();
   TestBoundary();
+  TestLogDeterminantConvergence();
+  TestLogDeterminantOfSyntheticFields();
   return deformcast_testing::Result();
 }

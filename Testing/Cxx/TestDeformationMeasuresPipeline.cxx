@@ -1,6 +1,6 @@
 // The filter as a pipeline citizen: which array it reads, what it passes
-// through, progress events, PrintSelf, the whole extent it asks for, and
-// re-execution.
+// through, the outputs its switches select, progress events, PrintSelf, the
+// whole extent it asks for, and re-execution.
 #include "DeformCastTesting.h"
 #include "MeasuresTesting.h"
 
@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <functional>
 #include <sstream>
 #include <vector>
@@ -83,9 +84,157 @@ void TestArraySelection()
   {
     DC_CHECK(output->GetPointData()->GetArray(name) != nullptr);
   }
-  DC_CHECK(
-    output->GetPointData()->GetArray(vtkDeformationMeasures::JacobianArrayName()) == nullptr);
+  for (const char* name : { vtkDeformationMeasures::LogDeterminantArrayName(),
+         vtkDeformationMeasures::JacobianArrayName() })
+  {
+    DC_CHECK(output->GetPointData()->GetArray(name) == nullptr);
+  }
   DC_CHECK(output->GetNumberOfPoints() == image->GetNumberOfPoints());
+}
+
+/// Each output's name and switch.
+struct Switch
+{
+  const char* Name;
+  void (vtkDeformationMeasures::*Set)(vtkTypeBool);
+};
+const Switch Switches[] = {
+  { vtkDeformationMeasures::MagnitudeArrayName(), &vtkDeformationMeasures::SetComputeMagnitude },
+  { vtkDeformationMeasures::DeterminantArrayName(),
+    &vtkDeformationMeasures::SetComputeDeterminant },
+  { vtkDeformationMeasures::GrowthArrayName(), &vtkDeformationMeasures::SetComputeGrowth },
+  { vtkDeformationMeasures::FoldMaskArrayName(), &vtkDeformationMeasures::SetComputeFoldMask },
+  { vtkDeformationMeasures::LogDeterminantArrayName(),
+    &vtkDeformationMeasures::SetComputeLogDeterminant },
+  { vtkDeformationMeasures::JacobianArrayName(), &vtkDeformationMeasures::SetComputeJacobian },
+};
+const int SwitchCount = static_cast<int>(sizeof(Switches) / sizeof(Switches[0]));
+
+/// Switch s on where bit s of @a on is set, off elsewhere.
+void SetSwitches(vtkDeformationMeasures* measures, int on)
+{
+  for (int index = 0; index < SwitchCount; ++index)
+  {
+    (measures->*Switches[index].Set)((on >> index) & 1);
+  }
+}
+
+bool SameBytes(vtkDataArray* a, vtkDataArray* b)
+{
+  return a->GetDataType() == b->GetDataType() && a->GetNumberOfValues() == b->GetNumberOfValues() &&
+    std::memcmp(a->GetVoidPointer(0), b->GetVoidPointer(0),
+      static_cast<size_t>(a->GetNumberOfValues()) * a->GetDataTypeSize()) == 0;
+}
+
+// Every subset of outputs, on every derivative path (the vectorised rows at
+// h = 1, the general stencils with and without interpolation, the Gaussian
+// passes with and without a sigma-0 axis), in both precisions: the outputs
+// that are off are absent, those that are on are, byte for byte, those of a
+// filter with every output on. The field folds in part of the grid, so the
+// fold mask and the log determinant's NaN are both exercised.
+void TestSwitches()
+{
+  vtkSmartPointer<vtkImageData> input = MakeField(Cube(12),
+    [](const Vec3d& x)
+    {
+      return Vec3d(4.0 * std::sin(0.5 * x.x) + 0.1 * x.y, 0.3 * std::cos(0.4 * x.y) + 0.05 * x.z,
+        0.02 * x.x * x.z);
+    });
+  const std::function<void(vtkDeformationMeasures*)> paths[] = {
+    [](vtkDeformationMeasures*) {},
+    [](vtkDeformationMeasures* measures) { measures->SetScale(2.0); },
+    [](vtkDeformationMeasures* measures) { measures->SetScale(1.5); },
+    [](vtkDeformationMeasures* measures) { measures->SetDerivativeMethodToGaussian(); },
+    [](vtkDeformationMeasures* measures)
+    {
+      measures->SetDerivativeMethodToGaussian();
+      measures->SetSigma(0.0, 1.0, 2.0);
+    },
+  };
+  const int all = (1 << SwitchCount) - 1;
+  for (const auto& path : paths)
+  {
+    for (int precision : { vtkAlgorithm::SINGLE_PRECISION, vtkAlgorithm::DOUBLE_PRECISION })
+    {
+      const auto measure = [&](int on)
+      {
+        return Measure(input,
+          [&](vtkDeformationMeasures* measures)
+          {
+            path(measures);
+            measures->SetOutputPrecision(precision);
+            SetSwitches(measures, on);
+          });
+      };
+      vtkSmartPointer<vtkImageData> reference = measure(all);
+      vtkDataArray* folds =
+        reference->GetPointData()->GetArray(vtkDeformationMeasures::FoldMaskArrayName());
+      DC_CHECK(folds->GetRange()[0] == 0.0 && folds->GetRange()[1] == 1.0);
+      for (int on = 0; on < all; ++on)
+      {
+        vtkSmartPointer<vtkImageData> output = measure(on);
+        // Only the input's displacement besides the outputs that are on.
+        int expected = 1;
+        for (int index = 0; index < SwitchCount; ++index)
+        {
+          vtkDataArray* array = output->GetPointData()->GetArray(Switches[index].Name);
+          if ((on >> index) & 1)
+          {
+            ++expected;
+            DC_CHECK(
+              array && SameBytes(array, reference->GetPointData()->GetArray(Switches[index].Name)));
+          }
+          else
+          {
+            DC_CHECK(array == nullptr);
+          }
+        }
+        DC_CHECK(output->GetPointData()->GetNumberOfArrays() == expected);
+      }
+    }
+  }
+}
+
+// Switching an output off lets its array go; the arrays of the outputs that
+// stay on are written again; an output switched back on gets a new array
+// with a fresh filter's values.
+void TestSwitchesAcrossExecutions()
+{
+  vtkSmartPointer<vtkImageData> input = MakeField(Cube(10),
+    [](const Vec3d& x) { return Vec3d(0.3 * std::sin(0.5 * x.x), 0.2 * x.y, 0.01 * x.x * x.z); });
+  vtkNew<vtkDeformationMeasures> measures;
+  measures->SetInputData(input);
+  measures->ComputeLogDeterminantOn();
+  const auto array = [&measures](const char* name)
+  { return measures->GetOutput()->GetPointData()->GetArray(name); };
+  const char* const growthName = vtkDeformationMeasures::GrowthArrayName();
+  const char* const logName = vtkDeformationMeasures::LogDeterminantArrayName();
+  measures->Update();
+  vtkSmartPointer<vtkDataArray> growth = array(growthName);
+  vtkDataArray* logDeterminant = array(logName);
+  const void* logValues = logDeterminant->GetVoidPointer(0);
+
+  measures->ComputeGrowthOff();
+  measures->SetScale(2.0);
+  measures->Update();
+  DC_CHECK(array(growthName) == nullptr);
+  DC_CHECK(growth->GetReferenceCount() == 1); // only this test holds it
+  DC_CHECK(array(logName) == logDeterminant && logDeterminant->GetVoidPointer(0) == logValues);
+
+  measures->ComputeGrowthOn();
+  measures->Update();
+  vtkSmartPointer<vtkImageData> fresh = Measure(input,
+    [](vtkDeformationMeasures* other)
+    {
+      other->SetScale(2.0);
+      other->SetOutputPrecision(vtkAlgorithm::SINGLE_PRECISION);
+      other->ComputeLogDeterminantOn();
+    });
+  for (const char* name : { growthName, logName })
+  {
+    DC_CHECK(array(name) && SameBytes(array(name), fresh->GetPointData()->GetArray(name)));
+  }
+  DC_CHECK(array(growthName) != growth.Get());
 }
 
 class ProgressRecorder : public vtkCommand
@@ -128,11 +277,14 @@ void TestPrintSelf()
   measures->SetDerivativeMethodToGaussian();
   measures->SetSigma(4.0, 4.0, 0.6);
   measures->ReverseSemanticsOn();
+  measures->ComputeGrowthOff();
+  measures->ComputeLogDeterminantOn();
   std::ostringstream text;
   measures->Print(text);
-  for (const char* expected :
-    { "DerivativeMethod: Gaussian", "Scale: 1", "Sigma: 4 4 0.6", "KernelRadiusFactor: 3",
-      "ReverseSemantics: On", "ComputeJacobian: Off", "OutputPrecision: Single" })
+  for (const char* expected : { "DerivativeMethod: Gaussian", "Scale: 1", "Sigma: 4 4 0.6",
+         "KernelRadiusFactor: 3", "ReverseSemantics: On", "ComputeMagnitude: On",
+         "ComputeDeterminant: On", "ComputeGrowth: Off", "ComputeFoldMask: On",
+         "ComputeLogDeterminant: On", "ComputeJacobian: Off", "OutputPrecision: Single" })
   {
     DC_CHECK(text.str().find(expected) != std::string::npos);
   }
@@ -242,6 +394,8 @@ void TestReexecution()
 int TestDeformationMeasuresPipeline(int, char*[])
 {
   TestArraySelection();
+  TestSwitches();
+  TestSwitchesAcrossExecutions();
   TestProgress();
   TestPrintSelf();
   TestWholeExtentRequest();

@@ -1,6 +1,8 @@
 // Numerical stress: |J| - 1 from 1e-7 to 1e3 in float and double input
-// within DeformationMath.h's documented bound, det J -> 0, folds always
-// flagged, displacements of 1e6 voxels, and float against double output.
+// within DeformationMath.h's documented bound (growth and the log
+// determinant), det J -> 0, folds always flagged (and without a log
+// determinant), displacements of 1e6 voxels, and float against double
+// output.
 #include "DeformCastTesting.h"
 #include "MeasuresTesting.h"
 
@@ -15,6 +17,20 @@ using namespace measures_testing;
 const char* const GrowthName = vtkDeformationMeasures::GrowthArrayName();
 const char* const DeterminantName = vtkDeformationMeasures::DeterminantArrayName();
 const char* const FoldMaskName = vtkDeformationMeasures::FoldMaskArrayName();
+const char* const LogDeterminantName = vtkDeformationMeasures::LogDeterminantArrayName();
+
+/// The largest |value - expected| of an output array over every voxel.
+double WorstError(vtkImageData* output, const char* name, long double expected)
+{
+  double worst = 0.0;
+  vtkDataArray* array = output->GetPointData()->GetArray(name);
+  for (vtkIdType voxel = 0; voxel < array->GetNumberOfTuples(); ++voxel)
+  {
+    worst =
+      std::max(worst, static_cast<double>(std::fabs(array->GetComponent(voxel, 0) - expected)));
+  }
+  return worst;
+}
 
 /// The expansion of det(I + A) - 1 for A = diag(a), its term sum S(A) (the
 /// sum of the absolute values of its products), in long double.
@@ -45,6 +61,10 @@ struct DiagonalExpansion
 // filter's gradient is then exact, and only DeformationMath.h's rounding
 // remains: |d - d_exact| <= 6 eps S(A) (double arithmetic), growth adds its
 // division (2 eps relative) and float output its rounding (eps_float / 2).
+// The log determinant turns the error of d into at most that over det J and
+// adds log1p's rounding; its truth is ln(1 + a_q) summed over the axes, in
+// long double. ln(1 + d) instead of log1p(d) would lose eps / |d| relative:
+// 2e-9 at |J| - 1 = 1e-7, far outside the bound checked in double.
 void TestExpansionBound(int inputType, int outputPrecision, double target, const double (&shape)[3])
 {
   // (1 + s a)(1 + a)(1 + a / s)-like stretches: pick a so det J - 1 = target.
@@ -69,7 +89,11 @@ void TestExpansionBound(int inputType, int outputPrecision, double target, const
     { return Vec3d(shape[0] * a * x.x, shape[1] * a * x.y, shape[2] * a * x.z); },
     inputType);
   vtkSmartPointer<vtkImageData> output = Measure(input,
-    [&](vtkDeformationMeasures* measures) { measures->SetOutputPrecision(outputPrecision); });
+    [&](vtkDeformationMeasures* measures)
+    {
+      measures->SetOutputPrecision(outputPrecision);
+      measures->ComputeLogDeterminantOn();
+    });
 
   // The quantised slope is what the input holds at x = 1.
   vtkDataArray* u = input->GetPointData()->GetVectors();
@@ -85,19 +109,24 @@ void TestExpansionBound(int inputType, int outputPrecision, double target, const
     : 0.0;
   const double growthBound = 6.0 * eps * static_cast<double>(exact.TermSum) +
     (2.0 * eps + outputRounding) * std::fabs(static_cast<double>(exact.Growth()));
-  double worst = 0.0;
-  vtkDataArray* growth = output->GetPointData()->GetArray(GrowthName);
-  for (vtkIdType voxel = 0; voxel < growth->GetNumberOfTuples(); ++voxel)
-  {
-    worst = std::max(
-      worst, static_cast<double>(std::fabs(growth->GetComponent(voxel, 0) - exact.Growth())));
-  }
+  const double worst = WorstError(output, GrowthName, exact.Growth());
   DC_CHECK_NEAR(worst, 0.0, growthBound);
-  // Same-sign stretches: S(A) = |det J - 1|, so the bound is relative.
+
+  const long double logDeterminant =
+    std::log1p(quantised[0]) + std::log1p(quantised[1]) + std::log1p(quantised[2]);
+  const double logBound =
+    6.0 * eps * static_cast<double>(exact.TermSum / (1 + exact.DeterminantMinusOne)) +
+    (2.0 * eps + outputRounding) * std::fabs(static_cast<double>(logDeterminant));
+  const double worstLog = WorstError(output, LogDeterminantName, logDeterminant);
+  DC_CHECK_NEAR(worstLog, 0.0, logBound);
+  // Same-sign stretches: S(A) = |det J - 1|, so the bounds are relative
+  // (for the log determinant as |d| / (1 + d) <= ln(1 + d)).
   if (target > 0)
   {
     DC_CHECK(
       worst <= (8.0 * eps + outputRounding) * std::fabs(static_cast<double>(exact.Growth())));
+    DC_CHECK(
+      worstLog <= (8.0 * eps + outputRounding) * std::fabs(static_cast<double>(logDeterminant)));
   }
 }
 
@@ -118,17 +147,28 @@ void TestExpansionBounds()
   }
 }
 
-// u_x = (epsilon - 1) x: det J = epsilon, growth = epsilon - 1; at epsilon = 0
-// the volume vanishes: a fold.
+// u_x = (epsilon - 1) x: det J = epsilon, growth = epsilon - 1, ln det J =
+// ln epsilon (to the determinant's 1e-15 over epsilon); at epsilon = 0 the
+// volume vanishes: a fold, with no logarithm.
 void TestVanishingDeterminant()
 {
   for (double epsilon : { 1e-3, 1e-8, 1e-12, 0.0 })
   {
     vtkSmartPointer<vtkImageData> output = Measure(
-      MakeField(Cube(6), [&](const Vec3d& x) { return Vec3d((epsilon - 1.0) * x.x, 0.0, 0.0); }));
+      MakeField(Cube(6), [&](const Vec3d& x) { return Vec3d((epsilon - 1.0) * x.x, 0.0, 0.0); }),
+      [](vtkDeformationMeasures* measures) { measures->ComputeLogDeterminantOn(); });
     DC_CHECK_NEAR(Value(output, DeterminantName, 2, 3, 1), epsilon, 1e-15);
     DC_CHECK_NEAR(Value(output, GrowthName, 2, 3, 1), epsilon - 1.0, 1e-15);
     DC_CHECK_NEAR(Value(output, FoldMaskName, 2, 3, 1), epsilon > 0.0 ? 0.0 : 1.0, 0.0);
+    const double logDeterminant = Value(output, LogDeterminantName, 2, 3, 1);
+    if (epsilon > 0.0)
+    {
+      DC_CHECK_NEAR(logDeterminant, std::log(epsilon), 1e-15 / epsilon);
+    }
+    else
+    {
+      DC_CHECK(std::isnan(logDeterminant));
+    }
   }
 }
 
@@ -153,14 +193,20 @@ void TestFolds()
     {
       vtkSmartPointer<vtkImageData> output =
         Measure(MakeField(Cube(6), [&](const Vec3d& x) { return fold.Gradient * x; }),
-          [&](vtkDeformationMeasures* measures) { measures->SetOutputPrecision(precision); });
+          [&](vtkDeformationMeasures* measures)
+          {
+            measures->SetOutputPrecision(precision);
+            measures->ComputeLogDeterminantOn();
+          });
       const double absolute = std::abs(fold.Determinant);
       const double growth = absolute < 1.0 ? absolute - 1.0 : 1.0 - 1.0 / absolute;
       double worst = 0.0;
       vtkDataArray* mask = output->GetPointData()->GetArray(FoldMaskName);
+      vtkDataArray* logDeterminant = output->GetPointData()->GetArray(LogDeterminantName);
       for (vtkIdType point = 0; point < mask->GetNumberOfTuples(); ++point)
       {
         DC_CHECK(mask->GetComponent(point, 0) == 1.0);
+        DC_CHECK(std::isnan(logDeterminant->GetComponent(point, 0)));
         worst = std::max(worst,
           std::abs(output->GetPointData()->GetArray(GrowthName)->GetComponent(point, 0) - growth));
       }
@@ -174,14 +220,19 @@ void TestFolds()
     MakeField(Cube(24), [](const Vec3d& x) { return Vec3d(4.0 * std::sin(0.5 * x.x), 0.0, 0.0); });
   for (double h : { 1.0, 1.5 })
   {
-    vtkSmartPointer<vtkImageData> output =
-      Measure(input, [h](vtkDeformationMeasures* measures) { measures->SetScale(h); });
+    vtkSmartPointer<vtkImageData> output = Measure(input,
+      [h](vtkDeformationMeasures* measures)
+      {
+        measures->SetScale(h);
+        measures->ComputeLogDeterminantOn();
+      });
     for (int i = 2; i < 22; ++i)
     {
       const double analytic = 1.0 + 2.0 * std::cos(0.5 * i);
       if (std::abs(analytic) > 0.3)
       {
         DC_CHECK(Value(output, FoldMaskName, i, 5, 5) == (analytic < 0.0 ? 1.0 : 0.0));
+        DC_CHECK(std::isnan(Value(output, LogDeterminantName, i, 5, 5)) == (analytic < 0.0));
       }
     }
   }
@@ -223,6 +274,7 @@ void TestOutputPrecision()
         {
           measures->SetOutputPrecision(precision);
           measures->ComputeJacobianOn();
+          measures->ComputeLogDeterminantOn();
           if (gaussian)
           {
             measures->SetDerivativeMethodToGaussian();
@@ -231,7 +283,7 @@ void TestOutputPrecision()
     }
     for (const char* name :
       { GrowthName, DeterminantName, vtkDeformationMeasures::MagnitudeArrayName(),
-        vtkDeformationMeasures::JacobianArrayName() })
+        LogDeterminantName, vtkDeformationMeasures::JacobianArrayName() })
     {
       vtkDataArray* single =
         outputs[vtkAlgorithm::SINGLE_PRECISION]->GetPointData()->GetArray(name);
