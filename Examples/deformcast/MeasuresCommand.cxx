@@ -1,5 +1,6 @@
-// deformcast measures: growth, determinant, magnitude and fold mask of a
-// displacement field (vtkDeformationMeasures), written to a file.
+// deformcast measures: growth, determinant, magnitude, fold mask and log
+// determinant of a displacement field (vtkDeformationMeasures), written to
+// a file.
 #include "CommandLine.h"
 
 #include <vtkDataArray.h>
@@ -13,14 +14,17 @@
 #include <algorithm>
 #include <chrono>
 #include <iostream>
+#include <sstream>
 
 namespace deformcast
 {
 namespace
 {
+// The first four are what .vti holds without --array (SPEC "Command line");
+// LogDeterminant is optional: computed only when --array names it.
 const std::vector<std::string> MeasureNames = { vtkDeformationMeasures::GrowthArrayName(),
   vtkDeformationMeasures::DeterminantArrayName(), vtkDeformationMeasures::MagnitudeArrayName(),
-  vtkDeformationMeasures::FoldMaskArrayName() };
+  vtkDeformationMeasures::FoldMaskArrayName(), vtkDeformationMeasures::LogDeterminantArrayName() };
 
 std::vector<OptionSpec> MakeMeasuresOptions()
 {
@@ -35,9 +39,10 @@ std::vector<OptionSpec> MakeMeasuresOptions()
   specs.insert(specs.end(),
     {
       { "--timing", "", "print compute_seconds=<value> (compute only, no I/O) to stderr" },
-      { "--array", "NAME",
-        "the one array of .mhd, .mha, .nii, .nii.gz output: Growth, Determinant, "
-        "Magnitude or FoldMask (.vti holds all)" },
+      { "--array", "NAME[,NAME...]",
+        "compute and write only these: Growth, Determinant, Magnitude, FoldMask, "
+        "LogDeterminant; one for .mhd, .mha, .nii, .nii.gz, a comma list for .vti "
+        "(which without --array holds the first four)" },
       { "-o", "OUT", "where to write (required)" },
       { "--help", "", "show this help" },
     });
@@ -46,34 +51,56 @@ std::vector<OptionSpec> MakeMeasuresOptions()
 
 const std::vector<OptionSpec> MeasuresOptions = MakeMeasuresOptions();
 
-/// The filter, configured from the derivative options.
-void Configure(const ParsedOptions& options, vtkDeformationMeasures* measures)
+/// The filter, configured from the derivative options and, when --array
+/// names some, computing those alone.
+void Configure(const ParsedOptions& options, const std::vector<std::string>& arrays,
+  vtkDeformationMeasures* measures)
 {
   DerivativeOptions::Parse(options, "measures").ApplyTo(measures);
+  if (arrays.empty())
+  {
+    return;
+  }
+  const auto asked = [&arrays](const char* name)
+  { return std::find(arrays.begin(), arrays.end(), name) != arrays.end(); };
+  measures->SetComputeGrowth(asked(vtkDeformationMeasures::GrowthArrayName()));
+  measures->SetComputeDeterminant(asked(vtkDeformationMeasures::DeterminantArrayName()));
+  measures->SetComputeMagnitude(asked(vtkDeformationMeasures::MagnitudeArrayName()));
+  measures->SetComputeFoldMask(asked(vtkDeformationMeasures::FoldMaskArrayName()));
+  measures->SetComputeLogDeterminant(asked(vtkDeformationMeasures::LogDeterminantArrayName()));
 }
 
-/// The output file and, for single-array formats, the measure it holds.
-std::string OutputArray(const ParsedOptions& options, const std::string& output)
+/// The measures --array names (empty without it), checked against the
+/// output file: single-array formats take exactly one.
+std::vector<std::string> OutputArrays(const ParsedOptions& options, const std::string& output)
 {
   if (!vtkDeformationIO::IsSupportedFileName(output))
   {
     throw UsageError("measures: '" + output + "': unknown extension (" +
       vtkDeformationIO::DescribeExtensions() + ")");
   }
-  const std::string array = options.Get("--array");
-  if (options.Has("--array") &&
-    std::find(MeasureNames.begin(), MeasureNames.end(), array) == MeasureNames.end())
+  std::vector<std::string> arrays;
+  if (options.Has("--array"))
   {
-    throw UsageError("measures: option --array needs Growth, Determinant, Magnitude or FoldMask, "
-                     "not '" +
-      array + "'");
+    std::istringstream list(options.Get("--array") + ",");
+    for (std::string name; std::getline(list, name, ',');)
+    {
+      if (std::find(MeasureNames.begin(), MeasureNames.end(), name) == MeasureNames.end())
+      {
+        throw UsageError("measures: option --array needs Growth, Determinant, Magnitude, FoldMask "
+                         "or LogDeterminant, not '" +
+          name + "'");
+      }
+      arrays.push_back(name);
+    }
   }
-  if (array.empty() && vtkDeformationIO::HoldsOneArray(output))
+  if (arrays.size() != 1 && vtkDeformationIO::HoldsOneArray(output))
   {
     throw UsageError("measures: '" + output +
-      "' holds one array: choose it with --array Growth|Determinant|Magnitude|FoldMask");
+      "' holds one array: choose it with --array "
+      "Growth|Determinant|Magnitude|FoldMask|LogDeterminant");
   }
-  return array;
+  return arrays;
 }
 }
 
@@ -96,9 +123,9 @@ int RunMeasures(const std::vector<std::string>& arguments)
   }
   const std::string fieldPath = options.Get("--field");
   const std::string output = options.Get("-o");
-  const std::string arrayName = OutputArray(options, output);
+  const std::vector<std::string> arrays = OutputArrays(options, output);
   vtkNew<vtkDeformationMeasures> measures;
-  Configure(options, measures);
+  Configure(options, arrays, measures);
 
   vtkSmartPointer<vtkImageData> field = ReadInput(options, fieldPath, "measures");
   vtkDataArray* displacement = FindDisplacement(field, fieldPath, "measures");
@@ -124,7 +151,8 @@ int RunMeasures(const std::vector<std::string>& arguments)
     std::cerr << "compute_seconds=" << seconds << "\n";
   }
   std::string error;
-  if (!vtkDeformationIO::Write(measures->GetOutput(), output, error, arrayName))
+  if (!vtkDeformationIO::Write(measures->GetOutput(), output, error,
+        vtkDeformationIO::HoldsOneArray(output) ? arrays.front() : std::string()))
   {
     throw UsageError("measures: " + error);
   }

@@ -137,6 +137,25 @@ deformcast_cli_test(MeasuresUnwritable EXIT 2 REQUIRES fig2_vti
   STDERR "'${cli_dir}/no/such/directory/m.vti'"
   ARGS measures --field "${cli_dir}/fig2.vti" -o "${cli_dir}/no/such/directory/m.vti")
 
+# --array computes only what it names; LogDeterminant only when named.
+deformcast_cli_test(MeasuresLogDeterminantMha EXIT 0 REQUIRES fig2_vti
+  ARGS measures --field "${cli_dir}/fig2.vti" --array LogDeterminant -o "${cli_dir}/logdet.mha"
+  OUTPUT "${cli_dir}/logdet.mha"
+  CONTAINS "DimSize = 64 64 64" "ElementType = MET_FLOAT" "ElementDataFile = LOCAL")
+deformcast_cli_test(MeasuresArrayListVti EXIT 0 REQUIRES fig2_vti
+  ARGS measures --field "${cli_dir}/fig2.vti" --array Growth,LogDeterminant
+    -o "${cli_dir}/growth-logdet.vti"
+  OUTPUT "${cli_dir}/growth-logdet.vti"
+  CONTAINS "Name=\"Displacement\"" "Name=\"Growth\"" "Name=\"LogDeterminant\"")
+deformcast_cli_test(MeasuresUnknownArray EXIT 2
+  STDERR "--array needs Growth, Determinant, Magnitude, FoldMask or LogDeterminant, not 'logdet'"
+  ARGS measures --field "${cli_dir}/fig2.vti" --array Growth,logdet -o "${cli_dir}/none.vti")
+deformcast_cli_test(MeasuresEmptyArrayName EXIT 2 STDERR "--array needs .*, not ''"
+  ARGS measures --field "${cli_dir}/fig2.vti" --array Growth, -o "${cli_dir}/none.vti")
+deformcast_cli_test(MeasuresTwoArraysOneFile EXIT 2
+  STDERR "'${cli_dir}/two.mha' holds one array: choose it with --array"
+  ARGS measures --field "${cli_dir}/fig2.vti" --array Growth,Determinant -o "${cli_dir}/two.mha")
+
 # ---- render (needs X: the test command runs ctest under Xvfb)
 function (deformcast_render_test name)
   deformcast_cli_test(${name} ${ARGN})
