@@ -7,6 +7,11 @@ target_link_libraries(BenchmarkMeasures PRIVATE
   DeformCast::DeformCast
   VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::FiltersGeneral)
 
+# The one-shot command against its first-touch page faults and plastimatch.
+add_executable(BenchmarkMeasuresOneShot BenchmarkMeasuresOneShot.cxx)
+target_link_libraries(BenchmarkMeasuresOneShot PRIVATE
+  DeformCast::DeformCast VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel)
+
 add_executable(BenchmarkFocusFrameTime BenchmarkFocusFrameTime.cxx)
 target_link_libraries(BenchmarkFocusFrameTime PRIVATE
   DeformCast::DeformCast VTK::CommonCore VTK::CommonDataModel VTK::CommonSystem
