@@ -67,8 +67,9 @@
  * any more. Fresh arrays cost a page fault and a page of zeroes per page:
  * at h = 1 on a 181 x 217 x 181 grid a fifth more time at best, and up to
  * ten times as much in the virtual machine measured, where the memory was
- * new to it. The filter keeps the arrays for that until it is destroyed;
- * with ReleaseDataFlag on it keeps nothing.
+ * new to it. The filter keeps the arrays for that until it is destroyed
+ * or their output is switched off; with ReleaseDataFlag on it keeps
+ * nothing.
  */
 #ifndef vtkDeformationMeasures_h
 #define vtkDeformationMeasures_h
