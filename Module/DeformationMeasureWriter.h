@@ -165,9 +165,10 @@ DEFORMCAST_VECTORISED void WriteRowTargets(
   }
 }
 
-/// The measures of one row from its det J - 1, each into its own array in
-/// its own loop (DeformationMeasureWriter.cxx), so that an output that is
-/// off costs nothing and the per-voxel loop above stays branch-free.
+/// The measures of one row from its det J - 1 (null where only Magnitude
+/// is on), each into its own array in its own loop
+/// (DeformationMeasureWriter.cxx), so that an output that is off costs
+/// nothing and the per-voxel loop above stays branch-free.
 template <typename Real>
 void WriteRowMeasures(const MeasureArrays<Real>& arrays, vtkIdType firstPoint,
   const double* const (&displacement)[3], const double* determinantMinusOne, int length,
@@ -212,6 +213,27 @@ public:
     }
   }
 
+  /// Whether an output that is on needs derivatives (all but Magnitude).
+  bool NeedsDerivatives() const
+  {
+    return this->OutputsDouble ? NeedsDerivatives(this->Double) : NeedsDerivatives(this->Single);
+  }
+
+  /// A row of displacements alone (the components, one plane each), where
+  /// no output that is on needs derivatives.
+  void WriteDisplacementRow(
+    vtkIdType firstPoint, const double* const (&displacement)[3], int length) const
+  {
+    if (this->OutputsDouble)
+    {
+      WriteRowMeasures(this->Double, firstPoint, displacement, nullptr, length, this->GrowthSign);
+    }
+    else
+    {
+      WriteRowMeasures(this->Single, firstPoint, displacement, nullptr, length, this->GrowthSign);
+    }
+  }
+
   /// A row whose displacements and gradients are all in @a row.
   void WriteRow(vtkIdType firstPoint, RowGradients& row) const
   {
@@ -223,6 +245,13 @@ public:
   }
 
 private:
+  template <typename Real>
+  static bool NeedsDerivatives(const MeasureArrays<Real>& arrays)
+  {
+    return arrays.Determinant || arrays.Growth || arrays.LogDeterminant || arrays.Jacobian ||
+      arrays.FoldMask;
+  }
+
   template <typename Real, typename Write>
   void WriteRowAs(const MeasureArrays<Real>& arrays, vtkIdType firstPoint, RowGradients& row,
     const double* const (&displacement)[3], const Write& write) const

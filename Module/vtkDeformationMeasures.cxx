@@ -7,6 +7,7 @@
 #include "vtkDeformationMeasures.h"
 
 #include "DeformationCentralDifferences.h"
+#include "DeformationFieldValues.h"
 #include "DeformationGaussianDerivatives.h"
 #include "DeformationGaussianKernels.h"
 #include "DeformationGrid.h"
@@ -22,10 +23,12 @@
 #include "vtkInformationVector.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
+#include "vtkSMPTools.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 
 #include <new>
 #include <sstream>
+#include <vector>
 
 vtkStandardNewMacro(vtkDeformationMeasures);
 
@@ -50,8 +53,42 @@ std::string ListPointArrays(vtkPointData* pointData)
   return pointData->GetNumberOfArrays() ? list.str() : std::string("none");
 }
 
+/// Magnitude alone needs no derivatives: the displacements, row by row.
+void ComputeMagnitudeOnly(vtkDataArray* displacement, const deformcast::Grid& grid,
+  const deformcast::MeasureWriter& writer, deformcast::ProgressReporter& progress)
+{
+  deformcast::RunOnRawValues(displacement,
+    [&](const auto* values)
+    {
+      const int rowsPerSlice = grid.Size[1];
+      vtkSMPTools::For(0, static_cast<vtkIdType>(rowsPerSlice) * grid.Size[2], rowsPerSlice,
+        [&](vtkIdType first, vtkIdType last)
+        {
+          std::vector<double> planes(3 * static_cast<size_t>(grid.Size[0]));
+          const double* const row[3] = { planes.data(), planes.data() + grid.Size[0],
+            planes.data() + 2 * grid.Size[0] };
+          for (vtkIdType rowIndex = first; rowIndex < last; ++rowIndex)
+          {
+            const vtkIdType firstPoint = grid.Tuple(0, static_cast<int>(rowIndex % rowsPerSlice),
+              static_cast<int>(rowIndex / rowsPerSlice));
+            for (int i = 0; i < grid.Size[0]; ++i)
+            {
+              const glm::dvec3 u = deformcast::ReadTuple(values, firstPoint + i);
+              for (int component = 0; component < 3; ++component)
+              {
+                planes[component * grid.Size[0] + i] = u[component];
+              }
+            }
+            writer.WriteDisplacementRow(firstPoint, row, grid.Size[0]);
+          }
+          progress.Advance(last - first);
+        });
+    });
+}
+
 /// Writes the measures into @a outputs with the derivative method the
-/// filter's parameters select; false when scratch memory ran out.
+/// filter's parameters select (none where no output needs one); false when
+/// scratch memory ran out.
 bool ComputeMeasures(vtkDeformationMeasures* filter, vtkImageData* input,
   vtkDataArray* displacement, const deformcast::MeasureOutputs& outputs)
 {
@@ -73,7 +110,11 @@ bool ComputeMeasures(vtkDeformationMeasures* filter, vtkImageData* input,
   filter->UpdateProgress(0.0);
   try
   {
-    if (filter->GetDerivativeMethod() == vtkDeformationMeasures::GAUSSIAN)
+    if (!writer.NeedsDerivatives())
+    {
+      ComputeMagnitudeOnly(displacement, grid, writer, progress);
+    }
+    else if (filter->GetDerivativeMethod() == vtkDeformationMeasures::GAUSSIAN)
     {
       deformcast::ComputeGaussianDerivatives(
         displacement, grid, filter->GetSigma(), filter->GetKernelRadiusFactor(), writer, progress);

@@ -21,7 +21,8 @@
  * each with its switch (ComputeMagnitude, ComputeDeterminant, ...; the first
  * four on by default, LogDeterminant and Jacobian off), in float or double
  * (OutputPrecision). An output that is off is neither computed nor
- * allocated, as with vtkGradientFilter's ComputeX switches. The input's
+ * allocated, as with vtkGradientFilter's ComputeX switches (Magnitude
+ * alone takes no derivatives at all). The input's
  * active attributes stay active. Determinant is 1 + (det J - 1), so in
  * float it cannot show |J| - 1 below float round-off, while Growth can, and
  * so can LogDeterminant, log1p(det J - 1): tensor-based morphometry's
