@@ -7,6 +7,7 @@
 #include "vtkDeformationMeasures.h"
 
 #include "DeformationCentralDifferences.h"
+#include "DeformationFieldValues.h"
 #include "DeformationGaussianDerivatives.h"
 #include "DeformationGaussianKernels.h"
 #include "DeformationGrid.h"
@@ -22,10 +23,12 @@
 #include "vtkInformationVector.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
+#include "vtkSMPTools.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 
 #include <new>
 #include <sstream>
+#include <vector>
 
 vtkStandardNewMacro(vtkDeformationMeasures);
 
@@ -50,14 +53,47 @@ std::string ListPointArrays(vtkPointData* pointData)
   return pointData->GetNumberOfArrays() ? list.str() : std::string("none");
 }
 
+/// Magnitude alone needs no derivatives: the displacements, row by row.
+void ComputeMagnitudeOnly(vtkDataArray* displacement, const deformcast::Grid& grid,
+  const deformcast::MeasureWriter& writer, deformcast::ProgressReporter& progress)
+{
+  deformcast::RunOnRawValues(displacement,
+    [&](const auto* values)
+    {
+      const int rowsPerSlice = grid.Size[1];
+      vtkSMPTools::For(0, static_cast<vtkIdType>(rowsPerSlice) * grid.Size[2], rowsPerSlice,
+        [&](vtkIdType first, vtkIdType last)
+        {
+          std::vector<double> planes(3 * static_cast<size_t>(grid.Size[0]));
+          const double* const row[3] = { planes.data(), planes.data() + grid.Size[0],
+            planes.data() + 2 * grid.Size[0] };
+          for (vtkIdType rowIndex = first; rowIndex < last; ++rowIndex)
+          {
+            const vtkIdType firstPoint = grid.Tuple(0, static_cast<int>(rowIndex % rowsPerSlice),
+              static_cast<int>(rowIndex / rowsPerSlice));
+            for (int i = 0; i < grid.Size[0]; ++i)
+            {
+              const glm::dvec3 u = deformcast::ReadTuple(values, firstPoint + i);
+              for (int component = 0; component < 3; ++component)
+              {
+                planes[component * grid.Size[0] + i] = u[component];
+              }
+            }
+            writer.WriteDisplacementRow(firstPoint, row, grid.Size[0]);
+          }
+          progress.Advance(last - first);
+        });
+    });
+}
+
 /// Writes the measures into @a outputs with the derivative method the
-/// filter's parameters select; false when scratch memory ran out.
+/// filter's parameters select (none where no output needs one); false when
+/// scratch memory ran out.
 bool ComputeMeasures(vtkDeformationMeasures* filter, vtkImageData* input,
   vtkDataArray* displacement, const deformcast::MeasureOutputs& outputs)
 {
-  deformcast::MeasureWriter writer(glm::inverse(deformcast::IndexToPhysical(input)),
-    filter->GetReverseSemantics(),
-    static_cast<unsigned char*>(outputs.FoldMask->GetVoidPointer(0)));
+  deformcast::MeasureWriter writer(
+    glm::inverse(deformcast::IndexToPhysical(input)), filter->GetReverseSemantics());
   if (filter->GetOutputPrecision() == vtkAlgorithm::DOUBLE_PRECISION)
   {
     writer.SetArrays(outputs.Pointers<double>());
@@ -74,7 +110,11 @@ bool ComputeMeasures(vtkDeformationMeasures* filter, vtkImageData* input,
   filter->UpdateProgress(0.0);
   try
   {
-    if (filter->GetDerivativeMethod() == vtkDeformationMeasures::GAUSSIAN)
+    if (!writer.NeedsDerivatives())
+    {
+      ComputeMagnitudeOnly(displacement, grid, writer, progress);
+    }
+    else if (filter->GetDerivativeMethod() == vtkDeformationMeasures::GAUSSIAN)
     {
       deformcast::ComputeGaussianDerivatives(
         displacement, grid, filter->GetSigma(), filter->GetKernelRadiusFactor(), writer, progress);
@@ -120,8 +160,14 @@ void vtkDeformationMeasures::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Sigma: " << this->Sigma[0] << " " << this->Sigma[1] << " " << this->Sigma[2]
      << "\n";
   os << indent << "KernelRadiusFactor: " << this->KernelRadiusFactor << "\n";
-  os << indent << "ReverseSemantics: " << (this->ReverseSemantics ? "On" : "Off") << "\n";
-  os << indent << "ComputeJacobian: " << (this->ComputeJacobian ? "On" : "Off") << "\n";
+  const auto onOff = [](vtkTypeBool on) { return on ? "On" : "Off"; };
+  os << indent << "ReverseSemantics: " << onOff(this->ReverseSemantics) << "\n";
+  os << indent << "ComputeMagnitude: " << onOff(this->ComputeMagnitude) << "\n";
+  os << indent << "ComputeDeterminant: " << onOff(this->ComputeDeterminant) << "\n";
+  os << indent << "ComputeGrowth: " << onOff(this->ComputeGrowth) << "\n";
+  os << indent << "ComputeFoldMask: " << onOff(this->ComputeFoldMask) << "\n";
+  os << indent << "ComputeLogDeterminant: " << onOff(this->ComputeLogDeterminant) << "\n";
+  os << indent << "ComputeJacobian: " << onOff(this->ComputeJacobian) << "\n";
   os << indent
      << "OutputPrecision: " << (this->OutputPrecision == DOUBLE_PRECISION ? "Double" : "Single")
      << "\n";
@@ -233,9 +279,16 @@ int vtkDeformationMeasures::RequestData(
     return 0;
   }
 
+  deformcast::MeasureSelection selection;
+  selection.Magnitude = this->ComputeMagnitude;
+  selection.Determinant = this->ComputeDeterminant;
+  selection.Growth = this->ComputeGrowth;
+  selection.LogDeterminant = this->ComputeLogDeterminant;
+  selection.FoldMask = this->ComputeFoldMask;
+  selection.Jacobian = this->ComputeJacobian;
   const vtkIdType points = input->GetNumberOfPoints();
   deformcast::MeasureOutputs& outputs = *this->LastOutputs;
-  if (!outputs.Allocate(this->OutputPrecision, this->ComputeJacobian, points) ||
+  if (!outputs.Allocate(this->OutputPrecision, selection, points) ||
     !ComputeMeasures(this, input, displacement, outputs))
   {
     outputs = deformcast::MeasureOutputs();
