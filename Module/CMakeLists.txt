@@ -35,6 +35,7 @@ set(nowrap_headers
 # Shared by the implementations, not installed.
 set(private_headers
   core/DeformationGrid.h
+  core/DeformationLargeAllocation.h
   io/DeformationMetaImage.h
   io/DeformationNIfTI.h
   io/DeformationVectorConventions.h
@@ -42,7 +43,6 @@ set(private_headers
   measures/DeformationFieldValues.h
   measures/DeformationGaussianDerivatives.h
   measures/DeformationGaussianKernels.h
-  measures/DeformationLargeAllocation.h
   measures/DeformationMeasureOutputs.h
   measures/DeformationMeasureWriter.h
   measures/DeformationProgress.h
@@ -50,13 +50,13 @@ set(private_headers
   measures/DeformationVectorisation.h)
 set(private_sources
   core/DeformationGrid.cxx
+  core/DeformationLargeAllocation.cxx
   io/DeformationMetaImage.cxx
   io/DeformationNIfTI.cxx
   io/DeformationVectorConventions.cxx
   measures/DeformationCentralDifferences.cxx
   measures/DeformationGaussianDerivatives.cxx
   measures/DeformationGaussianKernels.cxx
-  measures/DeformationLargeAllocation.cxx
   measures/DeformationMeasureOutputs.cxx
   measures/DeformationMeasureWriter.cxx
   measures/DeformationProgress.cxx

@@ -1,5 +1,7 @@
 #include "DeformationMetaImage.h"
 
+#include "DeformationLargeAllocation.h"
+
 #include "vtkByteSwap.h"
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
@@ -436,11 +438,17 @@ bool ReadData(const std::string& headerPath, const MetaImageInfo& info, vtkDataA
       " bytes of data where DimSize, channels and ElementType need " + std::to_string(expected);
     return false;
   }
-  if (!array->SetNumberOfValues(static_cast<vtkIdType>(expected / array->GetDataTypeSize())))
+  // A field is read once, whole: on 4 KiB pages the copy into fresh memory
+  // and the first touch after it took more than the measures themselves
+  // (BenchmarkMeasuresOneShot), on 2 MiB pages a tenth of that.
+  void* memory = deformcast::AllocateLarge(static_cast<size_t>(expected));
+  if (!memory)
   {
     problem = "not enough memory for " + std::to_string(expected) + " bytes";
     return false;
   }
+  array->SetVoidArray(memory, static_cast<vtkIdType>(expected / array->GetDataTypeSize()), 0,
+    vtkAbstractArray::VTK_DATA_ARRAY_FREE);
   auto* destination = static_cast<unsigned char*>(array->GetVoidPointer(0));
   stream.seekg(static_cast<std::streamoff>(start + skip));
   if (info.Compressed)

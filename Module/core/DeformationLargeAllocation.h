@@ -1,8 +1,8 @@
 /**
  * @file DeformationLargeAllocation.h
  * @brief Memory for arrays that are written whole once (the measures'
- * outputs, their slice-sized scratch buffers), on 2 MiB pages where Linux
- * has them (private to the module).
+ * outputs, their slice-sized scratch buffers, fields read from MetaImage
+ * files), on 2 MiB pages where Linux has them (private to the module).
  */
 #ifndef DeformationLargeAllocation_h
 #define DeformationLargeAllocation_h
