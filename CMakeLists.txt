@@ -30,7 +30,8 @@ include(CTest)
 set(deformcast_vtk_components
   CommonCore CommonDataModel CommonExecutionModel CommonMath CommonMisc
   CommonSystem CommonTransforms IOImage IOXML ImagingCore InteractionStyle
-  RenderingCore RenderingOpenGL2 RenderingVolume RenderingVolumeOpenGL2 opengl)
+  RenderingCore RenderingFreeType RenderingOpenGL2 RenderingVolume RenderingVolumeOpenGL2
+  opengl)
 set(deformcast_test_vtk_components FiltersGeneral FiltersSources TestingRendering)
 if (BUILD_TESTING)
   find_package(VTK 9.1 REQUIRED COMPONENTS
@@ -79,6 +80,7 @@ install(FILES
   DESTINATION "${deformcast_cmake_destination}")
 
 add_subdirectory(Examples/deformcast)
+add_subdirectory(Examples/Explore)
 
 if (BUILD_TESTING)
   add_subdirectory(Testing)

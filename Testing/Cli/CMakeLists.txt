@@ -269,4 +269,20 @@ deformcast_cli_test(ProbeMissingPoint EXIT 2 STDERR "probe: missing --point X,Y,
   ARGS probe --field "${cli_dir}/fig2.vti")
 deformcast_cli_test(ProbeHelp EXIT 0 STDOUT "--point X,Y,Z" ARGS probe --help)
 
+
+# ---- Examples/Explore: its offscreen path replays keys and renders a frame
+add_test(NAME Examples.ExploreKeys
+  COMMAND "${CMAKE_COMMAND}" "-DTOOL=$<TARGET_FILE:Explore>"
+    "-DARGS=--offscreen|--keys|HGCTToYm|-o|${cli_dir}/explore.png" -DEXIT=0
+    "-DSTDOUT=^h 1.5, growth threshold 0.12, contour threshold 0.02\nmorph t 0.5, overlay on at t1 3.5, focus magnitude\n$"
+    "-DOUTPUT=${cli_dir}/explore.png" -DCONTAINS=
+    -P "${CMAKE_CURRENT_SOURCE_DIR}/RunDeformcast.cmake")
+set_tests_properties(Examples.ExploreKeys PROPERTIES LABELS "render")
+add_test(NAME Examples.ExploreBadKey
+  COMMAND "${CMAKE_COMMAND}" "-DTOOL=$<TARGET_FILE:Explore>"
+    "-DARGS=--offscreen|--keys|q|-o|${cli_dir}/explore-bad.png" -DEXIT=2
+    "-DSTDERR=Explore: 'q' is not a key of this example"
+    -P "${CMAKE_CURRENT_SOURCE_DIR}/RunDeformcast.cmake")
+set_tests_properties(Examples.ExploreBadKey PROPERTIES LABELS "unit")
+
 deformcast_label_sanitized_tests()
