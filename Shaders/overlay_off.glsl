@@ -1,7 +1,6 @@
-//! DeformCast: dynamic context disabled (no uniform, no cost).
+//! DeformCast: no deformed-contour overlay in the dynamic context (no uniform, no cost).
 
-float dynamicContext(vec3 physical, vec3 displacement, out vec4 color)
+vec4 overlayColor(vec3 physical, vec3 displacement)
 {
-  color = vec4(0.0);
-  return 0.0;
+  return vec4(0.0);
 }

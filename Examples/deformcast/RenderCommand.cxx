@@ -67,14 +67,23 @@ std::vector<OptionSpec> MakeRenderOptions()
       { "--morph", "T", "context sampled at p + T u(p); outside [0, 1] a caricature (default 0)" },
       { "--overlay", "T1", "also the contours at p + T1 u(p), in their own colour" },
       { "--overlay-color", "R,G,B", "colour of the overlaid contours (default orange-red)" },
+      { "--smear-length", "L",
+        "also noise smeared along u over p + lambda u(p), lambda in [0, L] (dynamic context)" },
+      { "--smear-samples", "N", "values of lambda the smear samples, 1 to 64 (default 8)" },
+      { "--smear-seed", "S", "seed of the smear's noise (default 1)" },
+      { "--smear-density", "D", "spots per noise texel (half the field's spacing), in [0, 1] (default 0.004)" },
+      { "--smear-color", "R,G,B", "colour of the smears (default grey-green)" },
+      { "--smear-opacity", "A", "smear opacity per unit length (default 0.6)" },
       { "--focus-interest", "A,B",
         "focus interest ramp on |g| (default 0.1,0.3; start it below --threshold for an empty "
         "shell around features)" },
       { "--focus-weight", "W", "focus interest weight (default 0.8)" },
       { "--context-weight", "W", "contour interest weight (default 1, above the focus)" },
       { "--dynamic-interest", "A,B",
-        "overlay (dynamic context) interest ramp on |u|, physical units (default 0.5,2)" },
-      { "--dynamic-weight", "W", "overlay interest weight (default 0.6, below the focus)" },
+        "overlay and smear (dynamic context) interest ramp on |u|, physical units (default "
+        "0.5,2)" },
+      { "--dynamic-weight", "W",
+        "overlay and smear interest weight (default 0.6, below the focus)" },
       { "--scalar-transfer-function", "",
         "also draw the anatomy with VTK's transfer functions (a faint grey ramp)" },
       { "--scalar-opacity", "A",
@@ -201,8 +210,42 @@ double GetBounded(const ParsedOptions& options, const std::string& name, double 
   return value;
 }
 
+int GetWholeBounded(const ParsedOptions& options, const std::string& name, int fallback,
+  int lowest, int highest, const std::string& what)
+{
+  const double value = GetBounded(options, name, fallback, lowest, highest, what);
+  if (value != std::floor(value))
+  {
+    throw UsageError(
+      "render: option " + name + " needs " + what + ", not '" + options.Get(name) + "'");
+  }
+  return static_cast<int>(value);
+}
+
+void ConfigureSmear(const ParsedOptions& options, vtkDeformationVolumeProperty* property)
+{
+  property->SetSmear(options.Has("--smear-length"));
+  property->SetSmearLength(GetBounded(
+    options, "--smear-length", property->GetSmearLength(), 0.0, 1.0e3, "L in [0, 1000]"));
+  property->SetSmearSamples(GetWholeBounded(options, "--smear-samples",
+    property->GetSmearSamples(), 1, 64, "a whole N in [1, 64]"));
+  property->SetSmearSeed(GetWholeBounded(options, "--smear-seed", property->GetSmearSeed(),
+    -2147483647, 2147483647, "a whole number"));
+  property->SetSmearDensity(GetBounded(
+    options, "--smear-density", property->GetSmearDensity(), 0.0, 1.0, "D in [0, 1]"));
+  if (options.Has("--smear-color"))
+  {
+    double rgb[3];
+    options.GetColor("--smear-color", rgb);
+    property->SetSmearColor(rgb);
+  }
+  property->SetSmearOpacity(GetBounded(
+    options, "--smear-opacity", property->GetSmearOpacity(), 0.0, 1.0e6, "A >= 0"));
+}
+
 void ConfigureContext(const ParsedOptions& options, vtkDeformationVolumeProperty* property)
 {
+  ConfigureSmear(options, property);
   property->SetStaticContext(!options.Has("--no-contours"));
   property->SetScalarTransferFunction(options.Has("--scalar-transfer-function"));
   property->SetContourSharpness(GetBounded(

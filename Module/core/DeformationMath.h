@@ -194,6 +194,19 @@ inline int strongestMode(T staticContext, T focus, T dynamicContext)
                                     : (focus == strongest ? FocusMode : DynamicContextMode);
 }
 
+/**
+ * Diffuse lighting of a line with unit tangent @a tangent under a light
+ * from unit direction @a towardsLight (Banks 1994, paper 3.4): a line has a
+ * normal in every direction perpendicular to it, the one closest to the
+ * light gives |n . l| = sqrt(1 - (t . l)^2). GLSL twin: smear.glsl.
+ */
+template <typename T>
+inline T streamlineDiffuse(const Vec3<T>& tangent, const Vec3<T>& towardsLight)
+{
+  const T along = glm::dot(tangent, towardsLight);
+  return glm::sqrt(glm::max(T(1) - along * along, T(0)));
+}
+
 } // namespace deformcast
 
 #endif

@@ -50,7 +50,7 @@ void vtkDeformationContextMode::Bind(vtkShaderProgram* program,
   };
   setPair("dc_focusInterest", property->GetFocusInterest());
   setPair("dc_staticContextInterest", property->GetStaticContextInterest());
-  if (variant.Overlay)
+  if (variant.Overlay || variant.Smear)
   {
     setPair("dc_dynamicContextInterest", property->GetDynamicContextInterest());
     program->SetUniformf(

@@ -1,8 +1,8 @@
 /**
  * @class vtkDeformationContextMode
  * @brief The context modes and their integration with the focus on the GPU
- * (static_context.glsl, overlay.glsl, interest.glsl,
- * deformation_sample_context.glsl): the contour opacity table and the
+ * (static_context.glsl, overlay.glsl, dynamic_context.glsl, interest.glsl,
+ * deformation_sample_context.glsl; the smear's noise is vtkDeformationSmearMode's): the contour opacity table and the
  * sharpness, colour, camera, morph, overlay, interest and weight uniforms, all of them bound each
  * frame, so changing any of them rebuilds no shader and uploads no volume.
  */

@@ -45,6 +45,7 @@ vtkDeformationShaderVariant vtkDeformationShaderVariant::FromProperty(
   variant.ScalarContext = scalarConnected && property->GetScalarTransferFunction();
   variant.StaticContext = scalarConnected && property->GetStaticContext();
   variant.Overlay = variant.StaticContext && property->GetOverlay();
+  variant.Smear = variant.StaticContext && property->GetSmear();
   return variant;
 }
 
@@ -60,10 +61,15 @@ std::vector<vtkDeformationShaderVariant> vtkDeformationShaderVariant::Enumerate(
       {
         for (bool scalarContext : { false, true })
         {
-          variants.push_back({ focus, limbDarkening, foldFlag, scalarContext, false, false });
+          variants.push_back(
+            { focus, limbDarkening, foldFlag, scalarContext, false, false, false });
           for (bool overlay : { false, true })
           {
-            variants.push_back({ focus, limbDarkening, foldFlag, scalarContext, true, overlay });
+            for (bool smear : { false, true })
+            {
+              variants.push_back(
+                { focus, limbDarkening, foldFlag, scalarContext, true, overlay, smear });
+            }
           }
         }
       }
@@ -91,6 +97,7 @@ std::string vtkDeformationShaderVariant::GetName() const
   name += this->FoldFlag ? "+folds" : "";
   name += this->StaticContext ? "+contours" : "";
   name += this->Overlay ? "+overlay" : "";
+  name += this->Smear ? "+smear" : "";
   name += this->ScalarContext ? "+scalar" : "";
   return name;
 }
@@ -114,7 +121,16 @@ std::vector<std::string> vtkDeformationShaderVariant::GetShaderFiles() const
   files.push_back(this->FoldFlag ? "fold_flag.glsl" : "fold_flag_off.glsl");
   if (this->StaticContext)
   {
-    files.push_back(this->Overlay ? "overlay.glsl" : "overlay_off.glsl");
+    if (this->Overlay || this->Smear)
+    {
+      files.push_back(this->Overlay ? "overlay.glsl" : "overlay_off.glsl");
+      files.push_back(this->Smear ? "smear.glsl" : "smear_off.glsl");
+      files.push_back("dynamic_context.glsl");
+    }
+    else
+    {
+      files.push_back("dynamic_context_off.glsl");
+    }
     files.push_back("deformation_sample_context.glsl");
   }
   else
@@ -154,5 +170,6 @@ bool vtkDeformationShaderVariant::operator==(const vtkDeformationShaderVariant& 
 {
   return this->Focus == other.Focus && this->LimbDarkening == other.LimbDarkening &&
     this->FoldFlag == other.FoldFlag && this->ScalarContext == other.ScalarContext &&
-    this->StaticContext == other.StaticContext && this->Overlay == other.Overlay;
+    this->StaticContext == other.StaticContext && this->Overlay == other.Overlay &&
+    this->Smear == other.Smear;
 }

@@ -50,8 +50,10 @@ public:
   bool ScalarContext = false;
   /// Contours of the scalar volume, merged with the focus by interest.
   bool StaticContext = false;
-  /// With the contours, the deformed ones in their own colour.
+  /// With the contours, the deformed ones in their own colour (dynamic context).
   bool Overlay = false;
+  /// With the contours, noise smeared along u (dynamic context).
+  bool Smear = false;
 
   /// The variant a property selects; without a scalar, no context at all.
   static vtkDeformationShaderVariant FromProperty(

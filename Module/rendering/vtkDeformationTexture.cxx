@@ -17,16 +17,17 @@ bool vtkDeformationTexture::IsCurrent(vtkOpenGLRenderWindow* window) const
 }
 
 bool vtkDeformationTexture::Create(vtkOpenGLRenderWindow* window, unsigned int internalFormat,
-  const int size[3], int components, const float* data)
+  const int size[3], int components, const float* data, bool repeat)
 {
   this->ReleaseGraphicsResources();
   this->Texture = vtkSmartPointer<vtkTextureObject>::New();
   this->Texture->SetContext(window);
   // Full float precision: growth is a difference of neighbouring samples.
   this->Texture->SetInternalFormat(internalFormat);
-  this->Texture->SetWrapS(vtkTextureObject::ClampToEdge);
-  this->Texture->SetWrapT(vtkTextureObject::ClampToEdge);
-  this->Texture->SetWrapR(vtkTextureObject::ClampToEdge);
+  const int wrap = repeat ? vtkTextureObject::Repeat : vtkTextureObject::ClampToEdge;
+  this->Texture->SetWrapS(wrap);
+  this->Texture->SetWrapT(wrap);
+  this->Texture->SetWrapR(wrap);
   this->Texture->SetMinificationFilter(vtkTextureObject::Linear);
   this->Texture->SetMagnificationFilter(vtkTextureObject::Linear);
   void* texels = const_cast<float*>(data);

@@ -1,7 +1,7 @@
 /**
  * @class vtkDeformationTexture
  * @brief One float texture of the mapper's (field, measures, opacity
- * table): linear filtering, clamped to its edge, tied to the window it was
+ * table): linear filtering, clamped to its edge (or tiled), tied to the window it was
  * made in, bound to a sampler uniform for one draw.
  */
 #ifndef vtkDeformationTexture_h
@@ -25,10 +25,11 @@ public:
   /**
    * Replace the texture with @a data: @a components floats per texel,
    * stored as @a internalFormat (GL_R32F, GL_RG32F, GL_RGB32F); a depth of
-   * 0 makes a 2D texture. False when the GPU refuses it.
+   * 0 makes a 2D texture; @a repeat tiles it (for noise) instead of
+   * clamping to its edge. False when the GPU refuses it.
    */
   bool Create(vtkOpenGLRenderWindow* window, unsigned int internalFormat, const int size[3],
-    int components, const float* data);
+    int components, const float* data, bool repeat = false);
 
   /// Activate a texture unit and point @a samplerName at it.
   void Bind(vtkShaderProgram* program, const char* samplerName);

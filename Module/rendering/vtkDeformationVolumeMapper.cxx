@@ -11,6 +11,7 @@
 #include "vtkDeformationProxyVolume.h"
 #include "vtkDeformationRayCoverage.h"
 #include "vtkDeformationShaderPass.h"
+#include "vtkDeformationSmearMode.h"
 #include "vtkDeformationVolumeProperty.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
@@ -35,6 +36,7 @@ struct vtkDeformationVolumeMapper::Resources
   vtkDeformationGrowthMeasure Growth;
   vtkDeformationFocusMode Focus;
   vtkDeformationContextMode Context;
+  vtkDeformationSmearMode Smear;
   /// The camera's projection this frame: static context's e follows it.
   bool ParallelProjection = false;
   /// Checked in Render(), drawn in GPURender().
@@ -52,6 +54,7 @@ struct vtkDeformationVolumeMapper::Resources
     this->Growth.Bind(program, variant, this->Property, this->Field);
     this->Focus.Bind(program, variant, this->Property);
     this->Context.Bind(program, variant, this->Property, this->ParallelProjection);
+    this->Smear.Bind(program, variant, this->Property);
   }
 
   void Unbind()
@@ -60,6 +63,7 @@ struct vtkDeformationVolumeMapper::Resources
     this->Growth.Unbind();
     this->Focus.Unbind();
     this->Context.Unbind();
+    this->Smear.Unbind();
   }
 };
 
@@ -246,6 +250,11 @@ bool vtkDeformationVolumeMapper::PrepareResources(vtkRenderer* renderer, vtkImag
   internals.Focus.Prepare(
     window, variant, internals.Property, internals.Field.GetMaximumMagnitude());
   internals.Context.Prepare(window, variant, internals.Property);
+  if (!internals.Smear.Prepare(window, variant, internals.Property, field))
+  {
+    this->ReportOnce("the GPU refused the smear's noise texture", field->GetMTime());
+    return false;
+  }
   internals.ParallelProjection = renderer->GetActiveCamera()->GetParallelProjection() != 0;
   return true;
 }
@@ -298,6 +307,7 @@ void vtkDeformationVolumeMapper::ReleaseGraphicsResources(vtkWindow* window)
   this->Internals->Growth.ReleaseGraphicsResources();
   this->Internals->Focus.ReleaseGraphicsResources();
   this->Internals->Context.ReleaseGraphicsResources();
+  this->Internals->Smear.ReleaseGraphicsResources();
   this->Superclass::ReleaseGraphicsResources(window);
 }
 
@@ -314,6 +324,11 @@ int vtkDeformationVolumeMapper::GetNumberOfFieldUploads() const
 int vtkDeformationVolumeMapper::GetNumberOfMeasureComputations() const
 {
   return this->Internals->Growth.GetNumberOfComputations();
+}
+
+int vtkDeformationVolumeMapper::GetNumberOfNoiseUploads() const
+{
+  return this->Internals->Smear.GetNumberOfNoiseUploads();
 }
 
 int vtkDeformationVolumeMapper::GetNumberOfTableUploads() const
@@ -335,6 +350,7 @@ void vtkDeformationVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "FieldUploads: " << this->GetNumberOfFieldUploads() << "\n";
   os << indent << "MeasureComputations: " << this->GetNumberOfMeasureComputations() << "\n";
   os << indent << "TableUploads: " << this->GetNumberOfTableUploads() << "\n";
+  os << indent << "NoiseUploads: " << this->GetNumberOfNoiseUploads() << "\n";
   os << indent << "DeformationProperty:\n";
   this->Internals->Property->PrintSelf(os, indent.GetNextIndent());
 }

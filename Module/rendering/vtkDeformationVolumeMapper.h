@@ -85,12 +85,13 @@ public:
   /**
    * What the mapper has done so far, for tests and tuning: shader builds
    * with the deformation code, field uploads, Gaussian measure computations,
-   * opacity table uploads.
+   * opacity table uploads, smear noise uploads.
    */
   int GetNumberOfShaderBuilds() const;
   int GetNumberOfFieldUploads() const;
   int GetNumberOfMeasureComputations() const;
   int GetNumberOfTableUploads() const;
+  int GetNumberOfNoiseUploads() const;
   ///@}
 
   void Render(vtkRenderer* renderer, vtkVolume* volume) override;

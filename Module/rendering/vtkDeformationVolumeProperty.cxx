@@ -153,6 +153,14 @@ void vtkDeformationVolumeProperty::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "OverlayMorph: " << this->OverlayMorph << "\n";
   os << indent << "OverlayColor: ";
   printTriple(this->OverlayColor);
+  os << indent << "Smear: " << (this->Smear ? "On" : "Off") << "\n";
+  os << indent << "SmearLength: " << this->SmearLength << "\n";
+  os << indent << "SmearSamples: " << this->SmearSamples << "\n";
+  os << indent << "SmearSeed: " << this->SmearSeed << "\n";
+  os << indent << "SmearDensity: " << this->SmearDensity << "\n";
+  os << indent << "SmearColor: ";
+  printTriple(this->SmearColor);
+  os << indent << "SmearOpacity: " << this->SmearOpacity << "\n";
   os << indent << "ScalarTransferFunction: " << (this->ScalarTransferFunction ? "On" : "Off")
      << "\n";
   os << indent << "FocusInterest: " << this->FocusInterest[0] << ", " << this->FocusInterest[1]

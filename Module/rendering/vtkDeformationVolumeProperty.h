@@ -29,6 +29,13 @@
  * - Overlay (dynamic context, the static alternative to morphing): the
  *   contours at t = OverlayMorph drawn in OverlayColor in the same frame as
  *   those at t = Morph, as a mode of their own.
+ * - Smear (dynamic context on the volume, fig. 3c): a seeded sparse spot
+ *   noise (SmearSeed, SmearDensity spots per noise texel) sampled at
+ *   p + lambda u(p) for SmearSamples values of lambda evenly spread over
+ *   [0, SmearLength], the maximum of them the smear value s; drawn in
+ *   SmearColor with opacity SmearOpacity * s, shaded as lines along u
+ *   (paper 3.4). Overlay and smear are the two dynamic context styles,
+ *   either or both: where both are on, the more opaque of the two shows.
  * - ScalarTransferFunction: VTK's own rendering of the scalar with the
  *   vtkVolume's transfer functions, composited after DeformCast's sample
  *   (off by default: the contours are the context).
@@ -36,7 +43,7 @@
  * Integration (paper 3.3): each mode has an interest function, the ramp
  * I = clamp((d - a) / (b - a), 0, 1) over its thresholds (a, b), with d = |g|
  * for focus (|u| for the MAGNITUDE focus), d = c for static context and
- * d = |u| for dynamic context (the overlay); per sample the mode of highest
+ * d = |u| for dynamic context (overlay, smear); per sample the mode of highest
  * Weight * I supplies colour and opacity (ties go to static context, then
  * focus). Defaults: static context above focus above dynamic context.
  * FocusInterest starting below the focus opacity ramp leaves an empty shell
@@ -46,9 +53,11 @@
  * opacity unit distance.
  *
  * Changing a colour, opacity, Scale, ReverseSemantics, ContourSharpness, an
- * interest threshold or weight, Morph or OverlayMorph re-uploads at most a
- * small table (an opacity function's);
- * changing FocusMeasure, DerivativeMethod, ShowFolds, StaticContext, Overlay,
+ * interest threshold or weight, Morph, OverlayMorph, SmearLength,
+ * SmearSamples (a loop bound uniform, not a define), SmearColor or
+ * SmearOpacity re-uploads at most a small table (an opacity function's);
+ * changing SmearSeed or SmearDensity re-makes and re-uploads the noise once;
+ * changing FocusMeasure, DerivativeMethod, ShowFolds, StaticContext, Overlay, Smear,
  * ScalarTransferFunction or whether LimbDarkening is zero selects another
  * shader variant; changing Sigma recomputes the measure texture.
  */
@@ -196,6 +205,30 @@ public:
   ///@}
 
   ///@{
+  /// Smeared noise as dynamic context (default off; with StaticContext
+  /// only, as the overlay): lambda over [0, SmearLength] in units of u
+  /// (default 1), SmearSamples values of it (default 8), the noise's seed
+  /// and density (spots per noise texel, a cube of half the field's
+  /// smallest spacing; default 0.004), colour (default
+  /// grey-green) and opacity per unit length at s = 1 (default 0.6).
+  vtkSetMacro(Smear, vtkTypeBool);
+  vtkGetMacro(Smear, vtkTypeBool);
+  vtkBooleanMacro(Smear, vtkTypeBool);
+  vtkSetClampMacro(SmearLength, double, 0.0, 1.0e3);
+  vtkGetMacro(SmearLength, double);
+  vtkSetClampMacro(SmearSamples, int, 1, 64);
+  vtkGetMacro(SmearSamples, int);
+  vtkSetMacro(SmearSeed, int);
+  vtkGetMacro(SmearSeed, int);
+  vtkSetClampMacro(SmearDensity, double, 0.0, 1.0);
+  vtkGetMacro(SmearDensity, double);
+  vtkSetVector3Macro(SmearColor, double);
+  vtkGetVector3Macro(SmearColor, double);
+  vtkSetClampMacro(SmearOpacity, double, 0.0, 1.0e6);
+  vtkGetMacro(SmearOpacity, double);
+  ///@}
+
+  ///@{
   /// VTK's own transfer-function rendering of the scalar (default off).
   vtkSetMacro(ScalarTransferFunction, vtkTypeBool);
   vtkGetMacro(ScalarTransferFunction, vtkTypeBool);
@@ -268,6 +301,13 @@ protected:
   vtkTypeBool Overlay = false;
   double OverlayMorph = 1.0;
   double OverlayColor[3] = { 0.9, 0.3, 0.1 };
+  vtkTypeBool Smear = false;
+  double SmearLength = 1.0;
+  int SmearSamples = 8;
+  int SmearSeed = 1;
+  double SmearDensity = 0.004;
+  double SmearColor[3] = { 0.35, 0.45, 0.3 };
+  double SmearOpacity = 0.6;
   vtkTypeBool ScalarTransferFunction = false;
   double FocusInterest[2] = { 0.1, 0.3 };
   double StaticContextInterest[2] = { 0.01, 0.05 };

@@ -186,6 +186,15 @@ deformcast_render_test(RenderPresetKnee EXIT 0
     --focus-weight 0.7 --context-weight 0.9 --dynamic-interest 1,3 --dynamic-weight 0.5
     --size 48,48 -o "${cli_dir}/knee.png"
   OUTPUT "${cli_dir}/knee.png")
+deformcast_render_test(RenderSmear EXIT 0
+  ARGS render --preset knee --smear-length 3 --smear-samples 12 --smear-seed 5
+    --smear-density 0.03 --smear-color 0.2,0.5,0.2 --smear-opacity 0.8 --overlay 2
+    --size 48,48 -o "${cli_dir}/smear.png"
+  OUTPUT "${cli_dir}/smear.png")
+deformcast_cli_test(RenderBadSmearSamples EXIT 2 STDERR "--smear-samples needs a whole N in"
+  ARGS render --smear-length 2 --smear-samples 2.5 -o "${cli_dir}/none.png")
+deformcast_cli_test(RenderBadSmearLength EXIT 2 STDERR "--smear-length needs L in"
+  ARGS render --smear-length -1 -o "${cli_dir}/none.png")
 deformcast_cli_test(RenderBadInterest EXIT 2 STDERR "--focus-interest needs A,B with A <= B"
   ARGS render --focus-interest 0.3,0.1 -o "${cli_dir}/none.png")
 deformcast_cli_test(RenderBadSharpness EXIT 2 STDERR "--contour-sharpness needs K in"

@@ -35,6 +35,7 @@ set(render_tests
   TestContextInterestProbe.cxx
   TestContextMorph.cxx
   TestContextOverlay.cxx
+  TestContextSmear.cxx
   TestFocusWithGeometry.cxx
   TestStaticContextFig3b.cxx)
 

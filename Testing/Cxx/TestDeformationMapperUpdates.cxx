@@ -4,7 +4,8 @@
 // new field re-uploads the field. With a scalar: contours are a variant;
 // sharpness, contour colour, morph, interest thresholds and weights, the
 // overlay's t and colour cost nothing; the overlay is a variant; the contour opacity function
-// re-uploads its table. And each change shows in the image.
+// re-uploads its table. The smear is a variant that uploads its noise once; its length, sample
+// count, colour and opacity cost nothing; a new seed or density re-uploads the noise once. And each change shows in the image.
 #include "DeformCastTestScene.h"
 #include "DeformCastTesting.h"
 
@@ -190,6 +191,26 @@ int TestDeformationMapperUpdates(int, char*[])
   property->SetDynamicContextInterest(1.0, 3.0);
   property->SetDynamicContextWeight(0.3);
   expect("dynamic interest and weight", 0, 0, 0, 0);
+  property->SmearOn();
+  expect("smear with the overlay", 1, 0, 0, 0);
+  DC_CHECK(mapper->GetNumberOfNoiseUploads() == 1);
+  DC_CHECK(mapper->GetShaderVariant().Smear && mapper->GetShaderVariant().Overlay);
+  property->SetSmearLength(3.0);
+  property->SetSmearSamples(12);
+  property->SetSmearColor(0.2, 0.6, 0.2);
+  property->SetSmearOpacity(2.0);
+  expect("smear length, samples, colour and opacity", 0, 0, 0, 0);
+  DC_CHECK(mapper->GetNumberOfNoiseUploads() == 1);
+  property->SetSmearSeed(7);
+  expect("smear seed", 0, 0, 0, 0);
+  DC_CHECK(mapper->GetNumberOfNoiseUploads() == 2);
+  property->SetSmearDensity(0.05);
+  expect("smear density", 0, 0, 0, 0);
+  DC_CHECK(mapper->GetNumberOfNoiseUploads() == 3);
+  expect("nothing", 0, 0, 0, 0);
+  DC_CHECK(mapper->GetNumberOfNoiseUploads() == 3);
+  property->SmearOff();
+  expect("smear off", 1, 0, 0, 0);
   property->OverlayOff();
   expect("overlay off", 1, 0, 0, 0);
   property->GetContourOpacity()->AddPoint(0.5, 0.9);

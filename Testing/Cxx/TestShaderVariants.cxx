@@ -1,7 +1,8 @@
 // What each scene compiles: without a scalar volume no context code at all
 // (no read of VTK's volume texture, no contour uniform), with one the
 // contours by default and VTK's own transfer-function sample only on
-// request, the overlay only with contours; every enumerated variant has a
+// request, the overlay and the smear only with contours (either or both as the
+// dynamic context style; neither compiles no dynamic context code); every enumerated variant has a
 // name of its own, and injection keeps VTK's own sample only for the
 // transfer-function style.
 #include "DeformCastTesting.h"
@@ -46,16 +47,36 @@ int TestShaderVariants(int, char*[])
   DC_CHECK(context.StaticContext && !context.Overlay && !context.ScalarContext);
   const std::string contextCode = Composed(context);
   DC_CHECK(Has(contextCode, "contournessAt") && Has(contextCode, "strongestMode"));
-  DC_CHECK(!Has(contextCode, "dc_overlayMorph"));
+  DC_CHECK(!Has(contextCode, "dc_overlayMorph") && !Has(contextCode, "dc_smear"));
+  DC_CHECK(!Has(contextCode, "dc_dynamicContextInterest"));
 
   property->OverlayOn();
   property->ScalarTransferFunctionOn();
   const vtkDeformationShaderVariant both =
     vtkDeformationShaderVariant::FromProperty(property, true);
   DC_CHECK(both.StaticContext && both.Overlay && both.ScalarContext);
-  DC_CHECK(Has(Composed(both), "dc_overlayMorph"));
+  DC_CHECK(Has(Composed(both), "dc_overlayMorph") && !Has(Composed(both), "dc_smear"));
+
+  property->SmearOn();
+  const vtkDeformationShaderVariant smearAndOverlay =
+    vtkDeformationShaderVariant::FromProperty(property, true);
+  DC_CHECK(smearAndOverlay.Smear && smearAndOverlay.Overlay);
+  const std::string smearAndOverlayCode = Composed(smearAndOverlay);
+  DC_CHECK(Has(smearAndOverlayCode, "dc_smearNoise") && Has(smearAndOverlayCode, "dc_overlayMorph"));
+  property->OverlayOff();
+  const vtkDeformationShaderVariant smear =
+    vtkDeformationShaderVariant::FromProperty(property, true);
+  DC_CHECK(smear.Smear && !smear.Overlay && smear != smearAndOverlay);
+  const std::string smearCode = Composed(smear);
+  DC_CHECK(Has(smearCode, "dc_smearSamples") && Has(smearCode, "dc_dynamicContextInterest"));
+  DC_CHECK(!Has(smearCode, "dc_overlayMorph"));
+  const vtkDeformationShaderVariant smearAlone =
+    vtkDeformationShaderVariant::FromProperty(property, false);
+  DC_CHECK(!smearAlone.Smear && !Has(Composed(smearAlone), "dc_smear"));
+  property->OverlayOn();
   property->StaticContextOff();
   DC_CHECK(!vtkDeformationShaderVariant::FromProperty(property, true).Overlay);
+  DC_CHECK(!vtkDeformationShaderVariant::FromProperty(property, true).Smear);
 
   std::set<std::string> names;
   for (const vtkDeformationShaderVariant& variant : vtkDeformationShaderVariant::Enumerate())
@@ -65,7 +86,7 @@ int TestShaderVariants(int, char*[])
   }
   std::cout << names.size() << " variants\n";
   DC_CHECK(names.size() == vtkDeformationShaderVariant::Enumerate().size());
-  DC_CHECK(names.size() == 3 * 2 * 2 * 2 * 3);
+  DC_CHECK(names.size() == 3 * 2 * 2 * 2 * 5);
 
   const std::string tags = "//VTK::DepthPeeling::Dec\n//VTK::Shading::Init\n"
                            "//VTK::Shading::Impl\n//VTK::Shading::Exit\n";

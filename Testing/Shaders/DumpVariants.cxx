@@ -56,6 +56,7 @@ void Select(vtkDeformationVolumeProperty* property, const vtkDeformationShaderVa
   property->SetShowFolds(variant.FoldFlag);
   property->SetStaticContext(variant.StaticContext);
   property->SetOverlay(variant.Overlay);
+  property->SetSmear(variant.Smear);
   property->SetScalarTransferFunction(variant.ScalarContext);
 }
 }
