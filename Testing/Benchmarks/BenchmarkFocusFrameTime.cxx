@@ -136,6 +136,15 @@ int main(int argc, char* argv[])
       true },
     { "growth + contours + overlay t1=1",
       [](vtkDeformationVolumeProperty* p) { p->SetOverlay(true); }, true },
+    { "growth + contours + smear L=1 N=8",
+      [](vtkDeformationVolumeProperty* p) { p->SetSmear(true); }, true },
+    { "growth + contours + smear + overlay",
+      [](vtkDeformationVolumeProperty* p)
+      {
+        p->SetSmear(true);
+        p->SetOverlay(true);
+      },
+      true },
     { "growth + contours + VTK transfer fn",
       [](vtkDeformationVolumeProperty* p) { p->SetScalarTransferFunction(true); }, true },
   };
