@@ -3,10 +3,13 @@
 // central crop is coherent along the projected u (projected through the
 // renderer, not assumed) and not coherent with L = 0, where the spots stay
 // spots. Banks's line lighting is checked on the CPU twin against the
-// geometry of a line. The image: the knee, its shear and blob smeared.
+// geometry of a line. The noise: one seed gives the same spots, another
+// others, and their fraction is the density within four binomial standard
+// deviations. The image: the knee, its shear and blob smeared.
 #include "DeformCastKneeScene.h"
 #include "DeformCastTesting.h"
 #include "DeformationMath.h"
+#include "vtkDeformationSmearMode.h"
 
 #include <vtkFloatArray.h>
 #include <vtkMath.h>
@@ -76,6 +79,21 @@ int TestContextSmear(int argc, char* argv[])
   DC_CHECK_NEAR(deformcast::streamlineDiffuse(Vec(0, 0, 1), Vec(0, 0, 1)), 0.0, 1e-12);
   DC_CHECK_NEAR(deformcast::streamlineDiffuse(Vec(0.5, 0, std::sqrt(0.75)), Vec(0, 0, 1)), 0.5,
     1e-12);
+
+  const double density = 0.004;
+  const std::vector<float> noise = vtkDeformationSmearMode::MakeNoise(3, density);
+  DC_CHECK(noise == vtkDeformationSmearMode::MakeNoise(3, density));
+  DC_CHECK(noise != vtkDeformationSmearMode::MakeNoise(4, density));
+  double spots = 0.0;
+  for (float value : noise)
+  {
+    DC_CHECK(value == 0.0f || value == 1.0f);
+    spots += value;
+  }
+  const double texels = static_cast<double>(noise.size());
+  std::cout << spots << " spots in " << texels << " texels, expected " << density * texels
+            << "\n";
+  DC_CHECK(std::abs(spots - density * texels) < 4.0 * std::sqrt(texels * density * (1 - density)));
 
   {
     DeformCastTestScene scene("fig2", 200);
