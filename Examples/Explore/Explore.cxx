@@ -10,6 +10,8 @@
 //   t / T   morph t (context sampled at p + t u(p); outside [0, 1] caricature)
 //   o       deformed-contour overlay on / off (dynamic context)
 //   y / Y   the overlay's t1
+//   s       noise smeared along u on / off (dynamic context)
+//   l / L   the smear's length L (noise sampled at p + lambda u(p), lambda in [0, L])
 //   m       focus: growth / magnitude
 // --keys replays KEYS before the first frame; --offscreen renders one frame
 // to OUT.png and prints the parameters it ended with (the test's path).
@@ -49,6 +51,8 @@ struct Parameters
   double Morph = 0.0;
   bool Overlay = false;
   double OverlayMorph = 3.0;
+  bool Smear = false;
+  double SmearLength = 2.0;
   bool Magnitude = false;
 
   void ApplyTo(vtkDeformationVolumeProperty* property) const
@@ -73,6 +77,8 @@ struct Parameters
     property->SetMorph(this->Morph);
     property->SetOverlay(this->Overlay);
     property->SetOverlayMorph(this->OverlayMorph);
+    property->SetSmear(this->Smear);
+    property->SetSmearLength(this->SmearLength);
   }
 
   /// Applies one key; false for a key that changes nothing.
@@ -113,6 +119,15 @@ struct Parameters
       case 'Y':
         this->OverlayMorph += 0.5;
         return true;
+      case 's':
+        this->Smear = !this->Smear;
+        return true;
+      case 'l':
+        this->SmearLength = std::max(0.0, this->SmearLength - 0.5);
+        return true;
+      case 'L':
+        this->SmearLength += 0.5;
+        return true;
       case 'm':
         this->Magnitude = !this->Magnitude;
         return true;
@@ -127,6 +142,7 @@ struct Parameters
     text << "h " << this->Scale << ", growth threshold " << this->GrowthThreshold
          << ", contour threshold " << this->ContourThreshold << "\nmorph t " << this->Morph
          << ", overlay " << (this->Overlay ? "on" : "off") << " at t1 " << this->OverlayMorph
+         << "\nsmear " << (this->Smear ? "on" : "off") << " of length " << this->SmearLength
          << ", focus " << (this->Magnitude ? "magnitude" : "growth");
     return text.str();
   }
@@ -143,7 +159,7 @@ struct Scene
   {
     this->State.ApplyTo(this->Property);
     this->Legend->SetInput(
-      (this->State.Describe() + "\nkeys h/H g/G c/C t/T o y/Y m (capitals raise)").c_str());
+      (this->State.Describe() + "\nkeys h/H g/G c/C t/T o y/Y s l/L m (capitals raise)").c_str());
   }
 };
 
