@@ -30,6 +30,7 @@ set(render_tests
   TestDeformationMapperResources.cxx
   TestDeformationMapperUpdates.cxx
   TestFocusGrowthFig2.cxx
+  TestFocusKneeFig3a.cxx
   TestFocusMagnitudeFig2.cxx
   TestContextFig4.cxx
   TestContextInterestProbe.cxx
