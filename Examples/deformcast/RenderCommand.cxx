@@ -38,8 +38,8 @@ std::vector<OptionSpec> MakeRenderOptions()
     { "--field", "FILE", "displacement field (3 components, physical units)" },
     VectorFrameSpec(),
     { "--preset", "NAME",
-      "synthetic field instead: fig2 (default scene), fig6, knee (with its anatomy "
-      "unless --scalar is given)" },
+      "synthetic field instead: fig2, fig6, knee (with its anatomy unless --scalar is given; "
+      "with --overlay 3, the default scene)" },
     { "--focus", "growth|magnitude", "what the focus shows (default growth)" },
   };
   for (const OptionSpec& spec : DerivativeOptions::Specs())
@@ -71,7 +71,8 @@ std::vector<OptionSpec> MakeRenderOptions()
         "also noise smeared along u over p + lambda u(p), lambda in [0, L] (dynamic context)" },
       { "--smear-samples", "N", "values of lambda the smear samples, 1 to 64 (default 8)" },
       { "--smear-seed", "S", "seed of the smear's noise (default 1)" },
-      { "--smear-density", "D", "spots per noise texel (half the field's spacing), in [0, 1] (default 0.004)" },
+      { "--smear-density", "D",
+        "spots per noise texel (half the field's spacing), in [0, 1] (default 0.004)" },
       { "--smear-color", "R,G,B", "colour of the smears (default grey-green)" },
       { "--smear-opacity", "A", "smear opacity per unit length (default 0.6)" },
       { "--focus-interest", "A,B",
@@ -210,8 +211,8 @@ double GetBounded(const ParsedOptions& options, const std::string& name, double 
   return value;
 }
 
-int GetWholeBounded(const ParsedOptions& options, const std::string& name, int fallback,
-  int lowest, int highest, const std::string& what)
+int GetWholeBounded(const ParsedOptions& options, const std::string& name, int fallback, int lowest,
+  int highest, const std::string& what)
 {
   const double value = GetBounded(options, name, fallback, lowest, highest, what);
   if (value != std::floor(value))
@@ -227,20 +228,20 @@ void ConfigureSmear(const ParsedOptions& options, vtkDeformationVolumeProperty* 
   property->SetSmear(options.Has("--smear-length"));
   property->SetSmearLength(GetBounded(
     options, "--smear-length", property->GetSmearLength(), 0.0, 1.0e3, "L in [0, 1000]"));
-  property->SetSmearSamples(GetWholeBounded(options, "--smear-samples",
-    property->GetSmearSamples(), 1, 64, "a whole N in [1, 64]"));
-  property->SetSmearSeed(GetWholeBounded(options, "--smear-seed", property->GetSmearSeed(),
-    -2147483647, 2147483647, "a whole number"));
-  property->SetSmearDensity(GetBounded(
-    options, "--smear-density", property->GetSmearDensity(), 0.0, 1.0, "D in [0, 1]"));
+  property->SetSmearSamples(GetWholeBounded(
+    options, "--smear-samples", property->GetSmearSamples(), 1, 64, "a whole N in [1, 64]"));
+  property->SetSmearSeed(GetWholeBounded(
+    options, "--smear-seed", property->GetSmearSeed(), -2147483647, 2147483647, "a whole number"));
+  property->SetSmearDensity(
+    GetBounded(options, "--smear-density", property->GetSmearDensity(), 0.0, 1.0, "D in [0, 1]"));
   if (options.Has("--smear-color"))
   {
     double rgb[3];
     options.GetColor("--smear-color", rgb);
     property->SetSmearColor(rgb);
   }
-  property->SetSmearOpacity(GetBounded(
-    options, "--smear-opacity", property->GetSmearOpacity(), 0.0, 1.0e6, "A >= 0"));
+  property->SetSmearOpacity(
+    GetBounded(options, "--smear-opacity", property->GetSmearOpacity(), 0.0, 1.0e6, "A >= 0"));
 }
 
 void ConfigureContext(const ParsedOptions& options, vtkDeformationVolumeProperty* property)
@@ -391,13 +392,31 @@ void ParseSize(const ParsedOptions& options, int size[2])
 }
 }
 
+/**
+ * The default scene, paper fig. 4's integration: the knee's focus among its
+ * contours (static context) and its contours deformed to t1 = 3 (dynamic
+ * context). Options given on the command line come after, so they win.
+ */
+std::vector<std::string> WithDefaultScene(const std::vector<std::string>& arguments)
+{
+  const ParsedOptions given("render", RenderOptions, arguments);
+  if (given.Has("--field") || given.Has("--preset") || given.Has("--scalar"))
+  {
+    return arguments;
+  }
+  std::vector<std::string> withDefaults = { "--preset", "knee", "--overlay", "3" };
+  withDefaults.insert(withDefaults.end(), arguments.begin(), arguments.end());
+  return withDefaults;
+}
+
 int RunRender(const std::vector<std::string>& arguments)
 {
-  const ParsedOptions options("render", RenderOptions, arguments);
+  const ParsedOptions options("render", RenderOptions, WithDefaultScene(arguments));
   if (options.Has("--help"))
   {
     std::cout << "usage: deformcast render [--scalar FILE] [--field FILE | --preset NAME] "
-                 "[options] -o OUT.png\n\nWith no input it renders the fig2 preset.\n\n"
+                 "[options] -o OUT.png\n\nWith no input it renders the default scene, "
+                 "--preset knee --overlay 3: focus, contours and deformed contours.\n\n"
               << DescribeOptions(RenderOptions);
     return 0;
   }
