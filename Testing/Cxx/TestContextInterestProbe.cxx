@@ -9,7 +9,9 @@
 // prediction within 0.01 per channel (8-bit pixels, 1024-entry tables),
 // with the contours' weight far above the focus's and below it; the two
 // settings differ by far more at the blob, so the choice of mode is what
-// the comparison sees.
+// the comparison sees. A third setting leaves an empty shell around the
+// blob (the focus interest starting below its opacity ramp): the contour
+// beside the blob is cleared.
 #include "DeformCastTestScene.h"
 #include "DeformCastTesting.h"
 #include "DeformationMath.h"
@@ -169,14 +171,22 @@ int TestContextInterestProbe(int, char*[])
   double range[2];
   s->GetRange(range);
 
-  std::array<double, 3> pixels[2][5];
-  const double probes[5][2] = { { 32.0, 18.0 }, { 30.0, 18.5 }, { 34.0, 19.0 }, { 32.0, 16.5 },
-    { 40.0, 20.5 } };
-  for (int setting = 0; setting < 2; ++setting)
+  // The last probe lies on the silhouette 7.3 voxels from the blob's centre,
+  // where 0 < |g| < 0.1: below the growth opacity's ramp.
+  std::array<double, 3> pixels[3][6];
+  const double probes[6][2] = { { 32.0, 18.0 }, { 30.0, 18.5 }, { 34.0, 19.0 }, { 32.0, 16.5 },
+    { 40.0, 20.5 }, { 39.0, 19.9 } };
+  for (int setting = 0; setting < 3; ++setting)
   {
     property->SetStaticContextWeight(setting == 0 ? 4.0 : 0.25);
+    // The empty shell (paper 3.3): a focus interest that starts below the
+    // opacity ramp wins samples where growth is invisible, and clears them.
+    if (setting == 2)
+    {
+      property->SetFocusInterest(0.02, 0.1);
+    }
     scene.Window->Render();
-    for (int probe = 0; probe < 5; ++probe)
+    for (int probe = 0; probe < 6; ++probe)
     {
       const double point[3] = { probes[probe][0], probes[probe][1], 32.0 };
       const std::array<double, 3> rendered = scene.ColorAt(point);
@@ -206,5 +216,9 @@ int TestContextInterestProbe(int, char*[])
   // The weights decide what the blob's centre shows: contour red, then growth blue.
   DC_CHECK(pixels[0][0][0] > pixels[0][0][2] + 0.1);
   DC_CHECK(pixels[1][0][2] > pixels[1][0][0] + 0.1);
+  // The shell: the contour beside the blob shows with the default focus
+  // interest and is cleared, to the background, with the shell's.
+  DC_CHECK(pixels[1][5][0] > pixels[1][5][2] + 0.1);
+  DC_CHECK(pixels[2][5][0] > 0.97 && pixels[2][5][1] > 0.97 && pixels[2][5][2] > 0.97);
   return deformcast_testing::Result();
 }
