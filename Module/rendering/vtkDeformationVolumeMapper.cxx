@@ -13,6 +13,7 @@
 #include "vtkDeformationShaderPass.h"
 #include "vtkDeformationSmearMode.h"
 #include "vtkDeformationVolumeProperty.h"
+#include "vtkGarbageCollector.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkObjectFactory.h"
@@ -29,8 +30,12 @@ struct vtkDeformationVolumeMapper::Resources
   vtkSmartPointer<vtkDeformationVolumeProperty> Property =
     vtkSmartPointer<vtkDeformationVolumeProperty>::New();
   vtkNew<vtkDeformationShaderPass> Pass;
-  vtkNew<vtkDeformationProxyVolume> Proxy;
-  vtkNew<vtkDeformationRayCoverage> Coverage;
+  // Reported to the garbage collector (ReportReferences): each is in a loop
+  // with this mapper through port 0, which only the collector can break.
+  vtkSmartPointer<vtkDeformationProxyVolume> Proxy =
+    vtkSmartPointer<vtkDeformationProxyVolume>::New();
+  vtkSmartPointer<vtkDeformationRayCoverage> Coverage =
+    vtkSmartPointer<vtkDeformationRayCoverage>::New();
   bool ScalarConnected = false;
   vtkDeformationFieldTexture Field;
   vtkDeformationGrowthMeasure Growth;
@@ -76,6 +81,13 @@ vtkDeformationVolumeMapper::vtkDeformationVolumeMapper()
 }
 
 vtkDeformationVolumeMapper::~vtkDeformationVolumeMapper() = default;
+
+void vtkDeformationVolumeMapper::ReportReferences(vtkGarbageCollector* collector)
+{
+  this->Superclass::ReportReferences(collector);
+  vtkGarbageCollectorReport(collector, this->Internals->Proxy, "Proxy");
+  vtkGarbageCollectorReport(collector, this->Internals->Coverage, "Coverage");
+}
 
 int vtkDeformationVolumeMapper::FillInputPortInformation(int port, vtkInformation* info)
 {

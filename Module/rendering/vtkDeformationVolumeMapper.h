@@ -103,6 +103,7 @@ protected:
 
   void GPURender(vtkRenderer* renderer, vtkVolume* volume) override;
   int FillInputPortInformation(int port, vtkInformation* info) override;
+  void ReportReferences(vtkGarbageCollector* collector) override;
 
 private:
   /// The field, or nullptr with an error reported when it cannot be used.

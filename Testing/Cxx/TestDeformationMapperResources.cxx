@@ -1,9 +1,15 @@
 // Graphics resources follow their windows: one mapper drawn in two windows
 // gives the same image in each, survives one of them being destroyed, and
 // ReleaseGraphicsResources frees the field texture (the next frame uploads
-// it again) without changing what is drawn.
+// it again) without changing what is drawn; a mapper let go of lets go of
+// its pipeline: the parts it owns are in a loop with it through port 0, and
+// only the garbage collector can break it (they once kept the field's
+// source alive, and the megabytes with it).
 #include "DeformCastTestScene.h"
 #include "DeformCastTesting.h"
+
+#include <vtkPointData.h>
+#include <vtkWeakPointer.h>
 
 namespace
 {
@@ -36,8 +42,43 @@ struct SecondView
 };
 }
 
+/// A field source handed to a mapper dies with the mapper, with or without a scalar.
+void TestMapperReleasesItsPipeline(bool withScalar)
+{
+  vtkWeakPointer<vtkSyntheticDeformationSource> watched;
+  {
+    vtkNew<vtkSyntheticDeformationSource> field;
+    field->ApplyPreset("fig2");
+    watched = field.Get();
+    auto mapper = vtkSmartPointer<vtkDeformationVolumeMapper>::New();
+    mapper->SetFieldInputConnection(field->GetOutputPort());
+    if (withScalar)
+    {
+      vtkNew<vtkImageData> scalar;
+      scalar->SetDimensions(16, 16, 16);
+      scalar->AllocateScalars(VTK_FLOAT, 1);
+      scalar->GetPointData()->GetScalars()->Fill(1.0);
+      mapper->SetInputData(scalar);
+    }
+    vtkNew<vtkVolume> volume;
+    volume->SetMapper(mapper);
+    vtkNew<vtkRenderer> renderer;
+    renderer->AddVolume(volume);
+    vtkNew<vtkRenderWindow> window;
+    window->SetOffScreenRendering(1);
+    window->SetSize(32, 32);
+    window->AddRenderer(renderer);
+    renderer->ResetCamera();
+    window->Render();
+  }
+  DC_CHECK(watched == nullptr);
+}
+
 int TestDeformationMapperResources(int, char*[])
 {
+  TestMapperReleasesItsPipeline(false);
+  TestMapperReleasesItsPipeline(true);
+
   DeformCastTestScene scene("fig2", 96);
   scene.ResetCamera();
   scene.Window->Render();
