@@ -10,8 +10,11 @@
 #include "vtkSyntheticDeformationSource.h"
 
 #include <vtkCamera.h>
+#include <vtkDataArray.h>
+#include <vtkFloatArray.h>
 #include <vtkImageData.h>
 #include <vtkNew.h>
+#include <vtkPointData.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 #include <vtkUnsignedCharArray.h>
@@ -21,6 +24,40 @@
 #include <array>
 #include <cmath>
 #include <string>
+
+/**
+ * A scalar ball on the presets' 64^3 grid: 1 inside, 0 outside, a logistic
+ * step of width @a edge at @a radius around (32, 32, 32), so that its
+ * silhouette seen along z passes through (32, 32 +- radius, 32).
+ */
+inline vtkSmartPointer<vtkImageData> DeformCastBall(double radius, double edge)
+{
+  auto ball = vtkSmartPointer<vtkImageData>::New();
+  ball->SetDimensions(64, 64, 64);
+  vtkNew<vtkFloatArray> values;
+  values->SetNumberOfTuples(ball->GetNumberOfPoints());
+  for (vtkIdType id = 0; id < ball->GetNumberOfPoints(); ++id)
+  {
+    double x[3];
+    ball->GetPoint(id, x);
+    const double r =
+      std::sqrt((x[0] - 32) * (x[0] - 32) + (x[1] - 32) * (x[1] - 32) + (x[2] - 32) * (x[2] - 32));
+    values->SetValue(id, static_cast<float>(1.0 / (1.0 + std::exp((r - radius) / edge))));
+  }
+  ball->GetPointData()->SetScalars(values);
+  return ball;
+}
+
+/// u_x of @a field (spacing 1) at (x, 32, 32), linear between grid points.
+inline double DeformCastDisplacementX(vtkImageData* field, double x)
+{
+  vtkDataArray* u = field->GetPointData()->GetVectors();
+  const int i = static_cast<int>(std::floor(x));
+  const double f = x - i;
+  int ijk[2][3] = { { i, 32, 32 }, { i + 1, 32, 32 } };
+  return (1.0 - f) * u->GetComponent(field->ComputePointId(ijk[0]), 0) +
+    f * u->GetComponent(field->ComputePointId(ijk[1]), 0);
+}
 
 struct DeformCastTestScene
 {

@@ -27,24 +27,6 @@ using glm::dvec3;
 
 constexpr double SampleDistance = 0.5;
 
-vtkSmartPointer<vtkImageData> Ball()
-{
-  auto ball = vtkSmartPointer<vtkImageData>::New();
-  ball->SetDimensions(64, 64, 64);
-  vtkNew<vtkFloatArray> values;
-  values->SetNumberOfTuples(ball->GetNumberOfPoints());
-  for (vtkIdType id = 0; id < ball->GetNumberOfPoints(); ++id)
-  {
-    double x[3];
-    ball->GetPoint(id, x);
-    const double r =
-      std::sqrt((x[0] - 32) * (x[0] - 32) + (x[1] - 32) * (x[1] - 32) + (x[2] - 32) * (x[2] - 32));
-    values->SetValue(id, static_cast<float>(1.0 / (1.0 + std::exp((r - 14.0) / 1.2))));
-  }
-  ball->GetPointData()->SetScalars(values);
-  return ball;
-}
-
 /// Component @a c of @a array on a 64^3 grid of spacing 1, trilinear, clamped.
 double Trilinear(vtkDataArray* array, int c, dvec3 x)
 {
@@ -140,7 +122,7 @@ int TestContextInterestProbe(int, char*[])
   // On the silhouette circle (radius 14 around (32, 32) in the plane z = 32).
   const double blob[3] = { 32.0, 18.0, 32.0 };
   scene.Source->AddPrimitive(vtkSyntheticDeformationSource::SOURCE, blob, 0.3, 5.0, nullptr);
-  vtkSmartPointer<vtkImageData> ball = Ball();
+  vtkSmartPointer<vtkImageData> ball = DeformCastBall(14.0, 1.2);
   scene.Mapper->SetInputData(ball);
   scene.Mapper->AutoAdjustSampleDistancesOff();
   scene.Mapper->SetSampleDistance(SampleDistance);

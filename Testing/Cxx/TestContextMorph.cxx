@@ -12,35 +12,6 @@
 
 namespace
 {
-vtkSmartPointer<vtkImageData> Ball()
-{
-  auto ball = vtkSmartPointer<vtkImageData>::New();
-  ball->SetDimensions(64, 64, 64);
-  vtkNew<vtkFloatArray> values;
-  values->SetNumberOfTuples(ball->GetNumberOfPoints());
-  for (vtkIdType id = 0; id < ball->GetNumberOfPoints(); ++id)
-  {
-    double x[3];
-    ball->GetPoint(id, x);
-    const double r =
-      std::sqrt((x[0] - 32) * (x[0] - 32) + (x[1] - 32) * (x[1] - 32) + (x[2] - 32) * (x[2] - 32));
-    values->SetValue(id, static_cast<float>(1.0 / (1.0 + std::exp((r - 14.0) / 0.8))));
-  }
-  ball->GetPointData()->SetScalars(values);
-  return ball;
-}
-
-/// u_x of @a field at (x, 32, 32), linear between grid points (spacing 1).
-double DisplacementX(vtkImageData* field, double x)
-{
-  vtkDataArray* u = field->GetPointData()->GetVectors();
-  const int i = static_cast<int>(std::floor(x));
-  const double f = x - i;
-  const int ijk[2][3] = { { i, 32, 32 }, { i + 1, 32, 32 } };
-  return (1.0 - f) * u->GetComponent(field->ComputePointId(const_cast<int*>(ijk[0])), 0) +
-    f * u->GetComponent(field->ComputePointId(const_cast<int*>(ijk[1])), 0);
-}
-
 /// The darkest point of the left rim along y = z = 32, to a quarter voxel.
 double LeftRim(DeformCastTestScene& scene)
 {
@@ -65,7 +36,7 @@ int TestContextMorph(int, char*[])
   scene.Source->RemoveAllPrimitives();
   const double centre[3] = { 32.0, 32.0, 32.0 }, along[3] = { 1.0, 0.0, 0.0 };
   scene.Source->AddPrimitive(vtkSyntheticDeformationSource::TRANSLATION, centre, 4.0, 60.0, along);
-  scene.Mapper->SetInputData(Ball());
+  scene.Mapper->SetInputData(DeformCastBall(14.0, 0.8));
   vtkCamera* camera = scene.Renderer->GetActiveCamera();
   camera->SetPosition(32.0, 32.0, 250.0);
   camera->SetFocalPoint(32.0, 32.0, 32.0);
@@ -88,7 +59,7 @@ int TestContextMorph(int, char*[])
     double expected = still;
     for (int iteration = 0; iteration < 20; ++iteration)
     {
-      expected = still - t * DisplacementX(field, expected);
+      expected = still - t * DeformCastDisplacementX(field, expected);
     }
     std::cout << "t = " << t << ": left rim at x = " << rim << ", expected " << expected << "\n";
     DC_CHECK(rim < previous);

@@ -14,34 +14,6 @@
 
 namespace
 {
-vtkSmartPointer<vtkImageData> Ball()
-{
-  auto ball = vtkSmartPointer<vtkImageData>::New();
-  ball->SetDimensions(64, 64, 64);
-  vtkNew<vtkFloatArray> values;
-  values->SetNumberOfTuples(ball->GetNumberOfPoints());
-  for (vtkIdType id = 0; id < ball->GetNumberOfPoints(); ++id)
-  {
-    double x[3];
-    ball->GetPoint(id, x);
-    const double r =
-      std::sqrt((x[0] - 32) * (x[0] - 32) + (x[1] - 32) * (x[1] - 32) + (x[2] - 32) * (x[2] - 32));
-    values->SetValue(id, static_cast<float>(1.0 / (1.0 + std::exp((r - 14.0) / 0.8))));
-  }
-  ball->GetPointData()->SetScalars(values);
-  return ball;
-}
-
-double DisplacementX(vtkImageData* field, double x)
-{
-  vtkDataArray* u = field->GetPointData()->GetVectors();
-  const int i = static_cast<int>(std::floor(x));
-  const double f = x - i;
-  int ijk[2][3] = { { i, 32, 32 }, { i + 1, 32, 32 } };
-  return (1.0 - f) * u->GetComponent(field->ComputePointId(ijk[0]), 0) +
-    f * u->GetComponent(field->ComputePointId(ijk[1]), 0);
-}
-
 /// Along y = z = 32, the x where @a score of the colour peaks.
 template <typename Score>
 double Peak(DeformCastTestScene& scene, Score score)
@@ -69,7 +41,7 @@ int TestContextOverlay(int argc, char* argv[])
     const double centre[3] = { 32.0, 32.0, 32.0 }, along[3] = { 1.0, 0.0, 0.0 };
     scene.Source->AddPrimitive(
       vtkSyntheticDeformationSource::TRANSLATION, centre, 4.0, 60.0, along);
-    scene.Mapper->SetInputData(Ball());
+    scene.Mapper->SetInputData(DeformCastBall(14.0, 0.8));
     vtkCamera* camera = scene.Renderer->GetActiveCamera();
     camera->SetPosition(32.0, 32.0, 250.0);
     camera->SetFocalPoint(32.0, 32.0, 32.0);
@@ -94,7 +66,7 @@ int TestContextOverlay(int argc, char* argv[])
     double expected = still;
     for (int iteration = 0; iteration < 20; ++iteration)
     {
-      expected = still - t1 * DisplacementX(scene.Source->GetOutput(), expected);
+      expected = still - t1 * DeformCastDisplacementX(scene.Source->GetOutput(), expected);
     }
     std::cout << "rim at t = 0: " << still << "; overlay: grey at " << undeformed << ", green at "
               << deformed << " (expected " << expected << ")\n";

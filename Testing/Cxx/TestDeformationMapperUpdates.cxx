@@ -5,7 +5,8 @@
 // sharpness, contour colour, morph, interest thresholds and weights, the
 // overlay's t and colour cost nothing; the overlay is a variant; the contour opacity function
 // re-uploads its table. The smear is a variant that uploads its noise once; its length, sample
-// count, colour and opacity cost nothing; a new seed or density re-uploads the noise once. And each change shows in the image.
+// count, colour and opacity cost nothing; a new seed or density re-uploads the noise once. And each
+// change shows in the image.
 #include "DeformCastTestScene.h"
 #include "DeformCastTesting.h"
 
@@ -47,25 +48,6 @@ bool Grey(const std::array<double, 3>& rgb)
   return std::abs(rgb[0] - rgb[1]) < 0.05 && std::abs(rgb[1] - rgb[2]) < 0.05 && rgb[1] < 0.9;
 }
 
-/// A ball of radius 20 around (32, 32, 32) on the field's grid: its
-/// silhouette passes through (32, 32 +- 20, 32) seen along z.
-vtkSmartPointer<vtkImageData> Ball()
-{
-  auto ball = vtkSmartPointer<vtkImageData>::New();
-  ball->SetDimensions(64, 64, 64);
-  vtkNew<vtkFloatArray> values;
-  values->SetNumberOfTuples(ball->GetNumberOfPoints());
-  for (vtkIdType id = 0; id < ball->GetNumberOfPoints(); ++id)
-  {
-    double x[3];
-    ball->GetPoint(id, x);
-    const double r =
-      std::sqrt((x[0] - 32) * (x[0] - 32) + (x[1] - 32) * (x[1] - 32) + (x[2] - 32) * (x[2] - 32));
-    values->SetValue(id, static_cast<float>(1.0 / (1.0 + std::exp((r - 20.0) / 0.8))));
-  }
-  ball->GetPointData()->SetScalars(values);
-  return ball;
-}
 }
 
 int TestDeformationMapperUpdates(int, char*[])
@@ -158,7 +140,7 @@ int TestDeformationMapperUpdates(int, char*[])
   scene.Renderer->GetActiveCamera()->SetFocalPoint(32.0, 32.0, 32.0);
   scene.Renderer->GetActiveCamera()->SetViewUp(0.0, 1.0, 0.0);
   scene.Renderer->ResetCameraClippingRange();
-  scene.Mapper->SetInputData(Ball());
+  scene.Mapper->SetInputData(DeformCastBall(20.0, 0.8));
   expect("scalar: contours", 1, 0, 0, 1);
   const double rim[3] = { 32.0, 12.0, 32.0 };
   DC_CHECK(Grey(scene.ColorAt(rim)));
