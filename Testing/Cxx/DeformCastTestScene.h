@@ -48,17 +48,6 @@ inline vtkSmartPointer<vtkImageData> DeformCastBall(double radius, double edge)
   return ball;
 }
 
-/// u_x of @a field (spacing 1) at (x, 32, 32), linear between grid points.
-inline double DeformCastDisplacementX(vtkImageData* field, double x)
-{
-  vtkDataArray* u = field->GetPointData()->GetVectors();
-  const int i = static_cast<int>(std::floor(x));
-  const double f = x - i;
-  int ijk[2][3] = { { i, 32, 32 }, { i + 1, 32, 32 } };
-  return (1.0 - f) * u->GetComponent(field->ComputePointId(ijk[0]), 0) +
-    f * u->GetComponent(field->ComputePointId(ijk[1]), 0);
-}
-
 struct DeformCastTestScene
 {
   vtkNew<vtkSyntheticDeformationSource> Source;
