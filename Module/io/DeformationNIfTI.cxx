@@ -282,7 +282,8 @@ vtkSmartPointer<vtkImageData> ReadNIfTI(const std::string& path,
   {
     return nullptr;
   }
-  deformcast::ConvertVectors(image, convention);
+  image->GetPointData()->SetScalars(
+    deformcast::ConvertVectors(image->GetPointData()->GetScalars(), image, convention));
   return image;
 }
 

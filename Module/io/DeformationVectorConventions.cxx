@@ -242,15 +242,14 @@ bool ChooseNIfTIVectorConvention(const NIfTIVectorHeader& header, vtkImageData* 
   return true;
 }
 
-void ConvertVectors(vtkImageData* image, const VectorConvention& convention)
+vtkSmartPointer<vtkDataArray> ConvertVectors(
+  vtkDataArray* vectors, vtkImageData* grid, const VectorConvention& convention)
 {
-  vtkDataArray* input = image->GetPointData()->GetScalars();
-  if (!input || input->GetNumberOfComponents() != 3 || convention.IsIdentity())
+  if (convention.IsIdentity())
   {
-    return;
+    return vectors;
   }
-  image->GetPointData()->SetScalars(input->GetDataType() == VTK_DOUBLE
-      ? Converted<vtkDoubleArray>(input, convention, image)
-      : Converted<vtkFloatArray>(input, convention, image));
+  return vectors->GetDataType() == VTK_DOUBLE ? Converted<vtkDoubleArray>(vectors, convention, grid)
+                                              : Converted<vtkFloatArray>(vectors, convention, grid);
 }
 }

@@ -33,11 +33,13 @@
 #define DeformationVectorConventions_h
 
 #include "vtkDeformationIO.h"
+#include "vtkSmartPointer.h"
 
 #include <array>
 #include <string>
 #include <vector>
 
+class vtkDataArray;
 class vtkImageData;
 
 namespace deformcast
@@ -75,10 +77,13 @@ bool ChooseNIfTIVectorConvention(const NIfTIVectorHeader& header, vtkImageData* 
   std::vector<std::string>& warnings, std::string& problem);
 
 /**
- * Replaces @a image's 3-component point scalars by DeformCast's
- * displacements: double stays double, every other type becomes float.
+ * DeformCast's displacements from the 3-component @a vectors on @a grid's
+ * points (its extent starting at 0): @a vectors themselves where the
+ * convention changes nothing, else a new array, double for double input and
+ * float for every other type.
  */
-void ConvertVectors(vtkImageData* image, const VectorConvention& convention);
+vtkSmartPointer<vtkDataArray> ConvertVectors(
+  vtkDataArray* vectors, vtkImageData* grid, const VectorConvention& convention);
 }
 
 #endif

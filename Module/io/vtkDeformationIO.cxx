@@ -147,13 +147,10 @@ void ApplyNamedFrame(vtkImageData* image, vtkDeformationIO::VectorFrame frame)
     vtkDataArray* array = image->GetPointData()->GetArray(i);
     vectors = array && array->GetNumberOfComponents() == 3 ? array : nullptr;
   }
-  if (vectors && vectors->GetNumberOfComponents() == 3)
+  if (vectors)
   {
-    vtkNew<vtkImageData> carrier;
-    carrier->CopyStructure(image);
-    carrier->GetPointData()->SetScalars(vectors);
-    deformcast::ConvertVectors(carrier, deformcast::ConventionOfFrame(frame));
-    image->GetPointData()->SetVectors(carrier->GetPointData()->GetScalars());
+    image->GetPointData()->SetVectors(
+      deformcast::ConvertVectors(vectors, image, deformcast::ConventionOfFrame(frame)));
   }
 }
 
