@@ -60,20 +60,14 @@ struct Parameters
     property->SetScale(this->Scale);
     property->SetFocusMeasure(this->Magnitude ? vtkDeformationVolumeProperty::MAGNITUDE
                                               : vtkDeformationVolumeProperty::GROWTH);
-    vtkNew<vtkPiecewiseFunction> growth;
-    growth->AddPoint(0.0, 0.0);
-    growth->AddPoint(this->GrowthThreshold, 0.0);
-    growth->AddPoint(std::min(1.0, 3.0 * this->GrowthThreshold + 1e-6), 0.5);
-    growth->AddPoint(1.0, 0.5);
-    property->SetGrowthOpacity(growth);
-    property->SetFocusInterest(this->GrowthThreshold, 3.0 * this->GrowthThreshold + 1e-6);
-    vtkNew<vtkPiecewiseFunction> contours;
-    contours->AddPoint(0.0, 0.0);
-    contours->AddPoint(this->ContourThreshold, 0.0);
-    contours->AddPoint(5.0 * this->ContourThreshold + 1e-6, 0.6);
-    contours->AddPoint(std::max(1.0, 5.0 * this->ContourThreshold + 1e-6), 0.6);
-    property->SetContourOpacity(contours);
-    property->SetStaticContextInterest(this->ContourThreshold, 5.0 * this->ContourThreshold + 1e-6);
+    const double growthFull = 3.0 * this->GrowthThreshold + 1e-6;
+    property->SetGrowthOpacity(vtkDeformationVolumeProperty::OpacityRamp(
+      this->GrowthThreshold, std::min(1.0, growthFull), 0.5, 1.0));
+    property->SetFocusInterest(this->GrowthThreshold, growthFull);
+    const double contourFull = 5.0 * this->ContourThreshold + 1e-6;
+    property->SetContourOpacity(vtkDeformationVolumeProperty::OpacityRamp(
+      this->ContourThreshold, contourFull, 0.6, std::max(1.0, contourFull)));
+    property->SetStaticContextInterest(this->ContourThreshold, contourFull);
     property->SetMorph(this->Morph);
     property->SetOverlay(this->Overlay);
     property->SetOverlayMorph(this->OverlayMorph);

@@ -265,12 +265,8 @@ void ConfigureContext(const ParsedOptions& options, vtkDeformationVolumeProperty
       GetPair(options, "--contour-threshold", threshold);
     }
     const double opacity = GetBounded(options, "--contour-opacity", 0.3, 0.0, 1.0, "A in [0, 1]");
-    vtkNew<vtkPiecewiseFunction> ramp;
-    ramp->AddPoint(std::min(0.0, threshold[0]), 0.0);
-    ramp->AddPoint(threshold[0], 0.0);
-    ramp->AddPoint(std::max(threshold[1], threshold[0] + 1e-6), opacity);
-    ramp->AddPoint(std::max(1.0, threshold[1] + 1e-6), opacity);
-    property->SetContourOpacity(ramp);
+    property->SetContourOpacity(vtkDeformationVolumeProperty::OpacityRamp(threshold[0],
+      std::max(threshold[1], threshold[0] + 1e-6), opacity, std::max(1.0, threshold[1] + 1e-6)));
     property->SetStaticContextInterest(threshold);
   }
   property->SetMorph(GetBounded(options, "--morph", 0.0, -1.0e3, 1.0e3, "T in [-1000, 1000]"));
@@ -354,18 +350,16 @@ void Configure(const ParsedOptions& options, vtkDeformationVolumeProperty* prope
       throw UsageError(
         "render: option --threshold needs T >= 0, not '" + options.Get("--threshold") + "'");
     }
-    vtkNew<vtkPiecewiseFunction> ramp;
-    ramp->AddPoint(0.0, 0.0);
-    ramp->AddPoint(threshold, 0.0);
-    ramp->AddPoint(threshold * 3.0 + 1e-6, opacity);
+    const double full = threshold * 3.0 + 1e-6;
     if (focus == "growth")
     {
-      ramp->AddPoint(1.0, opacity);
-      property->SetGrowthOpacity(ramp);
+      property->SetGrowthOpacity(
+        vtkDeformationVolumeProperty::OpacityRamp(threshold, full, opacity, 1.0));
     }
     else if (options.Has("--threshold"))
     {
-      property->SetMagnitudeOpacity(ramp);
+      property->SetMagnitudeOpacity(
+        vtkDeformationVolumeProperty::OpacityRamp(threshold, full, opacity, full));
     }
   }
 }

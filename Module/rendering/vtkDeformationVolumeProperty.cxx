@@ -13,12 +13,7 @@ namespace
 // noise; the ramp's softness gives limb darkening room to work.
 vtkSmartPointer<vtkPiecewiseFunction> DefaultGrowthOpacity()
 {
-  auto opacity = vtkSmartPointer<vtkPiecewiseFunction>::New();
-  opacity->AddPoint(0.0, 0.0);
-  opacity->AddPoint(0.1, 0.0);
-  opacity->AddPoint(0.3, 0.5);
-  opacity->AddPoint(1.0, 0.5);
-  return opacity;
+  return vtkDeformationVolumeProperty::OpacityRamp(0.1, 0.3, 0.5, 1.0);
 }
 
 // Contourness of a tissue boundary a few millimetres wide, seen edge-on,
@@ -27,13 +22,19 @@ vtkSmartPointer<vtkPiecewiseFunction> DefaultGrowthOpacity()
 // runs inside its boundary for a long way.
 vtkSmartPointer<vtkPiecewiseFunction> DefaultContourOpacity()
 {
-  auto opacity = vtkSmartPointer<vtkPiecewiseFunction>::New();
-  opacity->AddPoint(0.0, 0.0);
-  opacity->AddPoint(0.01, 0.0);
-  opacity->AddPoint(0.05, 0.3);
-  opacity->AddPoint(1.0, 0.3);
-  return opacity;
+  return vtkDeformationVolumeProperty::OpacityRamp(0.01, 0.05, 0.3, 1.0);
 }
+}
+
+vtkSmartPointer<vtkPiecewiseFunction> vtkDeformationVolumeProperty::OpacityRamp(
+  double start, double full, double opacity, double end)
+{
+  auto ramp = vtkSmartPointer<vtkPiecewiseFunction>::New();
+  ramp->AddPoint(std::min(0.0, start), 0.0);
+  ramp->AddPoint(start, 0.0);
+  ramp->AddPoint(full, opacity);
+  ramp->AddPoint(end, opacity);
+  return ramp;
 }
 
 vtkDeformationVolumeProperty::vtkDeformationVolumeProperty()

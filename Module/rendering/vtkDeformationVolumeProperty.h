@@ -119,6 +119,14 @@ public:
   vtkBooleanMacro(ReverseSemantics, vtkTypeBool);
   ///@}
 
+  /**
+   * The shape of the opacity functions: 0 up to @a start (from 0, or from
+   * @a start where it is negative), rising linearly to @a opacity at
+   * @a full, held to @a end.
+   */
+  static vtkSmartPointer<vtkPiecewiseFunction> OpacityRamp(
+    double start, double full, double opacity, double end);
+
   ///@{
   /// Opacity per unit length as a function of |g| on [0, 1]; null restores
   /// the default (none below 0.1, rising to 0.5 at 0.3).
