@@ -1,10 +1,13 @@
 #include "DeformationVectorConventions.h"
 
+#include "DeformationGrid.h"
+
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkMatrix3x3.h"
+#include "vtkMatrix4x4.h"
 #include "vtkPointData.h"
 #include "vtkSMPTools.h"
 
@@ -16,7 +19,8 @@ namespace
 using Frame = vtkDeformationIO::VectorFrame;
 
 /// NIfTI's world is RAS, DeformCast's LPS: x and y change sign.
-const std::array<double, 9> RasToLps = { -1, 0, 0, 0, -1, 0, 0, 0, 1 };
+const glm::dmat3 RasToLps(
+  glm::dvec3(-1.0, 0.0, 0.0), glm::dvec3(0.0, -1.0, 0.0), glm::dvec3(0.0, 0.0, 1.0));
 
 constexpr int IntentDisplacementVector = 1006;
 constexpr int IntentVector = 1007;
@@ -75,64 +79,29 @@ std::string NiftyRegProblem(double kind)
   return text.str();
 }
 
-std::array<double, 9> Multiply(const std::array<double, 9>& a, const std::array<double, 9>& b)
-{
-  std::array<double, 9> product{};
-  for (int row = 0; row < 3; ++row)
-  {
-    for (int column = 0; column < 3; ++column)
-    {
-      for (int k = 0; k < 3; ++k)
-      {
-        product[3 * row + column] += a[3 * row + k] * b[3 * k + column];
-      }
-    }
-  }
-  return product;
-}
-
-/// LPS step per VTK index: direction times spacing.
-std::array<double, 9> IndexToPhysical(vtkImageData* image)
-{
-  std::array<double, 9> steps{};
-  for (int row = 0; row < 3; ++row)
-  {
-    for (int column = 0; column < 3; ++column)
-    {
-      steps[3 * row + column] =
-        image->GetDirectionMatrix()->GetElement(row, column) * image->GetSpacing()[column];
-    }
-  }
-  return steps;
-}
-
 /**
  * FSL's scaled-voxel displacements to LPS: to file voxels (x reversed for
  * neurological storage, divided by |pixdim|), to VTK's voxels (k reversed
  * where VTK reversed the slices), to LPS through the grid.
  */
-std::array<double, 9> FSLScaledVoxelToLps(
-  const deformcast::NIfTIVectorHeader& header, vtkImageData* image)
+glm::dmat3 FSLScaledVoxelToLps(const deformcast::NIfTIVectorHeader& header, vtkImageData* image)
 {
-  const std::array<double, 9> steps = IndexToPhysical(image);
   const double fileDeterminant = image->GetDirectionMatrix()->Determinant() * header.QFac;
   const double xOrder = fileDeterminant > 0.0 ? -1.0 : 1.0;
-  const std::array<double, 9> toVoxels = { xOrder / std::abs(header.PixDim[0]), 0, 0, 0,
-    1.0 / std::abs(header.PixDim[1]), 0, 0, 0, header.QFac / std::abs(header.PixDim[2]) };
-  return Multiply(steps, toVoxels);
+  const glm::dmat3 toVoxels(glm::dvec3(xOrder / std::abs(header.PixDim[0]), 0.0, 0.0),
+    glm::dvec3(0.0, 1.0 / std::abs(header.PixDim[1]), 0.0),
+    glm::dvec3(0.0, 0.0, header.QFac / std::abs(header.PixDim[2])));
+  return deformcast::IndexToPhysical(image) * toVoxels;
 }
 
 template <typename Output>
 void Convert(vtkDataArray* input, Output* output, const deformcast::VectorConvention& convention,
   vtkImageData* image)
 {
-  const std::array<double, 9>& m = convention.Linear;
-  const std::array<double, 9> steps = IndexToPhysical(image);
-  const double* origin = image->GetOrigin();
-  int dimensions[3];
-  image->GetDimensions(dimensions);
-  const vtkIdType rowLength = dimensions[0];
-  const vtkIdType sliceLength = rowLength * dimensions[1];
+  const deformcast::AffineMap indexToPhysical =
+    deformcast::AffineMapFromRowMajor(image->GetIndexToPhysicalMatrix()->GetData());
+  const deformcast::Grid grid = deformcast::MakeGrid(image);
+  const int* extent = image->GetExtent();
   vtkSMPTools::For(0, input->GetNumberOfTuples(),
     [&](vtkIdType begin, vtkIdType end)
     {
@@ -140,27 +109,18 @@ void Convert(vtkDataArray* input, Output* output, const deformcast::VectorConven
       {
         double v[3];
         input->GetTuple(id, v);
-        double u[3];
-        for (int row = 0; row < 3; ++row)
-        {
-          u[row] = m[3 * row] * v[0] + m[3 * row + 1] * v[1] + m[3 * row + 2] * v[2];
-        }
+        glm::dvec3 u = convention.Linear * glm::dvec3(v[0], v[1], v[2]);
         if (convention.Positions)
         {
-          const double index[3] = { static_cast<double>(id % rowLength),
-            static_cast<double>((id / rowLength) % dimensions[1]),
-            static_cast<double>(id / sliceLength) };
-          for (int row = 0; row < 3; ++row)
-          {
-            u[row] -= origin[row] + steps[3 * row] * index[0] + steps[3 * row + 1] * index[1] +
-              steps[3 * row + 2] * index[2];
-          }
+          const glm::dvec3 index(static_cast<double>(extent[0] + id % grid.RowStride),
+            static_cast<double>(extent[2] + (id % grid.SliceStride) / grid.RowStride),
+            static_cast<double>(extent[4] + id / grid.SliceStride));
+          u -= indexToPhysical(index);
         }
-        output->SetTypedTuple(id,
-          std::array<typename Output::ValueType, 3>{ static_cast<typename Output::ValueType>(u[0]),
-            static_cast<typename Output::ValueType>(u[1]),
-            static_cast<typename Output::ValueType>(u[2]) }
-            .data());
+        const typename Output::ValueType values[3] = { static_cast<typename Output::ValueType>(u.x),
+          static_cast<typename Output::ValueType>(u.y),
+          static_cast<typename Output::ValueType>(u.z) };
+        output->SetTypedTuple(id, values);
       }
     });
 }
@@ -182,7 +142,7 @@ namespace deformcast
 {
 bool VectorConvention::IsIdentity() const
 {
-  return !this->Positions && this->Linear == VectorConvention().Linear;
+  return !this->Positions && this->Linear == glm::dmat3(1.0);
 }
 
 VectorConvention ConventionOfFrame(vtkDeformationIO::VectorFrame frame)

@@ -35,6 +35,8 @@
 #include "vtkDeformationIO.h"
 #include "vtkSmartPointer.h"
 
+#include <glm/glm.hpp>
+
 #include <array>
 #include <string>
 #include <vector>
@@ -47,7 +49,7 @@ namespace deformcast
 /// u = Linear · v, less the point's LPS position when Positions.
 struct VectorConvention
 {
-  std::array<double, 9> Linear = { 1, 0, 0, 0, 1, 0, 0, 0, 1 };
+  glm::dmat3 Linear = glm::dmat3(1.0);
   bool Positions = false;
 
   bool IsIdentity() const;
@@ -78,7 +80,7 @@ bool ChooseNIfTIVectorConvention(const NIfTIVectorHeader& header, vtkImageData* 
 
 /**
  * DeformCast's displacements from the 3-component @a vectors on @a grid's
- * points (its extent starting at 0): @a vectors themselves where the
+ * points: @a vectors themselves where the
  * convention changes nothing, else a new array, double for double input and
  * float for every other type.
  */
