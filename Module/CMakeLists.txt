@@ -17,10 +17,12 @@ set(private_classes
   rendering/vtkDeformationFieldTexture
   rendering/vtkDeformationFocusMode
   rendering/vtkDeformationGrowthMeasure
+  rendering/vtkDeformationLighting
   rendering/vtkDeformationProxyVolume
   rendering/vtkDeformationRayCoverage
   rendering/vtkDeformationShaderPass
   rendering/vtkDeformationSmearMode
+  rendering/vtkDeformationStripes
   rendering/vtkDeformationTexture
   rendering/vtkDeformationTransferTable)
 

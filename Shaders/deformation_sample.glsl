@@ -3,6 +3,7 @@
 //! requires: ray_to_field.glsl field_texture.glsl front_to_back.glsl
 
 vec4 focusColor(vec3 fieldTexture, out float measure);
+vec4 focusSurfaceColor(vec4 color, vec3 fieldTexture, vec3 physical);
 
 void compositeDeformationSample()
 {
@@ -16,5 +17,6 @@ void compositeDeformationSample()
     return;
   }
   float measure;
-  compositeFrontToBack(focusColor(fieldTexture, measure));
+  vec4 focus = focusColor(fieldTexture, measure);
+  compositeFrontToBack(focusSurfaceColor(focus, fieldTexture, physicalPosition(g_dataPos)));
 }

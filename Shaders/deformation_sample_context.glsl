@@ -17,6 +17,8 @@ uniform vec3 dc_contourColor;
 uniform float dc_morph;
 
 vec4 focusColor(vec3 fieldTexture, out float measure);
+vec4 focusSurfaceColor(vec4 color, vec3 fieldTexture, vec3 physical);
+vec4 lit(vec4 color, vec3 gradient, vec3 physical);
 float dynamicContext(vec3 physical, vec3 displacement, out vec4 color);
 
 void compositeDeformationSample()
@@ -37,18 +39,19 @@ void compositeDeformationSample()
     focusInterest = dc_focusWeight * interest(measure, dc_focusInterest);
     displacement = sampleDisplacement(fieldTexture);
   }
-  float c = contournessAt(physical + dc_morph * displacement, physical);
+  vec3 contextGradient;
+  float c = contournessAt(physical + dc_morph * displacement, physical, contextGradient);
   float staticInterest = dc_staticContextWeight * interest(c, dc_staticContextInterest);
   vec4 dynamic;
   float dynamicInterest = dynamicContext(physical, displacement, dynamic);
   int mode = strongestMode(staticInterest, focusInterest, dynamicInterest);
   if (mode == FocusMode)
   {
-    compositeFrontToBack(focus);
+    compositeFrontToBack(focusSurfaceColor(focus, fieldTexture, physical));
   }
   else if (mode == StaticContextMode)
   {
-    compositeFrontToBack(contourColor(c, dc_contourColor));
+    compositeFrontToBack(lit(contourColor(c, dc_contourColor), contextGradient, physical));
   }
   else if (mode == DynamicContextMode)
   {

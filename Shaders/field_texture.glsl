@@ -4,6 +4,8 @@
 uniform sampler3D dc_field;
 // Voxels per axis, to convert index offsets to texture offsets.
 uniform vec3 dc_fieldDimensions;
+// The field grid's physical-to-index matrix (inverse of direction times spacing).
+uniform mat3 dc_physicalToIndex;
 
 vec3 sampleDisplacement(vec3 fieldTexture)
 {

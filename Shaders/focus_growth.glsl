@@ -10,11 +10,10 @@ uniform vec3 dc_growthColor;
 uniform float dc_growthSign;
 
 float sampleGrowth(vec3 fieldTexture, out bool folded);
-vec3 limbDarkened(vec3 color, float opacity);
 vec4 foldAware(vec4 color, bool folded);
 
-// Colour and opacity per unit length, not premultiplied; |g| is the
-// interest functions' domain value.
+// Colour and opacity per unit length, not premultiplied, before the
+// surface's texture and shading; |g| is the interest functions' domain value.
 vec4 focusColor(vec3 fieldTexture, out float measure)
 {
   bool folded;
@@ -22,5 +21,12 @@ vec4 focusColor(vec3 fieldTexture, out float measure)
   measure = abs(g);
   float opacity = lookUpOpacity(dc_growthOpacityTable, dc_growthOpacityDomain, abs(g));
   vec3 color = g < 0.0 ? dc_shrinkageColor : dc_growthColor;
-  return foldAware(vec4(limbDarkened(color, opacity), opacity), folded);
+  return foldAware(vec4(color, opacity), folded);
+}
+
+// The domain value alone, whose gradient is the features' normal.
+float focusMeasure(vec3 fieldTexture)
+{
+  bool folded;
+  return abs(sampleGrowth(fieldTexture, folded));
 }

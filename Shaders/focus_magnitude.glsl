@@ -5,7 +5,6 @@ uniform sampler2D dc_magnitudeOpacityTable;
 uniform vec2 dc_magnitudeOpacityDomain;
 uniform vec3 dc_magnitudeColor;
 
-vec3 limbDarkened(vec3 color, float opacity);
 vec4 foldAware(vec4 color, bool folded);
 
 vec4 focusColor(vec3 fieldTexture, out float measure)
@@ -14,5 +13,11 @@ vec4 focusColor(vec3 fieldTexture, out float measure)
   measure = magnitude;
   float opacity = lookUpOpacity(dc_magnitudeOpacityTable, dc_magnitudeOpacityDomain, magnitude);
   // NaN magnitude (bad input) is flagged like a fold.
-  return foldAware(vec4(limbDarkened(dc_magnitudeColor, opacity), opacity), !(magnitude >= 0.0));
+  return foldAware(vec4(dc_magnitudeColor, opacity), !(magnitude >= 0.0));
+}
+
+// The domain value alone, whose gradient is the features' normal.
+float focusMeasure(vec3 fieldTexture)
+{
+  return length(sampleDisplacement(fieldTexture));
 }

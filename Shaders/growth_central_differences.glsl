@@ -4,7 +4,6 @@
 
 // Sample spacing h in voxels; changing it uploads nothing.
 uniform float dc_scale;
-uniform mat3 dc_physicalToIndex;
 
 // Each sample stays inside the grid; the difference is divided by the
 // distance actually spanned (exactly 2h in the interior), as the CPU filter

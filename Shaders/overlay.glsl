@@ -6,9 +6,12 @@
 uniform float dc_overlayMorph;
 uniform vec3 dc_overlayColor;
 
+vec4 lit(vec4 color, vec3 gradient, vec3 physical);
+
 // The deformed contours' colour and opacity per unit length.
 vec4 overlayColor(vec3 physical, vec3 displacement)
 {
-  float deformed = contournessAt(physical + dc_overlayMorph * displacement, physical);
-  return contourColor(deformed, dc_overlayColor);
+  vec3 gradient;
+  float deformed = contournessAt(physical + dc_overlayMorph * displacement, physical, gradient);
+  return lit(contourColor(deformed, dc_overlayColor), gradient, physical);
 }

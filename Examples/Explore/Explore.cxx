@@ -13,6 +13,8 @@
 //   s       noise smeared along u on / off (dynamic context)
 //   l / L   the smear's length L (noise sampled at p + lambda u(p), lambda in [0, L])
 //   m       focus: growth / magnitude
+//   x       stripes along u: off / fixed colour / by angle / by |u| (paper fig. 6)
+//   p       Phong lighting on / off
 // --keys replays KEYS before the first frame; --offscreen renders one frame
 // to OUT.png and prints the parameters it ended with (the test's path).
 #include "vtkDeformationVolumeMapper.h"
@@ -42,6 +44,8 @@
 
 namespace
 {
+const char* const StripeNames[] = { "fixed colour", "by angle", "by |u|" };
+
 /// What the keys change, applied to the property as a whole.
 struct Parameters
 {
@@ -54,6 +58,9 @@ struct Parameters
   bool Smear = false;
   double SmearLength = 2.0;
   bool Magnitude = false;
+  /// -1 off, else a vtkDeformationVolumeProperty::StripeColorings value.
+  int Stripes = -1;
+  bool Lighting = false;
 
   void ApplyTo(vtkDeformationVolumeProperty* property) const
   {
@@ -73,6 +80,9 @@ struct Parameters
     property->SetOverlayMorph(this->OverlayMorph);
     property->SetSmear(this->Smear);
     property->SetSmearLength(this->SmearLength);
+    property->SetStripes(this->Stripes >= 0);
+    property->SetStripeColoring(std::max(0, this->Stripes));
+    property->SetLighting(this->Lighting);
   }
 
   /// Applies one key; false for a key that changes nothing.
@@ -125,6 +135,14 @@ struct Parameters
       case 'm':
         this->Magnitude = !this->Magnitude;
         return true;
+      case 'x':
+        this->Stripes = this->Stripes == vtkDeformationVolumeProperty::STRIPE_MAGNITUDE
+          ? -1
+          : this->Stripes + 1;
+        return true;
+      case 'p':
+        this->Lighting = !this->Lighting;
+        return true;
       default:
         return false;
     }
@@ -137,7 +155,9 @@ struct Parameters
          << ", contour threshold " << this->ContourThreshold << "\nmorph t " << this->Morph
          << ", overlay " << (this->Overlay ? "on" : "off") << " at t1 " << this->OverlayMorph
          << "\nsmear " << (this->Smear ? "on" : "off") << " of length " << this->SmearLength
-         << ", focus " << (this->Magnitude ? "magnitude" : "growth");
+         << ", focus " << (this->Magnitude ? "magnitude" : "growth") << "\nstripes "
+         << (this->Stripes < 0 ? "off" : StripeNames[this->Stripes]) << ", lighting "
+         << (this->Lighting ? "on" : "off");
     return text.str();
   }
 };

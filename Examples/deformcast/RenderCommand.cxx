@@ -17,6 +17,7 @@
 #include <vtkPiecewiseFunction.h>
 #include <vtkPointData.h>
 #include <vtkRenderWindow.h>
+#include <vtkLight.h>
 #include <vtkRenderer.h>
 #include <vtkVolume.h>
 #include <vtkVolumeProperty.h>
@@ -75,6 +76,21 @@ std::vector<OptionSpec> MakeRenderOptions()
         "spots per noise texel (half the field's spacing), in [0, 1] (default 0.004)" },
       { "--smear-color", "R,G,B", "colour of the smears (default grey-green)" },
       { "--smear-opacity", "A", "smear opacity per unit length (default 0.6)" },
+      { "--stripes", "", "stripes along u on the focus's surfaces (paper fig. 6)" },
+      { "--stripe-width", "W", "stripe width in physical units (default 2)" },
+      { "--stripe-color", "angle|magnitude|R,G,B",
+        "stripe colour: by the angle between u and the surface, by |u| (blue low, orange "
+        "high), or fixed (default dark grey)" },
+      { "--stripe-magnitude-max", "M", "|u| at the orange end of the magnitude colours "
+        "(default: the field's largest)" },
+      { "--lighting", "", "Phong lighting of the focus and the contours" },
+      { "--light-azimuth", "DEG", "light direction's azimuth from the camera's (default 0: a "
+        "headlight)" },
+      { "--light-elevation", "DEG", "light direction's elevation from the camera's (default 0)" },
+      { "--ambient", "A", "ambient lighting coefficient in [0, 1] (default 0.3)" },
+      { "--diffuse", "D", "diffuse lighting coefficient in [0, 1] (default 0.7)" },
+      { "--specular", "S", "specular lighting coefficient in [0, 1] (default 0.3)" },
+      { "--specular-power", "P", "specular exponent in [1, 128] (default 20)" },
       { "--focus-interest", "A,B",
         "focus interest ramp on |g| (default 0.1,0.3; start it below --threshold for an empty "
         "shell around features)" },
@@ -244,6 +260,53 @@ void ConfigureSmear(const ParsedOptions& options, vtkDeformationVolumeProperty* 
     GetBounded(options, "--smear-opacity", property->GetSmearOpacity(), 0.0, 1.0e6, "A >= 0"));
 }
 
+void ConfigureSurfaces(const ParsedOptions& options, vtkDeformationVolumeProperty* property)
+{
+  property->SetStripes(options.Has("--stripes"));
+  property->SetStripeWidth(GetBounded(
+    options, "--stripe-width", property->GetStripeWidth(), 1.0e-6, 1.0e6, "W > 0"));
+  const std::string coloring = options.Get("--stripe-color", "");
+  if (coloring == "angle")
+  {
+    property->SetStripeColoringToAngle();
+  }
+  else if (coloring == "magnitude")
+  {
+    property->SetStripeColoringToMagnitude();
+  }
+  else if (!coloring.empty())
+  {
+    double rgb[3];
+    options.GetColor("--stripe-color", rgb);
+    property->SetStripeColor(rgb);
+  }
+  property->SetStripeMagnitudeMaximum(GetBounded(options, "--stripe-magnitude-max",
+    property->GetStripeMagnitudeMaximum(), 0.0, 1.0e12, "M >= 0"));
+  property->SetLighting(options.Has("--lighting"));
+  property->SetAmbient(
+    GetBounded(options, "--ambient", property->GetAmbient(), 0.0, 1.0, "A in [0, 1]"));
+  property->SetDiffuse(
+    GetBounded(options, "--diffuse", property->GetDiffuse(), 0.0, 1.0, "D in [0, 1]"));
+  property->SetSpecular(
+    GetBounded(options, "--specular", property->GetSpecular(), 0.0, 1.0, "S in [0, 1]"));
+  property->SetSpecularPower(GetBounded(
+    options, "--specular-power", property->GetSpecularPower(), 1.0, 128.0, "P in [1, 128]"));
+}
+
+/// The headlight, or a camera light that many degrees off it.
+void ConfigureLight(const ParsedOptions& options, vtkRenderer* renderer)
+{
+  if (!options.Has("--light-azimuth") && !options.Has("--light-elevation"))
+  {
+    return;
+  }
+  vtkNew<vtkLight> light;
+  light->SetLightTypeToCameraLight();
+  light->SetDirectionAngle(
+    options.GetNumber("--light-elevation", 0.0), options.GetNumber("--light-azimuth", 0.0));
+  renderer->AddLight(light);
+}
+
 void ConfigureContext(const ParsedOptions& options, vtkDeformationVolumeProperty* property)
 {
   ConfigureSmear(options, property);
@@ -301,6 +364,7 @@ void ConfigureContext(const ParsedOptions& options, vtkDeformationVolumeProperty
 void Configure(const ParsedOptions& options, vtkDeformationVolumeProperty* property)
 {
   ConfigureContext(options, property);
+  ConfigureSurfaces(options, property);
   const std::string focus = options.Get("--focus", "growth");
   if (focus != "growth" && focus != "magnitude")
   {
@@ -461,6 +525,7 @@ int RunRender(const std::vector<std::string>& arguments)
     options.GetColor("--background", background);
   }
   renderer->SetBackground(background);
+  ConfigureLight(options, renderer);
   vtkNew<vtkRenderWindow> window;
   window->SetOffScreenRendering(1);
   window->SetSize(size[0], size[1]);

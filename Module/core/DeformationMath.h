@@ -120,7 +120,7 @@ inline Mat3<T> physicalGradient(const Mat3<T>& indexGradient, const Mat3<T>& phy
   return indexGradient * physicalToIndex;
 }
 
-// ----------------------------------------------------------- contourness.glsl
+// -------------------------------------------------------- view_direction.glsl
 
 /**
  * The unit vector from @a samplePosition towards @a cameraPosition (a
@@ -134,6 +134,8 @@ inline Vec3<T> directionTowardsCamera(const Vec3<T>& samplePosition, const Vec3<
   const T distance = glm::length(offset);
   return distance > T(0) ? offset / distance : Vec3<T>(T(0));
 }
+
+// ----------------------------------------------------------- contourness.glsl
 
 /**
  * Paper eq. 2 as SPEC reads it: c = s |grad s| (1 - min(1, |n . e|))^kappa,
@@ -205,6 +207,92 @@ inline T streamlineDiffuse(const Vec3<T>& tangent, const Vec3<T>& towardsLight)
 {
   const T along = glm::dot(tangent, towardsLight);
   return glm::sqrt(glm::max(T(1) - along * along, T(0)));
+}
+
+// --------------------------------------------------------------- stripes.glsl
+
+/**
+ * The axis (0, 1, 2) of the axis-aligned plane closest to the plane normal to
+ * @a normal: the axis along which the normal is largest (ties to the lower).
+ */
+template <typename T>
+inline int closestAxisPlane(const Vec3<T>& normal)
+{
+  const Vec3<T> size = glm::abs(normal);
+  return size.x >= size.y && size.x >= size.z ? 0 : (size.y >= size.z ? 1 : 2);
+}
+
+/**
+ * In the plane normal to @a axis, the unit vector across the projection of
+ * @a displacement (stripes run along the projection, so they vary across
+ * it); zero where the projection vanishes.
+ */
+template <typename T>
+inline Vec3<T> stripeAcross(const Vec3<T>& displacement, int axis)
+{
+  Vec3<T> axisVector(T(0));
+  axisVector[axis] = T(1);
+  const Vec3<T> across = glm::cross(axisVector, displacement);
+  const T size = glm::length(across);
+  return size > T(0) ? across / size : Vec3<T>(T(0));
+}
+
+/**
+ * Stripe coverage at @a physical, 0 in a gap to 1 on a stripe: stripes and
+ * gaps @a width wide alternate along @a across, with soft edges a tenth of a
+ * stripe wide.
+ */
+template <typename T>
+inline T stripeCoverage(const Vec3<T>& across, const Vec3<T>& physical, T width)
+{
+  if (across == Vec3<T>(T(0)))
+  {
+    return T(0);
+  }
+  const T phase = glm::fract(glm::dot(physical, across) / (T(2) * width));
+  const T fromCentre = T(4) * glm::abs(phase - T(0.5));
+  return T(1) - glm::smoothstep(T(0.9), T(1.1), fromCentre);
+}
+
+/** The angle between @a displacement and the surface over a right angle. */
+template <typename T>
+inline T angleToSurface(const Vec3<T>& displacement, const Vec3<T>& normal)
+{
+  const T sizes = glm::length(displacement) * glm::length(normal);
+  if (!(sizes > T(0)))
+  {
+    return T(0);
+  }
+  const T alongNormal = glm::clamp(glm::abs(glm::dot(displacement, normal)) / sizes, T(0), T(1));
+  return std::asin(alongNormal) / T(1.5707963267948966);
+}
+
+/** Paper fig. 6's colour ramp, blue (0) to orange (1). */
+template <typename T>
+inline Vec3<T> blueToOrange(T t)
+{
+  return glm::mix(Vec3<T>(0.15, 0.35, 1.0), Vec3<T>(1.0, 0.55, 0.05), glm::clamp(t, T(0), T(1)));
+}
+
+// -------------------------------------------------------------- lighting.glsl
+
+/**
+ * Two-sided Phong: the normal turned towards the viewer, then ambient +
+ * diffuse times the colour, plus specular in the light's colour;
+ * @a coefficients are ambient, diffuse, specular and specular power.
+ */
+template <typename T>
+inline Vec3<T> phong(const Vec3<T>& color, const Vec3<T>& normal, const Vec3<T>& towardsLight,
+  const Vec3<T>& towardsViewer, const glm::vec<4, T, glm::defaultp>& coefficients,
+  const Vec3<T>& lightColor)
+{
+  const Vec3<T> facing = glm::dot(normal, towardsViewer) < T(0) ? -normal : normal;
+  const T diffuse = glm::max(glm::dot(facing, towardsLight), T(0));
+  const Vec3<T> halfway = glm::normalize(towardsLight + towardsViewer);
+  const T specular =
+    diffuse > T(0) ? std::pow(glm::max(glm::dot(facing, halfway), T(0)), coefficients.w) : T(0);
+  return color * (coefficients.x + coefficients.y * diffuse * lightColor) +
+    coefficients.z * specular * lightColor;
 }
 
 } // namespace deformcast

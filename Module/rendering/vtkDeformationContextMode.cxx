@@ -25,8 +25,7 @@ void vtkDeformationContextMode::Prepare(vtkOpenGLRenderWindow* window,
 }
 
 void vtkDeformationContextMode::Bind(vtkShaderProgram* program,
-  const vtkDeformationShaderVariant& variant, vtkDeformationVolumeProperty* property,
-  bool parallelProjection)
+  const vtkDeformationShaderVariant& variant, vtkDeformationVolumeProperty* property)
 {
   if (!variant.StaticContext)
   {
@@ -36,7 +35,6 @@ void vtkDeformationContextMode::Bind(vtkShaderProgram* program,
   this->Bound = true;
   program->SetUniformf("dc_contourSharpness", static_cast<float>(property->GetContourSharpness()));
   program->SetUniform3f("dc_contourColor", property->GetContourColor());
-  program->SetUniformi("dc_parallelProjection", parallelProjection ? 1 : 0);
   program->SetUniformf("dc_morph", static_cast<float>(property->GetMorph()));
   if (variant.Overlay)
   {

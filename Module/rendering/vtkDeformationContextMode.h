@@ -26,9 +26,8 @@ public:
   void Prepare(vtkOpenGLRenderWindow* window, const vtkDeformationShaderVariant& variant,
     vtkDeformationVolumeProperty* property);
 
-  /// @a parallelProjection: the camera's, which decides e (static_context.glsl).
   void Bind(vtkShaderProgram* program, const vtkDeformationShaderVariant& variant,
-    vtkDeformationVolumeProperty* property, bool parallelProjection);
+    vtkDeformationVolumeProperty* property);
   void Unbind();
   void ReleaseGraphicsResources();
 

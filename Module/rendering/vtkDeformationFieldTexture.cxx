@@ -101,6 +101,7 @@ void vtkDeformationFieldTexture::Bind(vtkShaderProgram* program)
   this->Texture.Bind(program, "dc_field");
   program->SetUniform3f("dc_fieldDimensions", this->Dimensions);
   program->SetUniformMatrix4x4("dc_physicalToFieldTexture", this->PhysicalToFieldTexture);
+  program->SetUniformMatrix3x3("dc_physicalToIndex", this->PhysicalToIndex);
 }
 
 void vtkDeformationFieldTexture::Unbind()

@@ -37,7 +37,6 @@ public:
   /// The largest finite |u| of the uploaded field.
   double GetMaximumMagnitude() const { return this->MaximumMagnitude; }
   /// inverse(D diag(spacing)), column-major: physical to index derivatives.
-  const float* GetPhysicalToIndex() const { return this->PhysicalToIndex; }
   int GetNumberOfUploads() const { return this->Uploads; }
 
 private:

@@ -78,14 +78,11 @@ bool vtkDeformationGrowthMeasure::Upload(
 }
 
 void vtkDeformationGrowthMeasure::Bind(vtkShaderProgram* program,
-  const vtkDeformationShaderVariant& variant, vtkDeformationVolumeProperty* property,
-  const vtkDeformationFieldTexture& field)
+  const vtkDeformationShaderVariant& variant, vtkDeformationVolumeProperty* property)
 {
   if (variant.Focus == FocusKind::GrowthCentralDifferences)
   {
     program->SetUniformf("dc_scale", static_cast<float>(property->GetScale()));
-    program->SetUniformMatrix3x3(
-      "dc_physicalToIndex", const_cast<float*>(field.GetPhysicalToIndex()));
   }
   else if (variant.Focus == FocusKind::GrowthMeasureTexture)
   {

@@ -16,7 +16,6 @@
 
 #include <string> // For errors
 
-class vtkDeformationFieldTexture;
 class vtkDeformationMeasures;
 class vtkDeformationVolumeProperty;
 class vtkImageData;
@@ -33,7 +32,7 @@ public:
   bool Prepare(vtkOpenGLRenderWindow* window, const vtkDeformationShaderVariant& variant,
     vtkImageData* field, vtkDeformationVolumeProperty* property, std::string& error);
   void Bind(vtkShaderProgram* program, const vtkDeformationShaderVariant& variant,
-    vtkDeformationVolumeProperty* property, const vtkDeformationFieldTexture& field);
+    vtkDeformationVolumeProperty* property);
   void Unbind();
   void ReleaseGraphicsResources();
 

@@ -46,6 +46,8 @@ vtkDeformationShaderVariant vtkDeformationShaderVariant::FromProperty(
   variant.StaticContext = scalarConnected && property->GetStaticContext();
   variant.Overlay = variant.StaticContext && property->GetOverlay();
   variant.Smear = variant.StaticContext && property->GetSmear();
+  variant.Stripes = property->GetStripes() != 0;
+  variant.Lighting = property->GetLighting() != 0;
   return variant;
 }
 
@@ -61,14 +63,20 @@ std::vector<vtkDeformationShaderVariant> vtkDeformationShaderVariant::Enumerate(
       {
         for (bool scalarContext : { false, true })
         {
-          variants.push_back(
-            { focus, limbDarkening, foldFlag, scalarContext, false, false, false });
-          for (bool overlay : { false, true })
+          for (bool stripes : { false, true })
           {
-            for (bool smear : { false, true })
+            for (bool lighting : { false, true })
             {
-              variants.push_back(
-                { focus, limbDarkening, foldFlag, scalarContext, true, overlay, smear });
+              variants.push_back({ focus, limbDarkening, foldFlag, scalarContext, false, false,
+                false, stripes, lighting });
+              for (bool overlay : { false, true })
+              {
+                for (bool smear : { false, true })
+                {
+                  variants.push_back({ focus, limbDarkening, foldFlag, scalarContext, true,
+                    overlay, smear, stripes, lighting });
+                }
+              }
             }
           }
         }
@@ -95,6 +103,8 @@ std::string vtkDeformationShaderVariant::GetName() const
   }
   name += this->LimbDarkening ? "+limb" : "";
   name += this->FoldFlag ? "+folds" : "";
+  name += this->Stripes ? "+stripes" : "";
+  name += this->Lighting ? "+lit" : "";
   name += this->StaticContext ? "+contours" : "";
   name += this->Overlay ? "+overlay" : "";
   name += this->Smear ? "+smear" : "";
@@ -119,6 +129,17 @@ std::vector<std::string> vtkDeformationShaderVariant::GetShaderFiles() const
   }
   files.push_back(this->LimbDarkening ? "limb_darkening.glsl" : "limb_darkening_off.glsl");
   files.push_back(this->FoldFlag ? "fold_flag.glsl" : "fold_flag_off.glsl");
+  if (this->Stripes || this->Lighting)
+  {
+    files.push_back("focus_gradient.glsl");
+    files.push_back(this->Stripes ? "stripes.glsl" : "stripes_off.glsl");
+    files.push_back("focus_surface.glsl");
+  }
+  else
+  {
+    files.push_back("focus_surface_off.glsl");
+  }
+  files.push_back(this->Lighting ? "lighting.glsl" : "lighting_off.glsl");
   if (this->StaticContext)
   {
     if (this->Overlay || this->Smear)
@@ -171,5 +192,6 @@ bool vtkDeformationShaderVariant::operator==(const vtkDeformationShaderVariant& 
   return this->Focus == other.Focus && this->LimbDarkening == other.LimbDarkening &&
     this->FoldFlag == other.FoldFlag && this->ScalarContext == other.ScalarContext &&
     this->StaticContext == other.StaticContext && this->Overlay == other.Overlay &&
-    this->Smear == other.Smear;
+    this->Smear == other.Smear && this->Stripes == other.Stripes &&
+    this->Lighting == other.Lighting;
 }

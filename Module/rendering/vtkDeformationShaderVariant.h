@@ -54,6 +54,10 @@ public:
   bool Overlay = false;
   /// With the contours, noise smeared along u (dynamic context).
   bool Smear = false;
+  /// Stripes along u on the focus's surfaces.
+  bool Stripes = false;
+  /// Phong lighting of the focus and the contours.
+  bool Lighting = false;
 
   /// The variant a property selects; without a scalar, no context at all.
   static vtkDeformationShaderVariant FromProperty(
@@ -62,7 +66,7 @@ public:
   /// Every distinct variant the mapper can produce.
   static std::vector<vtkDeformationShaderVariant> Enumerate();
 
-  /// A readable, unique name, e.g. "growth-central+limb+folds+contours+scalar".
+  /// A readable, unique name, e.g. "growth-central+limb+folds+stripes+contours+scalar".
   std::string GetName() const;
 
   /// The Shaders/ files this variant asks for (requirements follow from them).

@@ -8,10 +8,12 @@
 #include "vtkDeformationFieldTexture.h"
 #include "vtkDeformationFocusMode.h"
 #include "vtkDeformationGrowthMeasure.h"
+#include "vtkDeformationLighting.h"
 #include "vtkDeformationProxyVolume.h"
 #include "vtkDeformationRayCoverage.h"
 #include "vtkDeformationShaderPass.h"
 #include "vtkDeformationSmearMode.h"
+#include "vtkDeformationStripes.h"
 #include "vtkDeformationVolumeProperty.h"
 #include "vtkGarbageCollector.h"
 #include "vtkImageData.h"
@@ -20,6 +22,7 @@
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkPointData.h"
 #include "vtkRenderer.h"
+#include "vtkShaderProgram.h"
 #include "vtkVolume.h"
 #include "vtkWeakPointer.h"
 
@@ -42,7 +45,8 @@ struct vtkDeformationVolumeMapper::Resources
   vtkDeformationFocusMode Focus;
   vtkDeformationContextMode Context;
   vtkDeformationSmearMode Smear;
-  /// The camera's projection this frame: static context's e follows it.
+  vtkDeformationLighting Lighting;
+  /// The camera's projection this frame: the view direction follows it.
   bool ParallelProjection = false;
   /// Checked in Render(), drawn in GPURender().
   vtkImageData* FrameField = nullptr;
@@ -56,10 +60,14 @@ struct vtkDeformationVolumeMapper::Resources
   {
     const vtkDeformationShaderVariant& variant = this->Pass->GetVariant();
     this->Field.Bind(program);
-    this->Growth.Bind(program, variant, this->Property, this->Field);
+    this->Growth.Bind(program, variant, this->Property);
     this->Focus.Bind(program, variant, this->Property);
-    this->Context.Bind(program, variant, this->Property, this->ParallelProjection);
+    this->Context.Bind(program, variant, this->Property);
     this->Smear.Bind(program, variant, this->Property);
+    vtkDeformationStripes::Bind(
+      program, variant, this->Property, this->Field.GetMaximumMagnitude());
+    this->Lighting.Bind(program, variant, this->Property);
+    program->SetUniformi("dc_parallelProjection", this->ParallelProjection ? 1 : 0);
   }
 
   void Unbind()
@@ -307,6 +315,7 @@ void vtkDeformationVolumeMapper::GPURender(vtkRenderer* renderer, vtkVolume* vol
     }
     return;
   }
+  internals.Lighting.Prepare(renderer, volume);
   internals.Pass->Attach(volume);
   this->Superclass::GPURender(renderer, volume);
   internals.Pass->Detach(volume);

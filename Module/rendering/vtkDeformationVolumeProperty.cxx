@@ -164,6 +164,18 @@ void vtkDeformationVolumeProperty::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SmearOpacity: " << this->SmearOpacity << "\n";
   os << indent << "ScalarTransferFunction: " << (this->ScalarTransferFunction ? "On" : "Off")
      << "\n";
+  const char* const colorings[] = { "STRIPE_COLOR", "STRIPE_ANGLE", "STRIPE_MAGNITUDE" };
+  os << indent << "Stripes: " << (this->Stripes ? "On" : "Off") << "\n";
+  os << indent << "StripeWidth: " << this->StripeWidth << "\n";
+  os << indent << "StripeColoring: " << colorings[this->StripeColoring] << "\n";
+  os << indent << "StripeColor: ";
+  printTriple(this->StripeColor);
+  os << indent << "StripeMagnitudeMaximum: " << this->StripeMagnitudeMaximum << "\n";
+  os << indent << "Lighting: " << (this->Lighting ? "On" : "Off") << "\n";
+  os << indent << "Ambient: " << this->Ambient << "\n";
+  os << indent << "Diffuse: " << this->Diffuse << "\n";
+  os << indent << "Specular: " << this->Specular << "\n";
+  os << indent << "SpecularPower: " << this->SpecularPower << "\n";
   os << indent << "FocusInterest: " << this->FocusInterest[0] << ", " << this->FocusInterest[1]
      << "\n";
   os << indent << "StaticContextInterest: " << this->StaticContextInterest[0] << ", "

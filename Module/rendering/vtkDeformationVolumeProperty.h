@@ -49,6 +49,24 @@
  * FocusInterest starting below the focus opacity ramp leaves an empty shell
  * around features, where no contour shows.
  *
+ * Texture and lighting (paper 3.4, 3.5, fig. 6), on the focus's surfaces,
+ * whose normal is the gradient of the focus's domain value (|g|, or |u|):
+ * - Stripes: u projected onto the axis-aligned plane closest to the tangent
+ *   plane; stripes StripeWidth wide (physical units, with gaps as wide) run
+ *   along the projected vector, fixed to the sample's 3-D position. Their
+ *   colour is StripeColor (STRIPE_COLOR), or ramps blue (low) to orange
+ *   (high) with the angle between u and the surface (STRIPE_ANGLE, 0 to 90
+ *   degrees) or with |u| (STRIPE_MAGNITUDE, 0 to StripeMagnitudeMaximum;
+ *   0 takes the field's largest |u|).
+ * - Lighting: Phong shading by the renderer's first switched-on light, with
+ *   Ambient, Diffuse, Specular and SpecularPower, on the focus (normal from
+ *   its measure) and on the contours and the overlay (normal from the
+ *   scalar's gradient at the context's position); the smear keeps its own
+ *   line shading. Limb darkening is the cheap alternative; the two combine.
+ * The focus's gradient costs six extra samples of its measure (for growth
+ * by central differences, 36 field fetches), taken only where the focus
+ * shows.
+ *
  * Opacities are per OpacityUnitDistance of ray length, as VTK's scalar
  * opacity unit distance.
  *
@@ -58,8 +76,9 @@
  * SmearOpacity re-uploads at most a small table (an opacity function's);
  * changing SmearSeed or SmearDensity re-makes and re-uploads the noise once;
  * changing FocusMeasure, DerivativeMethod, ShowFolds, StaticContext, Overlay, Smear,
- * ScalarTransferFunction or whether LimbDarkening is zero selects another
- * shader variant; changing Sigma recomputes the measure texture.
+ * ScalarTransferFunction, Stripes, Lighting or whether LimbDarkening is zero
+ * selects another shader variant (stripe and lighting parameters are
+ * uniforms); changing Sigma recomputes the measure texture.
  */
 #ifndef vtkDeformationVolumeProperty_h
 #define vtkDeformationVolumeProperty_h
@@ -82,6 +101,13 @@ public:
   {
     GROWTH = 0,
     MAGNITUDE = 1
+  };
+
+  enum StripeColorings
+  {
+    STRIPE_COLOR = 0,
+    STRIPE_ANGLE = 1,
+    STRIPE_MAGNITUDE = 2
   };
 
   ///@{
@@ -272,6 +298,44 @@ public:
   ///@}
 
   ///@{
+  /// Stripes along u's projection on the focus (default off), their width
+  /// in physical units (default 2), what colours them (default
+  /// STRIPE_COLOR), their fixed colour (default near-black) and the |u| at
+  /// the top of the magnitude ramp (default 0: the field's largest |u|).
+  vtkSetMacro(Stripes, vtkTypeBool);
+  vtkGetMacro(Stripes, vtkTypeBool);
+  vtkBooleanMacro(Stripes, vtkTypeBool);
+  vtkSetClampMacro(StripeWidth, double, 1.0e-6, 1.0e6);
+  vtkGetMacro(StripeWidth, double);
+  vtkSetClampMacro(StripeColoring, int, STRIPE_COLOR, STRIPE_MAGNITUDE);
+  vtkGetMacro(StripeColoring, int);
+  void SetStripeColoringToColor() { this->SetStripeColoring(STRIPE_COLOR); }
+  void SetStripeColoringToAngle() { this->SetStripeColoring(STRIPE_ANGLE); }
+  void SetStripeColoringToMagnitude() { this->SetStripeColoring(STRIPE_MAGNITUDE); }
+  vtkSetVector3Macro(StripeColor, double);
+  vtkGetVector3Macro(StripeColor, double);
+  vtkSetClampMacro(StripeMagnitudeMaximum, double, 0.0, 1.0e12);
+  vtkGetMacro(StripeMagnitudeMaximum, double);
+  ///@}
+
+  ///@{
+  /// Phong lighting of focus and contexts (default off) and its
+  /// coefficients (defaults: ambient 0.3, diffuse 0.7, specular 0.3,
+  /// specular power 20).
+  vtkSetMacro(Lighting, vtkTypeBool);
+  vtkGetMacro(Lighting, vtkTypeBool);
+  vtkBooleanMacro(Lighting, vtkTypeBool);
+  vtkSetClampMacro(Ambient, double, 0.0, 1.0);
+  vtkGetMacro(Ambient, double);
+  vtkSetClampMacro(Diffuse, double, 0.0, 1.0);
+  vtkGetMacro(Diffuse, double);
+  vtkSetClampMacro(Specular, double, 0.0, 1.0);
+  vtkGetMacro(Specular, double);
+  vtkSetClampMacro(SpecularPower, double, 1.0, 128.0);
+  vtkGetMacro(SpecularPower, double);
+  ///@}
+
+  ///@{
   /// Ray length over which the opacities above apply (default 1).
   vtkSetClampMacro(OpacityUnitDistance, double, 1.0e-6, 1.0e6);
   vtkGetMacro(OpacityUnitDistance, double);
@@ -317,6 +381,16 @@ protected:
   double SmearColor[3] = { 0.35, 0.45, 0.3 };
   double SmearOpacity = 0.6;
   vtkTypeBool ScalarTransferFunction = false;
+  vtkTypeBool Stripes = false;
+  double StripeWidth = 2.0;
+  int StripeColoring = STRIPE_COLOR;
+  double StripeColor[3] = { 0.1, 0.1, 0.1 };
+  double StripeMagnitudeMaximum = 0.0;
+  vtkTypeBool Lighting = false;
+  double Ambient = 0.3;
+  double Diffuse = 0.7;
+  double Specular = 0.3;
+  double SpecularPower = 20.0;
   double FocusInterest[2] = { 0.1, 0.3 };
   double StaticContextInterest[2] = { 0.01, 0.05 };
   double DynamicContextInterest[2] = { 0.5, 2.0 };

@@ -131,6 +131,28 @@ int main(int argc, char* argv[])
       [](vtkDeformationVolumeProperty* p)
       { p->SetDerivativeMethod(vtkDeformationMeasures::GAUSSIAN); } },
     { "focus magnitude", [](vtkDeformationVolumeProperty* p) { p->SetFocusMeasureToMagnitude(); } },
+    { "focus growth + stripes", [](vtkDeformationVolumeProperty* p) { p->SetStripes(true); } },
+    { "focus growth + lighting", [](vtkDeformationVolumeProperty* p) { p->SetLighting(true); } },
+    { "focus growth + stripes + lighting",
+      [](vtkDeformationVolumeProperty* p)
+      {
+        p->SetStripes(true);
+        p->SetLighting(true);
+      } },
+    { "focus gaussian + stripes + lighting",
+      [](vtkDeformationVolumeProperty* p)
+      {
+        p->SetDerivativeMethod(vtkDeformationMeasures::GAUSSIAN);
+        p->SetStripes(true);
+        p->SetLighting(true);
+      } },
+    { "focus magnitude + stripes + lighting",
+      [](vtkDeformationVolumeProperty* p)
+      {
+        p->SetFocusMeasureToMagnitude();
+        p->SetStripes(true);
+        p->SetLighting(true);
+      } },
     { "growth + contours", [](vtkDeformationVolumeProperty*) {}, true },
     { "growth + contours, morph t=1", [](vtkDeformationVolumeProperty* p) { p->SetMorph(1.0); },
       true },
@@ -147,12 +169,16 @@ int main(int argc, char* argv[])
       true },
     { "growth + contours + VTK transfer fn",
       [](vtkDeformationVolumeProperty* p) { p->SetScalarTransferFunction(true); }, true },
+    { "growth + contours + lighting", [](vtkDeformationVolumeProperty* p) { p->SetLighting(true); },
+      true },
   };
 
   std::printf("fig2 (64^3), %dx%d pixels, sample distance %.2f, median of %d frames\n", size, size,
     SampleDistance, frames);
-  std::printf("%-34s %12s %10s\n", "scene", "ms/frame", "ratio");
-  std::printf("%-34s %12.2f %10.2f\n", "VTK GPU ray cast of |u| (plain)", 1e3 * reference, 1.0);
+  // The variant column shows what each scene compiles: a mode that is off
+  // is absent from it, so it costs what the scene without it costs.
+  std::printf("%-36s %12s %8s  %s\n", "scene", "ms/frame", "ratio", "shader variant");
+  std::printf("%-36s %12.2f %8.2f\n", "VTK GPU ray cast of |u| (plain)", 1e3 * reference, 1.0);
   for (const Mode& mode : modes)
   {
     vtkNew<vtkDeformationVolumeMapper> mapper;
@@ -167,7 +193,8 @@ int main(int argc, char* argv[])
     scene.Volume->GetProperty()->SetScalarOpacity(opacity);
     scene.Volume->GetProperty()->SetColor(color);
     const double seconds = TimeFrames(scene.Window, scene.Renderer, frames);
-    std::printf("%-34s %12.2f %10.2f\n", mode.Name.c_str(), 1e3 * seconds, seconds / reference);
+    std::printf("%-36s %12.2f %8.2f  %s\n", mode.Name.c_str(), 1e3 * seconds, seconds / reference,
+      mapper->GetShaderVariant().GetName().c_str());
   }
   return 0;
 }

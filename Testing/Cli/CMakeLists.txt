@@ -203,6 +203,27 @@ deformcast_render_test(RenderPresetFig6 EXIT 0
   ARGS render --preset fig6 --scale 2 --limb-darkening 0 --threshold 0.05 --size 64,64
     -o "${cli_dir}/fig6.png"
   OUTPUT "${cli_dir}/fig6.png")
+deformcast_render_test(RenderStripesAndLighting EXIT 0
+  ARGS render --preset fig6 --stripes --stripe-width 3 --stripe-color angle --lighting
+    --light-azimuth 30 --light-elevation 20 --ambient 0.2 --diffuse 0.6 --specular 0.5
+    --specular-power 30 --size 64,64 -o "${cli_dir}/fig6-stripes.png"
+  OUTPUT "${cli_dir}/fig6-stripes.png")
+deformcast_render_test(RenderStripesByMagnitude EXIT 0
+  ARGS render --preset fig2 --focus magnitude --stripes --stripe-color magnitude
+    --stripe-magnitude-max 2 --size 48,48 -o "${cli_dir}/fig2-stripes.png"
+  OUTPUT "${cli_dir}/fig2-stripes.png")
+deformcast_render_test(RenderStripesFixedColor EXIT 0
+  ARGS render --preset fig2 --stripes --stripe-color 1,1,1 --size 48,48
+    -o "${cli_dir}/fig2-white-stripes.png"
+  OUTPUT "${cli_dir}/fig2-white-stripes.png")
+deformcast_cli_test(RenderBadStripeWidth EXIT 2 STDERR "--stripe-width needs W > 0"
+  ARGS render --stripes --stripe-width 0 -o "${cli_dir}/none.png")
+deformcast_cli_test(RenderBadStripeColor EXIT 2 STDERR "--stripe-color"
+  ARGS render --stripes --stripe-color sideways -o "${cli_dir}/none.png")
+deformcast_cli_test(RenderBadSpecularPower EXIT 2 STDERR "--specular-power needs P in \\[1, 128\\]"
+  ARGS render --lighting --specular-power 500 -o "${cli_dir}/none.png")
+deformcast_cli_test(RenderBadLightAngle EXIT 2 STDERR "--light-azimuth"
+  ARGS render --lighting --light-azimuth north -o "${cli_dir}/none.png")
 deformcast_cli_test(RenderHelp EXIT 0 ARGS render --help)
 deformcast_cli_test(RenderMissingOutput EXIT 2 STDERR "missing -o" ARGS render --preset fig2)
 deformcast_cli_test(RenderFieldAndPreset EXIT 2 STDERR "not both"
@@ -282,8 +303,8 @@ deformcast_cli_test(ProbeHelp EXIT 0 STDOUT "--point X,Y,Z" ARGS probe --help)
 # ---- Examples/Explore: its offscreen path replays keys and renders a frame
 add_test(NAME Examples.ExploreKeys
   COMMAND "${CMAKE_COMMAND}" "-DTOOL=$<TARGET_FILE:Explore>"
-    "-DARGS=--offscreen|--keys|HGCTToYsLm|-o|${cli_dir}/explore.png" -DEXIT=0
-    "-DSTDOUT=^h 1.5, growth threshold 0.12, contour threshold 0.02\nmorph t 0.5, overlay on at t1 3.5\nsmear on of length 2.5, focus magnitude\n$"
+    "-DARGS=--offscreen|--keys|HGCTToYsLmxxp|-o|${cli_dir}/explore.png" -DEXIT=0
+    "-DSTDOUT=^h 1.5, growth threshold 0.12, contour threshold 0.02\nmorph t 0.5, overlay on at t1 3.5\nsmear on of length 2.5, focus magnitude\nstripes by angle, lighting on\n$"
     "-DOUTPUT=${cli_dir}/explore.png" -DCONTAINS=
     -P "${CMAKE_CURRENT_SOURCE_DIR}/RunDeformcast.cmake")
 set_tests_properties(Examples.ExploreKeys PROPERTIES LABELS "render")

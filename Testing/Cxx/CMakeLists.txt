@@ -38,13 +38,20 @@ set(render_tests
   TestContextOverlay.cxx
   TestContextSmear.cxx
   TestFocusWithGeometry.cxx
-  TestStaticContextFig3b.cxx)
+  TestStaticContextFig3b.cxx
+  TestStripesFig6Angle.cxx
+  TestStripesFig6Magnitude.cxx
+  TestStripesFig6None.cxx
+  TestStripesFig6Stripes.cxx
+  TestStripesOrientation.cxx
+  TestLightingFollowsLight.cxx)
 
 # Tests with arguments of their own.
 set(harness_tests
   TestDeformationNIfTIThroughITK.cxx
   TestGLSLAgreement.cxx
-  TestGLSLContourness.cxx)
+  TestGLSLContourness.cxx
+  TestGLSLSurfaces.cxx)
 
 create_test_sourcelist(test_sources DeformCastCxxTests.cxx
   ${unit_tests} ${render_tests} ${harness_tests})
@@ -100,5 +107,9 @@ add_test(NAME TestGLSLContourness
     "${deformcast_glsl_harness}" "${deformcast_contourness_interface}"
     "${deformcast_contourness_kernel}" "${deformcast_test_output_dir}")
 set_tests_properties(TestGLSLContourness PROPERTIES LABELS "shader")
+add_test(NAME TestGLSLSurfaces
+  COMMAND DeformCastCxxTests TestGLSLSurfaces
+    "${deformcast_glsl_harness}" "${deformcast_surface_kernel}" "${deformcast_test_output_dir}")
+set_tests_properties(TestGLSLSurfaces PROPERTIES LABELS "shader")
 
 deformcast_label_sanitized_tests()

@@ -78,6 +78,26 @@ int TestShaderVariants(int, char*[])
   DC_CHECK(!vtkDeformationShaderVariant::FromProperty(property, true).Overlay);
   DC_CHECK(!vtkDeformationShaderVariant::FromProperty(property, true).Smear);
 
+  // Stripes and lighting off compile neither the focus's gradient nor their
+  // uniforms; on, each brings its own.
+  vtkNew<vtkDeformationVolumeProperty> plain;
+  const std::string plainCode = Composed(vtkDeformationShaderVariant::FromProperty(plain, true));
+  DC_CHECK(!Has(plainCode, "focusMeasureGradient") && !Has(plainCode, "dc_stripe") &&
+    !Has(plainCode, "dc_light"));
+  plain->StripesOn();
+  const vtkDeformationShaderVariant striped = vtkDeformationShaderVariant::FromProperty(plain, true);
+  DC_CHECK(striped.Stripes && !striped.Lighting);
+  const std::string stripedCode = Composed(striped);
+  DC_CHECK(Has(stripedCode, "focusMeasureGradient") && Has(stripedCode, "dc_stripeWidth") &&
+    !Has(stripedCode, "dc_light"));
+  plain->StripesOff();
+  plain->LightingOn();
+  const vtkDeformationShaderVariant lit = vtkDeformationShaderVariant::FromProperty(plain, false);
+  DC_CHECK(lit.Lighting && !lit.Stripes);
+  const std::string litCode = Composed(lit);
+  DC_CHECK(Has(litCode, "focusMeasureGradient") && Has(litCode, "dc_lightingCoefficients") &&
+    !Has(litCode, "dc_stripe"));
+
   std::set<std::string> names;
   for (const vtkDeformationShaderVariant& variant : vtkDeformationShaderVariant::Enumerate())
   {
@@ -86,7 +106,7 @@ int TestShaderVariants(int, char*[])
   }
   std::cout << names.size() << " variants\n";
   DC_CHECK(names.size() == vtkDeformationShaderVariant::Enumerate().size());
-  DC_CHECK(names.size() == 3 * 2 * 2 * 2 * 5);
+  DC_CHECK(names.size() == 3 * 2 * 2 * 2 * 2 * 2 * 5);
 
   const std::string tags = "//VTK::DepthPeeling::Dec\n//VTK::Shading::Init\n"
                            "//VTK::Shading::Impl\n//VTK::Shading::Exit\n";

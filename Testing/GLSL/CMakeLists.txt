@@ -8,6 +8,7 @@ target_include_directories(deformcast-glsl-harness PRIVATE "${OSMESA_INCLUDE_DIR
 target_link_libraries(deformcast-glsl-harness PRIVATE "${OSMESA_LIBRARY}")
 set(deformcast_glsl_harness "$<TARGET_FILE:deformcast-glsl-harness>" PARENT_SCOPE)
 set(deformcast_growth_kernel "${CMAKE_CURRENT_SOURCE_DIR}/GrowthKernel.comp" PARENT_SCOPE)
+set(deformcast_surface_kernel "${CMAKE_CURRENT_SOURCE_DIR}/SurfaceKernel.comp" PARENT_SCOPE)
 set(deformcast_contourness_interface "${CMAKE_CURRENT_SOURCE_DIR}/RaycasterStandIn.glsl"
   PARENT_SCOPE)
 set(deformcast_contourness_kernel "${CMAKE_CURRENT_SOURCE_DIR}/ContournessKernel.comp" PARENT_SCOPE)

@@ -58,6 +58,8 @@ void Select(vtkDeformationVolumeProperty* property, const vtkDeformationShaderVa
   property->SetOverlay(variant.Overlay);
   property->SetSmear(variant.Smear);
   property->SetScalarTransferFunction(variant.ScalarContext);
+  property->SetStripes(variant.Stripes);
+  property->SetLighting(variant.Lighting);
 }
 }
 

@@ -1,0 +1,22 @@
+//! DeformCast: the direction from a sample towards the viewer, which the
+//! contours' e and the lighting's highlight both follow.
+//! CPU twin: DeformationMath.h.
+
+uniform int dc_parallelProjection;
+
+// Unit vector from the sample towards a perspective camera; zero at the
+// camera itself, where no direction exists.
+vec3 directionTowardsCamera(vec3 samplePosition, vec3 cameraPosition)
+{
+  vec3 offset = cameraPosition - samplePosition;
+  float distance = length(offset);
+  return distance > 0.0 ? offset / distance : vec3(0.0);
+}
+
+// Per sample, so that a perspective camera sees each sample along its own
+// line of sight; VTK's eye position is in the volume's dataset frame.
+vec3 towardsCamera(vec3 physical)
+{
+  return dc_parallelProjection != 0 ? -computeRayDirection()
+                                    : directionTowardsCamera(physical, g_eyePosObj.xyz);
+}
