@@ -31,7 +31,7 @@ set(deformcast_vtk_components
   CommonCore CommonDataModel CommonExecutionModel CommonMath CommonMisc
   CommonSystem CommonTransforms IOImage IOXML ImagingCore InteractionStyle
   RenderingCore RenderingFreeType RenderingOpenGL2 RenderingVolume RenderingVolumeOpenGL2
-  opengl)
+  metaio opengl)
 set(deformcast_test_vtk_components FiltersGeneral FiltersSources TestingRendering)
 if (BUILD_TESTING)
   find_package(VTK 9.1 REQUIRED COMPONENTS

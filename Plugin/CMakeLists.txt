@@ -51,7 +51,7 @@ find_package(ParaView 5.11 REQUIRED COMPONENTS RemotingCore)
 find_package(VTK REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonExecutionModel CommonMath CommonMisc CommonSystem
   CommonTransforms IOImage IOXML ImagingCore RenderingCore RenderingOpenGL2
-  RenderingVolume RenderingVolumeOpenGL2 opengl)
+  RenderingVolume RenderingVolumeOpenGL2 metaio opengl)
 
 # The module lives in the repository's Module/ (see the root CMakeLists.txt
 # for why Module/vtk.module is a link).

@@ -6,20 +6,19 @@
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
 #include "vtkMatrix3x3.h"
-#include "vtkNew.h"
 #include "vtkPointData.h"
-#include "vtkZLibDataCompressor.h"
+#include "vtk_zlib.h"
 
+#include <vtkmetaio/metaImage.h>
 #include <vtksys/SystemTools.hxx>
 
 #include <algorithm>
-#include <array>
 #include <cctype>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
 #include <fstream>
-#include <initializer_list>
+#include <iostream>
 #include <limits>
 #include <map>
 #include <sstream>
@@ -27,48 +26,52 @@
 
 namespace
 {
+using namespace vtkmetaio;
+
 /// A header longer than this without ElementDataFile is not a MetaImage header.
 constexpr std::size_t MaxHeaderBytes = 1 << 20;
+/// MetaIO strcpy()s string values (Name, Comment, ObjectType, ...) into
+/// 255-byte members.
+constexpr std::size_t MaxStringValue = 254;
 /// zlib's largest inflation ratio is about 1032 : 1; a header claiming more
 /// from its compressed bytes is lying, and is not allocated for.
 constexpr std::uint64_t MaxInflation = 1040;
 
 struct ElementType
 {
-  const char* Name;
+  MET_ValueEnumType Meta;
   int VTKType;
 };
 
 // MetaIO's MET_LONG is four bytes; VTK's long is eight on LP64, so it maps to int.
-const ElementType ElementTypes[] = { { "MET_CHAR", VTK_SIGNED_CHAR },
-  { "MET_UCHAR", VTK_UNSIGNED_CHAR }, { "MET_SHORT", VTK_SHORT },
-  { "MET_USHORT", VTK_UNSIGNED_SHORT }, { "MET_INT", VTK_INT }, { "MET_UINT", VTK_UNSIGNED_INT },
-  { "MET_LONG", VTK_INT }, { "MET_ULONG", VTK_UNSIGNED_INT }, { "MET_LONG_LONG", VTK_LONG_LONG },
-  { "MET_ULONG_LONG", VTK_UNSIGNED_LONG_LONG }, { "MET_FLOAT", VTK_FLOAT },
-  { "MET_DOUBLE", VTK_DOUBLE } };
+const ElementType ElementTypes[] = { { MET_CHAR, VTK_SIGNED_CHAR }, { MET_UCHAR, VTK_UNSIGNED_CHAR },
+  { MET_SHORT, VTK_SHORT }, { MET_USHORT, VTK_UNSIGNED_SHORT }, { MET_INT, VTK_INT },
+  { MET_UINT, VTK_UNSIGNED_INT }, { MET_LONG, VTK_INT }, { MET_ULONG, VTK_UNSIGNED_INT },
+  { MET_LONG_LONG, VTK_LONG_LONG }, { MET_ULONG_LONG, VTK_UNSIGNED_LONG_LONG },
+  { MET_FLOAT, VTK_FLOAT }, { MET_DOUBLE, VTK_DOUBLE } };
 
-/// The MetaIO name of an array's type: by size and signedness, so that
+/// The MetaIO type of an array's values: by size and signedness, so that
 /// char, long and vtkIdType find their fixed-width twin.
-const char* MetaTypeName(vtkDataArray* array)
+MET_ValueEnumType MetaType(vtkDataArray* array)
 {
   const int type = array->GetDataType();
   if (type == VTK_FLOAT || type == VTK_DOUBLE)
   {
-    return type == VTK_FLOAT ? "MET_FLOAT" : "MET_DOUBLE";
+    return type == VTK_FLOAT ? MET_FLOAT : MET_DOUBLE;
   }
   const bool isSigned = array->GetDataTypeMin() < 0.0;
   switch (array->GetDataTypeSize())
   {
     case 1:
-      return isSigned ? "MET_CHAR" : "MET_UCHAR";
+      return isSigned ? MET_CHAR : MET_UCHAR;
     case 2:
-      return isSigned ? "MET_SHORT" : "MET_USHORT";
+      return isSigned ? MET_SHORT : MET_USHORT;
     case 4:
-      return isSigned ? "MET_INT" : "MET_UINT";
+      return isSigned ? MET_INT : MET_UINT;
     case 8:
-      return isSigned ? "MET_LONG_LONG" : "MET_ULONG_LONG";
+      return isSigned ? MET_LONG_LONG : MET_ULONG_LONG;
     default:
-      return nullptr;
+      return MET_NONE;
   }
 }
 
@@ -87,6 +90,34 @@ std::string Lower(std::string text)
   return text;
 }
 
+/**
+ * What MetaIO prints to std::cerr while it runs, instead of the terminal:
+ * its errors (a data file it cannot open, data it cannot read completely,
+ * zlib failing) become the reader's message, and print nothing.
+ */
+class MetaIOMessages
+{
+public:
+  MetaIOMessages()
+    : Saved(std::cerr.rdbuf(this->Text.rdbuf()))
+  {
+  }
+  ~MetaIOMessages() { std::cerr.rdbuf(this->Saved); }
+  MetaIOMessages(const MetaIOMessages&) = delete;
+  MetaIOMessages& operator=(const MetaIOMessages&) = delete;
+
+  /// The first line MetaIO printed; empty when it printed nothing.
+  std::string FirstLine() const
+  {
+    const std::string text = this->Text.str();
+    return Trim(text.substr(0, text.find('\n')));
+  }
+
+private:
+  std::ostringstream Text;
+  std::streambuf* Saved;
+};
+
 /// One header line, at most MaxHeaderBytes long: no getline through a huge binary file.
 bool ReadLine(std::istream& stream, std::string& line)
 {
@@ -102,30 +133,124 @@ bool ReadLine(std::istream& stream, std::string& line)
   return !line.empty();
 }
 
-/// The header's "Key = Value" pairs, up to ElementDataFile (always the last key).
-struct HeaderFields
+/**
+ * The header's "Key = Value" pairs, up to ElementDataFile (always the last
+ * key), as text, checked before MetaIO reads them: VTK 9.1's MetaIO copies
+ * NDims x NDims TransformMatrix values into 100 doubles and NDims sizes into
+ * 10 ints, takes "nan" or a missing number as the start of the next line,
+ * casts DimSize to int unchecked and string values into 255 bytes.
+ */
+struct HeaderText
 {
   std::map<std::string, std::string> Values;
   std::streamoff DataStart = 0;
 
-  const std::string* Find(std::initializer_list<const char*> aliases) const
+  const std::string* Find(const char* key) const
   {
-    for (const char* key : aliases)
-    {
-      const auto found = this->Values.find(key);
-      if (found != this->Values.end())
-      {
-        return &found->second;
-      }
-    }
-    return nullptr;
+    const auto found = this->Values.find(key);
+    return found == this->Values.end() ? nullptr : &found->second;
   }
 };
 
-bool ReadHeaderFields(std::istream& stream, HeaderFields& fields, std::string& problem)
+/// How many numbers a key MetaIO reads as numbers needs: -1 for NDims of them,
+/// -2 for NDims x NDims; 0 for keys read as text.
+int NumberCount(const std::string& key)
 {
+  static const std::map<std::string, int> counts = { { "NDims", 1 }, { "ID", 1 },
+    { "ParentID", 1 }, { "CompressedDataSize", 1 }, { "HeaderSize", 1 }, { "ElementMin", 1 },
+    { "ElementMax", 1 }, { "ElementNumberOfChannels", 1 }, { "ElementNBits", 1 },
+    { "ElementToIntensityFunctionSlope", 1 }, { "ElementToIntensityFunctionOffset", 1 },
+    { "Color", 4 }, { "DimSize", -1 }, { "ElementSpacing", -1 }, { "ElementSize", -1 },
+    { "Offset", -1 }, { "Position", -1 }, { "Origin", -1 }, { "ImagePosition", -1 },
+    { "CenterOfRotation", -1 }, { "SequenceID", -1 }, { "TransformMatrix", -2 },
+    { "Rotation", -2 }, { "Orientation", -2 } };
+  const auto found = counts.find(key);
+  return found == counts.end() ? 0 : found->second;
+}
+
+/// Exactly @a count finite numbers, or a problem naming the key.
+bool ParseNumbers(const std::string& key, const std::string& text, int count,
+  std::vector<double>& values, std::string& problem)
+{
+  std::istringstream stream(text);
+  std::string token;
+  values.clear();
+  bool valid = true;
+  while (valid && stream >> token)
+  {
+    char* end = nullptr;
+    const double value = std::strtod(token.c_str(), &end);
+    valid = static_cast<int>(values.size()) < count && *end == '\0' && std::isfinite(value);
+    values.push_back(value);
+  }
+  if (!valid || static_cast<int>(values.size()) != count)
+  {
+    problem = key + " needs " + std::to_string(count) + " finite numbers, not '" + text + "'";
+    return false;
+  }
+  return true;
+}
+
+bool IsWhole(double value, double low, double high)
+{
+  return value >= low && value <= high && value == std::floor(value);
+}
+
+/// The checks of one number-valued key; @a dimensions is NDims so far.
+bool CheckNumbers(
+  const std::string& key, const std::string& value, int& dimensions, std::string& problem)
+{
+  const int count = NumberCount(key);
+  if (count < 0 && dimensions == 0)
+  {
+    problem = key + " comes before NDims";
+    return false;
+  }
+  std::vector<double> numbers;
+  if (!ParseNumbers(key, value,
+        count == -1      ? dimensions
+          : count == -2 ? dimensions * dimensions
+                        : count,
+        numbers, problem))
+  {
+    return false;
+  }
+  const double intMax = std::numeric_limits<int>::max();
+  if (key == "NDims" && !IsWhole(numbers[0], 1, 3))
+  {
+    problem = "NDims must be 1, 2 or 3";
+    return false;
+  }
+  if (key == "DimSize" &&
+    !std::all_of(numbers.begin(), numbers.end(), [&](double n) { return IsWhole(n, 1, intMax); }))
+  {
+    problem = "DimSize must hold whole numbers of at least 1, not '" + value + "'";
+    return false;
+  }
+  if (key == "ElementNumberOfChannels" && !IsWhole(numbers[0], 1, 4096))
+  {
+    problem = "ElementNumberOfChannels must be a whole number from 1 to 4096";
+    return false;
+  }
+  if ((key == "HeaderSize" && !IsWhole(numbers[0], -1, intMax)) ||
+    (key == "CompressedDataSize" && !IsWhole(numbers[0], 0, 0x1p53)))
+  {
+    problem = key + " must be a whole number, not '" + value + "'";
+    return false;
+  }
+  if (key == "NDims")
+  {
+    dimensions = static_cast<int>(numbers[0]);
+  }
+  return true;
+}
+
+bool ReadHeaderText(const std::string& path, HeaderText& header, std::string& problem)
+{
+  std::ifstream stream(path, std::ios::binary);
   std::string line;
   std::size_t headerBytes = 0;
+  int dimensions = 0;
   for (int number = 1; ReadLine(stream, line); ++number)
   {
     headerBytes += line.size() + 1;
@@ -147,226 +272,32 @@ bool ReadHeaderFields(std::istream& stream, HeaderFields& fields, std::string& p
       return false;
     }
     const std::string key = Trim(line.substr(0, equals));
-    fields.Values[key] = Trim(line.substr(equals + 1));
+    const std::string value = Trim(line.substr(equals + 1));
+    if (NumberCount(key) != 0 && !CheckNumbers(key, value, dimensions, problem))
+    {
+      return false;
+    }
+    if (NumberCount(key) == 0 && value.size() > MaxStringValue)
+    {
+      problem = key + " is longer than " + std::to_string(MaxStringValue) + " characters";
+      return false;
+    }
+    header.Values[key] = value;
     if (key == "ElementDataFile")
     {
-      fields.DataStart = stream.tellg();
+      header.DataStart = stream.tellg();
+      if (dimensions == 0 || !header.Find("DimSize") || !header.Find("ElementType"))
+      {
+        problem = dimensions == 0 ? "the header has no NDims"
+          : header.Find("DimSize") ? "the header has no ElementType"
+                                   : "the header has no DimSize";
+        return false;
+      }
       return true;
     }
   }
   problem = "the header ends without an ElementDataFile line";
   return false;
-}
-
-/// Exactly @a count finite numbers, or a problem naming the key.
-bool ParseNumbers(
-  const std::string& key, const std::string& text, int count, double* values, std::string& problem)
-{
-  std::istringstream stream(text);
-  std::string token;
-  int parsed = 0;
-  bool valid = true;
-  while (valid && stream >> token)
-  {
-    char* end = nullptr;
-    const double value = std::strtod(token.c_str(), &end);
-    valid = parsed < count && *end == '\0' && std::isfinite(value);
-    if (valid)
-    {
-      values[parsed++] = value;
-    }
-  }
-  if (!valid || parsed != count)
-  {
-    problem = key + " needs " + std::to_string(count) + " finite numbers, not '" + text + "'";
-    return false;
-  }
-  return true;
-}
-
-bool ParseBoolean(
-  const std::string& key, const std::string& text, bool& value, std::string& problem)
-{
-  const std::string lower = Lower(text);
-  value = lower == "true" || lower == "1";
-  if (!value && lower != "false" && lower != "0")
-  {
-    problem = key + " must be True or False, not '" + text + "'";
-    return false;
-  }
-  return true;
-}
-
-/// Everything the header says about the image and where its data lies.
-struct MetaImageInfo
-{
-  int Dimensions = 0;
-  std::array<double, 3> Size = { 1, 1, 1 };
-  double Spacing[3] = { 1, 1, 1 };
-  double Origin[3] = { 0, 0, 0 };
-  double Direction[9] = { 1, 0, 0, 0, 1, 0, 0, 0, 1 };
-  int Channels = 1;
-  int VTKType = 0;
-  bool BigEndian = false;
-  bool Compressed = false;
-  double CompressedSize = -1;
-  double HeaderSize = 0;
-  std::string DataFile;
-  std::streamoff DataStart = 0;
-};
-
-bool InterpretLayout(const HeaderFields& fields, MetaImageInfo& info, std::string& problem)
-{
-  const std::string* objectType = fields.Find({ "ObjectType" });
-  if (objectType && Lower(*objectType) != "image")
-  {
-    problem = "ObjectType is '" + *objectType + "', not Image";
-    return false;
-  }
-  double dimensions = 0;
-  const std::string* nDims = fields.Find({ "NDims" });
-  if (!nDims || !ParseNumbers("NDims", *nDims, 1, &dimensions, problem) || dimensions < 1 ||
-    dimensions > 3 || dimensions != std::floor(dimensions))
-  {
-    problem = "NDims must be 1, 2 or 3";
-    return false;
-  }
-  info.Dimensions = static_cast<int>(dimensions);
-  const std::string* dimSize = fields.Find({ "DimSize" });
-  if (!dimSize)
-  {
-    problem = "the header has no DimSize";
-    return false;
-  }
-  if (!ParseNumbers("DimSize", *dimSize, info.Dimensions, info.Size.data(), problem))
-  {
-    return false;
-  }
-  for (double size : info.Size)
-  {
-    if (size < 1 || size > std::numeric_limits<int>::max() || size != std::floor(size))
-    {
-      problem = "DimSize must hold whole numbers of at least 1, not '" + *dimSize + "'";
-      return false;
-    }
-  }
-  double channels = 1;
-  const std::string* channelText = fields.Find({ "ElementNumberOfChannels" });
-  if (channelText &&
-    (!ParseNumbers("ElementNumberOfChannels", *channelText, 1, &channels, problem) ||
-      channels < 1 || channels > 4096 || channels != std::floor(channels)))
-  {
-    problem = "ElementNumberOfChannels must be a whole number from 1 to 4096";
-    return false;
-  }
-  info.Channels = static_cast<int>(channels);
-  const std::string* elementType = fields.Find({ "ElementType" });
-  const auto known = std::find_if(std::begin(ElementTypes), std::end(ElementTypes),
-    [&](const ElementType& type) { return elementType && *elementType == type.Name; });
-  if (known == std::end(ElementTypes))
-  {
-    problem = elementType ? "unsupported ElementType '" + *elementType + "'"
-                          : "the header has no ElementType";
-    return false;
-  }
-  info.VTKType = known->VTKType;
-  // Keeps DataBytes exact in 64 bits; the data file bounds it further.
-  if (info.Size[0] * info.Size[1] * info.Size[2] * info.Channels *
-      vtkDataArray::GetDataTypeSize(info.VTKType) >
-    0x1p53)
-  {
-    problem = "DimSize '" + *dimSize + "' is too large";
-    return false;
-  }
-  return true;
-}
-
-bool InterpretGeometry(const HeaderFields& fields, MetaImageInfo& info, std::string& problem)
-{
-  const int n = info.Dimensions;
-  if (const std::string* spacing = fields.Find({ "ElementSpacing" }))
-  {
-    if (!ParseNumbers("ElementSpacing", *spacing, n, info.Spacing, problem))
-    {
-      return false;
-    }
-    if (std::any_of(info.Spacing, info.Spacing + n, [](double h) { return !(h > 0.0); }))
-    {
-      problem = "ElementSpacing must be positive, not '" + *spacing + "'";
-      return false;
-    }
-  }
-  if (const std::string* offset = fields.Find({ "Offset", "Position", "Origin" }))
-  {
-    if (!ParseNumbers("Offset", *offset, n, info.Origin, problem))
-    {
-      return false;
-    }
-  }
-  if (const std::string* transform = fields.Find({ "TransformMatrix", "Rotation", "Orientation" }))
-  {
-    double columns[9];
-    if (!ParseNumbers("TransformMatrix", *transform, n * n, columns, problem))
-    {
-      return false;
-    }
-    for (int axis = 0; axis < n; ++axis)
-    {
-      for (int row = 0; row < n; ++row)
-      {
-        info.Direction[3 * row + axis] = columns[axis * n + row];
-      }
-    }
-  }
-  return true;
-}
-
-bool InterpretStorage(const HeaderFields& fields, MetaImageInfo& info, std::string& problem)
-{
-  bool binary = true;
-  if (const std::string* binaryData = fields.Find({ "BinaryData" }))
-  {
-    if (!ParseBoolean("BinaryData", *binaryData, binary, problem))
-    {
-      return false;
-    }
-  }
-  if (!binary)
-  {
-    problem = "ASCII MetaImage data (BinaryData = False) is not supported";
-    return false;
-  }
-  const std::string* byteOrder = fields.Find({ "BinaryDataByteOrderMSB", "ElementByteOrderMSB" });
-  const std::string* compressed = fields.Find({ "CompressedData" });
-  if ((byteOrder && !ParseBoolean("BinaryDataByteOrderMSB", *byteOrder, info.BigEndian, problem)) ||
-    (compressed && !ParseBoolean("CompressedData", *compressed, info.Compressed, problem)))
-  {
-    return false;
-  }
-  const std::string* compressedSize = fields.Find({ "CompressedDataSize" });
-  const std::string* headerSize = fields.Find({ "HeaderSize" });
-  if ((compressedSize &&
-        !ParseNumbers("CompressedDataSize", *compressedSize, 1, &info.CompressedSize, problem)) ||
-    (headerSize && !ParseNumbers("HeaderSize", *headerSize, 1, &info.HeaderSize, problem)))
-  {
-    return false;
-  }
-  info.DataFile = *fields.Find({ "ElementDataFile" });
-  info.DataStart = fields.DataStart;
-  if (Lower(info.DataFile) == "list" || info.DataFile.find('%') != std::string::npos ||
-    info.DataFile.empty())
-  {
-    problem = "ElementDataFile '" + info.DataFile + "' is not supported (LOCAL or one file)";
-    return false;
-  }
-  return true;
-}
-
-std::uint64_t DataBytes(const MetaImageInfo& info)
-{
-  return static_cast<std::uint64_t>(info.Size[0]) * static_cast<std::uint64_t>(info.Size[1]) *
-    static_cast<std::uint64_t>(info.Size[2]) * static_cast<std::uint64_t>(info.Channels) *
-    static_cast<std::uint64_t>(vtkDataArray::GetDataTypeSize(info.VTKType));
 }
 
 /// A file named in a header: relative names are beside the header.
@@ -380,85 +311,232 @@ std::string Beside(const std::string& headerPath, const std::string& fileName)
   return directory.empty() ? fileName : directory + "/" + fileName;
 }
 
-std::string DataPath(const std::string& headerPath, const MetaImageInfo& info)
+std::uint64_t FileLength(const std::string& path)
 {
-  return Lower(info.DataFile) == "local" ? headerPath : Beside(headerPath, info.DataFile);
+  return vtksys::SystemTools::FileExists(path, true)
+    ? static_cast<std::uint64_t>(vtksys::SystemTools::FileLength(path))
+    : 0;
 }
 
-bool ReadCompressed(std::istream& stream, std::uint64_t compressedBytes, unsigned char* destination,
-  std::uint64_t expected, std::string& problem)
+/// What the header says about the image and where its data lies.
+struct MetaImageInfo
 {
-  std::vector<unsigned char> compressed(compressedBytes);
-  stream.read(
-    reinterpret_cast<char*>(compressed.data()), static_cast<std::streamsize>(compressedBytes));
-  vtkNew<vtkZLibDataCompressor> inflater;
-  if (!stream ||
-    inflater->Uncompress(compressed.data(), compressed.size(), destination, expected) != expected)
+  int VTKType = 0;
+  int Channels = 1;
+  int Size[3] = { 1, 1, 1 };
+  double Spacing[3] = { 1, 1, 1 };
+  double Origin[3] = { 0, 0, 0 };
+  double Direction[9] = { 1, 0, 0, 0, 1, 0, 0, 0, 1 };
+  std::uint64_t Bytes = 0;
+};
+
+bool InterpretHeader(const vtkmetaio::MetaImage& meta, const HeaderText& header,
+  MetaImageInfo& info, std::string& problem)
+{
+  if (Lower(meta.ObjectTypeName()) != "image")
   {
-    problem = "the compressed data does not inflate to the " + std::to_string(expected) +
-      " bytes that DimSize, channels and ElementType need";
+    problem = std::string("ObjectType is '") + meta.ObjectTypeName() + "', not Image";
     return false;
   }
+  const auto known = std::find_if(std::begin(ElementTypes), std::end(ElementTypes),
+    [&](const ElementType& type) { return type.Meta == meta.ElementType(); });
+  if (known == std::end(ElementTypes))
+  {
+    problem = "unsupported ElementType '" + *header.Find("ElementType") + "'";
+    return false;
+  }
+  info.VTKType = known->VTKType;
+  info.Channels = meta.ElementNumberOfChannels();
+  const int n = meta.NDims();
+  for (int axis = 0; axis < n; ++axis)
+  {
+    info.Size[axis] = meta.DimSize(axis);
+    info.Spacing[axis] = meta.ElementSpacing(axis);
+    info.Origin[axis] = meta.Offset(axis);
+    // TransformMatrix lists the direction column by column (ITK's reading):
+    // its row i is the physical direction of index axis i.
+    for (int row = 0; row < n; ++row)
+    {
+      info.Direction[3 * row + axis] = meta.TransformMatrix(axis, row);
+    }
+  }
+  if (std::any_of(info.Spacing, info.Spacing + n, [](double h) { return !(h > 0.0); }))
+  {
+    const std::string* spacing = header.Find("ElementSpacing");
+    problem = "ElementSpacing must be positive, not '" + (spacing ? *spacing : "0") + "'";
+    return false;
+  }
+  // Exact in 64 bits: each factor is below 2^31, and the product is bounded
+  // before it is formed.
+  const double bytes = static_cast<double>(info.Size[0]) * info.Size[1] * info.Size[2] *
+    info.Channels * vtkDataArray::GetDataTypeSize(info.VTKType);
+  if (bytes > 0x1p53)
+  {
+    problem = "DimSize '" + *header.Find("DimSize") + "' is too large";
+    return false;
+  }
+  info.Bytes = static_cast<std::uint64_t>(bytes);
   return true;
 }
 
-/**
- * Allocates @a array and fills it from the data file. The file's length
- * bounds what a header may claim (zlib's ratio for compressed data), so a
- * lying header is rejected before anything is allocated for it.
- */
-bool ReadData(const std::string& headerPath, const MetaImageInfo& info, vtkDataArray* array,
-  std::string& problem)
+/// The inflated length of @a bytes compressed bytes at @a offset in @a path,
+/// counted up to @a limit + 1 without keeping them; -1 where zlib fails.
+std::int64_t InflatedLength(
+  const std::string& path, std::uint64_t offset, std::uint64_t bytes, std::uint64_t limit)
 {
-  const std::string dataPath = DataPath(headerPath, info);
-  std::ifstream stream(dataPath, std::ios::binary);
-  if (!vtksys::SystemTools::FileExists(dataPath, true) || !stream)
+  std::ifstream stream(path, std::ios::binary);
+  stream.seekg(static_cast<std::streamoff>(offset));
+  z_stream inflater{};
+  if (inflateInit2(&inflater, 47) != Z_OK) // zlib or gzip, as MetaIO reads them
   {
-    problem = "the data file '" + dataPath + "' (ElementDataFile) cannot be opened";
+    return -1;
+  }
+  std::vector<unsigned char> input(1 << 20), output(1 << 20);
+  std::uint64_t inflated = 0;
+  int status = Z_OK;
+  while (status == Z_OK && inflated <= limit && bytes > 0)
+  {
+    stream.read(reinterpret_cast<char*>(input.data()),
+      static_cast<std::streamsize>(std::min<std::uint64_t>(bytes, input.size())));
+    const auto read = static_cast<uInt>(stream.gcount());
+    if (read == 0)
+    {
+      break;
+    }
+    bytes -= read;
+    inflater.next_in = input.data();
+    inflater.avail_in = read;
+    do
+    {
+      inflater.next_out = output.data();
+      inflater.avail_out = static_cast<uInt>(output.size());
+      status = inflate(&inflater, Z_NO_FLUSH);
+      inflated += output.size() - inflater.avail_out;
+    } while (status == Z_OK && inflater.avail_out == 0 && inflated <= limit);
+  }
+  inflateEnd(&inflater);
+  return status == Z_OK || status == Z_STREAM_END || status == Z_BUF_ERROR
+    ? static_cast<std::int64_t>(inflated)
+    : -1;
+}
+
+/**
+ * Whether the data the header points to can hold what it claims, checked
+ * before anything is allocated for it: raw data by its length, ASCII data
+ * by two characters a value, compressed data by inflating it once, into
+ * nothing. MetaIO checks none of this (it reads short compressed data
+ * silently), and reads LOCAL compressed data from the file's start unless
+ * CompressedDataSize says how much there is.
+ */
+bool DataFits(const std::string& path, const vtkmetaio::MetaImage& meta, const HeaderText& header,
+  const MetaImageInfo& info, std::string& problem)
+{
+  const std::string dataFile = meta.ElementDataFileName();
+  const bool local = Lower(dataFile) == "local";
+  if (dataFile.find('%') != std::string::npos)
+  {
+    problem = "ElementDataFile '" + dataFile + "': file patterns are not supported";
     return false;
   }
-  stream.seekg(0, std::ios::end);
-  const std::uint64_t length = static_cast<std::uint64_t>(stream.tellg());
-  const std::uint64_t start =
-    dataPath == headerPath ? static_cast<std::uint64_t>(info.DataStart) : 0;
-  const std::uint64_t available = length > start ? length - start : 0;
-  const std::uint64_t expected = DataBytes(info);
+  std::string dataPath = local ? path : Beside(path, dataFile);
+  std::uint64_t available = 0;
+  bool compressed = meta.CompressedData();
+  if (dataFile.compare(0, 4, "LIST") == 0)
+  {
+    // One file name a line after the header.
+    std::ifstream stream(path, std::ios::binary);
+    stream.seekg(header.DataStart);
+    std::string line;
+    while (ReadLine(stream, line))
+    {
+      if (!Trim(line).empty())
+      {
+        available += FileLength(Beside(path, Trim(line)));
+      }
+    }
+    if (compressed)
+    {
+      problem = "compressed ElementDataFile = LIST data is not supported";
+      return false;
+    }
+  }
+  else if (local)
+  {
+    const std::uint64_t length = FileLength(path);
+    available = length > static_cast<std::uint64_t>(header.DataStart)
+      ? length - static_cast<std::uint64_t>(header.DataStart)
+      : 0;
+  }
+  else
+  {
+    // MetaIO falls back on NAME.gz and NAME.Z, as compressed data.
+    for (const char* extension : { "", ".gz", ".Z" })
+    {
+      if (vtksys::SystemTools::FileExists(dataPath + extension, true))
+      {
+        dataPath += extension;
+        compressed = compressed || *extension;
+        break;
+      }
+    }
+    if (!vtksys::SystemTools::FileExists(dataPath, true))
+    {
+      problem = "the data file '" + dataPath + "' (ElementDataFile) cannot be opened";
+      return false;
+    }
+    available = FileLength(dataPath);
+  }
+
+  const std::string truncated = "truncated: " + std::to_string(available) +
+    " bytes of data where DimSize, channels and ElementType need " + std::to_string(info.Bytes);
+  if (!meta.BinaryData())
+  {
+    if (info.Channels > 1)
+    {
+      // VTK 9.1's MetaIO reads one ASCII value a voxel, whatever the channels.
+      problem = "ASCII data (BinaryData = False) of more than one channel is not supported";
+      return false;
+    }
+    // Every value takes a digit and a separator at least.
+    const std::uint64_t values = info.Bytes / vtkDataArray::GetDataTypeSize(info.VTKType);
+    if (values > available / 2 + 1)
+    {
+      problem = truncated;
+      return false;
+    }
+    return true;
+  }
+  if (!compressed)
+  {
+    const double headerSize = meta.HeaderSize();
+    const std::uint64_t skip = headerSize > 0 ? static_cast<std::uint64_t>(headerSize) : 0;
+    if ((local ? 0 : skip) + info.Bytes > available)
+    {
+      problem = truncated;
+      return false;
+    }
+    return true;
+  }
+  const std::string* compressedSize = header.Find("CompressedDataSize");
+  if (local && !compressedSize)
+  {
+    problem = "compressed LOCAL data needs CompressedDataSize";
+    return false;
+  }
   const std::uint64_t compressedBytes =
-    info.CompressedSize >= 0 ? static_cast<std::uint64_t>(info.CompressedSize) : available;
-  const std::uint64_t skip = info.Compressed        ? 0
-    : info.HeaderSize > 0                           ? static_cast<std::uint64_t>(info.HeaderSize)
-    : info.HeaderSize == -1 && available > expected ? available - expected
-                                                    : 0;
-  const bool fits = info.Compressed
-    ? compressedBytes <= available && expected <= MaxInflation * compressedBytes + 64
-    : skip + expected <= available;
-  if (!fits)
+    compressedSize ? static_cast<std::uint64_t>(std::strtod(compressedSize->c_str(), nullptr))
+                   : available;
+  if (compressedBytes > available || info.Bytes > MaxInflation * compressedBytes + 64)
   {
-    problem = "truncated: " + std::to_string(available) +
-      " bytes of data where DimSize, channels and ElementType need " + std::to_string(expected);
+    problem = truncated;
     return false;
   }
-  // A field is read once, whole: on 4 KiB pages the copy into fresh memory
-  // and the first touch after it took more than the measures themselves
-  // (BenchmarkMeasuresOneShot), on 2 MiB pages a tenth of that.
-  void* memory = deformcast::AllocateLarge(static_cast<size_t>(expected));
-  if (!memory)
+  const std::int64_t inflated = InflatedLength(
+    dataPath, local ? static_cast<std::uint64_t>(header.DataStart) : 0, compressedBytes, info.Bytes);
+  if (inflated < 0 || static_cast<std::uint64_t>(inflated) < info.Bytes)
   {
-    problem = "not enough memory for " + std::to_string(expected) + " bytes";
-    return false;
-  }
-  array->SetVoidArray(memory, static_cast<vtkIdType>(expected / array->GetDataTypeSize()), 0,
-    vtkAbstractArray::VTK_DATA_ARRAY_FREE);
-  auto* destination = static_cast<unsigned char*>(array->GetVoidPointer(0));
-  stream.seekg(static_cast<std::streamoff>(start + skip));
-  if (info.Compressed)
-  {
-    return ReadCompressed(stream, compressedBytes, destination, expected, problem);
-  }
-  stream.read(reinterpret_cast<char*>(destination), static_cast<std::streamsize>(expected));
-  if (!stream)
-  {
-    problem = "reading the data failed";
+    problem = "the compressed data does not inflate to the " + std::to_string(info.Bytes) +
+      " bytes that DimSize, channels and ElementType need";
     return false;
   }
   return true;
@@ -472,83 +550,58 @@ bool HostIsBigEndian()
   return false;
 #endif
 }
-
-/// The values of @a count numbers, separated by spaces, at full precision.
-template <typename Values>
-std::string Join(const Values& values, int count)
-{
-  std::ostringstream text;
-  text.precision(17);
-  for (int i = 0; i < count; ++i)
-  {
-    text << (i ? " " : "") << values[i];
-  }
-  return text.str();
-}
-
-std::string HeaderText(vtkImageData* image, vtkDataArray* array, const std::string& dataFile)
-{
-  int extent[6];
-  image->GetExtent(extent);
-  double origin[3];
-  image->TransformIndexToPhysicalPoint(extent[0], extent[2], extent[4], origin);
-  const double* direction = image->GetDirectionMatrix()->GetData();
-  double columns[9];
-  for (int axis = 0; axis < 3; ++axis)
-  {
-    for (int row = 0; row < 3; ++row)
-    {
-      columns[3 * axis + row] = direction[3 * row + axis];
-    }
-  }
-  int dimensions[3];
-  image->GetDimensions(dimensions);
-  std::ostringstream header;
-  header << "ObjectType = Image\nNDims = 3\nBinaryData = True\n"
-         << "BinaryDataByteOrderMSB = " << (HostIsBigEndian() ? "True" : "False") << "\n"
-         << "CompressedData = False\n"
-         << "TransformMatrix = " << Join(columns, 9) << "\n"
-         << "Offset = " << Join(origin, 3) << "\n"
-         << "CenterOfRotation = 0 0 0\n"
-         << "ElementSpacing = " << Join(image->GetSpacing(), 3) << "\n"
-         << "DimSize = " << Join(dimensions, 3) << "\n";
-  if (array->GetNumberOfComponents() > 1)
-  {
-    header << "ElementNumberOfChannels = " << array->GetNumberOfComponents() << "\n";
-  }
-  header << "ElementType = " << MetaTypeName(array) << "\n"
-         << "ElementDataFile = " << dataFile << "\n";
-  return header.str();
-}
 }
 
 namespace deformcast
 {
 vtkSmartPointer<vtkImageData> ReadMetaImage(const std::string& path, std::string& problem)
 {
-  std::ifstream stream(path, std::ios::binary);
-  HeaderFields fields;
-  MetaImageInfo info;
-  if (!stream || !ReadHeaderFields(stream, fields, problem) ||
-    !InterpretLayout(fields, info, problem) || !InterpretGeometry(fields, info, problem) ||
-    !InterpretStorage(fields, info, problem))
+  HeaderText header;
+  if (!ReadHeaderText(path, header, problem))
   {
+    return nullptr;
+  }
+  MetaIOMessages messages;
+  vtkmetaio::MetaImage meta;
+  MetaImageInfo info;
+  if (!meta.Read(path.c_str(), false))
+  {
+    problem = "MetaIO cannot read the header: " + messages.FirstLine();
+    return nullptr;
+  }
+  if (!InterpretHeader(meta, header, info, problem) ||
+    !DataFits(path, meta, header, info, problem))
+  {
+    return nullptr;
+  }
+  // A field is read once, whole: on 4 KiB pages the copy into fresh memory
+  // and the first touch after it took more than the measures themselves
+  // (BenchmarkMeasuresOneShot), on 2 MiB pages a tenth of that. MetaIO
+  // reads into it directly.
+  void* memory = deformcast::AllocateLarge(static_cast<size_t>(info.Bytes));
+  if (!memory)
+  {
+    problem = "not enough memory for " + std::to_string(info.Bytes) + " bytes";
     return nullptr;
   }
   auto array = vtkSmartPointer<vtkDataArray>::Take(vtkDataArray::CreateDataArray(info.VTKType));
   array->SetNumberOfComponents(info.Channels);
-  if (!ReadData(path, info, array, problem))
+  array->SetVoidArray(memory,
+    static_cast<vtkIdType>(info.Bytes / static_cast<std::uint64_t>(array->GetDataTypeSize())), 0,
+    vtkAbstractArray::VTK_DATA_ARRAY_FREE);
+  if (!meta.Read(path.c_str(), true, memory) || !messages.FirstLine().empty())
   {
+    const std::string said = messages.FirstLine();
+    problem = "reading the data failed" + (said.empty() ? std::string() : ": " + said);
     return nullptr;
   }
-  if (info.BigEndian != HostIsBigEndian())
+  if (meta.BinaryData() && meta.BinaryDataByteOrderMSB() != HostIsBigEndian())
   {
-    vtkByteSwap::SwapVoidRange(array->GetVoidPointer(0),
-      static_cast<std::size_t>(array->GetNumberOfValues()), array->GetDataTypeSize());
+    vtkByteSwap::SwapVoidRange(
+      memory, static_cast<std::size_t>(array->GetNumberOfValues()), array->GetDataTypeSize());
   }
   auto image = vtkSmartPointer<vtkImageData>::New();
-  image->SetDimensions(
-    static_cast<int>(info.Size[0]), static_cast<int>(info.Size[1]), static_cast<int>(info.Size[2]));
+  image->SetDimensions(info.Size);
   image->SetSpacing(info.Spacing);
   image->SetOrigin(info.Origin);
   image->SetDirectionMatrix(info.Direction);
@@ -559,7 +612,8 @@ vtkSmartPointer<vtkImageData> ReadMetaImage(const std::string& path, std::string
 bool WriteMetaImage(
   vtkImageData* image, vtkDataArray* array, const std::string& path, std::string& problem)
 {
-  if (!MetaTypeName(array))
+  const MET_ValueEnumType type = MetaType(array);
+  if (type == MET_NONE)
   {
     problem = std::string("arrays of type ") + array->GetDataTypeAsString() +
       " cannot be written as MetaImage";
@@ -571,37 +625,46 @@ bool WriteMetaImage(
     contiguous = vtkSmartPointer<vtkDataArray>::Take(array->NewInstance());
     contiguous->DeepCopy(array);
   }
-  const bool local = Lower(vtksys::SystemTools::GetFilenameLastExtension(path)) == ".mha";
-  const std::string rawName = vtksys::SystemTools::GetFilenameWithoutLastExtension(path) + ".raw";
-  const auto writeValues = [&contiguous](std::ofstream& stream)
+  int extent[6];
+  image->GetExtent(extent);
+  double origin[3];
+  image->TransformIndexToPhysicalPoint(extent[0], extent[2], extent[4], origin);
+  int dimensions[3];
+  image->GetDimensions(dimensions);
+  vtkmetaio::MetaImage meta(3, dimensions, image->GetSpacing(), type,
+    contiguous->GetNumberOfComponents(), contiguous->GetVoidPointer(0));
+  meta.SetDoublePrecision(17);
+  meta.Offset(origin);
+  for (int axis = 0; axis < 3; ++axis)
   {
-    stream.write(static_cast<const char*>(contiguous->GetVoidPointer(0)),
-      static_cast<std::streamsize>(
-        contiguous->GetNumberOfValues() * contiguous->GetDataTypeSize()));
-    stream.close();
-    return static_cast<bool>(stream);
-  };
-
-  std::ofstream header(path, std::ios::binary);
-  header << HeaderText(image, contiguous, local ? "LOCAL" : rawName);
-  if (local)
-  {
-    if (!writeValues(header))
+    for (int row = 0; row < 3; ++row)
     {
-      problem = "cannot write the file";
-      return false;
+      meta.TransformMatrix(axis, row, image->GetDirectionMatrix()->GetElement(row, axis));
     }
-    return true;
   }
-  header.close();
-  if (!header)
+  meta.BinaryData(true);
+  meta.BinaryDataByteOrderMSB(HostIsBigEndian());
+  meta.CompressedData(false);
+
+  const bool local = Lower(vtksys::SystemTools::GetFilenameLastExtension(path)) == ".mha";
+  const std::string dataName =
+    local ? "LOCAL" : vtksys::SystemTools::GetFilenameWithoutLastExtension(path) + ".raw";
+  meta.FileName(path.c_str());
+  meta.ElementDataFileName(dataName.c_str());
+  // Through our own stream: MetaImage::Write would change the extension
+  // to a lower-case .mha or .mhd.
+  MetaIOMessages messages;
+  std::ofstream stream(path, std::ios::binary);
+  if (!stream || !meta.WriteStream(&stream) || !messages.FirstLine().empty() ||
+    !stream.flush())
   {
     problem = "cannot write the file";
     return false;
   }
-  const std::string rawPath = Beside(path, rawName);
-  std::ofstream raw(rawPath, std::ios::binary);
-  if (!writeValues(raw))
+  const std::string rawPath = Beside(path, dataName);
+  const auto bytes =
+    static_cast<std::uint64_t>(contiguous->GetNumberOfValues() * contiguous->GetDataTypeSize());
+  if (!local && FileLength(rawPath) != bytes)
   {
     problem = "cannot write '" + rawPath + "'";
     return false;

@@ -3,20 +3,27 @@
  * @brief MetaImage (.mhd + raw file, or .mha) as ITK and elastix write it,
  * for vtkDeformationIO (private to the module).
  *
- * VTK 9.1's vtkMetaImageReader drops TransformMatrix (the direction),
- * silently takes |ElementSpacing|, trusts DimSize against the data it finds
- * and lets MetaIO print to std::cerr, out of vtkOutputWindow's reach; so
- * DeformCast parses and checks the header itself and reads the raw data
- * directly.
+ * Read and written through VTK's own MetaIO (VTK::metaio,
+ * vtkmetaio::MetaImage), which keeps TransformMatrix and every header form
+ * ITK writes. What DeformCast adds are the guards against lying headers
+ * that MetaIO lacks: the header is checked as text before MetaIO parses it
+ * (VTK 9.1's MetaIO overflows fixed buffers for NDims above 10 or string
+ * values of 255 characters, and reads "nan" or a missing number as the next
+ * line), and the data is checked against what the header claims before
+ * anything is allocated (sizes, 64-bit overflow, and compressed data by
+ * inflating it once into nothing); MetaIO's messages on std::cerr become
+ * the error instead of printing.
  *
  * Supported: ObjectType = Image, NDims 1 to 3, DimSize, ElementSpacing
- * (> 0), Offset / Position / Origin, TransformMatrix / Rotation /
- * Orientation, ElementNumberOfChannels, ElementType MET_CHAR to MET_DOUBLE
- * (no *_ARRAY types), BinaryData = True, BinaryDataByteOrderMSB /
- * ElementByteOrderMSB, CompressedData (zlib, with or without
- * CompressedDataSize), HeaderSize (bytes to skip in a raw file, -1: the data
- * ends the file), ElementDataFile = LOCAL or one raw file beside the header
- * (not LIST or file patterns). Other keys are ignored.
+ * (> 0; else ElementSize), Offset / Position / Origin, TransformMatrix /
+ * Rotation / Orientation, ElementNumberOfChannels, ElementType MET_CHAR to
+ * MET_DOUBLE (no *_ARRAY types), BinaryData True or False (ASCII values),
+ * BinaryDataByteOrderMSB / ElementByteOrderMSB, CompressedData (zlib or
+ * gzip; LOCAL compressed data needs CompressedDataSize), HeaderSize,
+ * ElementDataFile = LOCAL, one file beside the header (or, where that is
+ * missing, the same name with .gz or .Z: compressed), or LIST (one slice
+ * file a line after the header, uncompressed). Not file patterns
+ * (ElementDataFile = slice%03d.raw 1 10 1).
  *
  * TransformMatrix lists the direction matrix column by column, as ITK's
  * MetaImageIO does: its values i*N .. i*N+N-1 are the physical direction of

@@ -26,3 +26,8 @@ target_link_libraries(deformcast-gaussian-gpu PRIVATE "${OSMESA_LIBRARY}")
 add_executable(BenchmarkGaussianMeasures BenchmarkGaussianMeasures.cxx)
 target_link_libraries(BenchmarkGaussianMeasures PRIVATE
   DeformCast::DeformCast VTK::CommonCore VTK::CommonDataModel VTK::CommonSystem)
+
+# Reading a brain-sized field from MetaImage (through VTK's MetaIO).
+add_executable(BenchmarkMetaImageRead BenchmarkMetaImageRead.cxx)
+target_link_libraries(BenchmarkMetaImageRead PRIVATE
+  DeformCast::DeformCast VTK::CommonCore VTK::CommonDataModel VTK::IOCore)

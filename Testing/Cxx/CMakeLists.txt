@@ -7,6 +7,8 @@
 set(unit_tests
   TestDeformationContourness.cxx
   TestDeformationIO.cxx
+  TestDeformationIOLyingHeaders.cxx
+  TestDeformationIOMetaImageForms.cxx
   TestDeformationMeasuresBadInput.cxx
   TestDeformationMeasuresCentralDifferences.cxx
   TestDeformationMeasuresGaussian.cxx
@@ -55,7 +57,7 @@ target_link_libraries(DeformCastCxxTests PRIVATE
   VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::CommonMath
   VTK::FiltersGeneral VTK::FiltersSources VTK::IOCore VTK::IOImage VTK::IOXML VTK::ImagingCore
   VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingVolume
-  VTK::RenderingVolumeOpenGL2 VTK::TestingRendering VTK::InteractionStyle)
+  VTK::RenderingVolumeOpenGL2 VTK::TestingRendering VTK::InteractionStyle VTK::zlib)
 vtk_module_autoinit(TARGETS DeformCastCxxTests MODULES
   VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::InteractionStyle)
 

@@ -275,7 +275,8 @@ void TestTransformixHeaders(const std::string& directory)
   compressed.resize(compressor->Compress(reinterpret_cast<const unsigned char*>(values.data()),
     bytes, compressed.data(), compressed.size()));
   std::string header = TransformixHeader("LOCAL");
-  header.replace(header.find("CompressedData = False"), 22, "CompressedData = True");
+  header.replace(header.find("CompressedData = False"), 22,
+    "CompressedData = True\nCompressedDataSize = " + std::to_string(compressed.size()));
   WriteText(directory + "/compressed.mha", header);
   WriteBytes(directory + "/compressed.mha", compressed.data(), compressed.size(), true);
   CheckTransformixField(directory + "/compressed.mha", values);
