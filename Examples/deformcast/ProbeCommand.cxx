@@ -140,7 +140,9 @@ int RunProbe(const std::vector<std::string>& arguments)
   double voxel[3];
   result->TransformIndexToPhysicalPoint(nearest[0], nearest[1], nearest[2], voxel);
   double u[3], jacobian[9];
-  values->GetVectors()->GetTuple(id, u);
+  // From the field itself: where its displacement array is also its
+  // scalars, the cropped copy carries it as scalars only, not as vectors.
+  displacement->GetTuple(field->ComputePointId(nearest), u);
   values->GetArray(vtkDeformationMeasures::JacobianArrayName())->GetTuple(id, jacobian);
   const double distance = std::hypot(point[0] - voxel[0], point[1] - voxel[1], point[2] - voxel[2]);
 

@@ -70,6 +70,8 @@ endforeach ()
 
 # Its NIfTI files serve the command-line tests of the conventions.
 set_tests_properties(TestDeformationNIfTIConventions PROPERTIES FIXTURES_SETUP nifti_conventions)
+# Its lying files serve the command-line tests of bad input.
+set_tests_properties(TestDeformationIOLyingHeaders PROPERTIES FIXTURES_SETUP lying_headers)
 
 foreach (test_file IN LISTS render_tests)
   get_filename_component(test_name "${test_file}" NAME_WE)
