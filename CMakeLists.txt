@@ -21,6 +21,15 @@ if (DEFORMCAST_SANITIZE)
     -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif ()
+# libFuzzer targets for the file readers (Testing/Fuzz, clang only;
+# scripts/fuzz.sh builds and runs them): everything this project compiles
+# gets the fuzzer's coverage and AddressSanitizer and UBSan.
+option(DEFORMCAST_FUZZ "Build the libFuzzer targets (clang)" OFF)
+if (DEFORMCAST_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined
+    -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif ()
 include(GNUInstallDirs)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}")
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
@@ -84,4 +93,7 @@ add_subdirectory(Examples/Explore)
 
 if (BUILD_TESTING)
   add_subdirectory(Testing)
+endif ()
+if (DEFORMCAST_FUZZ)
+  add_subdirectory(Testing/Fuzz)
 endif ()

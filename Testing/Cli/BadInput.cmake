@@ -106,3 +106,14 @@ deformcast_cli_test(BadInputHugeImage EXIT 2 STDERR "--size needs W,H between 16
   ARGS render --size 100000,100000 -o "${cli_dir}/none.png")
 deformcast_cli_test(BadInputNaNThreshold EXIT 2 STDERR "--threshold needs a finite number, not 'nan'"
   ARGS render --threshold nan -o "${cli_dir}/none.png")
+
+# Odd but usable: a scalar volume beside the field, not around it, warns
+# and renders.
+string(CONCAT far_scalar_header "NDims = 3\nOffset = 1000 0 0\nDimSize = 64 64 64\n"
+  "ElementType = MET_FLOAT\nElementDataFile = growth.raw\n")
+deformcast_render_test(RenderDisjointScalar EXIT 0 REQUIRES growth_mhd
+  MAKE_FILE "${cli_dir}/far-growth.mhd" MAKE_CONTENT "${far_scalar_header}"
+  ARGS render --scalar "${cli_dir}/far-growth.mhd" --preset fig2 --size 32,32
+    -o "${cli_dir}/disjoint.png"
+  STDERR "^render: warning: The scalar volume and the displacement field do not overlap"
+  OUTPUT "${cli_dir}/disjoint.png")

@@ -1,0 +1,34 @@
+#!/usr/bin/env bash
+# Fuzzes the MetaImage and NIfTI readers with libFuzzer (clang, with
+# AddressSanitizer and UBSan) for a bounded time: SECONDS per format
+# (default 120). Builds in build-fuzz/; starts from the committed corpus in
+# Testing/Fuzz/corpus/FORMAT and grows a working copy in build-fuzz/corpus/
+# (the committed corpus stays small). Crashes land in build-fuzz/crashes/;
+# the exit status is nonzero when there is one.
+#   bash scripts/fuzz.sh [SECONDS]
+set -euo pipefail
+cd "$(dirname "$0")/.."
+seconds="${1:-120}"
+cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DBUILD_TESTING=OFF \
+  -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ -DDEFORMCAST_FUZZ=ON >/dev/null
+cmake --build build-fuzz --target deformcast-fuzz-mha deformcast-fuzz-nii
+mkdir -p build-fuzz/crashes
+# Leaks are not findings here: VTK keeps readers' singletons to the end.
+export ASAN_OPTIONS="detect_leaks=0:abort_on_error=1"
+export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
+export DEFORMCAST_FUZZ_DIR="${TMPDIR:-/tmp}"
+status=0
+for format in mha nii; do
+  mkdir -p "build-fuzz/corpus/$format"
+  echo "fuzz: $format for $seconds s"
+  if ! build-fuzz/bin/deformcast-fuzz-$format -max_total_time="$seconds" -max_len=4096 \
+    -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
+    -artifact_prefix="build-fuzz/crashes/$format-" \
+    "build-fuzz/corpus/$format" "Testing/Fuzz/corpus/$format" >"build-fuzz/$format.log" 2>&1; then
+    status=1
+  fi
+  grep -E "^#[0-9]+ *DONE|number_of_executed_units|peak_rss|ERROR|SUMMARY|Test unit written" \
+    "build-fuzz/$format.log" || true
+done
+ls build-fuzz/crashes
+exit $status
