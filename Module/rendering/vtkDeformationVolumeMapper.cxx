@@ -20,8 +20,12 @@
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkPointData.h"
 #include "vtkRenderer.h"
+#include "vtkTextureObject.h"
 #include "vtkVolume.h"
 #include "vtkWeakPointer.h"
+
+#include <algorithm>
+#include <array>
 
 vtkStandardNewMacro(vtkDeformationVolumeMapper);
 
@@ -51,6 +55,8 @@ struct vtkDeformationVolumeMapper::Resources
   std::string ReportedError;
   vtkMTimeType ReportedErrorTime = 0;
   vtkWeakPointer<vtkRenderWindow> LastWindow;
+  /// The blocks the scalar volume is split into (SplitForTextureLimit).
+  std::array<unsigned short, 3> Partitions = { 1, 1, 1 };
 
   void Bind(vtkShaderProgram* program)
   {
@@ -271,8 +277,37 @@ bool vtkDeformationVolumeMapper::PrepareResources(vtkRenderer* renderer, vtkImag
   return true;
 }
 
+void vtkDeformationVolumeMapper::SplitForTextureLimit(vtkRenderer* renderer)
+{
+  auto window = vtkOpenGLRenderWindow::SafeDownCast(renderer->GetRenderWindow());
+  vtkImageData* scalar = vtkImageData::SafeDownCast(this->GetInput());
+  if (!window || !scalar)
+  {
+    return;
+  }
+  const int largest = vtkTextureObject::GetMaximumTextureSize3D(window);
+  int dimensions[3];
+  scalar->GetDimensions(dimensions);
+  std::array<unsigned short, 3> partitions = { 1, 1, 1 };
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    // Neighbouring blocks share a plane of voxels.
+    if (largest > 1 && dimensions[axis] > largest)
+    {
+      partitions[axis] = static_cast<unsigned short>(
+        std::min(65535, (dimensions[axis] - 1 + largest - 2) / (largest - 1)));
+    }
+  }
+  if (partitions != this->Internals->Partitions)
+  {
+    this->SetPartitions(partitions[0], partitions[1], partitions[2]);
+    this->Internals->Partitions = partitions;
+  }
+}
+
 void vtkDeformationVolumeMapper::GPURender(vtkRenderer* renderer, vtkVolume* volume)
 {
+  this->SplitForTextureLimit(renderer);
   vtkImageData* field = this->Internals->FrameField;
   if (field && this->GetBlendMode() != vtkVolumeMapper::COMPOSITE_BLEND)
   {

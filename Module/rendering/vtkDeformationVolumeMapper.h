@@ -111,6 +111,13 @@ private:
   void ConnectProxyVolume();
   bool PrepareResources(vtkRenderer* renderer, vtkImageData* field);
   void ReportOnce(const std::string& error, vtkMTimeType fieldTime);
+  /**
+   * VTK 9.1 uploads the scalar volume as one 3D texture and draws none of
+   * it where an axis exceeds GL_MAX_3D_TEXTURE_SIZE: such a volume is split
+   * into as many blocks along that axis as it needs (SetPartitions, which
+   * this overrides whenever the blocks needed change).
+   */
+  void SplitForTextureLimit(vtkRenderer* renderer);
 
   struct Resources;
   std::unique_ptr<Resources> Internals;

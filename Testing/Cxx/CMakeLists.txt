@@ -29,6 +29,7 @@ set(render_tests
   TestDeformationMapperBadInput.cxx
   TestDeformationMapperCoverage.cxx
   TestDeformationMapperGrids.cxx
+  TestDeformationMapperLargeVolumes.cxx
   TestDeformationMapperResources.cxx
   TestDeformationMapperUpdates.cxx
   TestFocusGrowthFig2.cxx
