@@ -31,3 +31,10 @@ target_link_libraries(BenchmarkGaussianMeasures PRIVATE
 add_executable(BenchmarkMetaImageRead BenchmarkMetaImageRead.cxx)
 target_link_libraries(BenchmarkMetaImageRead PRIVATE
   DeformCast::DeformCast VTK::CommonCore VTK::CommonDataModel VTK::IOCore)
+
+# Soak: 1000 frames with a parameter changed every frame; RSS and texture memory.
+add_executable(SoakRender SoakRender.cxx)
+target_link_libraries(SoakRender PRIVATE
+  DeformCast::DeformCast VTK::CommonCore VTK::CommonDataModel VTK::RenderingCore
+  VTK::RenderingOpenGL2 VTK::RenderingVolume VTK::RenderingVolumeOpenGL2 VTK::opengl)
+vtk_module_autoinit(TARGETS SoakRender MODULES VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2)

@@ -1,0 +1,211 @@
+// Soak: renders FRAMES frames (1000) of the focus with a scalar volume as
+// context, changing a parameter every frame (h, sigma and the derivative
+// method, the growth threshold, the morph t, the focus measure, static and
+// dynamic context and smear on and off) and swapping the field for another
+// (fig. 2's, scaled) every 100 frames, and prints host RSS and GL texture memory every 100
+// frames. The bound: RSS after frame 1000 within 16 MiB of RSS after frame
+// 100 (the first 100 frames build every shader variant and VTK's caches);
+// the exit status is 1 when it is exceeded. Not a timed test, a program:
+//   xvfb-run -a build/bin/SoakRender [FRAMES] [SIZE]
+#include "vtkDeformationVolumeMapper.h"
+#include "vtkDeformationVolumeProperty.h"
+#include "vtkDeformationMeasures.h"
+#include "vtkSyntheticDeformationSource.h"
+
+#include <vtkCamera.h>
+#include <vtkDataArray.h>
+#include <vtkFloatArray.h>
+#include <vtkImageData.h>
+#include <vtkNew.h>
+#include <vtkOpenGLRenderWindow.h>
+#include <vtkPiecewiseFunction.h>
+#include <vtkPointData.h>
+#include <vtkRenderer.h>
+#include <vtkVolume.h>
+#include <vtkVolumeProperty.h>
+#include <vtk_glew.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <string>
+#include <vector>
+
+namespace
+{
+constexpr double RssBoundMiB = 16.0;
+
+double ResidentMiB()
+{
+  std::ifstream statm("/proc/self/statm");
+  long pages = 0, resident = 0;
+  statm >> pages >> resident;
+  return resident * (4096.0 / (1024.0 * 1024.0));
+}
+
+bool HasExtension(const char* name)
+{
+  GLint count = 0;
+  glGetIntegerv(GL_NUM_EXTENSIONS, &count);
+  for (GLint i = 0; i < count; ++i)
+  {
+    const char* extension = reinterpret_cast<const char*>(glGetStringi(GL_EXTENSIONS, i));
+    if (extension && std::strcmp(extension, name) == 0)
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
+/// Free texture memory the driver reports, in MiB; -1 where it reports none.
+double FreeTextureMiB()
+{
+  GLint kib[4] = { -1, -1, -1, -1 };
+  if (HasExtension("GL_NVX_gpu_memory_info"))
+  {
+    glGetIntegerv(0x9049, kib); // GPU_MEMORY_INFO_CURRENT_AVAILABLE_VIDMEM_NVX
+  }
+  else if (HasExtension("GL_ATI_meminfo"))
+  {
+    glGetIntegerv(0x87FC, kib); // TEXTURE_FREE_MEMORY_ATI
+  }
+  return kib[0] < 0 ? -1.0 : kib[0] / 1024.0;
+}
+
+/// Paper fig. 2's field times @a factor: a new image each, as a reader makes them.
+vtkSmartPointer<vtkImageData> Field(double factor)
+{
+  vtkNew<vtkSyntheticDeformationSource> source;
+  source->ApplyPreset("fig2");
+  source->Update();
+  auto copy = vtkSmartPointer<vtkImageData>::New();
+  copy->DeepCopy(source->GetOutput());
+  vtkDataArray* u = copy->GetPointData()->GetVectors();
+  for (vtkIdType i = 0; i < u->GetNumberOfValues(); ++i)
+  {
+    u->SetVariantValue(i, u->GetVariantValue(i).ToDouble() * factor);
+  }
+  return copy;
+}
+
+/// A soft ball on the fields' 64^3 grid: contours for the static context.
+vtkSmartPointer<vtkImageData> Ball()
+{
+  auto ball = vtkSmartPointer<vtkImageData>::New();
+  ball->SetDimensions(64, 64, 64);
+  vtkNew<vtkFloatArray> values;
+  values->SetNumberOfTuples(ball->GetNumberOfPoints());
+  for (vtkIdType id = 0; id < ball->GetNumberOfPoints(); ++id)
+  {
+    double x[3];
+    ball->GetPoint(id, x);
+    const double r = std::sqrt((x[0] - 32) * (x[0] - 32) + (x[1] - 32) * (x[1] - 32) +
+      (x[2] - 32) * (x[2] - 32));
+    values->SetValue(id, static_cast<float>(1.0 / (1.0 + std::exp((r - 20.0) / 2.0))));
+  }
+  ball->GetPointData()->SetScalars(values);
+  return ball;
+}
+
+/// One parameter change a frame, cycling through all of them.
+void ChangeParameter(vtkDeformationVolumeProperty* property, int frame)
+{
+  const double phase = (frame % 10) / 10.0;
+  switch (frame % 9)
+  {
+    case 0:
+      property->SetScale(1.0 + 2.0 * phase);
+      break;
+    case 1:
+      property->SetDerivativeMethod(frame % 18 < 9 ? vtkDeformationMeasures::GAUSSIAN
+                                                   : vtkDeformationMeasures::CENTRAL_DIFFERENCES);
+      property->SetSigma(0.7 + phase, 1.0, 1.3 - 0.5 * phase);
+      break;
+    case 2:
+      property->SetGrowthOpacity(
+        vtkDeformationVolumeProperty::OpacityRamp(0.02 + 0.1 * phase, 0.3, 0.8, 1.0));
+      break;
+    case 3:
+      property->SetMorph(2.0 * phase);
+      break;
+    case 4:
+      property->SetFocusMeasure(frame % 36 < 18 ? vtkDeformationVolumeProperty::GROWTH
+                                                : vtkDeformationVolumeProperty::MAGNITUDE);
+      break;
+    case 5:
+      property->SetStaticContext(frame % 45 < 27);
+      break;
+    case 6:
+      property->SetOverlay(frame % 54 < 27);
+      property->SetOverlayMorph(1.0 + phase);
+      break;
+    case 7:
+      property->SetSmear(frame % 63 < 36);
+      property->SetSmearLength(1.0 + 2.0 * phase);
+      break;
+    default:
+      property->SetReverseSemantics(frame % 72 < 36);
+      break;
+  }
+}
+}
+
+int main(int argc, char* argv[])
+{
+  const int frames = argc > 1 ? std::atoi(argv[1]) : 1000;
+  const int size = argc > 2 ? std::atoi(argv[2]) : 96;
+  std::vector<vtkSmartPointer<vtkImageData>> fields = { Field(1.0), Field(-0.6), Field(0.4) };
+
+  vtkNew<vtkDeformationVolumeMapper> mapper;
+  mapper->SetInputData(Ball());
+  mapper->SetFieldInputData(fields[0]);
+  vtkNew<vtkVolume> volume;
+  volume->SetMapper(mapper);
+  volume->GetProperty()->SetInterpolationTypeToLinear();
+  vtkNew<vtkRenderer> renderer;
+  renderer->AddVolume(volume);
+  renderer->SetBackground(1.0, 1.0, 1.0);
+  vtkNew<vtkRenderWindow> window;
+  window->SetOffScreenRendering(1);
+  window->SetSize(size, size);
+  window->AddRenderer(renderer);
+  renderer->ResetCamera();
+  window->Render();
+
+  std::printf("GL: %s\n", reinterpret_cast<const char*>(glGetString(GL_RENDERER)));
+  std::printf("%6s %9s %16s %8s %8s %8s\n", "frame", "RSS MiB", "free tex MiB", "shaders",
+    "uploads", "measures");
+  double rssAfterWarmUp = 0.0, rss = 0.0;
+  for (int frame = 1; frame <= frames; ++frame)
+  {
+    if (frame % 100 == 0)
+    {
+      mapper->SetFieldInputData(fields[(frame / 100) % fields.size()]);
+    }
+    ChangeParameter(mapper->GetDeformationProperty(), frame);
+    renderer->GetActiveCamera()->Azimuth(3.0);
+    window->Render();
+    if (frame == 1 || frame % 100 == 0)
+    {
+      rss = ResidentMiB();
+      rssAfterWarmUp = frame == 100 ? rss : rssAfterWarmUp;
+      const double freeTexture = FreeTextureMiB();
+      std::printf("%6d %9.1f %16s %8d %8d %8d\n", frame, rss,
+        freeTexture < 0 ? "n/a" : std::to_string(freeTexture).c_str(),
+        mapper->GetNumberOfShaderBuilds(), mapper->GetNumberOfFieldUploads(),
+        mapper->GetNumberOfMeasureComputations());
+    }
+  }
+  if (FreeTextureMiB() < 0)
+  {
+    std::printf("free texture memory: not reported by this driver (neither GL_NVX_gpu_memory_info "
+                "nor GL_ATI_meminfo); llvmpipe keeps textures in host memory, inside RSS\n");
+  }
+  const bool held = frames < 100 || rss - rssAfterWarmUp <= RssBoundMiB;
+  std::printf("RSS growth from frame 100 to %d: %.1f MiB (bound %.0f MiB): %s\n", frames,
+    rss - rssAfterWarmUp, RssBoundMiB, held ? "held" : "EXCEEDED");
+  return held ? 0 : 1;
+}
