@@ -93,7 +93,9 @@ std::string Lower(std::string text)
 /**
  * What MetaIO prints to std::cerr while it runs, instead of the terminal:
  * its errors (a data file it cannot open, data it cannot read completely,
- * zlib failing) become the reader's message, and print nothing.
+ * zlib failing) become the reader's message, and print nothing. It swaps
+ * std::cerr's buffer: one read or write at a time, like the rest of VTK's
+ * readers.
  */
 class MetaIOMessages
 {
