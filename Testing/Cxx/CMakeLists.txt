@@ -7,6 +7,8 @@
 set(unit_tests
   TestDeformationContourness.cxx
   TestDeformationIO.cxx
+  TestDeformationIOLyingHeaders.cxx
+  TestDeformationIOMetaImageForms.cxx
   TestDeformationMeasuresBadInput.cxx
   TestDeformationMeasuresCentralDifferences.cxx
   TestDeformationMeasuresGaussian.cxx
@@ -27,6 +29,7 @@ set(render_tests
   TestDeformationMapperBadInput.cxx
   TestDeformationMapperCoverage.cxx
   TestDeformationMapperGrids.cxx
+  TestDeformationMapperLargeVolumes.cxx
   TestDeformationMapperResources.cxx
   TestDeformationMapperUpdates.cxx
   TestFocusGrowthFig2.cxx
@@ -62,7 +65,7 @@ target_link_libraries(DeformCastCxxTests PRIVATE
   VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::CommonMath
   VTK::FiltersGeneral VTK::FiltersSources VTK::IOCore VTK::IOImage VTK::IOXML VTK::ImagingCore
   VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingVolume
-  VTK::RenderingVolumeOpenGL2 VTK::TestingRendering VTK::InteractionStyle)
+  VTK::RenderingVolumeOpenGL2 VTK::TestingRendering VTK::InteractionStyle VTK::zlib)
 vtk_module_autoinit(TARGETS DeformCastCxxTests MODULES
   VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::InteractionStyle)
 
@@ -75,6 +78,8 @@ endforeach ()
 
 # Its NIfTI files serve the command-line tests of the conventions.
 set_tests_properties(TestDeformationNIfTIConventions PROPERTIES FIXTURES_SETUP nifti_conventions)
+# Its lying files serve the command-line tests of bad input.
+set_tests_properties(TestDeformationIOLyingHeaders PROPERTIES FIXTURES_SETUP lying_headers)
 
 foreach (test_file IN LISTS render_tests)
   get_filename_component(test_name "${test_file}" NAME_WE)
