@@ -30,7 +30,8 @@ include(CTest)
 set(deformcast_vtk_components
   CommonCore CommonDataModel CommonExecutionModel CommonMath CommonMisc
   CommonSystem CommonTransforms IOImage IOXML ImagingCore InteractionStyle
-  RenderingCore RenderingFreeType RenderingOpenGL2 RenderingVolume RenderingVolumeOpenGL2
+  RenderingAnnotation RenderingCore RenderingFreeType RenderingOpenGL2 RenderingVolume
+  RenderingVolumeOpenGL2
   opengl)
 set(deformcast_test_vtk_components FiltersGeneral FiltersSources TestingRendering)
 if (BUILD_TESTING)

@@ -1,15 +1,22 @@
 add_executable(deformcast
   deformcast.cxx
+  CameraOptions.cxx
+  ColourLegend.cxx
   CommandLine.cxx
   MeasuresCommand.cxx
+  OutputSequence.cxx
   ProbeCommand.cxx
+  ProgressBar.cxx
   RenderCommand.cxx
-  SynthCommand.cxx)
+  SynthCommand.cxx
+  TissueMask.cxx)
+find_package(Threads REQUIRED)
 target_link_libraries(deformcast PRIVATE
   DeformCast::DeformCast
   VTK::CommonCore VTK::CommonDataModel VTK::IOImage VTK::ImagingCore
-  VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingVolume
-  VTK::RenderingVolumeOpenGL2 VTK::InteractionStyle)
+  VTK::RenderingAnnotation VTK::RenderingCore VTK::RenderingFreeType VTK::RenderingOpenGL2
+  VTK::RenderingVolume VTK::RenderingVolumeOpenGL2 VTK::InteractionStyle Threads::Threads)
 vtk_module_autoinit(TARGETS deformcast MODULES
-  VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::InteractionStyle)
+  VTK::RenderingFreeType VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2
+  VTK::InteractionStyle)
 install(TARGETS deformcast RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")

@@ -1,5 +1,7 @@
 #include "CommandLine.h"
 
+#include "ProgressBar.h"
+
 #include <vtkDataArray.h>
 #include <vtkDeformationIO.h>
 #include <vtkImageData.h>
@@ -187,7 +189,11 @@ vtkSmartPointer<vtkImageData> ReadInput(
   }
   std::string error;
   std::vector<std::string> warnings;
-  vtkSmartPointer<vtkImageData> image = vtkDeformationIO::Read(path, error, frame, &warnings);
+  vtkSmartPointer<vtkImageData> image;
+  {
+    ProgressBar progress("reading " + path);
+    image = vtkDeformationIO::Read(path, error, frame, &warnings);
+  }
   for (const std::string& warning : warnings)
   {
     std::cerr << "deformcast: warning: " << warning << "\n";
@@ -235,7 +241,11 @@ std::string DescribeOptions(const std::vector<OptionSpec>& specs)
   for (const OptionSpec& spec : specs)
   {
     std::string left = "  " + spec.Name + (spec.ValueName.empty() ? "" : " " + spec.ValueName);
-    text << left << std::string(left.size() < 28 ? 28 - left.size() : 1, ' ') << spec.Help << "\n";
+    // A flag is off unless given; its help need not say so.
+    const bool saysDefault = spec.Help.find("default") != std::string::npos ||
+      spec.Help.find("required") != std::string::npos || spec.Name == "--help";
+    text << left << std::string(left.size() < 28 ? 28 - left.size() : 1, ' ') << spec.Help
+         << (spec.ValueName.empty() && !saysDefault ? " (default off)" : "") << "\n";
   }
   return text.str();
 }

@@ -3,6 +3,8 @@
 // a file.
 #include "CommandLine.h"
 
+#include "ProgressBar.h"
+
 #include <vtkDataArray.h>
 #include <vtkDeformationIO.h>
 #include <vtkDeformationMeasures.h>
@@ -42,7 +44,7 @@ std::vector<OptionSpec> MakeMeasuresOptions()
       { "--array", "NAME[,NAME...]",
         "compute and write only these: Growth, Determinant, Magnitude, FoldMask, "
         "LogDeterminant; one for .mhd, .mha, .nii, .nii.gz, a comma list for .vti "
-        "(which without --array holds the first four)" },
+        "(default: .vti holds the first four)" },
       { "-o", "OUT", "where to write (required)" },
       { "--help", "", "show this help" },
     });
@@ -138,6 +140,8 @@ int RunMeasures(const std::vector<std::string>& arguments)
   double seconds = 0.0;
   {
     vtkDeformationMessageCapture capture;
+    ProgressBar progress("measures");
+    progress.Observe(measures);
     const auto start = std::chrono::steady_clock::now();
     measures->Update();
     seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -1,6 +1,12 @@
 // deformcast render: an offscreen render of a deformation scene to a PNG.
 #include "CommandLine.h"
 
+#include "CameraOptions.h"
+#include "ColourLegend.h"
+#include "OutputSequence.h"
+#include "ProgressBar.h"
+#include "TissueMask.h"
+
 #include "vtkDeformationMeasures.h"
 #include "vtkDeformationMessageCapture.h"
 #include "vtkDeformationVolumeMapper.h"
@@ -8,19 +14,16 @@
 #include "vtkSyntheticDeformationSource.h"
 #include "vtkSyntheticKneeSource.h"
 
-#include <vtkCamera.h>
 #include <vtkColorTransferFunction.h>
 #include <vtkDataArray.h>
 #include <vtkImageData.h>
 #include <vtkNew.h>
-#include <vtkPNGWriter.h>
 #include <vtkPiecewiseFunction.h>
 #include <vtkPointData.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 #include <vtkVolume.h>
 #include <vtkVolumeProperty.h>
-#include <vtkWindowToImageFilter.h>
 
 #include <algorithm>
 #include <cmath>
@@ -34,12 +37,12 @@ namespace
 std::vector<OptionSpec> MakeRenderOptions()
 {
   std::vector<OptionSpec> specs = {
-    { "--scalar", "FILE", "anatomy, the context (.vti .mhd .mha .nii .nii.gz)" },
-    { "--field", "FILE", "displacement field (3 components, physical units)" },
+    { "--scalar", "FILE", "anatomy, the context (.vti .mhd .mha .nii .nii.gz; default none)" },
+    { "--field", "FILE", "displacement field (3 components, physical units; default none)" },
     VectorFrameSpec(),
     { "--preset", "NAME",
       "synthetic field instead: fig2, fig6, knee (with its anatomy unless --scalar is given; "
-      "with --overlay 3, the default scene)" },
+      "with --overlay 3, the default scene; default fig2 unless --field or --scalar is given)" },
     { "--focus", "growth|magnitude", "what the focus shows (default growth)" },
   };
   for (const OptionSpec& spec : DerivativeOptions::Specs())
@@ -65,10 +68,11 @@ std::vector<OptionSpec> MakeRenderOptions()
         "contourness where contours start and reach full opacity and interest "
         "(default 0.01,0.05)" },
       { "--morph", "T", "context sampled at p + T u(p); outside [0, 1] a caricature (default 0)" },
-      { "--overlay", "T1", "also the contours at p + T1 u(p), in their own colour" },
+      { "--overlay", "T1", "also the contours at p + T1 u(p), in their own colour (default off)" },
       { "--overlay-color", "R,G,B", "colour of the overlaid contours (default orange-red)" },
       { "--smear-length", "L",
-        "also noise smeared along u over p + lambda u(p), lambda in [0, L] (dynamic context)" },
+        "also noise smeared along u over p + lambda u(p), lambda in [0, L] (dynamic context; "
+        "default off)" },
       { "--smear-samples", "N", "values of lambda the smear samples, 1 to 64 (default 8)" },
       { "--smear-seed", "S", "seed of the smear's noise (default 1)" },
       { "--smear-density", "D",
@@ -91,14 +95,18 @@ std::vector<OptionSpec> MakeRenderOptions()
         "largest opacity of the anatomy's transfer function (default 0.05)" },
       { "--jitter", "", "jitter ray starts against wood-grain artefacts" },
       { "--sample-distance", "D", "ray step in physical units (default: VTK's, from the spacing)" },
-      { "--azimuth", "DEG", "camera azimuth (default 30)" },
-      { "--elevation", "DEG", "camera elevation (default 20)" },
-      { "--zoom", "F", "camera zoom (default 1.2)" },
       { "--background", "R,G,B", "background colour (default white)" },
       { "--size", "W,H", "image size in pixels (default 300,300)" },
       { "-o", "OUT.png", "where to write the image (required)" },
       { "--help", "", "show this help" },
     });
+  // Camera, frame sequences, legend and mask have units of their own; their
+  // options go before -o and --help.
+  for (const std::vector<OptionSpec>& group :
+    { CameraSpecs(), SequenceSpecs(), LegendSpecs(), MaskSpecs() })
+  {
+    specs.insert(specs.end() - 2, group.begin(), group.end());
+  }
   return specs;
 }
 
@@ -424,6 +432,8 @@ int RunRender(const std::vector<std::string>& arguments)
   Configure(options, mapper->GetDeformationProperty());
   vtkSmartPointer<vtkImageData> scalar = LoadScalar(options);
   vtkSmartPointer<vtkImageData> field = LoadField(options);
+  const OutputSequence sequence = OutputSequence::Parse(options, scalar != nullptr);
+  ApplyMask(options, scalar, field, mapper);
   if (!std::getenv("DISPLAY"))
   {
     throw UsageError("render: no X display for OpenGL (run it under xvfb-run -a)");
@@ -469,20 +479,14 @@ int RunRender(const std::vector<std::string>& arguments)
     // What the mapper finds wrong with the data becomes one line and exit 2;
     // the camera's reset already runs the mapper's input pipeline.
     vtkDeformationMessageCapture capture;
-    vtkCamera* camera = renderer->GetActiveCamera();
-    if (options.Get("--preset", "") == "knee")
+    // The leg stands along z: seen from the side, as the paper's fig. 4.
+    ApplyCamera(options, renderer, options.Get("--preset", "") == "knee");
+    AddLegend(options, mapper->GetDeformationProperty(),
+      field ? field->GetPointData()->GetVectors()->GetMaxNorm() : 0.0, renderer);
     {
-      // The leg stands along z: seen from the side, as the paper's fig. 4.
-      camera->SetPosition(0.0, -1.0, 0.0);
-      camera->SetViewUp(0.0, 0.0, 1.0);
+      ProgressBar progress("uploading and rendering");
+      window->Render();
     }
-    renderer->ResetCamera();
-    camera->Azimuth(options.GetNumber("--azimuth", 30.0));
-    camera->Elevation(options.GetNumber("--elevation", 20.0));
-    camera->OrthogonalizeViewUp();
-    camera->Zoom(options.GetNumber("--zoom", 1.2));
-    renderer->ResetCameraClippingRange();
-    window->Render();
     if (capture.HasError())
     {
       throw UsageError("render: " + capture.GetFirstMessage());
@@ -494,17 +498,11 @@ int RunRender(const std::vector<std::string>& arguments)
     }
   }
 
-  vtkNew<vtkWindowToImageFilter> capture;
-  capture->SetInput(window);
-  vtkNew<vtkPNGWriter> writer;
-  writer->SetFileName(options.Get("-o").c_str());
-  writer->SetInputConnection(capture->GetOutputPort());
-  writer->Write();
-  if (writer->GetErrorCode() != 0)
+  for (const std::string& written :
+    sequence.Write(options.Get("-o"), window, renderer, mapper->GetDeformationProperty()))
   {
-    throw UsageError("render: '" + options.Get("-o") + "': cannot write the image");
+    std::cout << "wrote " << written << "\n";
   }
-  std::cout << "wrote " << options.Get("-o") << "\n";
   return 0;
 }
 }

@@ -279,6 +279,8 @@ deformcast_cli_test(ProbeMissingPoint EXIT 2 STDERR "probe: missing --point X,Y,
 deformcast_cli_test(ProbeHelp EXIT 0 STDOUT "--point X,Y,Z" ARGS probe --help)
 
 
+include(RenderOutputsTests.cmake)
+
 # ---- Examples/Explore: its offscreen path replays keys and renders a frame
 add_test(NAME Examples.ExploreKeys
   COMMAND "${CMAKE_COMMAND}" "-DTOOL=$<TARGET_FILE:Explore>"

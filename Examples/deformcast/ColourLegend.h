@@ -1,0 +1,26 @@
+// deformcast render --legend: a colour bar of the focus as it shows on the
+// image: shrinkage and growth colours over g in [-1, 1] (or the magnitude
+// colour over |u|), faded where the opacity ramp makes them faint, and a
+// note on the fold colour.
+#ifndef DeformCastColourLegend_h
+#define DeformCastColourLegend_h
+
+#include "CommandLine.h"
+
+class vtkDeformationVolumeProperty;
+class vtkRenderer;
+
+namespace deformcast
+{
+/// --legend.
+std::vector<OptionSpec> LegendSpecs();
+
+/**
+ * Adds the colour bar to @a renderer when --legend is given. @a largestMagnitude
+ * is the field's largest |u| (the scale of the magnitude focus).
+ */
+void AddLegend(const ParsedOptions& options, vtkDeformationVolumeProperty* property,
+  double largestMagnitude, vtkRenderer* renderer);
+}
+
+#endif
