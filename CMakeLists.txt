@@ -82,6 +82,7 @@ install(FILES
 
 add_subdirectory(Examples/deformcast)
 add_subdirectory(Examples/Explore)
+add_subdirectory(Examples/brain)
 
 if (BUILD_TESTING)
   add_subdirectory(Testing)

@@ -4,7 +4,8 @@
 #           test command runs ctest under xvfb-run)
 #   shader  glslang validation of Shaders/ and of every composed variant, and
 #           the OSMesa GLSL harness
-#   slow    builds outside this tree (install consumer, ParaView's VTK)
+#   slow    builds outside this tree (install consumer, ParaView's VTK), and
+#           the brain example's registration (Examples/brain)
 #   sanitized  every test of a DEFORMCAST_SANITIZE build (scripts/sanitize.sh)
 # The README's test command runs them all.
 

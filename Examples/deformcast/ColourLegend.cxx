@@ -6,6 +6,7 @@
 #include <vtkNew.h>
 #include <vtkPiecewiseFunction.h>
 #include <vtkProperty2D.h>
+#include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 #include <vtkScalarBarActor.h>
 #include <vtkTextActor.h>
@@ -19,6 +20,10 @@ namespace deformcast
 namespace
 {
 constexpr int Entries = 256;
+/// The share of the image's width the legend's strip takes, and the fewest
+/// pixels its labels need.
+constexpr double LegendWidth = 0.22;
+constexpr int LegendPixels = 64;
 
 /// The ramp's opacity at @a value relative to its largest: how strongly a
 /// feature of that value shows over the background.
@@ -101,6 +106,17 @@ void AddLegend(const ParsedOptions& options, vtkDeformationVolumeProperty* prope
     }
   }
 
+  // The legend has a strip of its own at the right, so it never covers the
+  // volume; the camera, reset after this, fits the volume to what is left.
+  const int* size = renderer->GetRenderWindow()->GetSize();
+  const double width = std::min(0.5, std::max(LegendWidth, double(LegendPixels) / size[0]));
+  renderer->SetViewport(0.0, 0.0, 1.0 - width, 1.0);
+  vtkNew<vtkRenderer> strip;
+  strip->SetViewport(1.0 - width, 0.0, 1.0, 1.0);
+  strip->SetBackground(background);
+  strip->InteractiveOff();
+  renderer->GetRenderWindow()->AddRenderer(strip);
+
   // Dark text on a light background, light on a dark one.
   const double brightness = (background[0] + background[1] + background[2]) / 3.0;
   const double ink = brightness > 0.5 ? 0.0 : 1.0;
@@ -109,12 +125,12 @@ void AddLegend(const ParsedOptions& options, vtkDeformationVolumeProperty* prope
   bar->SetNumberOfLabels(5);
   bar->SetLabelFormat(growth ? "%-#4.1f" : "%-#6.3g");
   bar->SetMaximumNumberOfColors(Entries);
-  // At the right edge, its labels on its left so that they stay in the image.
+  // Its labels on its left, so that they stay in the strip.
   bar->SetTextPositionToPrecedeScalarBar();
-  bar->SetPosition(0.75, 0.12);
-  bar->SetWidth(0.23);
-  bar->SetHeight(0.72);
-  bar->SetBarRatio(0.3);
+  bar->SetPosition(0.05, 0.14);
+  bar->SetWidth(0.85);
+  bar->SetHeight(0.7);
+  bar->SetBarRatio(0.35);
   bar->DrawFrameOn();
   bar->GetFrameProperty()->SetColor(ink, ink, ink);
   vtkTextProperty* labels = bar->GetLabelTextProperty();
@@ -124,29 +140,29 @@ void AddLegend(const ParsedOptions& options, vtkDeformationVolumeProperty* prope
   labels->ItalicOff();
   bar->UnconstrainedFontSizeOn();
   labels->SetFontSize(10);
-  renderer->AddViewProp(bar);
+  strip->AddViewProp(bar);
 
-  // The bar's own title is centred on the bar and runs out of the image at
-  // its right edge: this one ends there.
+  // The bar's own title is centred on the bar and would run out of the
+  // strip: this one is centred on the strip.
   vtkNew<vtkTextActor> title;
   title->SetInput(growth ? "growth g" : "|u|");
   title->GetTextProperty()->SetColor(ink, ink, ink);
-  title->GetTextProperty()->SetFontSize(12);
-  title->GetTextProperty()->SetJustificationToRight();
+  title->GetTextProperty()->SetFontSize(11);
+  title->GetTextProperty()->SetJustificationToCentered();
   title->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
-  title->SetPosition(0.98, 0.86);
-  renderer->AddViewProp(title);
+  title->SetPosition(0.5, 0.88);
+  strip->AddViewProp(title);
 
   if (property->GetShowFolds())
   {
     vtkNew<vtkTextActor> folds;
-    folds->SetInput("folds (det J <= 0)");
+    folds->SetInput("folds\ndet J <= 0");
     folds->GetTextProperty()->SetColor(property->GetFoldColor());
-    folds->GetTextProperty()->SetFontSize(11);
-    folds->GetTextProperty()->SetJustificationToRight();
+    folds->GetTextProperty()->SetFontSize(10);
+    folds->GetTextProperty()->SetJustificationToCentered();
     folds->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
-    folds->SetPosition(0.98, 0.03);
-    renderer->AddViewProp(folds);
+    folds->SetPosition(0.5, 0.02);
+    strip->AddViewProp(folds);
   }
 }
 }

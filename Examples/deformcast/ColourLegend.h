@@ -16,7 +16,9 @@ namespace deformcast
 std::vector<OptionSpec> LegendSpecs();
 
 /**
- * Adds the colour bar to @a renderer when --legend is given. @a largestMagnitude
+ * Adds the colour bar when --legend is given, in a strip of its own at the
+ * right of @a renderer's window (which must hold @a renderer); @a renderer
+ * keeps the rest. Call it before the camera is reset. @a largestMagnitude
  * is the field's largest |u| (the scale of the magnitude focus).
  */
 void AddLegend(const ParsedOptions& options, vtkDeformationVolumeProperty* property,

@@ -479,10 +479,10 @@ int RunRender(const std::vector<std::string>& arguments)
     // What the mapper finds wrong with the data becomes one line and exit 2;
     // the camera's reset already runs the mapper's input pipeline.
     vtkDeformationMessageCapture capture;
-    // The leg stands along z: seen from the side, as the paper's fig. 4.
-    ApplyCamera(options, renderer, options.Get("--preset", "") == "knee");
     AddLegend(options, mapper->GetDeformationProperty(),
       field ? field->GetPointData()->GetVectors()->GetMaxNorm() : 0.0, renderer);
+    // The leg stands along z: seen from the side, as the paper's fig. 4.
+    ApplyCamera(options, renderer, options.Get("--preset", "") == "knee");
     {
       ProgressBar progress("uploading and rendering");
       window->Render();

@@ -280,6 +280,7 @@ deformcast_cli_test(ProbeHelp EXIT 0 STDOUT "--point X,Y,Z" ARGS probe --help)
 
 
 include(RenderOutputsTests.cmake)
+include(BrainExampleTest.cmake)
 
 # ---- Examples/Explore: its offscreen path replays keys and renders a frame
 add_test(NAME Examples.ExploreKeys

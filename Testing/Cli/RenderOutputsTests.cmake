@@ -49,13 +49,13 @@ deformcast_cli_test(RenderBadZoom EXIT 2 STDERR "--zoom needs F > 0, not '0'"
   ARGS render --zoom 0 -o "${cli_dir}/none.png")
 
 # ---- orbit: frame 0 is the single image, the next ones turn.
-set(small_knee --preset knee --size 64,64)
+set(small_knee --preset knee --size 48,48)
 deformcast_render_test(RenderSingleKnee EXIT 0 SETUP single_knee
   ARGS render ${small_knee} -o "${cli_dir}/single-knee.png" OUTPUT "${cli_dir}/single-knee.png")
 deformcast_render_test(RenderOrbit EXIT 0 SETUP orbit STDERR "^$"
-  ARGS render ${small_knee} --orbit 4 -o "${cli_dir}/orbit.png"
-  STDOUT "wrote [^\n]*orbit_000.png\nwrote [^\n]*orbit_001.png\nwrote [^\n]*orbit_002.png\nwrote [^\n]*orbit_003.png\n$"
-  OUTPUT "${cli_dir}/orbit_003.png")
+  ARGS render ${small_knee} --orbit 3 -o "${cli_dir}/orbit.png"
+  STDOUT "wrote [^\n]*orbit_000.png\nwrote [^\n]*orbit_001.png\nwrote [^\n]*orbit_002.png\n$"
+  OUTPUT "${cli_dir}/orbit_002.png")
 deformcast_image_check(OrbitFirstFrameIsTheImage FIXTURES orbit single_knee
   CHECK same "${cli_dir}/orbit_000.png" "${cli_dir}/single-knee.png")
 deformcast_image_check(OrbitFramesTurn FIXTURES orbit

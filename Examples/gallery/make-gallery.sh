@@ -1,0 +1,32 @@
+#!/usr/bin/env bash
+# Regenerates the README's gallery: each image made by deformcast with the
+# command beside it in the README (the commands here are those). The brain
+# needs Examples/brain/brain.sh's output first (pass its folder as BRAIN).
+#
+#   Examples/gallery/make-gallery.sh [BIN_DIR] [BRAIN_DIR]
+#
+# BIN_DIR defaults to build/bin, BRAIN_DIR to out/brain. Run it under
+# xvfb-run -a on a machine without a display.
+set -euo pipefail
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+root="$(cd "$here/../.." && pwd)"
+bin="$(cd "${1:-$root/build/bin}" && pwd)"
+brain="${2:-$root/out/brain}"
+render() { "$bin/deformcast" render --size 240,240 "$@"; }
+
+cd "$here"
+render --preset fig2 --focus magnitude -o fig2a-magnitude.png
+render --preset fig2 --legend -o fig2b-growth.png
+render --preset knee --context-weight 0 -o fig3a-focus.png
+render --preset knee --focus-weight 0 -o fig3b-contours.png
+render --preset knee --smear-length 3 -o fig3c-smear.png
+render --preset knee --overlay 3 --legend -o fig4-knee.png
+if [ -f "$brain/transformix/deformationField.mhd" ]; then
+  style=(--scalar "$brain/fixed.mha" --field "$brain/transformix/deformationField.mhd"
+    --method gaussian --sigma 1 --threshold 0.14 --contour-opacity 0.5 --overlay 1.5
+    --dynamic-interest 1.8,2.5 --view sagittal --azimuth -30 --elevation 15 --legend)
+  render "${style[@]}" -o brain.png
+  render "${style[@]}" --mask "$brain/brain-mask.mha" --zoom 1.6 -o brain-masked.png
+else
+  echo "make-gallery.sh: no $brain/transformix/deformationField.mhd: run Examples/brain/brain.sh first" >&2
+fi
