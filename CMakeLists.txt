@@ -39,8 +39,8 @@ include(CTest)
 set(deformcast_vtk_components
   CommonCore CommonDataModel CommonExecutionModel CommonMath CommonMisc
   CommonSystem CommonTransforms IOImage IOXML ImagingCore InteractionStyle
-  RenderingCore RenderingFreeType RenderingOpenGL2 RenderingVolume RenderingVolumeOpenGL2
-  metaio opengl)
+  RenderingAnnotation RenderingCore RenderingFreeType RenderingOpenGL2 RenderingVolume
+  RenderingVolumeOpenGL2 metaio opengl)
 set(deformcast_test_vtk_components FiltersGeneral FiltersSources TestingRendering)
 if (BUILD_TESTING)
   find_package(VTK 9.1 REQUIRED COMPONENTS
@@ -90,6 +90,7 @@ install(FILES
 
 add_subdirectory(Examples/deformcast)
 add_subdirectory(Examples/Explore)
+add_subdirectory(Examples/brain)
 
 if (BUILD_TESTING)
   add_subdirectory(Testing)

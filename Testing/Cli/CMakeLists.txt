@@ -302,6 +302,8 @@ deformcast_cli_test(ProbeHelp EXIT 0 STDOUT "--point X,Y,Z" ARGS probe --help)
 
 # ---- bad input of every kind
 include(BadInput.cmake)
+include(RenderOutputsTests.cmake)
+include(BrainExampleTest.cmake)
 
 # ---- Examples/Explore: its offscreen path replays keys and renders a frame
 add_test(NAME Examples.ExploreKeys
