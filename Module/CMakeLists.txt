@@ -20,6 +20,7 @@ set(private_classes
   rendering/vtkDeformationProxyVolume
   rendering/vtkDeformationRayCoverage
   rendering/vtkDeformationShaderPass
+  rendering/vtkDeformationSkipGrid
   rendering/vtkDeformationSmearMode
   rendering/vtkDeformationTexture
   rendering/vtkDeformationTransferTable)

@@ -32,8 +32,10 @@ public:
 
   int GetNumberOfTableUploads() const;
 
-private:
+  /// The opacity table the variant reads (for the skip grid's classification).
   vtkDeformationTransferTable& ActiveTable(const vtkDeformationShaderVariant& variant);
+
+private:
 
   vtkDeformationTransferTable GrowthTable;
   vtkDeformationTransferTable MagnitudeTable;

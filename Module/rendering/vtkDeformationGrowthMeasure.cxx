@@ -93,6 +93,11 @@ void vtkDeformationGrowthMeasure::Bind(vtkShaderProgram* program,
   }
 }
 
+vtkImageData* vtkDeformationGrowthMeasure::GetMeasures() const
+{
+  return this->Filter->GetOutput();
+}
+
 void vtkDeformationGrowthMeasure::Unbind()
 {
   this->Texture.Unbind();

@@ -38,6 +38,8 @@ public:
   void ReleaseGraphicsResources();
 
   int GetNumberOfComputations() const { return this->Computations; }
+  /// The measures the texture holds (growth, fold mask), once computed.
+  vtkImageData* GetMeasures() const;
 
 private:
   bool Upload(vtkOpenGLRenderWindow* window, vtkImageData* measures, std::string& error);

@@ -10,6 +10,7 @@ const char* const DeclarationTag = "//VTK::DepthPeeling::Dec";
 const char* const RayInitTag = "//VTK::Shading::Init";
 const char* const SampleTag = "//VTK::Shading::Impl";
 const char* const RayExitTag = "//VTK::Shading::Exit";
+const char* const TerminationTag = "//VTK::Terminate::Impl";
 
 // Put @a code at the first @a tag, keeping the tag after it or not.
 bool Splice(std::string& source, const std::string& tag, const std::string& code, bool keepTag)
@@ -46,6 +47,10 @@ vtkDeformationShaderVariant vtkDeformationShaderVariant::FromProperty(
   variant.StaticContext = scalarConnected && property->GetStaticContext();
   variant.Overlay = variant.StaticContext && property->GetOverlay();
   variant.Smear = variant.StaticContext && property->GetSmear();
+  // Contours and VTK's transfer functions read the scalar, which the skip
+  // grid does not bound.
+  variant.Skipping =
+    property->GetEmptySpaceSkipping() && !variant.StaticContext && !variant.ScalarContext;
   return variant;
 }
 
@@ -62,13 +67,18 @@ std::vector<vtkDeformationShaderVariant> vtkDeformationShaderVariant::Enumerate(
         for (bool scalarContext : { false, true })
         {
           variants.push_back(
-            { focus, limbDarkening, foldFlag, scalarContext, false, false, false });
+            { focus, limbDarkening, foldFlag, scalarContext, false, false, false, false });
+          if (!scalarContext)
+          {
+            variants.push_back(
+              { focus, limbDarkening, foldFlag, scalarContext, false, false, false, true });
+          }
           for (bool overlay : { false, true })
           {
             for (bool smear : { false, true })
             {
               variants.push_back(
-                { focus, limbDarkening, foldFlag, scalarContext, true, overlay, smear });
+                { focus, limbDarkening, foldFlag, scalarContext, true, overlay, smear, false });
             }
           }
         }
@@ -99,6 +109,7 @@ std::string vtkDeformationShaderVariant::GetName() const
   name += this->Overlay ? "+overlay" : "";
   name += this->Smear ? "+smear" : "";
   name += this->ScalarContext ? "+scalar" : "";
+  name += this->Skipping ? "+skip" : "";
   return name;
 }
 
@@ -119,6 +130,9 @@ std::vector<std::string> vtkDeformationShaderVariant::GetShaderFiles() const
   }
   files.push_back(this->LimbDarkening ? "limb_darkening.glsl" : "limb_darkening_off.glsl");
   files.push_back(this->FoldFlag ? "fold_flag.glsl" : "fold_flag_off.glsl");
+  files.push_back(this->FoldFlag ? "fold_evidence.glsl" : "fold_evidence_off.glsl");
+  files.push_back(
+    this->Skipping ? "empty_space_skipping.glsl" : "empty_space_skipping_off.glsl");
   if (this->StaticContext)
   {
     if (this->Overlay || this->Smear)
@@ -155,10 +169,19 @@ bool vtkDeformationShaderVariant::InjectInto(std::string& fragmentShader, std::s
   }
   // Without a scalar volume VTK's own sample would only fetch the proxy
   // volume that bounds the rays: the tag goes, and VTK's code with it.
+  // An empty block skips its steps, VTK's sample included; a held ray
+  // gathers folds alone.
   const bool injected = Splice(fragmentShader, DeclarationTag, declarations, true) &&
-    Splice(fragmentShader, RayInitTag, "initializeRayToField();\ninitializeFolds();", true) &&
-    Splice(fragmentShader, SampleTag, "compositeDeformationSample();", this->ScalarContext) &&
-    Splice(fragmentShader, RayExitTag, "showFolds();", true);
+    Splice(fragmentShader, RayInitTag,
+      "initializeRayToField();\ninitializeFolds();\ninitializeFoldEvidence();\n"
+      "initializeSkipping();",
+      true) &&
+    Splice(fragmentShader, SampleTag,
+      "if (!skipEmptySpace(holdingSaturatedRay()) && !gatherFoldEvidenceOnly())\n{\n"
+      "  compositeDeformationSample();\n}",
+      this->ScalarContext) &&
+    Splice(fragmentShader, TerminationTag, "holdSaturatedRay();", true) &&
+    Splice(fragmentShader, RayExitTag, "releaseHeldRay();\nshowFolds();", true);
   if (!injected && error)
   {
     *error = "VTK's ray-cast shader lacks one of the tags DeformCast injects at";
@@ -171,5 +194,5 @@ bool vtkDeformationShaderVariant::operator==(const vtkDeformationShaderVariant& 
   return this->Focus == other.Focus && this->LimbDarkening == other.LimbDarkening &&
     this->FoldFlag == other.FoldFlag && this->ScalarContext == other.ScalarContext &&
     this->StaticContext == other.StaticContext && this->Overlay == other.Overlay &&
-    this->Smear == other.Smear;
+    this->Smear == other.Smear && this->Skipping == other.Skipping;
 }

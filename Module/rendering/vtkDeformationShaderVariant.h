@@ -10,7 +10,7 @@
  * can produce, so each can be validated offline.
  *
  * InjectInto() splices the composed code into VTK's raycasterfs.glsl before
- * VTK's own substitutions, at four tags that VTK 9.1 and 9.2 both have:
+ * VTK's own substitutions, at five tags that VTK 9.1 and 9.2 both have:
  *   //VTK::DepthPeeling::Dec  the last declaration tag: DeformCast's uniforms
  *                             and functions follow all of VTK's
  *   //VTK::Shading::Init      per ray, before the loop: the ray-to-field map
@@ -19,6 +19,9 @@
  *                             contours by interest), composited before VTK's
  *                             own scalar sample (kept only when the scalar's
  *                             transfer functions are to show)
+ *   //VTK::Terminate::Impl    per step, before VTK's early ray termination: a
+ *                             saturated ray is held while folds behind it
+ *                             can still change the pixel (fold_evidence.glsl)
  *   //VTK::Shading::Exit      per ray, after the loop: folds laid over all
  * Each tag is kept after the inserted code so that VTK (and render passes
  * such as dual depth peeling) still find it.
@@ -54,6 +57,8 @@ public:
   bool Overlay = false;
   /// With the contours, noise smeared along u (dynamic context).
   bool Smear = false;
+  /// Rays jump over empty blocks (vtkDeformationSkipGrid): the focus alone.
+  bool Skipping = false;
 
   /// The variant a property selects; without a scalar, no context at all.
   static vtkDeformationShaderVariant FromProperty(

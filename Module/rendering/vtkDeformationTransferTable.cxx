@@ -6,6 +6,7 @@
 #include "vtk_glew.h"
 
 #include <algorithm>
+#include <cmath>
 #include <vector>
 
 vtkDeformationTransferTable::vtkDeformationTransferTable() = default;
@@ -20,7 +21,8 @@ void vtkDeformationTransferTable::Prepare(
   {
     return;
   }
-  std::vector<float> table(Width);
+  std::vector<float>& table = this->Values;
+  table.resize(Width);
   function->GetTable(domain[0], domain[1], Width, table.data());
   this->Maximum = *std::max_element(table.begin(), table.end());
 
@@ -30,6 +32,24 @@ void vtkDeformationTransferTable::Prepare(
   std::copy(domain, domain + 2, this->Domain);
   this->UploadTime.Modified();
   ++this->Uploads;
+}
+
+bool vtkDeformationTransferTable::CanBeNonZero(double low, double high) const
+{
+  if (this->Values.empty() || !(low <= high))
+  {
+    return true;
+  }
+  auto texel = [this](double value)
+  {
+    const double position =
+      std::clamp((value - this->Domain[0]) / (this->Domain[1] - this->Domain[0]), 0.0, 1.0);
+    return position * (Width - 1);
+  };
+  const int first = static_cast<int>(std::floor(texel(low)));
+  const int last = std::min(static_cast<int>(std::ceil(texel(high))), Width - 1);
+  return std::any_of(this->Values.begin() + first, this->Values.begin() + last + 1,
+    [](float value) { return value != 0.0f; });
 }
 
 void vtkDeformationTransferTable::Bind(

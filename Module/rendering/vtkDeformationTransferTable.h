@@ -10,6 +10,8 @@
 #include "vtkDeformationTexture.h" // For members
 #include "vtkTimeStamp.h"          // For members
 
+#include <vector> // For members
+
 class vtkOpenGLRenderWindow;
 class vtkPiecewiseFunction;
 class vtkShaderProgram;
@@ -29,11 +31,16 @@ public:
 
   /// The table's largest value.
   double GetMaximum() const { return this->Maximum; }
+  /// Whether the table, read as transfer_table.glsl reads it (clamped to
+  /// its domain, linear between texel centres), can be non-zero anywhere on
+  /// [low, high].
+  bool CanBeNonZero(double low, double high) const;
   int GetNumberOfUploads() const { return this->Uploads; }
 
 private:
   static constexpr int Width = 1024;
   vtkDeformationTexture Texture;
+  std::vector<float> Values;
   vtkPiecewiseFunction* UploadedFunction = nullptr;
   vtkTimeStamp UploadTime;
   double Domain[2] = { 0.0, 1.0 };

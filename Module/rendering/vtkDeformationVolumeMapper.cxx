@@ -11,6 +11,7 @@
 #include "vtkDeformationProxyVolume.h"
 #include "vtkDeformationRayCoverage.h"
 #include "vtkDeformationShaderPass.h"
+#include "vtkDeformationSkipGrid.h"
 #include "vtkDeformationSmearMode.h"
 #include "vtkDeformationVolumeProperty.h"
 #include "vtkGarbageCollector.h"
@@ -42,6 +43,7 @@ struct vtkDeformationVolumeMapper::Resources
   vtkDeformationFocusMode Focus;
   vtkDeformationContextMode Context;
   vtkDeformationSmearMode Smear;
+  vtkDeformationSkipGrid Skip;
   /// The camera's projection this frame: static context's e follows it.
   bool ParallelProjection = false;
   /// Checked in Render(), drawn in GPURender().
@@ -60,6 +62,7 @@ struct vtkDeformationVolumeMapper::Resources
     this->Focus.Bind(program, variant, this->Property);
     this->Context.Bind(program, variant, this->Property, this->ParallelProjection);
     this->Smear.Bind(program, variant, this->Property);
+    this->Skip.Bind(program, variant);
   }
 
   void Unbind()
@@ -69,6 +72,7 @@ struct vtkDeformationVolumeMapper::Resources
     this->Focus.Unbind();
     this->Context.Unbind();
     this->Smear.Unbind();
+    this->Skip.Unbind();
   }
 };
 
@@ -262,6 +266,16 @@ bool vtkDeformationVolumeMapper::PrepareResources(vtkRenderer* renderer, vtkImag
   internals.Focus.Prepare(
     window, variant, internals.Property, internals.Field.GetMaximumMagnitude());
   internals.Context.Prepare(window, variant, internals.Property);
+  vtkDeformationTransferTable& opacity = internals.Focus.ActiveTable(variant);
+  if (!internals.Skip.Prepare(window, variant, field, internals.FrameDisplacement,
+        internals.Growth.GetMeasures(), internals.Growth.GetNumberOfComputations(),
+        internals.Field.GetPhysicalToIndex(), internals.Property->GetScale(),
+        [&opacity](double low, double high) { return opacity.CanBeNonZero(low, high); },
+        internals.Focus.GetNumberOfTableUploads()))
+  {
+    this->ReportOnce("the GPU refused the skip grid", field->GetMTime());
+    return false;
+  }
   if (!internals.Smear.Prepare(window, variant, internals.Property, field))
   {
     this->ReportOnce("the GPU refused the smear's noise texture", field->GetMTime());
@@ -320,6 +334,7 @@ void vtkDeformationVolumeMapper::ReleaseGraphicsResources(vtkWindow* window)
   this->Internals->Focus.ReleaseGraphicsResources();
   this->Internals->Context.ReleaseGraphicsResources();
   this->Internals->Smear.ReleaseGraphicsResources();
+  this->Internals->Skip.ReleaseGraphicsResources();
   this->Superclass::ReleaseGraphicsResources(window);
 }
 

@@ -140,6 +140,7 @@ void vtkDeformationVolumeProperty::PrintSelf(ostream& os, vtkIndent indent)
   printTriple(this->MagnitudeColor);
   os << indent << "LimbDarkening: " << this->LimbDarkening << "\n";
   os << indent << "ShowFolds: " << (this->ShowFolds ? "On" : "Off") << "\n";
+  os << indent << "EmptySpaceSkipping: " << (this->EmptySpaceSkipping ? "On" : "Off") << "\n";
   os << indent << "FoldColor: ";
   printTriple(this->FoldColor);
   os << indent << "FoldOpacity: " << this->FoldOpacity << "\n";

@@ -58,8 +58,8 @@
  * SmearOpacity re-uploads at most a small table (an opacity function's);
  * changing SmearSeed or SmearDensity re-makes and re-uploads the noise once;
  * changing FocusMeasure, DerivativeMethod, ShowFolds, StaticContext, Overlay, Smear,
- * ScalarTransferFunction or whether LimbDarkening is zero selects another
- * shader variant; changing Sigma recomputes the measure texture.
+ * ScalarTransferFunction, EmptySpaceSkipping or whether LimbDarkening is zero
+ * selects another shader variant; changing Sigma recomputes the measure texture.
  */
 #ifndef vtkDeformationVolumeProperty_h
 #define vtkDeformationVolumeProperty_h
@@ -272,6 +272,15 @@ public:
   ///@}
 
   ///@{
+  /// Rays jump over blocks where the focus can show nothing
+  /// (vtkDeformationSkipGrid; default on). Only the focus alone skips: with
+  /// contours or VTK's own transfer functions the scalar may show anywhere.
+  vtkSetMacro(EmptySpaceSkipping, vtkTypeBool);
+  vtkGetMacro(EmptySpaceSkipping, vtkTypeBool);
+  vtkBooleanMacro(EmptySpaceSkipping, vtkTypeBool);
+  ///@}
+
+  ///@{
   /// Ray length over which the opacities above apply (default 1).
   vtkSetClampMacro(OpacityUnitDistance, double, 1.0e-6, 1.0e6);
   vtkGetMacro(OpacityUnitDistance, double);
@@ -301,6 +310,7 @@ protected:
   double FoldColor[3] = { 1.0, 0.0, 1.0 };
   double FoldOpacity = 0.8;
   double OpacityUnitDistance = 1.0;
+  vtkTypeBool EmptySpaceSkipping = true;
   vtkTypeBool StaticContext = true;
   double ContourSharpness = 8.0;
   double ContourColor[3] = { 0.1, 0.1, 0.1 };

@@ -21,6 +21,7 @@ set(unit_tests
   TestDeformationNIfTIConventions.cxx
   TestShaderLibrary.cxx
   TestShaderVariants.cxx
+  TestSkipGrid.cxx
   TestSyntheticDeformationSource.cxx)
 
 set(render_tests
@@ -38,6 +39,8 @@ set(render_tests
   TestContextOverlay.cxx
   TestContextSmear.cxx
   TestFocusWithGeometry.cxx
+  TestFoldBehindShell.cxx
+  TestSkippingAgreement.cxx
   TestStaticContextFig3b.cxx)
 
 # Tests with arguments of their own.

@@ -86,14 +86,25 @@ int TestShaderVariants(int, char*[])
   }
   std::cout << names.size() << " variants\n";
   DC_CHECK(names.size() == vtkDeformationShaderVariant::Enumerate().size());
-  DC_CHECK(names.size() == 3 * 2 * 2 * 2 * 5);
+  // Skipping only without context: focus, limb, folds, then 2 x 5 context
+  // choices and the skipping one.
+  DC_CHECK(names.size() == 3 * 2 * 2 * (2 * 5 + 1));
 
   const std::string tags = "//VTK::DepthPeeling::Dec\n//VTK::Shading::Init\n"
-                           "//VTK::Shading::Impl\n//VTK::Shading::Exit\n";
+                           "//VTK::Shading::Impl\n//VTK::Terminate::Impl\n"
+                           "//VTK::Shading::Exit\n";
   std::string withoutVtkSample = tags, withVtkSample = tags;
   DC_CHECK(context.InjectInto(withoutVtkSample, nullptr));
   DC_CHECK(both.InjectInto(withVtkSample, nullptr));
   DC_CHECK(!Has(withoutVtkSample, "//VTK::Shading::Impl"));
   DC_CHECK(Has(withVtkSample, "//VTK::Shading::Impl"));
+
+  // Skipping: on by default for the focus alone, never with the scalar.
+  const vtkDeformationShaderVariant focusAlone =
+    vtkDeformationShaderVariant::FromProperty(property, false);
+  DC_CHECK(focusAlone.Skipping && Has(Composed(focusAlone), "dc_skipGrid"));
+  DC_CHECK(!context.Skipping && !both.Skipping && !Has(contextCode, "dc_skipGrid"));
+  property->EmptySpaceSkippingOff();
+  DC_CHECK(!vtkDeformationShaderVariant::FromProperty(property, false).Skipping);
   return deformcast_testing::Result();
 }

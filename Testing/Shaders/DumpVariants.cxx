@@ -58,6 +58,7 @@ void Select(vtkDeformationVolumeProperty* property, const vtkDeformationShaderVa
   property->SetOverlay(variant.Overlay);
   property->SetSmear(variant.Smear);
   property->SetScalarTransferFunction(variant.ScalarContext);
+  property->SetEmptySpaceSkipping(variant.Skipping);
 }
 }
 

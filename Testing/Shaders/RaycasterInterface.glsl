@@ -15,3 +15,6 @@ uniform vec4 in_volume_bias[1];
 in mat4 ip_inverseTextureDataAdjusted;
 uniform float in_sampleDistance;
 vec3 computeRayDirection();
+float g_currentT;
+float g_terminatePointMax;
+const float g_opacityThreshold = 1.0 - 1.0 / 255.0;

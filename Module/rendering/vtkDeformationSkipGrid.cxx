@@ -1,0 +1,463 @@
+#include "vtkDeformationSkipGrid.h"
+
+#include "vtkAOSDataArrayTemplate.h"
+#include "vtkDataArray.h"
+#include "vtkDeformationMeasures.h"
+#include "vtkImageData.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkPointData.h"
+#include "vtkShaderProgram.h"
+#include "vtkSmartPointer.h"
+#include "vtk_glew.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+using FocusKind = vtkDeformationShaderVariant::FocusKind;
+
+namespace
+{
+// Interval arithmetic on closed ranges, enough for det(I + A) - 1.
+struct Interval
+{
+  double Low;
+  double High;
+};
+
+Interval operator+(Interval a, Interval b)
+{
+  return { a.Low + b.Low, a.High + b.High };
+}
+
+Interval operator-(Interval a, Interval b)
+{
+  return { a.Low - b.High, a.High - b.Low };
+}
+
+Interval operator*(Interval a, Interval b)
+{
+  const double products[4] = { a.Low * b.Low, a.Low * b.High, a.High * b.Low, a.High * b.High };
+  return { *std::min_element(products, products + 4), *std::max_element(products, products + 4) };
+}
+
+Interval Scaled(Interval a, double factor)
+{
+  return factor >= 0.0 ? Interval{ a.Low * factor, a.High * factor }
+                       : Interval{ a.High * factor, a.Low * factor };
+}
+
+// Growth of determinantMinusOne's d above -1, where it increases with d.
+double GrowthAbove(double d)
+{
+  return d < 0.0 ? d : d / (1.0 + d);
+}
+
+// The range of |v| for v in [low, high].
+void AbsoluteRange(double low, double high, double& absLow, double& absHigh)
+{
+  absHigh = std::max(std::abs(low), std::abs(high));
+  absLow = low <= 0.0 && high >= 0.0 ? 0.0 : std::min(std::abs(low), std::abs(high));
+}
+
+void Include(float value, float& low, float& high)
+{
+  low = std::min(low, value);
+  high = std::max(high, value);
+}
+
+double Seconds(std::chrono::steady_clock::time_point start)
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+}
+
+vtkDeformationSkipGrid::vtkDeformationSkipGrid() = default;
+vtkDeformationSkipGrid::~vtkDeformationSkipGrid() = default;
+
+void vtkDeformationSkipGrid::StartVoxelPass(FocusKind kind, const int dimensions[3])
+{
+  this->Kind = kind;
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    this->Blocks[axis] = (std::max(dimensions[axis], 1) + BlockSize - 1) / BlockSize;
+    this->SubBlocks[axis] = (std::max(dimensions[axis], 1) + SubBlockSize - 1) / SubBlockSize;
+  }
+  this->Ranges.assign(
+    size_t(this->SubBlocks[0]) * this->SubBlocks[1] * this->SubBlocks[2], BlockRanges());
+}
+
+void vtkDeformationSkipGrid::ComputeFromDisplacement(
+  FocusKind kind, const float* displacement, const int dimensions[3])
+{
+  const auto start = std::chrono::steady_clock::now();
+  this->StartVoxelPass(kind, dimensions);
+  const int nx = dimensions[0], ny = dimensions[1], nz = dimensions[2];
+  const vtkIdType strides[3] = { 3, 3 * vtkIdType(nx), 3 * vtkIdType(nx) * ny };
+  for (int z = 0; z < nz; ++z)
+  {
+    for (int y = 0; y < ny; ++y)
+    {
+      BlockRanges* row = &this->Ranges[(size_t(z / SubBlockSize) * this->SubBlocks[1] +
+                                         y / SubBlockSize) *
+        this->SubBlocks[0]];
+      const float* u = displacement + strides[2] * z + strides[1] * y;
+      for (int x = 0; x < nx; ++x, u += 3)
+      {
+        BlockRanges& block = row[x / SubBlockSize];
+        if (!(std::isfinite(u[0]) && std::isfinite(u[1]) && std::isfinite(u[2])))
+        {
+          block.Flagged = true;
+          continue;
+        }
+        if (kind == FocusKind::Magnitude)
+        {
+          for (int c = 0; c < 3; ++c)
+          {
+            Include(u[c], block.Components[c].Low, block.Components[c].High);
+          }
+          const float magnitude = std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
+          Include(magnitude, block.Measure.Low, block.Measure.High);
+          continue;
+        }
+        // Forward differences to the next voxel along each axis; a
+        // non-finite neighbour has flagged its own block, which every
+        // position reading this pair also reads.
+        const int position[3] = { x, y, z };
+        for (int k = 0; k < 3; ++k)
+        {
+          if (position[k] + 1 < dimensions[k])
+          {
+            const float* next = u + strides[k];
+            for (int c = 0; c < 3; ++c)
+            {
+              Range& range = block.Differences[3 * k + c];
+              Include(next[c] - u[c], range.Low, range.High);
+            }
+          }
+        }
+      }
+    }
+  }
+  ++this->VoxelPasses;
+  this->VoxelPassSeconds = Seconds(start);
+}
+
+void vtkDeformationSkipGrid::ComputeFromMeasures(
+  const float* growth, const float* foldMask, const int dimensions[3])
+{
+  const auto start = std::chrono::steady_clock::now();
+  this->StartVoxelPass(FocusKind::GrowthMeasureTexture, dimensions);
+  const int nx = dimensions[0], ny = dimensions[1], nz = dimensions[2];
+  vtkIdType i = 0;
+  for (int z = 0; z < nz; ++z)
+  {
+    for (int y = 0; y < ny; ++y)
+    {
+      BlockRanges* row = &this->Ranges[(size_t(z / SubBlockSize) * this->SubBlocks[1] +
+                                         y / SubBlockSize) *
+        this->SubBlocks[0]];
+      for (int x = 0; x < nx; ++x, ++i)
+      {
+        BlockRanges& block = row[x / SubBlockSize];
+        // The shader reads a fold where the interpolated mask is not below
+        // 0.5: only a voxel at or above it (or NaN) can make one.
+        if (!std::isfinite(growth[i]) || !(foldMask[i] < 0.5f))
+        {
+          block.Flagged = true;
+          continue;
+        }
+        Include(growth[i], block.Measure.Low, block.Measure.High);
+      }
+    }
+  }
+  ++this->VoxelPasses;
+  this->VoxelPassSeconds = Seconds(start);
+}
+
+vtkDeformationSkipGrid::BlockRanges vtkDeformationSkipGrid::Reached(
+  const int block[3], int reach) const
+{
+  int first[3], last[3];
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    first[axis] = std::max((block[axis] * BlockSize - reach) / SubBlockSize, 0);
+    last[axis] = std::min(
+      ((block[axis] + 1) * BlockSize + reach) / SubBlockSize, this->SubBlocks[axis] - 1);
+  }
+  BlockRanges merged;
+  auto merge = [](Range& into, const Range& from)
+  {
+    into.Low = std::min(into.Low, from.Low);
+    into.High = std::max(into.High, from.High);
+  };
+  for (int z = first[2]; z <= last[2]; ++z)
+  {
+    for (int y = first[1]; y <= last[1]; ++y)
+    {
+      for (int x = first[0]; x <= last[0]; ++x)
+      {
+        const BlockRanges& sub =
+          this->Ranges[(size_t(z) * this->SubBlocks[1] + y) * this->SubBlocks[0] + x];
+        for (int i = 0; i < 9; ++i)
+        {
+          merge(merged.Differences[i], sub.Differences[i]);
+        }
+        for (int c = 0; c < 3; ++c)
+        {
+          merge(merged.Components[c], sub.Components[c]);
+        }
+        merge(merged.Measure, sub.Measure);
+        merged.Flagged = merged.Flagged || sub.Flagged;
+      }
+    }
+  }
+  return merged;
+}
+
+void vtkDeformationSkipGrid::Classify(
+  const float physicalToIndex[9], double scale, const OpacityTest& canShow)
+{
+  const auto start = std::chrono::steady_clock::now();
+  // Positions in a block, and up to a voxel beyond it (round-off in the
+  // shader's block of a position), read one voxel further for
+  // interpolation; the central differences' stencil reaches ceil(h) more,
+  // their forward differences then start one voxel before the last read.
+  const int reach = this->Kind == FocusKind::GrowthCentralDifferences
+    ? static_cast<int>(std::ceil(scale)) + 1
+    : 1;
+  const size_t count = size_t(this->Blocks[0]) * this->Blocks[1] * this->Blocks[2];
+  this->Visible.assign(count, 0);
+  this->MayFold.assign(count, 0);
+  for (int bz = 0; bz < this->Blocks[2]; ++bz)
+  {
+    for (int by = 0; by < this->Blocks[1]; ++by)
+    {
+      for (int bx = 0; bx < this->Blocks[0]; ++bx)
+      {
+        const size_t index = (size_t(bz) * this->Blocks[1] + by) * this->Blocks[0] + bx;
+        const int position[3] = { bx, by, bz };
+        const BlockRanges block = this->Reached(position, reach);
+        bool flagged = block.Flagged;
+        double low = 0.0, high = 0.0;
+        if (this->Kind == FocusKind::GrowthCentralDifferences)
+        {
+          // M = A P: entry (c, j) = sum over k of dU_c/di_k di_k/dx_j.
+          Interval m[3][3];
+          double largest = 0.0;
+          for (int c = 0; c < 3; ++c)
+          {
+            for (int j = 0; j < 3; ++j)
+            {
+              Interval sum = { 0.0, 0.0 };
+              for (int k = 0; k < 3; ++k)
+              {
+                const Range& d = block.Differences[3 * k + c];
+                // No difference along an axis (one voxel thick): none in the shader either.
+                const Interval difference =
+                  d.Low <= d.High ? Interval{ d.Low, d.High } : Interval{ 0.0, 0.0 };
+                sum = sum + Scaled(difference, physicalToIndex[3 * j + k]);
+              }
+              m[c][j] = sum;
+              largest = std::max({ largest, std::abs(sum.Low), std::abs(sum.High) });
+            }
+          }
+          const Interval trace = m[0][0] + m[1][1] + m[2][2];
+          const Interval minors = (m[0][0] * m[1][1] - m[0][1] * m[1][0]) +
+            (m[0][0] * m[2][2] - m[0][2] * m[2][0]) + (m[1][1] * m[2][2] - m[1][2] * m[2][1]);
+          const Interval determinant =
+            m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) -
+            m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
+            m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
+          Interval d = trace + minors + determinant;
+          // Float round-off on the GPU, far beyond its size.
+          const double slack =
+            1e-4 * (largest + largest * largest + largest * largest * largest) + 1e-7;
+          d = { d.Low - slack, d.High + slack };
+          flagged = flagged || !(d.Low > -1.0) || !std::isfinite(d.High);
+          if (!flagged)
+          {
+            AbsoluteRange(GrowthAbove(d.Low), GrowthAbove(d.High), low, high);
+          }
+        }
+        else if (block.Measure.Low <= block.Measure.High)
+        {
+          if (this->Kind == FocusKind::Magnitude)
+          {
+            // |u| of a convex combination: at most the largest |u|, at
+            // least the distance of the components' box from 0.
+            double nearest = 0.0;
+            for (int c = 0; c < 3; ++c)
+            {
+              const Range& range = block.Components[c];
+              const double gap = std::max({ 0.0, double(range.Low), -double(range.High) });
+              nearest += gap * gap;
+            }
+            low = std::sqrt(nearest);
+            high = block.Measure.High;
+          }
+          else
+          {
+            AbsoluteRange(block.Measure.Low, block.Measure.High, low, high);
+          }
+          const double slack = 1e-4 * high + 1e-7;
+          low = std::max(low - slack, 0.0);
+          high += slack;
+        }
+        else
+        {
+          // Every voxel was flagged (or none read): nothing to bound.
+          flagged = flagged || block.Measure.Low > block.Measure.High;
+        }
+        this->MayFold[index] = flagged ? 1 : 0;
+        this->Visible[index] = flagged || canShow(low, high) ? 1 : 0;
+      }
+    }
+  }
+  const std::vector<float> all = EmptyRadii(this->Visible, this->Blocks);
+  const std::vector<float> folds = EmptyRadii(this->MayFold, this->Blocks);
+  this->Radii.resize(2 * count);
+  for (size_t i = 0; i < count; ++i)
+  {
+    this->Radii[2 * i] = all[i];
+    this->Radii[2 * i + 1] = folds[i];
+  }
+  ++this->Classifications;
+  this->ClassifySeconds = Seconds(start);
+}
+
+std::vector<float> vtkDeformationSkipGrid::EmptyRadii(
+  const std::vector<unsigned char>& visible, const std::array<int, 3>& blocks)
+{
+  // Chessboard distance to the nearest visible block, by relaxation over
+  // the 26 neighbours (as many sweeps as the largest distance); without any
+  // visible block, as far as the grid reaches.
+  const float unreached = static_cast<float>(std::max({ blocks[0], blocks[1], blocks[2] }) + 1);
+  std::vector<float> radii(visible.size());
+  for (size_t i = 0; i < visible.size(); ++i)
+  {
+    radii[i] = visible[i] ? 0.0f : unreached;
+  }
+  for (bool changed = true; changed;)
+  {
+    changed = false;
+    for (int z = 0; z < blocks[2]; ++z)
+    {
+      for (int y = 0; y < blocks[1]; ++y)
+      {
+        for (int x = 0; x < blocks[0]; ++x)
+        {
+          float& radius = radii[(size_t(z) * blocks[1] + y) * blocks[0] + x];
+          for (int dz = std::max(z - 1, 0); dz <= std::min(z + 1, blocks[2] - 1); ++dz)
+          {
+            for (int dy = std::max(y - 1, 0); dy <= std::min(y + 1, blocks[1] - 1); ++dy)
+            {
+              for (int dx = std::max(x - 1, 0); dx <= std::min(x + 1, blocks[0] - 1); ++dx)
+              {
+                const float next = radii[(size_t(dz) * blocks[1] + dy) * blocks[0] + dx] + 1.0f;
+                if (next < radius)
+                {
+                  radius = next;
+                  changed = true;
+                }
+              }
+            }
+          }
+        }
+      }
+    }
+  }
+  return radii;
+}
+
+bool vtkDeformationSkipGrid::Prepare(vtkOpenGLRenderWindow* window,
+  const vtkDeformationShaderVariant& variant, vtkImageData* field, vtkDataArray* displacement,
+  vtkImageData* measures, int measureVersion, const float physicalToIndex[9], double scale,
+  const OpacityTest& canShow, int opacityVersion)
+{
+  if (!variant.Skipping)
+  {
+    return true;
+  }
+  const bool fieldCurrent = field == this->BuiltField && field->GetMTime() <= this->VoxelPassTime &&
+    displacement->GetMTime() <= this->VoxelPassTime && variant.Focus == this->BuiltKind &&
+    (variant.Focus != FocusKind::GrowthMeasureTexture ||
+      measureVersion == this->BuiltMeasureVersion);
+  if (!fieldCurrent)
+  {
+    int dimensions[3];
+    field->GetDimensions(dimensions);
+    if (variant.Focus == FocusKind::GrowthMeasureTexture)
+    {
+      using FloatArray = vtkAOSDataArrayTemplate<float>;
+      vtkPointData* data = measures->GetPointData();
+      vtkSmartPointer<FloatArray> growth =
+        FloatArray::FastDownCast(data->GetArray(vtkDeformationMeasures::GrowthArrayName()));
+      vtkSmartPointer<FloatArray> folds =
+        FloatArray::FastDownCast(data->GetArray(vtkDeformationMeasures::FoldMaskArrayName()));
+      for (auto* pair : { &growth, &folds })
+      {
+        if (!*pair)
+        {
+          vtkDataArray* original = data->GetArray(pair == &growth
+              ? vtkDeformationMeasures::GrowthArrayName()
+              : vtkDeformationMeasures::FoldMaskArrayName());
+          *pair = vtkSmartPointer<FloatArray>::New();
+          (*pair)->DeepCopy(original);
+        }
+      }
+      this->ComputeFromMeasures(growth->GetPointer(0), folds->GetPointer(0), dimensions);
+    }
+    else
+    {
+      using FloatArray = vtkAOSDataArrayTemplate<float>;
+      vtkSmartPointer<FloatArray> values = FloatArray::FastDownCast(displacement);
+      if (!values)
+      {
+        values = vtkSmartPointer<FloatArray>::New();
+        values->DeepCopy(displacement);
+      }
+      this->ComputeFromDisplacement(variant.Focus, values->GetPointer(0), dimensions);
+    }
+    this->BuiltField = field;
+    this->BuiltKind = variant.Focus;
+    this->BuiltMeasureVersion = measureVersion;
+    this->VoxelPassTime.Modified();
+    this->BuiltOpacityVersion = -1;
+  }
+  if (!fieldCurrent || scale != this->BuiltScale || opacityVersion != this->BuiltOpacityVersion)
+  {
+    this->Classify(physicalToIndex, scale, canShow);
+    this->BuiltScale = scale;
+    this->BuiltOpacityVersion = opacityVersion;
+    this->Uploaded = false;
+  }
+  if (!this->Uploaded || !this->Texture.IsCurrent(window))
+  {
+    const int size[3] = { this->Blocks[0], this->Blocks[1], this->Blocks[2] };
+    this->Uploaded = this->Texture.Create(window, GL_RG32F, size, 2, this->Radii.data());
+  }
+  return this->Uploaded;
+}
+
+void vtkDeformationSkipGrid::Bind(
+  vtkShaderProgram* program, const vtkDeformationShaderVariant& variant)
+{
+  if (!variant.Skipping)
+  {
+    return;
+  }
+  this->Texture.Bind(program, "dc_skipGrid");
+  program->SetUniformf("dc_skipBlockSize", static_cast<float>(BlockSize));
+}
+
+void vtkDeformationSkipGrid::Unbind()
+{
+  this->Texture.Unbind();
+}
+
+void vtkDeformationSkipGrid::ReleaseGraphicsResources()
+{
+  this->Texture.ReleaseGraphicsResources();
+  this->Uploaded = false;
+}

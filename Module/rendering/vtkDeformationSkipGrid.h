@@ -1,0 +1,163 @@
+/**
+ * @class vtkDeformationSkipGrid
+ * @brief Empty-space skipping for the focus (empty_space_skipping.glsl): a
+ * coarse grid of blocks of BlockSize^3 field voxels, each holding how far,
+ * in blocks, the space around it is certainly empty, so that rays jump
+ * over it by whole steps.
+ *
+ * A block is empty when no sample position in it can show anything: the
+ * focus measure's range there (|g| or |u|), bounded from the voxels the
+ * shader can read at those positions, meets only zeros of the opacity
+ * table, and no fold (or non-finite value) can occur there. The bounds are
+ * conservative, not sampled:
+ * - the trilinear reads of a position in a block stay within the block
+ *   grown by one voxel, and a convex combination of voxel values stays in
+ *   their range (|u| in the magnitude focus, growth and fold mask of the
+ *   measure texture);
+ * - a live central difference at scale h over [x1, x2] of a piecewise
+ *   linear u is an average of its one-voxel forward differences there, so
+ *   each entry of the displacement gradient lies in the range of those
+ *   differences over the block grown by ceil(h) + 1 voxels; interval
+ *   arithmetic carries the nine ranges through the physical-to-index map
+ *   and det(I + A) - 1 to a range of growth (widened for float round-off).
+ * Each block keeps two radii, R for anything visible and one for folds
+ * alone (what a saturated ray still gathers, fold_evidence.glsl): every
+ * block within chessboard distance R - 1 is empty, 0 where the block itself
+ * may show something. The grid covers the field; outside it the focus has
+ * nothing to show.
+ *
+ * The voxel pass (ranges per block) runs when the field or the measure
+ * texture changes; a change of h, of the opacity function or of the fold
+ * flag only re-dilates and re-classifies the blocks.
+ */
+#ifndef vtkDeformationSkipGrid_h
+#define vtkDeformationSkipGrid_h
+
+#include "vtkDeformationShaderVariant.h" // For variants
+#include "vtkDeformationTexture.h"       // For members
+#include "vtkTimeStamp.h"                // For members
+
+#include <array>      // For members
+#include <functional> // For the opacity test
+#include <vector>     // For members
+
+class vtkDataArray;
+class vtkImageData;
+class vtkOpenGLRenderWindow;
+class vtkShaderProgram;
+
+class vtkDeformationSkipGrid
+{
+public:
+  static constexpr int BlockSize = 8;
+  /// The voxel pass keeps ranges per sub-block, so that a block's reach
+  /// (the block grown by the voxels its positions read) costs at most
+  /// SubBlockSize - 1 voxels of over-estimate per side.
+  static constexpr int SubBlockSize = 4;
+
+  /// Whether the opacity table can be non-zero anywhere on [low, high].
+  using OpacityTest = std::function<bool(double low, double high)>;
+
+  vtkDeformationSkipGrid();
+  ~vtkDeformationSkipGrid();
+
+  ///@{
+  /**
+   * The voxel pass: ranges per block of what the focus @a kind reads.
+   * @a displacement: xyz floats, x fastest, on a grid of @a dimensions;
+   * @a growth and @a foldMask: the measure texture's two channels.
+   */
+  void ComputeFromDisplacement(vtkDeformationShaderVariant::FocusKind kind,
+    const float* displacement, const int dimensions[3]);
+  void ComputeFromMeasures(const float* growth, const float* foldMask, const int dimensions[3]);
+  ///@}
+
+  /**
+   * Classify the blocks and compute both radii. @a physicalToIndex (column
+   * major, the shader's dc_physicalToIndex) and @a scale (h) serve the
+   * central-difference focus only.
+   */
+  void Classify(const float physicalToIndex[9], double scale, const OpacityTest& canShow);
+
+  ///@{
+  /// Results, for the shader and for tests.
+  const std::array<int, 3>& GetBlockCounts() const { return this->Blocks; }
+  /// Per block, x fastest: may anything show there / may a fold.
+  const std::vector<unsigned char>& GetVisible() const { return this->Visible; }
+  const std::vector<unsigned char>& GetMayFold() const { return this->MayFold; }
+  /// Per block two floats: the empty radius for anything, for folds alone.
+  const std::vector<float>& GetRadii() const { return this->Radii; }
+  ///@}
+
+  /**
+   * Rebuild what the frame's state makes stale and upload it, when the
+   * variant skips. @a measures: the measure texture's source (Gaussian
+   * focus), @a measureVersion changes whenever it is recomputed.
+   */
+  bool Prepare(vtkOpenGLRenderWindow* window, const vtkDeformationShaderVariant& variant,
+    vtkImageData* field, vtkDataArray* displacement, vtkImageData* measures, int measureVersion,
+    const float physicalToIndex[9], double scale, const OpacityTest& canShow,
+    int opacityVersion);
+  void Bind(vtkShaderProgram* program, const vtkDeformationShaderVariant& variant);
+  void Unbind();
+  void ReleaseGraphicsResources();
+
+  ///@{
+  /// Voxel passes and classifications so far, and the seconds the last took.
+  int GetNumberOfVoxelPasses() const { return this->VoxelPasses; }
+  int GetNumberOfClassifications() const { return this->Classifications; }
+  double GetLastVoxelPassSeconds() const { return this->VoxelPassSeconds; }
+  double GetLastClassifySeconds() const { return this->ClassifySeconds; }
+  ///@}
+
+private:
+  /// A closed range, empty while low > high.
+  struct Range
+  {
+    float Low = 1.0f;
+    float High = -1.0f;
+  };
+  /// What the voxels of one block give: ranges of nine forward differences
+  /// (component c along axis k at 3 k + c), of u's components, of |u| or of
+  /// growth (in Measure), and whether any value there is non-finite or folded.
+  struct BlockRanges
+  {
+    std::array<Range, 9> Differences;
+    std::array<Range, 3> Components;
+    Range Measure;
+    bool Flagged = false;
+  };
+
+  void StartVoxelPass(vtkDeformationShaderVariant::FocusKind kind, const int dimensions[3]);
+  /// The ranges over the voxels [b B - reach, (b + 1) B + reach] per axis.
+  BlockRanges Reached(const int block[3], int reach) const;
+  static std::vector<float> EmptyRadii(
+    const std::vector<unsigned char>& visible, const std::array<int, 3>& blocks);
+
+  vtkDeformationShaderVariant::FocusKind Kind =
+    vtkDeformationShaderVariant::FocusKind::GrowthCentralDifferences;
+  std::array<int, 3> Blocks = { 0, 0, 0 };
+  std::array<int, 3> SubBlocks = { 0, 0, 0 };
+  /// Per sub-block.
+  std::vector<BlockRanges> Ranges;
+  std::vector<unsigned char> Visible;
+  std::vector<unsigned char> MayFold;
+  std::vector<float> Radii;
+
+  vtkDeformationTexture Texture;
+  // What the current grid was built from.
+  vtkImageData* BuiltField = nullptr;
+  vtkTimeStamp VoxelPassTime;
+  vtkDeformationShaderVariant::FocusKind BuiltKind = Kind;
+  int BuiltMeasureVersion = -1;
+  double BuiltScale = -1.0;
+  int BuiltOpacityVersion = -1;
+  bool Uploaded = false;
+
+  int VoxelPasses = 0;
+  int Classifications = 0;
+  double VoxelPassSeconds = 0.0;
+  double ClassifySeconds = 0.0;
+};
+
+#endif

@@ -1,0 +1,125 @@
+// Empty-space skipping changes no pixel: each scene is rendered with the
+// skipping variant and without it, and the two images agree within 1/255
+// per channel, in at most 0.1 % of the channels at all (what float round-off
+// of the advanced ray position can move),
+// on fig. 2's growth at h = 1 and, jittered, at h = 2.5, its Gaussian growth
+// and its |u|, the knee's growth, fig. 2 among opaque geometry, with a
+// clipping plane, and in the coverage of a scalar volume on another grid
+// with contours off (the rays then cross both grids). Every image shows
+// features, and the mapper compiled what each render asked for.
+#include "DeformCastTestScene.h"
+#include "DeformCastTesting.h"
+
+#include <vtkActor.h>
+#include <vtkPlane.h>
+#include <vtkPlaneCollection.h>
+#include <vtkPlaneSource.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkProperty.h>
+#include <vtkSphereSource.h>
+
+#include <functional>
+
+namespace
+{
+void AddGeometry(vtkRenderer* renderer)
+{
+  vtkNew<vtkSphereSource> sphere;
+  sphere->SetCenter(18.0, 18.0, 32.0);
+  sphere->SetRadius(10.0);
+  vtkNew<vtkPolyDataMapper> sphereMapper;
+  sphereMapper->SetInputConnection(sphere->GetOutputPort());
+  vtkNew<vtkActor> sphereActor;
+  sphereActor->SetMapper(sphereMapper);
+  renderer->AddActor(sphereActor);
+  vtkNew<vtkPlaneSource> plane;
+  plane->SetOrigin(30.0, 30.0, 32.0);
+  plane->SetPoint1(62.0, 30.0, 32.0);
+  plane->SetPoint2(30.0, 62.0, 32.0);
+  vtkNew<vtkPolyDataMapper> planeMapper;
+  planeMapper->SetInputConnection(plane->GetOutputPort());
+  vtkNew<vtkActor> planeActor;
+  planeActor->SetMapper(planeMapper);
+  renderer->AddActor(planeActor);
+}
+
+int CountFeaturePixels(vtkUnsignedCharArray* pixels)
+{
+  int count = 0;
+  for (vtkIdType i = 0; i + 2 < pixels->GetNumberOfValues(); i += 3)
+  {
+    count += pixels->GetValue(i) < 240 || pixels->GetValue(i + 1) < 240 ||
+      pixels->GetValue(i + 2) < 240;
+  }
+  return count;
+}
+
+void Compare(const std::string& name, const std::string& preset,
+  const std::function<void(DeformCastTestScene&)>& configure)
+{
+  vtkSmartPointer<vtkUnsignedCharArray> images[2];
+  for (int skipping = 0; skipping < 2; ++skipping)
+  {
+    DeformCastTestScene scene(preset, 200);
+    configure(scene);
+    scene.Property()->SetEmptySpaceSkipping(skipping == 1);
+    scene.ResetCamera();
+    scene.Window->Render();
+    DC_CHECK(scene.Mapper->GetShaderVariant().Skipping == (skipping == 1));
+    images[skipping] = scene.Pixels();
+  }
+  int largest = 0;
+  vtkIdType differing = 0;
+  for (vtkIdType i = 0; i < images[0]->GetNumberOfValues(); ++i)
+  {
+    const int difference = std::abs(int(images[0]->GetValue(i)) - int(images[1]->GetValue(i)));
+    largest = std::max(largest, difference);
+    differing += difference > 0;
+  }
+  const int features = CountFeaturePixels(images[0]);
+  std::cout << name << ": " << features << " feature pixels, " << differing
+            << " channels differ, by at most " << largest << "\n";
+  DC_CHECK(features > 500);
+  DC_CHECK(largest <= 1);
+  DC_CHECK(differing * 1000 <= images[0]->GetNumberOfValues());
+}
+}
+
+int TestSkippingAgreement(int, char*[])
+{
+  Compare("fig2 growth h=1", "fig2", [](DeformCastTestScene&) {});
+  Compare("fig2 growth h=2.5 jittered", "fig2",
+    [](DeformCastTestScene& scene)
+    {
+      scene.Property()->SetScale(2.5);
+      scene.Mapper->UseJitteringOn();
+    });
+  Compare("fig2 growth gaussian", "fig2",
+    [](DeformCastTestScene& scene)
+    { scene.Property()->SetDerivativeMethod(vtkDeformationMeasures::GAUSSIAN); });
+  Compare("fig2 magnitude", "fig2",
+    [](DeformCastTestScene& scene) { scene.Property()->SetFocusMeasureToMagnitude(); });
+  Compare("knee growth", "knee", [](DeformCastTestScene&) {});
+  Compare("fig2 with geometry", "fig2",
+    [](DeformCastTestScene& scene) { AddGeometry(scene.Renderer); });
+  Compare("fig2 clipped", "fig2",
+    [](DeformCastTestScene& scene)
+    {
+      vtkNew<vtkPlane> plane;
+      plane->SetOrigin(32.0, 32.0, 30.0);
+      plane->SetNormal(0.3, 0.2, 1.0);
+      vtkNew<vtkPlaneCollection> planes;
+      planes->AddItem(plane);
+      scene.Mapper->SetClippingPlanes(planes);
+    });
+  Compare("fig2 over a scalar on another grid", "fig2",
+    [](DeformCastTestScene& scene)
+    {
+      vtkSmartPointer<vtkImageData> ball = DeformCastBall(20.0, 2.0);
+      ball->SetSpacing(1.1, 1.1, 1.1);
+      ball->SetOrigin(-3.0, -2.0, -4.0);
+      scene.Mapper->SetInputData(ball);
+      scene.Property()->StaticContextOff();
+    });
+  return deformcast_testing::Result();
+}
