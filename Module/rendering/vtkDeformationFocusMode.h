@@ -36,7 +36,6 @@ public:
   vtkDeformationTransferTable& ActiveTable(const vtkDeformationShaderVariant& variant);
 
 private:
-
   vtkDeformationTransferTable GrowthTable;
   vtkDeformationTransferTable MagnitudeTable;
   /// MagnitudeOpacity's default, which depends on the field.

@@ -131,8 +131,7 @@ std::vector<std::string> vtkDeformationShaderVariant::GetShaderFiles() const
   files.push_back(this->LimbDarkening ? "limb_darkening.glsl" : "limb_darkening_off.glsl");
   files.push_back(this->FoldFlag ? "fold_flag.glsl" : "fold_flag_off.glsl");
   files.push_back(this->FoldFlag ? "fold_evidence.glsl" : "fold_evidence_off.glsl");
-  files.push_back(
-    this->Skipping ? "empty_space_skipping.glsl" : "empty_space_skipping_off.glsl");
+  files.push_back(this->Skipping ? "empty_space_skipping.glsl" : "empty_space_skipping_off.glsl");
   if (this->StaticContext)
   {
     if (this->Overlay || this->Smear)

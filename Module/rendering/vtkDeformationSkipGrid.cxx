@@ -6,6 +6,7 @@
 #include "vtkImageData.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkPointData.h"
+#include "vtkSMPTools.h"
 #include "vtkShaderProgram.h"
 #include "vtkSmartPointer.h"
 #include "vtk_glew.h"
@@ -94,51 +95,56 @@ void vtkDeformationSkipGrid::ComputeFromDisplacement(
   this->StartVoxelPass(kind, dimensions);
   const int nx = dimensions[0], ny = dimensions[1], nz = dimensions[2];
   const vtkIdType strides[3] = { 3, 3 * vtkIdType(nx), 3 * vtkIdType(nx) * ny };
-  for (int z = 0; z < nz; ++z)
-  {
-    for (int y = 0; y < ny; ++y)
+  // One slab of sub-blocks per task: no two tasks touch the same ranges.
+  vtkSMPTools::For(0, this->SubBlocks[2],
+    [&](int firstSlab, int endSlab)
     {
-      BlockRanges* row = &this->Ranges[(size_t(z / SubBlockSize) * this->SubBlocks[1] +
-                                         y / SubBlockSize) *
-        this->SubBlocks[0]];
-      const float* u = displacement + strides[2] * z + strides[1] * y;
-      for (int x = 0; x < nx; ++x, u += 3)
+      for (int z = firstSlab * SubBlockSize; z < std::min(endSlab * SubBlockSize, nz); ++z)
       {
-        BlockRanges& block = row[x / SubBlockSize];
-        if (!(std::isfinite(u[0]) && std::isfinite(u[1]) && std::isfinite(u[2])))
+        for (int y = 0; y < ny; ++y)
         {
-          block.Flagged = true;
-          continue;
-        }
-        if (kind == FocusKind::Magnitude)
-        {
-          for (int c = 0; c < 3; ++c)
+          BlockRanges* row =
+            &this->Ranges[(size_t(z / SubBlockSize) * this->SubBlocks[1] + y / SubBlockSize) *
+              this->SubBlocks[0]];
+          const float* u = displacement + strides[2] * z + strides[1] * y;
+          for (int x = 0; x < nx; ++x, u += 3)
           {
-            Include(u[c], block.Components[c].Low, block.Components[c].High);
-          }
-          const float magnitude = std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
-          Include(magnitude, block.Measure.Low, block.Measure.High);
-          continue;
-        }
-        // Forward differences to the next voxel along each axis; a
-        // non-finite neighbour has flagged its own block, which every
-        // position reading this pair also reads.
-        const int position[3] = { x, y, z };
-        for (int k = 0; k < 3; ++k)
-        {
-          if (position[k] + 1 < dimensions[k])
-          {
-            const float* next = u + strides[k];
-            for (int c = 0; c < 3; ++c)
+            BlockRanges& block = row[x / SubBlockSize];
+            if (!(std::isfinite(u[0]) && std::isfinite(u[1]) && std::isfinite(u[2])))
             {
-              Range& range = block.Differences[3 * k + c];
-              Include(next[c] - u[c], range.Low, range.High);
+              block.Flagged = true;
+              continue;
+            }
+            if (kind == FocusKind::Magnitude)
+            {
+              for (int c = 0; c < 3; ++c)
+              {
+                Include(u[c], block.Components[c].Low, block.Components[c].High);
+              }
+              const float magnitude = std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
+              Include(magnitude, block.Measure.Low, block.Measure.High);
+              continue;
+            }
+            // Forward differences to the next voxel along each axis; a
+            // non-finite neighbour has flagged its own sub-block, which every
+            // position reading this pair also reaches.
+            const int position[3] = { x, y, z };
+            for (int k = 0; k < 3; ++k)
+            {
+              if (position[k] + 1 < dimensions[k])
+              {
+                const float* next = u + strides[k];
+                for (int c = 0; c < 3; ++c)
+                {
+                  Range& range = block.Differences[3 * k + c];
+                  Include(next[c] - u[c], range.Low, range.High);
+                }
+              }
             }
           }
         }
       }
-    }
-  }
+    });
   ++this->VoxelPasses;
   this->VoxelPassSeconds = Seconds(start);
 }
@@ -149,28 +155,32 @@ void vtkDeformationSkipGrid::ComputeFromMeasures(
   const auto start = std::chrono::steady_clock::now();
   this->StartVoxelPass(FocusKind::GrowthMeasureTexture, dimensions);
   const int nx = dimensions[0], ny = dimensions[1], nz = dimensions[2];
-  vtkIdType i = 0;
-  for (int z = 0; z < nz; ++z)
-  {
-    for (int y = 0; y < ny; ++y)
+  vtkSMPTools::For(0, this->SubBlocks[2],
+    [&](int firstSlab, int endSlab)
     {
-      BlockRanges* row = &this->Ranges[(size_t(z / SubBlockSize) * this->SubBlocks[1] +
-                                         y / SubBlockSize) *
-        this->SubBlocks[0]];
-      for (int x = 0; x < nx; ++x, ++i)
+      for (int z = firstSlab * SubBlockSize; z < std::min(endSlab * SubBlockSize, nz); ++z)
       {
-        BlockRanges& block = row[x / SubBlockSize];
-        // The shader reads a fold where the interpolated mask is not below
-        // 0.5: only a voxel at or above it (or NaN) can make one.
-        if (!std::isfinite(growth[i]) || !(foldMask[i] < 0.5f))
+        for (int y = 0; y < ny; ++y)
         {
-          block.Flagged = true;
-          continue;
+          BlockRanges* row =
+            &this->Ranges[(size_t(z / SubBlockSize) * this->SubBlocks[1] + y / SubBlockSize) *
+              this->SubBlocks[0]];
+          vtkIdType i = (vtkIdType(z) * ny + y) * nx;
+          for (int x = 0; x < nx; ++x, ++i)
+          {
+            BlockRanges& block = row[x / SubBlockSize];
+            // The shader reads a fold where the interpolated mask is not
+            // below 0.5: only a voxel at or above it (or NaN) can make one.
+            if (!std::isfinite(growth[i]) || !(foldMask[i] < 0.5f))
+            {
+              block.Flagged = true;
+              continue;
+            }
+            Include(growth[i], block.Measure.Low, block.Measure.High);
+          }
         }
-        Include(growth[i], block.Measure.Low, block.Measure.High);
       }
-    }
-  }
+    });
   ++this->VoxelPasses;
   this->VoxelPassSeconds = Seconds(start);
 }
@@ -182,8 +192,8 @@ vtkDeformationSkipGrid::BlockRanges vtkDeformationSkipGrid::Reached(
   for (int axis = 0; axis < 3; ++axis)
   {
     first[axis] = std::max((block[axis] * BlockSize - reach) / SubBlockSize, 0);
-    last[axis] = std::min(
-      ((block[axis] + 1) * BlockSize + reach) / SubBlockSize, this->SubBlocks[axis] - 1);
+    last[axis] =
+      std::min(((block[axis] + 1) * BlockSize + reach) / SubBlockSize, this->SubBlocks[axis] - 1);
   }
   BlockRanges merged;
   auto merge = [](Range& into, const Range& from)
@@ -223,97 +233,99 @@ void vtkDeformationSkipGrid::Classify(
   // shader's block of a position), read one voxel further for
   // interpolation; the central differences' stencil reaches ceil(h) more,
   // their forward differences then start one voxel before the last read.
-  const int reach = this->Kind == FocusKind::GrowthCentralDifferences
-    ? static_cast<int>(std::ceil(scale)) + 1
-    : 1;
+  const int reach =
+    this->Kind == FocusKind::GrowthCentralDifferences ? static_cast<int>(std::ceil(scale)) + 1 : 1;
   const size_t count = size_t(this->Blocks[0]) * this->Blocks[1] * this->Blocks[2];
   this->Visible.assign(count, 0);
   this->MayFold.assign(count, 0);
-  for (int bz = 0; bz < this->Blocks[2]; ++bz)
-  {
-    for (int by = 0; by < this->Blocks[1]; ++by)
+  vtkSMPTools::For(0, this->Blocks[2],
+    [&](int firstBz, int endBz)
     {
-      for (int bx = 0; bx < this->Blocks[0]; ++bx)
+      for (int bz = firstBz; bz < endBz; ++bz)
       {
-        const size_t index = (size_t(bz) * this->Blocks[1] + by) * this->Blocks[0] + bx;
-        const int position[3] = { bx, by, bz };
-        const BlockRanges block = this->Reached(position, reach);
-        bool flagged = block.Flagged;
-        double low = 0.0, high = 0.0;
-        if (this->Kind == FocusKind::GrowthCentralDifferences)
+        for (int by = 0; by < this->Blocks[1]; ++by)
         {
-          // M = A P: entry (c, j) = sum over k of dU_c/di_k di_k/dx_j.
-          Interval m[3][3];
-          double largest = 0.0;
-          for (int c = 0; c < 3; ++c)
+          for (int bx = 0; bx < this->Blocks[0]; ++bx)
           {
-            for (int j = 0; j < 3; ++j)
+            const size_t index = (size_t(bz) * this->Blocks[1] + by) * this->Blocks[0] + bx;
+            const int position[3] = { bx, by, bz };
+            const BlockRanges block = this->Reached(position, reach);
+            bool flagged = block.Flagged;
+            double low = 0.0, high = 0.0;
+            if (this->Kind == FocusKind::GrowthCentralDifferences)
             {
-              Interval sum = { 0.0, 0.0 };
-              for (int k = 0; k < 3; ++k)
+              // M = A P: entry (c, j) = sum over k of dU_c/di_k di_k/dx_j.
+              Interval m[3][3];
+              double largest = 0.0;
+              for (int c = 0; c < 3; ++c)
               {
-                const Range& d = block.Differences[3 * k + c];
-                // No difference along an axis (one voxel thick): none in the shader either.
-                const Interval difference =
-                  d.Low <= d.High ? Interval{ d.Low, d.High } : Interval{ 0.0, 0.0 };
-                sum = sum + Scaled(difference, physicalToIndex[3 * j + k]);
+                for (int j = 0; j < 3; ++j)
+                {
+                  Interval sum = { 0.0, 0.0 };
+                  for (int k = 0; k < 3; ++k)
+                  {
+                    const Range& d = block.Differences[3 * k + c];
+                    // No difference along an axis (one voxel thick): none in the shader either.
+                    const Interval difference =
+                      d.Low <= d.High ? Interval{ d.Low, d.High } : Interval{ 0.0, 0.0 };
+                    sum = sum + Scaled(difference, physicalToIndex[3 * j + k]);
+                  }
+                  m[c][j] = sum;
+                  largest = std::max({ largest, std::abs(sum.Low), std::abs(sum.High) });
+                }
               }
-              m[c][j] = sum;
-              largest = std::max({ largest, std::abs(sum.Low), std::abs(sum.High) });
+              const Interval trace = m[0][0] + m[1][1] + m[2][2];
+              const Interval minors = (m[0][0] * m[1][1] - m[0][1] * m[1][0]) +
+                (m[0][0] * m[2][2] - m[0][2] * m[2][0]) + (m[1][1] * m[2][2] - m[1][2] * m[2][1]);
+              const Interval determinant = m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) -
+                m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
+                m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
+              Interval d = trace + minors + determinant;
+              // Float round-off on the GPU, far beyond its size.
+              const double slack =
+                1e-4 * (largest + largest * largest + largest * largest * largest) + 1e-7;
+              d = { d.Low - slack, d.High + slack };
+              flagged = flagged || !(d.Low > -1.0) || !std::isfinite(d.High);
+              if (!flagged)
+              {
+                AbsoluteRange(GrowthAbove(d.Low), GrowthAbove(d.High), low, high);
+              }
             }
-          }
-          const Interval trace = m[0][0] + m[1][1] + m[2][2];
-          const Interval minors = (m[0][0] * m[1][1] - m[0][1] * m[1][0]) +
-            (m[0][0] * m[2][2] - m[0][2] * m[2][0]) + (m[1][1] * m[2][2] - m[1][2] * m[2][1]);
-          const Interval determinant =
-            m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) -
-            m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
-            m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
-          Interval d = trace + minors + determinant;
-          // Float round-off on the GPU, far beyond its size.
-          const double slack =
-            1e-4 * (largest + largest * largest + largest * largest * largest) + 1e-7;
-          d = { d.Low - slack, d.High + slack };
-          flagged = flagged || !(d.Low > -1.0) || !std::isfinite(d.High);
-          if (!flagged)
-          {
-            AbsoluteRange(GrowthAbove(d.Low), GrowthAbove(d.High), low, high);
-          }
-        }
-        else if (block.Measure.Low <= block.Measure.High)
-        {
-          if (this->Kind == FocusKind::Magnitude)
-          {
-            // |u| of a convex combination: at most the largest |u|, at
-            // least the distance of the components' box from 0.
-            double nearest = 0.0;
-            for (int c = 0; c < 3; ++c)
+            else if (block.Measure.Low <= block.Measure.High)
             {
-              const Range& range = block.Components[c];
-              const double gap = std::max({ 0.0, double(range.Low), -double(range.High) });
-              nearest += gap * gap;
+              if (this->Kind == FocusKind::Magnitude)
+              {
+                // |u| of a convex combination: at most the largest |u|, at
+                // least the distance of the components' box from 0.
+                double nearest = 0.0;
+                for (int c = 0; c < 3; ++c)
+                {
+                  const Range& range = block.Components[c];
+                  const double gap = std::max({ 0.0, double(range.Low), -double(range.High) });
+                  nearest += gap * gap;
+                }
+                low = std::sqrt(nearest);
+                high = block.Measure.High;
+              }
+              else
+              {
+                AbsoluteRange(block.Measure.Low, block.Measure.High, low, high);
+              }
+              const double slack = 1e-4 * high + 1e-7;
+              low = std::max(low - slack, 0.0);
+              high += slack;
             }
-            low = std::sqrt(nearest);
-            high = block.Measure.High;
+            else
+            {
+              // Every voxel was flagged (or none read): nothing to bound.
+              flagged = flagged || block.Measure.Low > block.Measure.High;
+            }
+            this->MayFold[index] = flagged ? 1 : 0;
+            this->Visible[index] = flagged || canShow(low, high) ? 1 : 0;
           }
-          else
-          {
-            AbsoluteRange(block.Measure.Low, block.Measure.High, low, high);
-          }
-          const double slack = 1e-4 * high + 1e-7;
-          low = std::max(low - slack, 0.0);
-          high += slack;
         }
-        else
-        {
-          // Every voxel was flagged (or none read): nothing to bound.
-          flagged = flagged || block.Measure.Low > block.Measure.High;
-        }
-        this->MayFold[index] = flagged ? 1 : 0;
-        this->Visible[index] = flagged || canShow(low, high) ? 1 : 0;
       }
-    }
-  }
+    });
   const std::vector<float> all = EmptyRadii(this->Visible, this->Blocks);
   const std::vector<float> folds = EmptyRadii(this->MayFold, this->Blocks);
   this->Radii.resize(2 * count);
@@ -329,44 +341,46 @@ void vtkDeformationSkipGrid::Classify(
 std::vector<float> vtkDeformationSkipGrid::EmptyRadii(
   const std::vector<unsigned char>& visible, const std::array<int, 3>& blocks)
 {
-  // Chessboard distance to the nearest visible block, by relaxation over
-  // the 26 neighbours (as many sweeps as the largest distance); without any
-  // visible block, as far as the grid reaches.
+  // Chessboard distance to the nearest visible block: two raster passes,
+  // each taking the minimum over the 13 neighbours already passed, are
+  // exact for this metric (Rosenfeld and Pfaltz); without any visible
+  // block, as far as the grid reaches.
   const float unreached = static_cast<float>(std::max({ blocks[0], blocks[1], blocks[2] }) + 1);
   std::vector<float> radii(visible.size());
   for (size_t i = 0; i < visible.size(); ++i)
   {
     radii[i] = visible[i] ? 0.0f : unreached;
   }
-  for (bool changed = true; changed;)
+  auto pass = [&](int direction)
   {
-    changed = false;
-    for (int z = 0; z < blocks[2]; ++z)
+    const int n = static_cast<int>(radii.size());
+    for (int step = 0; step < n; ++step)
     {
-      for (int y = 0; y < blocks[1]; ++y)
+      const int i = direction > 0 ? step : n - 1 - step;
+      const int x = i % blocks[0], y = i / blocks[0] % blocks[1], z = i / blocks[0] / blocks[1];
+      float& radius = radii[i];
+      for (int dz = -1; dz <= 1; ++dz)
       {
-        for (int x = 0; x < blocks[0]; ++x)
+        for (int dy = -1; dy <= 1; ++dy)
         {
-          float& radius = radii[(size_t(z) * blocks[1] + y) * blocks[0] + x];
-          for (int dz = std::max(z - 1, 0); dz <= std::min(z + 1, blocks[2] - 1); ++dz)
+          for (int dx = -1; dx <= 1; ++dx)
           {
-            for (int dy = std::max(y - 1, 0); dy <= std::min(y + 1, blocks[1] - 1); ++dy)
+            // Neighbours before this block in the pass's order.
+            const int order = (dz * 3 + dy) * 3 + dx;
+            const int nx = x + dx, ny = y + dy, nz = z + dz;
+            if (order * direction >= 0 || nx < 0 || ny < 0 || nz < 0 || nx >= blocks[0] ||
+              ny >= blocks[1] || nz >= blocks[2])
             {
-              for (int dx = std::max(x - 1, 0); dx <= std::min(x + 1, blocks[0] - 1); ++dx)
-              {
-                const float next = radii[(size_t(dz) * blocks[1] + dy) * blocks[0] + dx] + 1.0f;
-                if (next < radius)
-                {
-                  radius = next;
-                  changed = true;
-                }
-              }
+              continue;
             }
+            radius = std::min(radius, radii[(size_t(nz) * blocks[1] + ny) * blocks[0] + nx] + 1.0f);
           }
         }
       }
     }
-  }
+  };
+  pass(1);
+  pass(-1);
   return radii;
 }
 
@@ -399,9 +413,9 @@ bool vtkDeformationSkipGrid::Prepare(vtkOpenGLRenderWindow* window,
       {
         if (!*pair)
         {
-          vtkDataArray* original = data->GetArray(pair == &growth
-              ? vtkDeformationMeasures::GrowthArrayName()
-              : vtkDeformationMeasures::FoldMaskArrayName());
+          vtkDataArray* original =
+            data->GetArray(pair == &growth ? vtkDeformationMeasures::GrowthArrayName()
+                                           : vtkDeformationMeasures::FoldMaskArrayName());
           *pair = vtkSmartPointer<FloatArray>::New();
           (*pair)->DeepCopy(original);
         }

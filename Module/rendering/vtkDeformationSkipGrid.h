@@ -96,8 +96,7 @@ public:
    */
   bool Prepare(vtkOpenGLRenderWindow* window, const vtkDeformationShaderVariant& variant,
     vtkImageData* field, vtkDataArray* displacement, vtkImageData* measures, int measureVersion,
-    const float physicalToIndex[9], double scale, const OpacityTest& canShow,
-    int opacityVersion);
+    const float physicalToIndex[9], double scale, const OpacityTest& canShow, int opacityVersion);
   void Bind(vtkShaderProgram* program, const vtkDeformationShaderVariant& variant);
   void Unbind();
   void ReleaseGraphicsResources();

@@ -267,9 +267,10 @@ bool vtkDeformationVolumeMapper::PrepareResources(vtkRenderer* renderer, vtkImag
     window, variant, internals.Property, internals.Field.GetMaximumMagnitude());
   internals.Context.Prepare(window, variant, internals.Property);
   vtkDeformationTransferTable& opacity = internals.Focus.ActiveTable(variant);
-  if (!internals.Skip.Prepare(window, variant, field, internals.FrameDisplacement,
-        internals.Growth.GetMeasures(), internals.Growth.GetNumberOfComputations(),
-        internals.Field.GetPhysicalToIndex(), internals.Property->GetScale(),
+  if (!internals.Skip.Prepare(
+        window, variant, field, internals.FrameDisplacement, internals.Growth.GetMeasures(),
+        internals.Growth.GetNumberOfComputations(), internals.Field.GetPhysicalToIndex(),
+        internals.Property->GetScale(),
         [&opacity](double low, double high) { return opacity.CanBeNonZero(low, high); },
         internals.Focus.GetNumberOfTableUploads()))
   {

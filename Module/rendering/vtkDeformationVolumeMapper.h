@@ -23,6 +23,8 @@
  * Everything VTK's mapper offers stays: depth compositing with opaque
  * geometry, clipping planes, cropping, jittering (UseJittering), image
  * sample distance, render-to-image. Only COMPOSITE_BLEND shows deformation.
+ * The focus alone skips empty space (vtkDeformationSkipGrid), and a fold
+ * behind a shell that saturates a ray still shows (fold_evidence.glsl).
  *
  * How the GLSL gets in: see vtkDeformationShaderPass (the hook) and
  * vtkDeformationShaderVariant (what is composed).

@@ -55,7 +55,9 @@
  * Changing a colour, opacity, Scale, ReverseSemantics, ContourSharpness, an
  * interest threshold or weight, Morph, OverlayMorph, SmearLength,
  * SmearSamples (a loop bound uniform, not a define), SmearColor or
- * SmearOpacity re-uploads at most a small table (an opacity function's);
+ * SmearOpacity re-uploads at most a small table (an opacity function's;
+ * with skipping, a change of Scale or of the focus opacity also re-classifies
+ * and re-uploads the skip grid, tens of milliseconds at 181 x 217 x 181);
  * changing SmearSeed or SmearDensity re-makes and re-uploads the noise once;
  * changing FocusMeasure, DerivativeMethod, ShowFolds, StaticContext, Overlay, Smear,
  * ScalarTransferFunction, EmptySpaceSkipping or whether LimbDarkening is zero

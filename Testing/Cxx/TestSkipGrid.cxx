@@ -43,9 +43,8 @@ struct Grid
 
   double At(int c, int x, int y, int z) const
   {
-    return this->Values[size_t(Components) *
-        (x + Dimensions[0] * (y + size_t(Dimensions[1]) * z)) +
-      c];
+    return this
+      ->Values[size_t(Components) * (x + Dimensions[0] * (y + size_t(Dimensions[1]) * z)) + c];
   }
 
   // Trilinear, clamped to the edge, as a texture with texel centres at voxels.
@@ -152,8 +151,8 @@ Sample CentralGrowth(const Grid& field, const Table& table, double h)
     }
     const dmat3 physicalToIndex(
       dvec3(1.0 / Spacing[0], 0, 0), dvec3(0, 1.0 / Spacing[1], 0), dvec3(0, 0, 1.0 / Spacing[2]));
-    const double d = deformcast::determinantMinusOne(
-      deformcast::physicalGradient(indexGradient, physicalToIndex));
+    const double d =
+      deformcast::determinantMinusOne(deformcast::physicalGradient(indexGradient, physicalToIndex));
     folded = deformcast::isFolded(d);
     opacity = table.Opacity(std::abs(deformcast::growthFromDeterminantMinusOne(d)));
   };
@@ -264,7 +263,8 @@ int TestSkipGrid(int, char*[])
     0, 0, float(1.0 / Spacing[2]) };
 
   vtkDeformationSkipGrid grid;
-  grid.ComputeFromDisplacement(FocusKind::GrowthCentralDifferences, field.Values.data(), Dimensions);
+  grid.ComputeFromDisplacement(
+    FocusKind::GrowthCentralDifferences, field.Values.data(), Dimensions);
   DC_CHECK(grid.GetBlockCounts()[0] == 6 && grid.GetBlockCounts()[1] == 5 &&
     grid.GetBlockCounts()[2] == 5);
   for (double h : { 1.0, 3.0 })
@@ -273,9 +273,8 @@ int TestSkipGrid(int, char*[])
     int foldBlocks = 0;
     const int visible = CheckConservative(grid, CentralGrowth(field, growthTable, h), foldBlocks);
     std::cout << "growth h=" << h << ": " << visible << " blocks show by brute force, "
-              << Count(grid.GetVisible()) << " of " << grid.GetVisible().size()
-              << " marked; folds " << foldBlocks << ", marked " << Count(grid.GetMayFold())
-              << "\n";
+              << Count(grid.GetVisible()) << " of " << grid.GetVisible().size() << " marked; folds "
+              << foldBlocks << ", marked " << Count(grid.GetMayFold()) << "\n";
     // At h = 3 the differences span the small fold and no longer see it.
     DC_CHECK(visible > 0 && (foldBlocks > 0 || h > 1.0));
     DC_CHECK(2 * Count(grid.GetVisible()) <= int(grid.GetVisible().size()));
@@ -307,7 +306,8 @@ int TestSkipGrid(int, char*[])
   grid.Classify(physicalToIndex, 1.0,
     [&magnitudeTable](double low, double high) { return magnitudeTable.CanShow(low, high); });
   int foldBlocks = 0;
-  const int magnitudeVisible = CheckConservative(grid,
+  const int magnitudeVisible = CheckConservative(
+    grid,
     [&](dvec3 p, double& opacity, bool& folded)
     {
       folded = false;
@@ -350,16 +350,16 @@ int TestSkipGrid(int, char*[])
   }
   grid.ComputeFromMeasures(growth.data(), folds.data(), Dimensions);
   grid.Classify(physicalToIndex, 1.0, growthCanShow);
-  const int textureVisible = CheckConservative(grid,
+  const int textureVisible = CheckConservative(
+    grid,
     [&](dvec3 p, double& opacity, bool& folded)
     {
       folded = !(texture.Trilinear(1, p) < 0.5);
       opacity = growthTable.Opacity(std::abs(texture.Trilinear(0, p)));
     },
     foldBlocks);
-  std::cout << "measure texture: " << textureVisible << " blocks show, "
-            << Count(grid.GetVisible()) << " marked, folds " << foldBlocks << ", marked "
-            << Count(grid.GetMayFold()) << "\n";
+  std::cout << "measure texture: " << textureVisible << " blocks show, " << Count(grid.GetVisible())
+            << " marked, folds " << foldBlocks << ", marked " << Count(grid.GetMayFold()) << "\n";
   DC_CHECK(textureVisible > 0 && foldBlocks > 0);
   DC_CHECK(2 * Count(grid.GetVisible()) <= int(grid.GetVisible().size()));
   CheckRadii(grid);

@@ -48,8 +48,8 @@ int CountFeaturePixels(vtkUnsignedCharArray* pixels)
   int count = 0;
   for (vtkIdType i = 0; i + 2 < pixels->GetNumberOfValues(); i += 3)
   {
-    count += pixels->GetValue(i) < 240 || pixels->GetValue(i + 1) < 240 ||
-      pixels->GetValue(i + 2) < 240;
+    count +=
+      pixels->GetValue(i) < 240 || pixels->GetValue(i + 1) < 240 || pixels->GetValue(i + 2) < 240;
   }
   return count;
 }
@@ -100,8 +100,8 @@ int TestSkippingAgreement(int, char*[])
   Compare("fig2 magnitude", "fig2",
     [](DeformCastTestScene& scene) { scene.Property()->SetFocusMeasureToMagnitude(); });
   Compare("knee growth", "knee", [](DeformCastTestScene&) {});
-  Compare("fig2 with geometry", "fig2",
-    [](DeformCastTestScene& scene) { AddGeometry(scene.Renderer); });
+  Compare(
+    "fig2 with geometry", "fig2", [](DeformCastTestScene& scene) { AddGeometry(scene.Renderer); });
   Compare("fig2 clipped", "fig2",
     [](DeformCastTestScene& scene)
     {
