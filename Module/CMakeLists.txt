@@ -21,6 +21,7 @@ set(private_classes
   rendering/vtkDeformationProxyVolume
   rendering/vtkDeformationRayCoverage
   rendering/vtkDeformationShaderPass
+  rendering/vtkDeformationSkipGrid
   rendering/vtkDeformationSmearMode
   rendering/vtkDeformationStripes
   rendering/vtkDeformationTexture

@@ -35,6 +35,8 @@ public:
   void ReleaseGraphicsResources();
 
   /// The largest finite |u| of the uploaded field.
+  /// Column-major, as dc_physicalToIndex.
+  const float* GetPhysicalToIndex() const { return this->PhysicalToIndex; }
   double GetMaximumMagnitude() const { return this->MaximumMagnitude; }
   /// inverse(D diag(spacing)), column-major: physical to index derivatives.
   int GetNumberOfUploads() const { return this->Uploads; }

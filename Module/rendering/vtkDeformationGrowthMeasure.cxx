@@ -90,6 +90,11 @@ void vtkDeformationGrowthMeasure::Bind(vtkShaderProgram* program,
   }
 }
 
+vtkImageData* vtkDeformationGrowthMeasure::GetMeasures() const
+{
+  return this->Filter->GetOutput();
+}
+
 void vtkDeformationGrowthMeasure::Unbind()
 {
   this->Texture.Unbind();

@@ -10,6 +10,7 @@ const char* const DeclarationTag = "//VTK::DepthPeeling::Dec";
 const char* const RayInitTag = "//VTK::Shading::Init";
 const char* const SampleTag = "//VTK::Shading::Impl";
 const char* const RayExitTag = "//VTK::Shading::Exit";
+const char* const TerminationTag = "//VTK::Terminate::Impl";
 
 // Put @a code at the first @a tag, keeping the tag after it or not.
 bool Splice(std::string& source, const std::string& tag, const std::string& code, bool keepTag)
@@ -48,6 +49,10 @@ vtkDeformationShaderVariant vtkDeformationShaderVariant::FromProperty(
   variant.Smear = variant.StaticContext && property->GetSmear();
   variant.Stripes = property->GetStripes() != 0;
   variant.Lighting = property->GetLighting() != 0;
+  // Contours and VTK's transfer functions read the scalar, which the skip
+  // grid does not bound.
+  variant.Skipping =
+    property->GetEmptySpaceSkipping() && !variant.StaticContext && !variant.ScalarContext;
   return variant;
 }
 
@@ -68,13 +73,18 @@ std::vector<vtkDeformationShaderVariant> vtkDeformationShaderVariant::Enumerate(
             for (bool lighting : { false, true })
             {
               variants.push_back({ focus, limbDarkening, foldFlag, scalarContext, false, false,
-                false, stripes, lighting });
+                false, stripes, lighting, false });
+              if (!scalarContext)
+              {
+                variants.push_back({ focus, limbDarkening, foldFlag, scalarContext, false, false,
+                  false, stripes, lighting, true });
+              }
               for (bool overlay : { false, true })
               {
                 for (bool smear : { false, true })
                 {
                   variants.push_back({ focus, limbDarkening, foldFlag, scalarContext, true,
-                    overlay, smear, stripes, lighting });
+                    overlay, smear, stripes, lighting, false });
                 }
               }
             }
@@ -109,6 +119,7 @@ std::string vtkDeformationShaderVariant::GetName() const
   name += this->Overlay ? "+overlay" : "";
   name += this->Smear ? "+smear" : "";
   name += this->ScalarContext ? "+scalar" : "";
+  name += this->Skipping ? "+skip" : "";
   return name;
 }
 
@@ -140,6 +151,8 @@ std::vector<std::string> vtkDeformationShaderVariant::GetShaderFiles() const
     files.push_back("focus_surface_off.glsl");
   }
   files.push_back(this->Lighting ? "lighting.glsl" : "lighting_off.glsl");
+  files.push_back(this->FoldFlag ? "fold_evidence.glsl" : "fold_evidence_off.glsl");
+  files.push_back(this->Skipping ? "empty_space_skipping.glsl" : "empty_space_skipping_off.glsl");
   if (this->StaticContext)
   {
     if (this->Overlay || this->Smear)
@@ -176,10 +189,19 @@ bool vtkDeformationShaderVariant::InjectInto(std::string& fragmentShader, std::s
   }
   // Without a scalar volume VTK's own sample would only fetch the proxy
   // volume that bounds the rays: the tag goes, and VTK's code with it.
+  // An empty block skips its steps, VTK's sample included; a held ray
+  // gathers folds alone.
   const bool injected = Splice(fragmentShader, DeclarationTag, declarations, true) &&
-    Splice(fragmentShader, RayInitTag, "initializeRayToField();\ninitializeFolds();", true) &&
-    Splice(fragmentShader, SampleTag, "compositeDeformationSample();", this->ScalarContext) &&
-    Splice(fragmentShader, RayExitTag, "showFolds();", true);
+    Splice(fragmentShader, RayInitTag,
+      "initializeRayToField();\ninitializeFolds();\ninitializeFoldEvidence();\n"
+      "initializeSkipping();",
+      true) &&
+    Splice(fragmentShader, SampleTag,
+      "if (!skipEmptySpace(holdingSaturatedRay()) && !gatherFoldEvidenceOnly())\n{\n"
+      "  compositeDeformationSample();\n}",
+      this->ScalarContext) &&
+    Splice(fragmentShader, TerminationTag, "holdSaturatedRay();", true) &&
+    Splice(fragmentShader, RayExitTag, "releaseHeldRay();\nshowFolds();", true);
   if (!injected && error)
   {
     *error = "VTK's ray-cast shader lacks one of the tags DeformCast injects at";
@@ -193,5 +215,5 @@ bool vtkDeformationShaderVariant::operator==(const vtkDeformationShaderVariant& 
     this->FoldFlag == other.FoldFlag && this->ScalarContext == other.ScalarContext &&
     this->StaticContext == other.StaticContext && this->Overlay == other.Overlay &&
     this->Smear == other.Smear && this->Stripes == other.Stripes &&
-    this->Lighting == other.Lighting;
+    this->Lighting == other.Lighting && this->Skipping == other.Skipping;
 }

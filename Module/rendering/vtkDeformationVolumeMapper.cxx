@@ -12,6 +12,7 @@
 #include "vtkDeformationProxyVolume.h"
 #include "vtkDeformationRayCoverage.h"
 #include "vtkDeformationShaderPass.h"
+#include "vtkDeformationSkipGrid.h"
 #include "vtkDeformationSmearMode.h"
 #include "vtkDeformationStripes.h"
 #include "vtkDeformationVolumeProperty.h"
@@ -50,6 +51,7 @@ struct vtkDeformationVolumeMapper::Resources
   vtkDeformationContextMode Context;
   vtkDeformationSmearMode Smear;
   vtkDeformationLighting Lighting;
+  vtkDeformationSkipGrid Skip;
   /// The camera's projection this frame: the view direction follows it.
   bool ParallelProjection = false;
   /// Checked in Render(), drawn in GPURender().
@@ -74,6 +76,7 @@ struct vtkDeformationVolumeMapper::Resources
       program, variant, this->Property, this->Field.GetMaximumMagnitude());
     this->Lighting.Bind(program, variant, this->Property);
     program->SetUniformi("dc_parallelProjection", this->ParallelProjection ? 1 : 0);
+    this->Skip.Bind(program, variant);
   }
 
   void Unbind()
@@ -83,6 +86,7 @@ struct vtkDeformationVolumeMapper::Resources
     this->Focus.Unbind();
     this->Context.Unbind();
     this->Smear.Unbind();
+    this->Skip.Unbind();
   }
 };
 
@@ -276,6 +280,17 @@ bool vtkDeformationVolumeMapper::PrepareResources(vtkRenderer* renderer, vtkImag
   internals.Focus.Prepare(
     window, variant, internals.Property, internals.Field.GetMaximumMagnitude());
   internals.Context.Prepare(window, variant, internals.Property);
+  vtkDeformationTransferTable& opacity = internals.Focus.ActiveTable(variant);
+  if (!internals.Skip.Prepare(
+        window, variant, field, internals.FrameDisplacement, internals.Growth.GetMeasures(),
+        internals.Growth.GetNumberOfComputations(), internals.Field.GetPhysicalToIndex(),
+        internals.Property->GetScale(),
+        [&opacity](double low, double high) { return opacity.CanBeNonZero(low, high); },
+        internals.Focus.GetNumberOfTableUploads()))
+  {
+    this->ReportOnce("the GPU refused the skip grid", field->GetMTime());
+    return false;
+  }
   if (!internals.Smear.Prepare(window, variant, internals.Property, field))
   {
     this->ReportOnce("the GPU refused the smear's noise texture", field->GetMTime());
@@ -364,6 +379,7 @@ void vtkDeformationVolumeMapper::ReleaseGraphicsResources(vtkWindow* window)
   this->Internals->Focus.ReleaseGraphicsResources();
   this->Internals->Context.ReleaseGraphicsResources();
   this->Internals->Smear.ReleaseGraphicsResources();
+  this->Internals->Skip.ReleaseGraphicsResources();
   this->Superclass::ReleaseGraphicsResources(window);
 }
 

@@ -73,12 +73,14 @@
  * Changing a colour, opacity, Scale, ReverseSemantics, ContourSharpness, an
  * interest threshold or weight, Morph, OverlayMorph, SmearLength,
  * SmearSamples (a loop bound uniform, not a define), SmearColor or
- * SmearOpacity re-uploads at most a small table (an opacity function's);
+ * SmearOpacity re-uploads at most a small table (an opacity function's;
+ * with skipping, a change of Scale or of the focus opacity also re-classifies
+ * and re-uploads the skip grid, tens of milliseconds at 181 x 217 x 181);
  * changing SmearSeed or SmearDensity re-makes and re-uploads the noise once;
  * changing FocusMeasure, DerivativeMethod, ShowFolds, StaticContext, Overlay, Smear,
- * ScalarTransferFunction, Stripes, Lighting or whether LimbDarkening is zero
- * selects another shader variant (stripe and lighting parameters are
- * uniforms); changing Sigma recomputes the measure texture.
+ * ScalarTransferFunction, Stripes, Lighting, EmptySpaceSkipping or whether
+ * LimbDarkening is zero selects another shader variant (stripe and lighting
+ * parameters are uniforms); changing Sigma recomputes the measure texture.
  */
 #ifndef vtkDeformationVolumeProperty_h
 #define vtkDeformationVolumeProperty_h
@@ -336,6 +338,15 @@ public:
   ///@}
 
   ///@{
+  /// Rays jump over blocks where the focus can show nothing
+  /// (vtkDeformationSkipGrid; default on). Only the focus alone skips: with
+  /// contours or VTK's own transfer functions the scalar may show anywhere.
+  vtkSetMacro(EmptySpaceSkipping, vtkTypeBool);
+  vtkGetMacro(EmptySpaceSkipping, vtkTypeBool);
+  vtkBooleanMacro(EmptySpaceSkipping, vtkTypeBool);
+  ///@}
+
+  ///@{
   /// Ray length over which the opacities above apply (default 1).
   vtkSetClampMacro(OpacityUnitDistance, double, 1.0e-6, 1.0e6);
   vtkGetMacro(OpacityUnitDistance, double);
@@ -365,6 +376,7 @@ protected:
   double FoldColor[3] = { 1.0, 0.0, 1.0 };
   double FoldOpacity = 0.8;
   double OpacityUnitDistance = 1.0;
+  vtkTypeBool EmptySpaceSkipping = true;
   vtkTypeBool StaticContext = true;
   double ContourSharpness = 8.0;
   double ContourColor[3] = { 0.1, 0.1, 0.1 };

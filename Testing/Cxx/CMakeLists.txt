@@ -23,6 +23,7 @@ set(unit_tests
   TestDeformationNIfTIConventions.cxx
   TestShaderLibrary.cxx
   TestShaderVariants.cxx
+  TestSkipGrid.cxx
   TestSyntheticDeformationSource.cxx)
 
 set(render_tests
@@ -41,6 +42,8 @@ set(render_tests
   TestContextOverlay.cxx
   TestContextSmear.cxx
   TestFocusWithGeometry.cxx
+  TestFoldBehindShell.cxx
+  TestSkippingAgreement.cxx
   TestStaticContextFig3b.cxx
   TestStripesFig6Angle.cxx
   TestStripesFig6Magnitude.cxx

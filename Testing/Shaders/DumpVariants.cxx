@@ -60,6 +60,7 @@ void Select(vtkDeformationVolumeProperty* property, const vtkDeformationShaderVa
   property->SetScalarTransferFunction(variant.ScalarContext);
   property->SetStripes(variant.Stripes);
   property->SetLighting(variant.Lighting);
+  property->SetEmptySpaceSkipping(variant.Skipping);
 }
 }
 
