@@ -234,7 +234,10 @@ bool CheckNumbers(
     problem = "ElementNumberOfChannels must be a whole number from 1 to 4096";
     return false;
   }
-  if ((key == "HeaderSize" && !IsWhole(numbers[0], -1, intMax)) ||
+  // MetaIO casts these to int.
+  const bool integer = key == "ID" || key == "ParentID" || key == "ElementNBits";
+  if ((integer && !IsWhole(numbers[0], -intMax, intMax)) ||
+    (key == "HeaderSize" && !IsWhole(numbers[0], -1, intMax)) ||
     (key == "CompressedDataSize" && !IsWhole(numbers[0], 0, 0x1p53)))
   {
     problem = key + " must be a whole number, not '" + value + "'";

@@ -117,6 +117,8 @@ void TestMetaImage()
                   "NDims = 3\nDimSize = 4 3 2\nElementNumberOfChannels = 1e9\n"
                   "ElementType = MET_FLOAT\nElementDataFile = LOCAL\n"),
     "ElementNumberOfChannels must be");
+  CheckRejected(Write("HugeID.mha", "NDims = 3\nID = 1e300\n" + Field + "ElementDataFile = LOCAL\n" + Data),
+    "ID must be a whole number");
   CheckRejected(Write("Tube.mha", "ObjectType = Tube\nNDims = 3\n" + Field + "ElementDataFile = LOCAL\n" + Data),
     "not Image");
 
