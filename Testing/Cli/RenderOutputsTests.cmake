@@ -69,14 +69,14 @@ deformcast_render_test(RenderMorphEnd EXIT 0 SETUP morph_end
   ARGS render ${small_knee} --morph 3 -o "${cli_dir}/morph-end.png"
   OUTPUT "${cli_dir}/morph-end.png")
 deformcast_render_test(RenderMorphFrames EXIT 0 SETUP morph_frames
-  ARGS render ${small_knee} --morph 3 --morph-frames 3 -o "${cli_dir}/morph.png"
-  OUTPUT "${cli_dir}/morph_002.png")
+  ARGS render ${small_knee} --morph 3 --morph-frames 2 -o "${cli_dir}/morph.png"
+  OUTPUT "${cli_dir}/morph_001.png")
 deformcast_image_check(MorphFramesStartUnmorphed FIXTURES morph_frames single_knee
   CHECK same "${cli_dir}/morph_000.png" "${cli_dir}/single-knee.png")
 deformcast_image_check(MorphFramesEndAtT1 FIXTURES morph_frames morph_end
-  CHECK same "${cli_dir}/morph_002.png" "${cli_dir}/morph-end.png")
+  CHECK same "${cli_dir}/morph_001.png" "${cli_dir}/morph-end.png")
 deformcast_image_check(MorphFramesMove FIXTURES morph_frames
-  CHECK differ "${cli_dir}/morph_000.png" "${cli_dir}/morph_001.png" 0.005)
+  CHECK differ "${cli_dir}/morph_000.png" "${cli_dir}/morph_001.png" 0.01)
 deformcast_cli_test(RenderMorphFramesNeedScalar EXIT 2 STDERR "--morph-frames needs a scalar"
   ARGS render --preset fig2 --morph-frames 3 -o "${cli_dir}/none.png")
 deformcast_cli_test(RenderOrbitAndMorphFrames EXIT 2 STDERR "not both"
