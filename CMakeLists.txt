@@ -33,6 +33,12 @@ set(deformcast_vtk_components
   RenderingCore RenderingFreeType RenderingOpenGL2 RenderingVolume RenderingVolumeOpenGL2
   opengl)
 set(deformcast_test_vtk_components FiltersGeneral FiltersSources TestingRendering)
+
+# import deformcast from Debian's python3 with python3-vtk9 (Wrapping/Python).
+option(DEFORMCAST_WRAP_PYTHON "Wrap the module for VTK's Python as the package deformcast" ON)
+if (DEFORMCAST_WRAP_PYTHON)
+  list(APPEND deformcast_vtk_components Python WrappingPythonCore)
+endif ()
 if (BUILD_TESTING)
   find_package(VTK 9.1 REQUIRED COMPONENTS
     ${deformcast_vtk_components} ${deformcast_test_vtk_components})
@@ -60,7 +66,7 @@ vtk_module_build(
   HIERARCHY_DESTINATION "${CMAKE_INSTALL_LIBDIR}/vtk/hierarchy/DeformCast"
   VERSION             "${PROJECT_VERSION}"
   SOVERSION           "${PROJECT_VERSION_MAJOR}"
-  ENABLE_WRAPPING     OFF
+  ENABLE_WRAPPING     ${DEFORMCAST_WRAP_PYTHON}
   TEST_DIRECTORY_NAME NONE)
 
 # The package an outside project finds with find_package(DeformCast).
@@ -78,6 +84,10 @@ install(FILES
   "${CMAKE_CURRENT_BINARY_DIR}/DeformCastConfig.cmake"
   "${CMAKE_CURRENT_BINARY_DIR}/DeformCastConfigVersion.cmake"
   DESTINATION "${deformcast_cmake_destination}")
+
+if (DEFORMCAST_WRAP_PYTHON)
+  add_subdirectory(Wrapping/Python)
+endif ()
 
 add_subdirectory(Examples/deformcast)
 add_subdirectory(Examples/Explore)

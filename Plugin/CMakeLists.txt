@@ -1,5 +1,5 @@
-# DeformCast against ParaView 5.11: the same module sources, built with
-# ParaView's bundled VTK 9.2 (the ParaView plugin builds on this).
+# DeformCast's ParaView 5.11 plugin: the same module sources, built with
+# ParaView's bundled VTK 9.2, and the Deformation Volume representation.
 #   cmake -S Plugin -B build-paraview -G Ninja && cmake --build build-paraview
 cmake_minimum_required(VERSION 3.16)
 project(DeformCastParaView VERSION 0.1.0 LANGUAGES C CXX)
@@ -47,21 +47,46 @@ foreach (export_set IN ITEMS vtk/VTKPython ParaViewPython ParaViewTools)
   endif ()
 endforeach ()
 
-find_package(ParaView 5.11 REQUIRED COMPONENTS RemotingCore)
+# ParaView's VTK::Python names Python3::Module, which the plugin's link
+# line reaches through ParaView's modules.
+find_package(Python3 REQUIRED COMPONENTS Interpreter Development.Module)
+find_package(ParaView 5.11 REQUIRED COMPONENTS RemotingViews)
+# ParaView's config points VTK_DIR at its bundled VTK 9.2: this finds that
+# one, never the system's 9.1.
 find_package(VTK REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonExecutionModel CommonMath CommonMisc CommonSystem
   CommonTransforms IOImage IOXML ImagingCore RenderingCore RenderingOpenGL2
   RenderingVolume RenderingVolumeOpenGL2 opengl)
 
-# The module lives in the repository's Module/ (see the root CMakeLists.txt
-# for why Module/vtk.module is a link).
-vtk_module_scan(
-  MODULE_FILES      "${CMAKE_CURRENT_SOURCE_DIR}/../Module/vtk.module"
-  REQUEST_MODULES   DeformCast::DeformCast
-  PROVIDES_MODULES  deformcast_modules
-  ENABLE_TESTS      OFF)
-vtk_module_build(
-  MODULES             ${deformcast_modules}
-  PACKAGE             DeformCast
-  ENABLE_WRAPPING     OFF
-  TEST_DIRECTORY_NAME NONE)
+# The server-manager wrapping reads the class hierarchies of ParaView's
+# modules, which python3-paraview installs too. scripts/setup.sh unpacks
+# that package (dpkg cannot install it, as above) into
+# DEFORMCAST_PARAVIEW_PYTHON_ROOT; where a hierarchy file is missing, the
+# unpacked one stands in.
+set(DEFORMCAST_PARAVIEW_PYTHON_ROOT "/opt/python3-paraview" CACHE PATH
+  "Where python3-paraview is unpacked (scripts/setup.sh)")
+get_directory_property(imported_targets IMPORTED_TARGETS)
+foreach (target IN LISTS imported_targets)
+  get_property(hierarchy TARGET "${target}" PROPERTY INTERFACE_vtk_module_hierarchy)
+  if (hierarchy AND NOT EXISTS "${hierarchy}")
+    string(REPLACE "${deformcast_paraview_prefix}" "${DEFORMCAST_PARAVIEW_PYTHON_ROOT}/usr"
+      unpacked "${hierarchy}")
+    if (NOT EXISTS "${unpacked}")
+      message(FATAL_ERROR "${target}'s class hierarchy is neither at ${hierarchy} nor at "
+        "${unpacked}: run scripts/setup.sh, which unpacks python3-paraview there.")
+    endif ()
+    set_property(TARGET "${target}" PROPERTY INTERFACE_vtk_module_hierarchy "${unpacked}")
+  endif ()
+endforeach ()
+
+# The plugin, DeformCastPlugin.so, in build/lib/paraview-5.11/plugins/DeformCastPlugin
+# and PREFIX/lib/paraview-5.11/plugins/DeformCastPlugin after cmake --install: the
+# folder PV_PLUGIN_PATH names.
+paraview_plugin_scan(
+  PLUGIN_FILES      "${CMAKE_CURRENT_SOURCE_DIR}/DeformCastPlugin/paraview.plugin"
+  PROVIDES_PLUGINS  deformcast_plugins
+  ENABLE_BY_DEFAULT ON)
+paraview_plugin_build(
+  PLUGINS              ${deformcast_plugins}
+  LIBRARY_SUBDIRECTORY "paraview-5.11/plugins"
+  TARGET               DeformCastPlugins)

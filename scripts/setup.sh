@@ -22,12 +22,26 @@ for package in "${packages[@]}"; do
     missing+=("$package")
   fi
 done
-[ ${#missing[@]} -eq 0 ] && exit 0
-
 sudo=""
 [ "$(id -u)" -eq 0 ] || sudo=sudo
-echo "setup: installing ${missing[*]}"
-$sudo apt-get update -q
-# No recommends: paraview recommends python3-paraview, which conflicts with
-# python3-vtk9, a dependency of libvtk9-dev.
-DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -q --no-install-recommends "${missing[@]}"
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "setup: installing ${missing[*]}"
+  $sudo apt-get update -q
+  # No recommends: paraview recommends python3-paraview, which conflicts with
+  # python3-vtk9, a dependency of libvtk9-dev.
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -q --no-install-recommends "${missing[@]}"
+fi
+
+# python3-paraview (pvbatch's Python modules, ParaView's class hierarchies
+# for the plugin's wrapping) conflicts with python3-vtk9 in dpkg: unpacked,
+# not installed, into a folder of its own that the plugin's build and
+# tests name (PYTHONPATH=$paraview_python/usr/lib/python3/dist-packages).
+paraview_python=/opt/python3-paraview
+if [ ! -d "$paraview_python/usr/lib/python3/dist-packages/paraview" ]; then
+  echo "setup: unpacking python3-paraview into $paraview_python"
+  download=$(mktemp -d)
+  (cd "$download" && apt-get download -q python3-paraview)
+  $sudo mkdir -p "$paraview_python"
+  $sudo dpkg-deb -x "$download"/python3-paraview_*.deb "$paraview_python"
+  rm -rf "$download"
+fi

@@ -148,6 +148,14 @@ int vtkDeformationContourness::RequestData(
   vtkImageData* output = vtkImageData::GetData(outputVector);
   int association = vtkDataObject::FIELD_ASSOCIATION_POINTS;
   vtkDataArray* scalars = this->GetInputArrayToProcess(0, inputVector, association);
+  vtkInformation* selection = this->GetInputArrayInformation(0);
+  if (!scalars && input && selection->Has(vtkDataObject::FIELD_NAME()) &&
+    selection->Get(vtkDataObject::FIELD_NAME())[0] == '\0')
+  {
+    // An empty name is no choice (ParaView passes one until it knows the
+    // arrays): the active scalars.
+    scalars = input->GetPointData()->GetScalars();
+  }
   const std::string problem = this->CheckInput(input, scalars, association);
   if (!problem.empty())
   {

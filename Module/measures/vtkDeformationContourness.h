@@ -24,7 +24,8 @@
  * vtkDeformationMeasures at scale 1 (DeformationMath.h).
  *
  * Input: a vtkImageData with a one-component point array of any numeric type
- * (the active scalars, or the array chosen with SetInputArrayToProcess).
+ * (the active scalars, or the array chosen with SetInputArrayToProcess; an
+ * empty name chooses the active scalars).
  * Output: the input with an added float point array "Contourness" (the
  * input's active scalars stay active). Empty input, no or a multi-component
  * array, a zero or non-finite spacing, a singular direction matrix or a zero

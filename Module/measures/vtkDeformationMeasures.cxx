@@ -26,6 +26,8 @@
 #include "vtkSMPTools.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 
+#include <algorithm>
+#include <cmath>
 #include <new>
 #include <sstream>
 #include <vector>
@@ -34,6 +36,33 @@ vtkStandardNewMacro(vtkDeformationMeasures);
 
 namespace
 {
+/// Where the input stops short of the whole extent, its outermost
+/// GetStencilReach layers had part of their stencils cut off: they go.
+void CropUnreachedLayers(
+  const vtkDeformationMeasures* filter, vtkInformation* inputInfo, vtkImageData* output)
+{
+  int reach[3];
+  filter->GetStencilReach(reach);
+  int whole[6];
+  inputInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), whole);
+  int extent[6];
+  output->GetExtent(extent);
+  bool cropped = false;
+  for (int side = 0; side < 6; ++side)
+  {
+    const int inward = side % 2 == 0 ? 1 : -1;
+    if (extent[side] != whole[side] && reach[side / 2] > 0)
+    {
+      extent[side] += inward * reach[side / 2];
+      cropped = true;
+    }
+  }
+  if (cropped)
+  {
+    output->Crop(extent);
+  }
+}
+
 const char* AxisName(int axis)
 {
   static const char* const names[3] = { "x", "y", "z" };
@@ -175,12 +204,56 @@ void vtkDeformationMeasures::PrintSelf(ostream& os, vtkIndent indent)
 
 //------------------------------------------------------------------------------
 int vtkDeformationMeasures::RequestUpdateExtent(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   vtkInformation* inputInfo = inputVector[0]->GetInformationObject(0);
-  inputInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(),
-    inputInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()), 6);
+  vtkInformation* outputInfo = outputVector->GetInformationObject(0);
+  int reach[3];
+  this->GetStencilReach(reach);
+
+  // Pieces are cut at the source (ParaView's ranks): more ghost levels
+  // there. A sub-extent request grows here. Serial requests ask for the
+  // whole extent and so still get it.
+  const int ghostLevels =
+    outputInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS());
+  inputInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS(),
+    ghostLevels + *std::max_element(reach, reach + 3));
+  int whole[6];
+  inputInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), whole);
+  int extent[6];
+  outputInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), extent);
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    extent[2 * axis] = std::max(whole[2 * axis], extent[2 * axis] - reach[axis]);
+    extent[2 * axis + 1] = std::min(whole[2 * axis + 1], extent[2 * axis + 1] + reach[axis]);
+  }
+  inputInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), extent, 6);
   return 1;
+}
+
+//------------------------------------------------------------------------------
+void vtkDeformationMeasures::GetStencilReach(int reach[3]) const
+{
+  const bool derivatives = this->ComputeDeterminant || this->ComputeGrowth ||
+    this->ComputeFoldMask || this->ComputeLogDeterminant || this->ComputeJacobian;
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    if (!derivatives)
+    {
+      reach[axis] = 0;
+    }
+    else if (this->DerivativeMethod == GAUSSIAN && this->Sigma[axis] > 0.0)
+    {
+      // As MakeAxisKernels truncates; sigma 0 is central differences at h = 1.
+      reach[axis] = static_cast<int>(std::min(
+        std::ceil(this->KernelRadiusFactor * this->Sigma[axis]), deformcast::MaximumKernelRadius));
+    }
+    else
+    {
+      reach[axis] =
+        this->DerivativeMethod == GAUSSIAN ? 1 : static_cast<int>(std::ceil(this->Scale));
+    }
+  }
 }
 
 //------------------------------------------------------------------------------
@@ -211,7 +284,10 @@ vtkDataArray* vtkDeformationMeasures::SelectDisplacement(
 {
   int association = vtkDataObject::FIELD_ASSOCIATION_POINTS;
   vtkDataArray* array = this->GetInputArrayToProcess(0, inputVector, association);
-  const bool named = this->GetInputArrayInformation(0)->Has(vtkDataObject::FIELD_NAME());
+  // An empty name is no choice: ParaView passes one until it knows the arrays.
+  vtkInformation* selection = this->GetInputArrayInformation(0);
+  const bool named = selection->Has(vtkDataObject::FIELD_NAME()) &&
+    selection->Get(vtkDataObject::FIELD_NAME())[0] != '\0';
   if (!array && !named)
   {
     array = deformcast::FindDisplacement(input->GetPointData());
@@ -298,6 +374,7 @@ int vtkDeformationMeasures::RequestData(
 
   output->ShallowCopy(input);
   outputs.AddTo(output->GetPointData());
+  CropUnreachedLayers(this, inputVector[0]->GetInformationObject(0), output);
   if (this->GetReleaseDataFlag())
   {
     outputs = deformcast::MeasureOutputs();

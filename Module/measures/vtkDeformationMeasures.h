@@ -6,8 +6,8 @@
  * Input: a vtkImageData with a 3-component point array u(x) of any numeric
  * type, in physical units, x + u(x) being the point in the moving image
  * (elastix / ITK). The array is the one named with SetInputArrayToProcess(0,
- * ...) if any (an explicit choice wins), else the active point vectors, else
- * the first 3-component point array. Spacing, origin and direction matrix
+ * ...) if any (an explicit choice wins; an empty name is none), else the
+ * active point vectors, else the first 3-component point array. Spacing, origin and direction matrix
  * are honoured: the Jacobian J = I + grad u is taken in physical
  * coordinates.
  *
@@ -51,8 +51,15 @@
  * at every voxel whose derivative stencil touches it, and FoldMask = 1
  * there; nothing else is affected and nothing aborts.
  *
- * Every voxel's derivative stencil may reach across the whole grid, so the
- * filter asks its input for the whole extent.
+ * Pieces and sub-extents: each output voxel's derivatives reach
+ * GetStencilReach voxels along each index axis (ceil(Scale) for central
+ * differences, the kernel radius for Gaussian). The filter asks its input
+ * for that many more voxels around the requested extent (clamped to the
+ * whole extent) and that many more ghost levels, and its output is the
+ * input less the layers whose stencils would reach past it, where the input
+ * stops short of the whole extent: every value it outputs is the one the
+ * whole grid gives. Without pieces or a sub-extent request it computes the
+ * whole grid, as before.
  *
  * Bad input (no vtkImageData, no 3-component point array, a selected array
  * with another component count or tuple count, an empty extent, spacing not
@@ -182,6 +189,13 @@ public:
   vtkSetClampMacro(OutputPrecision, int, SINGLE_PRECISION, DOUBLE_PRECISION);
   vtkGetMacro(OutputPrecision, int);
   ///@}
+
+  /**
+   * Voxels each output voxel's derivatives reach along each index axis
+   * with the current settings; 0 where no switched-on output takes
+   * derivatives (Magnitude alone).
+   */
+  void GetStencilReach(int reach[3]) const;
 
   /// Output array names.
   static const char* MagnitudeArrayName() { return "Magnitude"; }

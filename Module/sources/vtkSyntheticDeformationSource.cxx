@@ -185,6 +185,8 @@ struct FieldWriter
   const std::vector<PreparedPrimitive>& Primitives;
   deformcast::AffineMap IndexToPhysical;
   std::array<int, 3> Dimensions;
+  /// The output extent's first index: a piece of the grid is evaluated where it lies.
+  std::array<int, 3> First;
   ValueType* Displacement;
   ValueType* Determinant;
   ValueType* Growth;
@@ -195,9 +197,9 @@ struct FieldWriter
     const vtkIdType sliceSize = static_cast<vtkIdType>(this->Dimensions[0]) * this->Dimensions[1];
     for (vtkIdType id = begin; id < end; ++id)
     {
-      const dvec3 index(static_cast<double>(id % this->Dimensions[0]),
-        static_cast<double>((id / this->Dimensions[0]) % this->Dimensions[1]),
-        static_cast<double>(id / sliceSize));
+      const dvec3 index(static_cast<double>(this->First[0] + id % this->Dimensions[0]),
+        static_cast<double>(this->First[1] + (id / this->Dimensions[0]) % this->Dimensions[1]),
+        static_cast<double>(this->First[2] + id / sliceSize));
       FieldSample sample;
       const dvec3 position = this->IndexToPhysical(index);
       for (const PreparedPrimitive& primitive : this->Primitives)
@@ -259,9 +261,11 @@ void Generate(
 
   int dimensions[3];
   output->GetDimensions(dimensions);
+  const int* extent = output->GetExtent();
   const FieldWriter<ValueType> writer{ primitives,
     deformcast::AffineMapFromRowMajor(output->GetIndexToPhysicalMatrix()->GetData()),
-    { dimensions[0], dimensions[1], dimensions[2] }, displacement->GetPointer(0),
+    { dimensions[0], dimensions[1], dimensions[2] }, { extent[0], extent[2], extent[4] },
+    displacement->GetPointer(0),
     determinant->GetPointer(0), growth->GetPointer(0),
     jacobian ? jacobian->GetPointer(0) : nullptr };
   vtkSMPTools::For(0, points, writer);
@@ -411,6 +415,21 @@ bool vtkSyntheticDeformationSource::ApplyPreset(const std::string& name)
 }
 
 //------------------------------------------------------------------------------
+void vtkSyntheticDeformationSource::SetPreset(const char* name)
+{
+  if (!name || !this->ApplyPreset(name))
+  {
+    std::string known;
+    for (const std::string& preset : GetPresetNames())
+    {
+      known += (known.empty() ? "" : ", ") + preset;
+    }
+    vtkErrorMacro("SetPreset: no preset named '" << (name ? name : "") << "' (presets: " << known
+                                                 << ")");
+  }
+}
+
+//------------------------------------------------------------------------------
 std::vector<std::string> vtkSyntheticDeformationSource::GetPresetNames()
 {
   std::vector<std::string> names;
@@ -438,6 +457,8 @@ int vtkSyntheticDeformationSource::RequestInformation(
   outInfo->Set(vtkDataObject::SPACING(), this->Spacing, 3);
   outInfo->Set(vtkDataObject::ORIGIN(), this->Origin, 3);
   outInfo->Set(vtkDataObject::DIRECTION(), this->Direction, 9);
+  // Pieces (ParaView's ranks) each evaluate only their part of the grid.
+  outInfo->Set(CAN_PRODUCE_SUB_EXTENT(), 1);
   return 1;
 }
 
@@ -446,7 +467,8 @@ int vtkSyntheticDeformationSource::RequestData(
   vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {
   vtkImageData* output = vtkImageData::GetData(outputVector);
-  output->SetDimensions(this->Dimensions);
+  output->SetExtent(outputVector->GetInformationObject(0)->Get(
+    vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT()));
   output->SetSpacing(this->Spacing);
   output->SetOrigin(this->Origin);
   output->SetDirectionMatrix(this->Direction);

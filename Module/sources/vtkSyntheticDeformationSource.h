@@ -40,6 +40,9 @@
  * Gaussian falloff around the femur. The parameters are in the .cxx beside
  * their reasons.
  *
+ * A request for part of the grid (a ParaView rank's piece) evaluates only
+ * that part, at the same positions as the whole grid's.
+ *
  * Threaded with vtkSMPTools; the arithmetic is double either way.
  */
 #ifndef vtkSyntheticDeformationSource_h
@@ -94,6 +97,8 @@ public:
 
   /// Replace grid and primitives with a named preset; false for an unknown name.
   bool ApplyPreset(const std::string& name);
+  /// ApplyPreset for string properties (ParaView's, Python's); an unknown name is an error.
+  void SetPreset(const char* name);
   /// The names ApplyPreset accepts.
   static std::vector<std::string> GetPresetNames();
 

@@ -14,6 +14,7 @@ set(unit_tests
   TestDeformationMeasuresInvariants.cxx
   TestDeformationMeasuresMathAgreement.cxx
   TestDeformationMeasuresNonFinite.cxx
+  TestDeformationMeasuresPieces.cxx
   TestDeformationMeasuresPipeline.cxx
   TestDeformationMeasuresPrecision.cxx
   TestDeformationMeasuresThinVolumes.cxx

@@ -11,16 +11,19 @@ add_test(NAME InstallConsumer
     -DCONSUMER_BUILD=${CMAKE_CURRENT_BINARY_DIR}/consumer
     -DGENERATOR=${CMAKE_GENERATOR}
     -P "${CMAKE_CURRENT_SOURCE_DIR}/BuildConsumer.cmake")
-set_tests_properties(InstallConsumer PROPERTIES LABELS "slow" TIMEOUT 900)
+set_tests_properties(InstallConsumer PROPERTIES LABELS "slow" TIMEOUT 900
+  FIXTURES_SETUP deformcast_install_prefix)
 
-# The same module sources compile against ParaView 5.11's VTK 9.2, as the
-# ParaView plugin needs.
-add_test(NAME ParaViewModuleBuild
+# The ParaView plugin, built against ParaView 5.11 and its VTK 9.2: what
+# the pvbatch tests in ParaView/ load.
+add_test(NAME ParaViewPluginBuild
   COMMAND "${CMAKE_COMMAND}"
     -DSOURCE=${PROJECT_SOURCE_DIR}/Plugin
-    -DBUILD=${CMAKE_CURRENT_BINARY_DIR}/paraview
+    -DBUILD=${deformcast_paraview_build}
     -DGENERATOR=${CMAKE_GENERATOR}
-    -P "${CMAKE_CURRENT_SOURCE_DIR}/BuildParaViewModule.cmake")
-set_tests_properties(ParaViewModuleBuild PROPERTIES LABELS "slow" TIMEOUT 1800)
+    -DPARAVIEW_PYTHON_ROOT=${DEFORMCAST_PARAVIEW_PYTHON_ROOT}
+    -P "${CMAKE_CURRENT_SOURCE_DIR}/BuildParaViewPlugin.cmake")
+set_tests_properties(ParaViewPluginBuild PROPERTIES LABELS "slow" TIMEOUT 1800
+  FIXTURES_SETUP deformcast_paraview_plugin)
 
 deformcast_label_sanitized_tests()

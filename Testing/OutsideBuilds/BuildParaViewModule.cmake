@@ -1,6 +1,0 @@
-# cmake -P script: configure and build SOURCE (Plugin/) in BUILD against
-# ParaView 5.11.
-include("${CMAKE_CURRENT_LIST_DIR}/RunStep.cmake")
-
-run_step("${CMAKE_COMMAND}" -S "${SOURCE}" -B "${BUILD}" -G "${GENERATOR}" -DCMAKE_BUILD_TYPE=Release)
-run_step("${CMAKE_COMMAND}" --build "${BUILD}")

@@ -1,0 +1,57 @@
+# The ParaView plugin, through pvbatch (label slow: they need the plugin,
+# which ParaViewPluginBuild in OutsideBuilds/ builds against ParaView 5.11).
+# pvbatch runs with python3-paraview unpacked by scripts/setup.sh (it
+# conflicts with python3-vtk9 in dpkg); the render tests need X, which the
+# test command's xvfb-run gives.
+find_program(DEFORMCAST_PVBATCH pvbatch)
+find_program(DEFORMCAST_MPIEXEC NAMES mpiexec mpirun)
+set(deformcast_pvbatch_pythonpath
+  "${CMAKE_CURRENT_SOURCE_DIR}:${DEFORMCAST_PARAVIEW_PYTHON_ROOT}/usr/lib/python3/dist-packages")
+set(deformcast_plugin
+  "${deformcast_paraview_build}/lib/paraview-5.11/plugins/DeformCastPlugin/DeformCastPlugin.so")
+set(deformcast_pvbatch_environment
+  "PYTHONPATH=${deformcast_pvbatch_pythonpath}"
+  "DEFORMCAST_PLUGIN=${deformcast_plugin}")
+set(deformcast_mpiexec
+  "${DEFORMCAST_MPIEXEC}" --allow-run-as-root --oversubscribe -n 2
+  -x DISPLAY -x PYTHONPATH -x DEFORMCAST_PLUGIN)
+
+function (deformcast_add_pvbatch_test name)
+  add_test(NAME "${name}" COMMAND ${ARGN})
+  set_tests_properties("${name}" PROPERTIES
+    LABELS "slow"
+    TIMEOUT 600
+    FIXTURES_REQUIRED deformcast_paraview_plugin
+    ENVIRONMENT "${deformcast_pvbatch_environment}"
+    # ParaView reports a bad property or a failed render on stderr and
+    # goes on: any error fails the test.
+    FAIL_REGULAR_EXPRESSION "ERROR|ERR\\||Traceback")
+endfunction ()
+
+set(render "${CMAKE_CURRENT_SOURCE_DIR}/PluginRender.py")
+set(render_baseline "${deformcast_baseline_dir}/PluginRender.png")
+deformcast_add_pvbatch_test(PluginRender "${DEFORMCAST_PVBATCH}" "${render}"
+  "${deformcast_test_output_dir}/PluginRender.png" "${render_baseline}" 10)
+# Two ranks, each its half of the volume, composited in order: the same
+# image but at the seam (see the README's ParaView section for the bound).
+deformcast_add_pvbatch_test(PluginRenderMPI ${deformcast_mpiexec} "${DEFORMCAST_PVBATCH}"
+  "${render}" "${deformcast_test_output_dir}/PluginRenderMPI.png" "${render_baseline}" 40)
+
+deformcast_add_pvbatch_test(PluginProperties "${DEFORMCAST_PVBATCH}"
+  "${CMAKE_CURRENT_SOURCE_DIR}/PluginProperties.py"
+  "${deformcast_test_output_dir}/PluginProperties.png")
+
+# The plugin's measures, one rank and two, against the module's filter
+# through the deformcast Python package.
+foreach (ranks IN ITEMS 1 2)
+  set(name PluginMeasures)
+  if (ranks GREATER 1)
+    set(name PluginMeasuresMPI)
+  endif ()
+  deformcast_add_pvbatch_test(${name} "${Python3_EXECUTABLE}"
+    "${CMAKE_CURRENT_SOURCE_DIR}/CompareMeasures.py" --ranks ${ranks}
+    --mpiexec "${DEFORMCAST_MPIEXEC}" "${DEFORMCAST_PVBATCH}"
+    "${deformcast_test_output_dir}/${name}")
+  set_tests_properties(${name} PROPERTIES ENVIRONMENT
+    "PYTHONPATH=${deformcast_python_path};PVBATCH_PYTHONPATH=${deformcast_pvbatch_pythonpath};DEFORMCAST_PLUGIN=${deformcast_plugin}")
+endforeach ()

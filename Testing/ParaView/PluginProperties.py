@@ -1,0 +1,150 @@
+"""pvbatch, trace style: every property the plugin exposes set once, as a
+trace of the GUI would, then read back from the VTK objects (PrintSelf), so
+XML that names a method that does not exist, or the wrong one, fails.
+
+    pvbatch PluginProperties.py OUT.png
+
+Ends with one frame of the Deformation Volume on field-only data (no colour
+array): every mode switched on at once must still render.
+"""
+import re
+import sys
+
+from deformcast_paraview_testing import *  # noqa: F401,F403
+
+load_plugin(globals())
+
+# The source, every preset.
+source = SyntheticDeformation()
+for preset in ("fig6", "knee", "fig2"):
+    source.Preset = preset
+    source.UpdatePipeline()
+source.ComputeAnalyticJacobian = 1
+source.SyntheticOutputPrecision = "Double"
+source.UpdatePipeline()
+assert "AnalyticJacobian" in source.PointData.keys(), source.PointData.keys()
+assert source.GetDataInformation().GetExtent() == (0, 63, 0, 63, 0, 63)
+
+# The measures filter.
+measures = DeformationMeasures(Input=source)
+measures.DisplacementArray = ["POINTS", "Displacement"]
+measures.MeasuresDerivativeMethod = "Gaussian"
+measures.MeasuresScale = 2.0
+measures.MeasuresSigma = [1.5, 1.0, 0.5]
+measures.KernelRadiusFactor = 2.5
+measures.MeasuresReverseSemantics = 1
+measures.ComputeMagnitudeArray = 1
+measures.ComputeDeterminantArray = 1
+measures.ComputeGrowthArray = 1
+measures.ComputeFoldMaskArray = 1
+measures.ComputeLogDeterminantArray = 1
+measures.ComputeJacobianArray = 1
+measures.MeasuresOutputPrecision = "Double"
+measures.UpdatePipeline()
+for array in ("Magnitude", "Determinant", "Growth", "FoldMask", "LogDeterminant", "Jacobian"):
+    assert array in measures.PointData.keys(), (array, measures.PointData.keys())
+
+# The contourness filter, on the growth.
+contourness = DeformationContourness(Input=measures)
+contourness.ContournessScalars = ["POINTS", "Growth"]
+contourness.ContournessCameraPosition = [32.0, -70.0, 110.0]
+contourness.ContournessViewDirection = [0.0, 1.0, -1.0]
+contourness.ContournessParallelProjection = 1
+contourness.ContournessSharpness = 3.0
+contourness.UpdatePipeline()
+assert "Contourness" in contourness.PointData.keys()
+
+# The representation: every parameter of vtkDeformationVolumeProperty.
+view = deformation_view()
+display = Show(measures, view)
+display.SetRepresentationType("Deformation Volume")
+ColorBy(display, None)
+display.DeformationField = ["POINTS", "Displacement"]
+display.FocusMeasure = "Magnitude"
+display.DerivativeMethod = "Gaussian"
+display.DerivativeScale = 2.5
+display.DerivativeSigma = [1.25, 1.5, 1.75]
+display.ReverseSemantics = 1
+display.GrowthColor = [0.25, 0.5, 0.75]
+display.ShrinkageColor = [0.75, 0.5, 0.25]
+display.MagnitudeColor = [0.125, 0.25, 0.375]
+display.LimbDarkening = 0.25
+display.ShowFolds = 0
+display.FoldColor = [0.5, 0.25, 0.125]
+display.FoldOpacity = 0.375
+display.GrowthOpacityFunction = CreatePiecewiseFunction(Points=[0, 0, 0.5, 0, 0.2, 0.4, 0.5, 0, 1, 0.4, 0.5, 0])
+display.MagnitudeOpacityFunction = CreatePiecewiseFunction(Points=[0, 0, 0.5, 0, 1, 0.3, 0.5, 0, 3, 0.3, 0.5, 0])
+display.DeformationOpacityUnitDistance = 1.5
+display.StaticContext = 0
+display.ContourSharpness = 5.5
+display.ContourColor = [0.375, 0.125, 0.25]
+display.ContourOpacityFunction = CreatePiecewiseFunction(Points=[0, 0, 0.5, 0, 0.1, 0.2, 0.5, 0, 1, 0.2, 0.5, 0])
+display.ScalarTransferFunction = 1
+display.Morph = 0.75
+display.Overlay = 1
+display.OverlayMorph = 2.5
+display.OverlayColor = [0.625, 0.75, 0.875]
+display.Smear = 1
+display.SmearLength = 2.25
+display.SmearSamples = 12
+display.SmearSeed = 7
+display.SmearDensity = 0.0125
+display.SmearColor = [0.875, 0.75, 0.625]
+display.SmearOpacity = 0.875
+display.FocusInterest = [0.125, 0.375]
+display.StaticContextInterest = [0.0625, 0.125]
+display.DynamicContextInterest = [0.25, 1.75]
+display.FocusWeight = 0.5
+display.StaticContextWeight = 0.625
+display.DynamicContextWeight = 0.375
+Render(view)
+
+# Read back: the representation's vtkDeformationVolumeProperty, printed.
+representation = display.SMProxy.GetSubProxy("DeformationVolumeRepresentation")
+property_proxy = representation.GetSubProxy("DeformationVolumeProperty")
+printed = str(property_proxy.GetClientSideObject())
+expected = {
+    "FocusMeasure": "MAGNITUDE", "DerivativeMethod": "GAUSSIAN", "Scale": "2.5",
+    "Sigma": "1.25 1.5 1.75", "ReverseSemantics": "On", "GrowthColor": "0.25 0.5 0.75",
+    "ShrinkageColor": "0.75 0.5 0.25", "MagnitudeColor": "0.125 0.25 0.375",
+    "LimbDarkening": "0.25", "ShowFolds": "Off", "FoldColor": "0.5 0.25 0.125",
+    "FoldOpacity": "0.375", "OpacityUnitDistance": "1.5", "StaticContext": "Off",
+    "ContourSharpness": "5.5", "ContourColor": "0.375 0.125 0.25",
+    "ScalarTransferFunction": "On", "Morph": "0.75", "Overlay": "On", "OverlayMorph": "2.5",
+    "OverlayColor": "0.625 0.75 0.875", "Smear": "On", "SmearLength": "2.25",
+    "SmearSamples": "12", "SmearSeed": "7", "SmearDensity": "0.0125",
+    "SmearColor": "0.875 0.75 0.625", "SmearOpacity": "0.875", "FocusInterest": "0.125 0.375",
+    "StaticContextInterest": "0.0625 0.125", "DynamicContextInterest": "0.25 1.75",
+    "FocusWeight": "0.5", "StaticContextWeight": "0.625", "DynamicContextWeight": "0.375",
+}
+failures = 0
+for key, value in expected.items():
+    match = re.search(r"^\s*%s: (.*)$" % key, printed, re.MULTILINE)
+    got = re.sub(r"[,()]", " ", match.group(1)).split() if match else None
+    if got != value.split():
+        print("ERROR: %s is %s, not %s" % (key, got, value))
+        failures += 1
+functions = [property_proxy.GetProperty(name).GetProxy(0).GetClientSideObject()
+             for name in ("GrowthOpacityFunction", "MagnitudeOpacityFunction", "ContourOpacityFunction")]
+for key, function in zip(("GrowthOpacity", "MagnitudeOpacity", "ContourOpacity"), functions):
+    match = re.search(r"^\s*%s: (0x[0-9a-f]+)" % key, printed, re.MULTILINE)
+    address = re.search(r"\((0x[0-9a-f]+)\)", str(function)).group(1)
+    if not match or int(match.group(1), 16) != int(address, 16):
+        print("ERROR: %s is not the function set" % key)
+        failures += 1
+
+# Every exposed property of the parameters was set above.
+iterator = property_proxy.NewPropertyIterator()
+iterator.Begin()
+exposed = set()
+while not iterator.IsAtEnd():
+    exposed.add(iterator.GetKey())
+    iterator.Next()
+unset = sorted(name for name in exposed if property_proxy.GetProperty(name).IsValueDefault())
+if unset:
+    print("ERROR: exposed but not set: %s" % ", ".join(unset))
+    failures += 1
+print("%d parameters set and read back" % len(exposed))
+
+SaveScreenshot(sys.argv[1], view, ImageResolution=[320, 320])
+sys.exit(1 if failures else 0)

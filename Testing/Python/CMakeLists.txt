@@ -1,0 +1,30 @@
+# The deformcast Python package (Wrapping/Python) from Debian's python3 with
+# python3-vtk9: the build tree here, the install tree after InstallConsumer.
+set(deformcast_python_environment "PYTHONPATH=${deformcast_python_path}")
+
+add_test(NAME PythonImport
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestPythonImport.py")
+add_test(NAME PythonNumpyMeasures
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestNumpyMeasures.py"
+    "$<TARGET_FILE:deformcast>" "${deformcast_test_output_dir}/PythonNumpyMeasures")
+set_tests_properties(PythonImport PythonNumpyMeasures PROPERTIES
+  LABELS "unit" ENVIRONMENT "${deformcast_python_environment}")
+
+add_test(NAME PythonExample
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestPythonExample.py"
+    "${PROJECT_SOURCE_DIR}/Examples/Python/synthetic_scene.py"
+    "${deformcast_test_output_dir}/PythonExample.png" "${deformcast_baseline_dir}/PythonExample.png")
+set_tests_properties(PythonExample PROPERTIES
+  LABELS "render" ENVIRONMENT "${deformcast_python_environment}")
+
+# The install tree alone: InstallConsumer's prefix, nothing of the build.
+set(install_prefix "${CMAKE_BINARY_DIR}/Testing/OutsideBuilds/prefix")
+add_test(NAME PythonInstallTree
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestPythonImport.py"
+    "${install_prefix}/")
+set_tests_properties(PythonInstallTree PROPERTIES
+  LABELS "slow"
+  FIXTURES_REQUIRED deformcast_install_prefix
+  ENVIRONMENT "PYTHONPATH=${install_prefix}/${deformcast_python_destination}")
+
+deformcast_label_sanitized_tests()
