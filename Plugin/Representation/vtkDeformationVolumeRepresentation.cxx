@@ -168,7 +168,15 @@ int vtkDeformationVolumeRepresentation::ProcessViewRequest(
 void vtkDeformationVolumeRepresentation::UpdateMapperParameters()
 {
   this->Superclass::UpdateMapperParameters();
-  this->Actor->SetVisibility(this->GetVisibility() && (this->HasField || this->HasScalarContext()));
+  const bool scalarContext = this->HasScalarContext();
+  this->Actor->SetVisibility(this->GetVisibility() && (this->HasField || scalarContext));
+  if (!scalarContext)
+  {
+    // The superclass selected the (absent) colour array; the rays go
+    // through the mapper's proxy of the field, by its own scalars.
+    this->VolumeMapper->SetScalarMode(VTK_SCALAR_MODE_DEFAULT);
+    this->VolumeMapper->SelectScalarArray(static_cast<const char*>(nullptr));
+  }
 
   // Distributed, the field keeps ghost layers its piece does not own: the
   // rays stay in the piece (DataBounds, without ghosts), which ordered
@@ -204,4 +212,6 @@ void vtkDeformationVolumeRepresentation::PrintSelf(ostream& os, vtkIndent indent
      << "\n";
   os << indent << "HasField: " << (this->HasField ? "yes" : "no") << "\n";
   os << indent << "UserCropping: " << (this->UserCropping ? "On" : "Off") << "\n";
+  os << indent << "DeformationProperty:\n";
+  this->GetDeformationMapper()->GetDeformationProperty()->PrintSelf(os, indent.GetNextIndent());
 }

@@ -11,7 +11,8 @@ set(deformcast_plugin
   "${deformcast_paraview_build}/lib/paraview-5.11/plugins/DeformCastPlugin/DeformCastPlugin.so")
 set(deformcast_pvbatch_environment
   "PYTHONPATH=${deformcast_pvbatch_pythonpath}"
-  "DEFORMCAST_PLUGIN=${deformcast_plugin}")
+  "DEFORMCAST_PLUGIN=${deformcast_plugin}"
+  "DEFORMCAST_PLUGIN_XML=${PROJECT_SOURCE_DIR}/Plugin/DeformCastPlugin/DeformCast.xml")
 set(deformcast_mpiexec
   "${DEFORMCAST_MPIEXEC}" --allow-run-as-root --oversubscribe -n 2
   -x DISPLAY -x PYTHONPATH -x DEFORMCAST_PLUGIN)
@@ -29,13 +30,16 @@ function (deformcast_add_pvbatch_test name)
 endfunction ()
 
 set(render "${CMAKE_CURRENT_SOURCE_DIR}/PluginRender.py")
-set(render_baseline "${deformcast_baseline_dir}/PluginRender.png")
-deformcast_add_pvbatch_test(PluginRender "${DEFORMCAST_PVBATCH}" "${render}"
-  "${deformcast_test_output_dir}/PluginRender.png" "${render_baseline}" 10)
-# Two ranks, each its half of the volume, composited in order: the same
-# image but at the seam (see the README's ParaView section for the bound).
+deformcast_add_pvbatch_test(PluginRender "${DEFORMCAST_PVBATCH}" "${render}" context
+  "${deformcast_test_output_dir}/PluginRender.png" "${deformcast_baseline_dir}/PluginRender.png" 10)
+deformcast_add_pvbatch_test(PluginRenderFocus "${DEFORMCAST_PVBATCH}" "${render}" focus
+  "${deformcast_test_output_dir}/PluginRenderFocus.png"
+  "${deformcast_baseline_dir}/PluginRenderFocus.png" 10)
+# Two ranks, each its half of the volume, composited in order: the
+# one-rank image but at the seam (the README's ParaView section says why).
 deformcast_add_pvbatch_test(PluginRenderMPI ${deformcast_mpiexec} "${DEFORMCAST_PVBATCH}"
-  "${render}" "${deformcast_test_output_dir}/PluginRenderMPI.png" "${render_baseline}" 40)
+  "${render}" focus "${deformcast_test_output_dir}/PluginRenderMPI.png"
+  "${deformcast_baseline_dir}/PluginRenderFocus.png" 40)
 
 deformcast_add_pvbatch_test(PluginProperties "${DEFORMCAST_PVBATCH}"
   "${CMAKE_CURRENT_SOURCE_DIR}/PluginProperties.py"
@@ -55,3 +59,15 @@ foreach (ranks IN ITEMS 1 2)
   set_tests_properties(${name} PROPERTIES ENVIRONMENT
     "PYTHONPATH=${deformcast_python_path};PVBATCH_PYTHONPATH=${deformcast_pvbatch_pythonpath};DEFORMCAST_PLUGIN=${deformcast_plugin}")
 endforeach ()
+
+# The GUI: the plugin's panels are built from its XML.
+find_program(DEFORMCAST_PARAVIEW paraview)
+add_test(NAME PluginGui
+  COMMAND "${CMAKE_COMMAND}" -DPARAVIEW=${DEFORMCAST_PARAVIEW}
+    -DSCRIPT=${CMAKE_CURRENT_SOURCE_DIR}/PluginGui.py
+    -DMARK=${deformcast_test_output_dir}/PluginGui.mark
+    -P "${CMAKE_CURRENT_SOURCE_DIR}/RunGui.cmake")
+set_tests_properties(PluginGui PROPERTIES
+  LABELS "slow" TIMEOUT 600
+  FIXTURES_REQUIRED deformcast_paraview_plugin
+  ENVIRONMENT "${deformcast_pvbatch_environment}")

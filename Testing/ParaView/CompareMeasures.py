@@ -15,7 +15,7 @@ import sys
 
 import numpy
 from vtkmodules.util.numpy_support import vtk_to_numpy
-from vtkmodules.vtkIOXML import vtkXMLImageDataReader, vtkXMLPImageDataReader
+from vtkmodules.vtkIOXML import vtkXMLPImageDataReader
 
 import deformcast
 
@@ -46,7 +46,7 @@ def read(path, reader_class):
     return reader.GetOutput()
 
 
-field = read(os.path.join(arguments.out, "field.vti"), vtkXMLImageDataReader)
+field = read(os.path.join(arguments.out, "field.pvti"), vtkXMLPImageDataReader)
 failures = 0
 for name, configure in (
         ("central", lambda m: (m.SetScale(2.5), m.ComputeJacobianOn())),

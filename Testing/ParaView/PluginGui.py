@@ -1,7 +1,8 @@
-"""The GUI (paraview --test-script): the plugin loads, its source, filters
-and representation get their panels built from the XML, and one frame of
-the Deformation Volume renders; ParaView reports bad panel XML as warnings,
-which fail the test.
+"""The GUI (paraview --script, RunGui.cmake): the plugin loads, its source,
+filters and representation get their panels built from the XML, and one
+frame of the Deformation Volume renders; ParaView reports bad panel XML and
+failed filters on stderr, which fails the test. (Debian's paraview plays no
+Python through --test-script.)
 """
 import os
 
@@ -11,7 +12,7 @@ LoadPlugin(os.environ["DEFORMCAST_PLUGIN"], remote=False, ns=globals())
 field = SyntheticDeformation(Preset="knee")
 Show(field)
 measures = DeformationMeasures(Input=field)
-contourness = DeformationContourness(Input=measures)
+contourness = DeformationContourness(Input=measures, ContournessScalars=["POINTS", "Growth"])
 Show(contourness)
 Hide(contourness)
 SetActiveSource(measures)
@@ -19,3 +20,8 @@ display = Show(measures)
 display.SetRepresentationType("Deformation Volume")
 ColorBy(display, ("POINTS", "Magnitude"))
 Render()
+# The GUI keeps the script's output in its own window: the end is marked in
+# a file the test checks.
+with open(os.environ["DEFORMCAST_GUI_MARK"], "w") as mark:
+    mark.write("%s %s\n" % (display.Representation, ", ".join(
+        name for name in display.ListProperties() if name.startswith("Smear"))))

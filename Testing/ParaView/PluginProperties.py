@@ -4,11 +4,16 @@ XML that names a method that does not exist, or the wrong one, fails.
 
     pvbatch PluginProperties.py OUT.png
 
+DEFORMCAST_PLUGIN_XML names the plugin's XML, whose parameters must all be
+set here.
+
 Ends with one frame of the Deformation Volume on field-only data (no colour
 array): every mode switched on at once must still render.
 """
+import os
 import re
 import sys
+from xml.etree import ElementTree
 
 from deformcast_paraview_testing import *  # noqa: F401,F403
 
@@ -58,7 +63,7 @@ assert "Contourness" in contourness.PointData.keys()
 view = deformation_view()
 display = Show(measures, view)
 display.SetRepresentationType("Deformation Volume")
-ColorBy(display, None)
+display.ColorArrayName = ["POINTS", ""]  # no scalar: the field alone
 display.DeformationField = ["POINTS", "Displacement"]
 display.FocusMeasure = "Magnitude"
 display.DerivativeMethod = "Gaussian"
@@ -99,10 +104,12 @@ display.StaticContextWeight = 0.625
 display.DynamicContextWeight = 0.375
 Render(view)
 
-# Read back: the representation's vtkDeformationVolumeProperty, printed.
-representation = display.SMProxy.GetSubProxy("DeformationVolumeRepresentation")
-property_proxy = representation.GetSubProxy("DeformationVolumeProperty")
-printed = str(property_proxy.GetClientSideObject())
+# Read back: the Deformation Volume's VTK object prints its
+# vtkDeformationVolumeProperty.
+failures = 0
+printed = str(display.GetClientSideObject().GetActiveRepresentation())
+field_array = re.search(r"^\s*FieldArray: (.*)$", printed, re.MULTILINE).group(1)
+printed = printed[printed.index("DeformationProperty:"):]
 expected = {
     "FocusMeasure": "MAGNITUDE", "DerivativeMethod": "GAUSSIAN", "Scale": "2.5",
     "Sigma": "1.25 1.5 1.75", "ReverseSemantics": "On", "GrowthColor": "0.25 0.5 0.75",
@@ -117,34 +124,34 @@ expected = {
     "StaticContextInterest": "0.0625 0.125", "DynamicContextInterest": "0.25 1.75",
     "FocusWeight": "0.5", "StaticContextWeight": "0.625", "DynamicContextWeight": "0.375",
 }
-failures = 0
+if field_array != "Displacement":
+    print("ERROR: FieldArray is %s" % field_array)
+    failures += 1
 for key, value in expected.items():
     match = re.search(r"^\s*%s: (.*)$" % key, printed, re.MULTILINE)
     got = re.sub(r"[,()]", " ", match.group(1)).split() if match else None
     if got != value.split():
         print("ERROR: %s is %s, not %s" % (key, got, value))
         failures += 1
-functions = [property_proxy.GetProperty(name).GetProxy(0).GetClientSideObject()
-             for name in ("GrowthOpacityFunction", "MagnitudeOpacityFunction", "ContourOpacityFunction")]
-for key, function in zip(("GrowthOpacity", "MagnitudeOpacity", "ContourOpacity"), functions):
-    match = re.search(r"^\s*%s: (0x[0-9a-f]+)" % key, printed, re.MULTILINE)
+for key in ("GrowthOpacity", "MagnitudeOpacity", "ContourOpacity"):
+    function = getattr(display, key + "Function").GetClientSideObject()
     address = re.search(r"\((0x[0-9a-f]+)\)", str(function)).group(1)
+    match = re.search(r"^\s*%s: (0x[0-9a-f]+)" % key, printed, re.MULTILINE)
     if not match or int(match.group(1), 16) != int(address, 16):
         print("ERROR: %s is not the function set" % key)
         failures += 1
 
-# Every exposed property of the parameters was set above.
-iterator = property_proxy.NewPropertyIterator()
-iterator.Begin()
-exposed = set()
-while not iterator.IsAtEnd():
-    exposed.add(iterator.GetKey())
-    iterator.Next()
-unset = sorted(name for name in exposed if property_proxy.GetProperty(name).IsValueDefault())
+# Every parameter the XML exposes was set above.
+xml = ElementTree.parse(os.environ["DEFORMCAST_PLUGIN_XML"])
+parameters = xml.find(".//Proxy[@name='DeformationVolumeProperty']")
+exposed = [element.get("name") for element in parameters if element.get("name")]
+unset = sorted(name for name in exposed if display.SMProxy.GetProperty(name).IsValueDefault())
 if unset:
     print("ERROR: exposed but not set: %s" % ", ".join(unset))
     failures += 1
 print("%d parameters set and read back" % len(exposed))
 
 SaveScreenshot(sys.argv[1], view, ImageResolution=[320, 320])
-sys.exit(1 if failures else 0)
+# Only a failure exits: pvbatch's own ending closes its windows in order.
+if failures:
+    sys.exit(1)
