@@ -71,3 +71,15 @@ set_tests_properties(PluginGui PROPERTIES
   LABELS "slow" TIMEOUT 600
   FIXTURES_REQUIRED deformcast_paraview_plugin
   ENVIRONMENT "${deformcast_pvbatch_environment}")
+
+# The installed plugin: its folder is what PV_PLUGIN_PATH names.
+add_test(NAME PluginInstallTree
+  COMMAND "${CMAKE_COMMAND}" -DBUILD=${deformcast_paraview_build}
+    -DPREFIX=${CMAKE_CURRENT_BINARY_DIR}/plugin-prefix -DPVBATCH=${DEFORMCAST_PVBATCH}
+    -DSCRIPT=${CMAKE_CURRENT_SOURCE_DIR}/PluginAutoload.py
+    -P "${CMAKE_CURRENT_SOURCE_DIR}/RunInstalledPlugin.cmake")
+set_tests_properties(PluginInstallTree PROPERTIES
+  LABELS "slow" TIMEOUT 600
+  FIXTURES_REQUIRED deformcast_paraview_plugin
+  ENVIRONMENT "PYTHONPATH=${deformcast_pvbatch_pythonpath}"
+  FAIL_REGULAR_EXPRESSION "ERROR|ERR\\||Traceback")
