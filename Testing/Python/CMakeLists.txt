@@ -27,4 +27,5 @@ set_tests_properties(PythonInstallTree PROPERTIES
   FIXTURES_REQUIRED deformcast_install_prefix
   ENVIRONMENT "PYTHONPATH=${install_prefix}/${deformcast_python_destination}")
 
-deformcast_label_sanitized_tests()
+# Not labelled sanitized: Debian's python3 cannot load an extension built
+# with AddressSanitizer (its runtime must come first).
