@@ -1,0 +1,85 @@
+# The ParaView plugin, through pvbatch (label slow: they need the plugin,
+# which ParaViewPluginBuild in OutsideBuilds/ builds against ParaView 5.11).
+# pvbatch runs with python3-paraview unpacked by scripts/setup.sh (it
+# conflicts with python3-vtk9 in dpkg); the render tests need X, which the
+# test command's xvfb-run gives.
+find_program(DEFORMCAST_PVBATCH pvbatch)
+find_program(DEFORMCAST_MPIEXEC NAMES mpiexec mpirun)
+set(deformcast_pvbatch_pythonpath
+  "${CMAKE_CURRENT_SOURCE_DIR}:${DEFORMCAST_PARAVIEW_PYTHON_ROOT}/usr/lib/python3/dist-packages")
+set(deformcast_plugin
+  "${deformcast_paraview_build}/lib/paraview-5.11/plugins/DeformCastPlugin/DeformCastPlugin.so")
+set(deformcast_pvbatch_environment
+  "PYTHONPATH=${deformcast_pvbatch_pythonpath}"
+  "DEFORMCAST_PLUGIN=${deformcast_plugin}"
+  "DEFORMCAST_PLUGIN_XML=${PROJECT_SOURCE_DIR}/Plugin/DeformCastPlugin/DeformCast.xml")
+set(deformcast_mpiexec
+  "${DEFORMCAST_MPIEXEC}" --allow-run-as-root --oversubscribe -n 2
+  -x DISPLAY -x PYTHONPATH -x DEFORMCAST_PLUGIN)
+
+function (deformcast_add_pvbatch_test name)
+  add_test(NAME "${name}" COMMAND ${ARGN})
+  set_tests_properties("${name}" PROPERTIES
+    LABELS "slow"
+    TIMEOUT 600
+    FIXTURES_REQUIRED deformcast_paraview_plugin
+    ENVIRONMENT "${deformcast_pvbatch_environment}"
+    # ParaView reports a bad property or a failed render on stderr and
+    # goes on: any error fails the test.
+    FAIL_REGULAR_EXPRESSION "ERROR|ERR\\||Traceback")
+endfunction ()
+
+set(render "${CMAKE_CURRENT_SOURCE_DIR}/PluginRender.py")
+deformcast_add_pvbatch_test(PluginRender "${DEFORMCAST_PVBATCH}" "${render}" context
+  "${deformcast_test_output_dir}/PluginRender.png" "${deformcast_baseline_dir}/PluginRender.png" 10)
+deformcast_add_pvbatch_test(PluginRenderFocus "${DEFORMCAST_PVBATCH}" "${render}" focus
+  "${deformcast_test_output_dir}/PluginRenderFocus.png"
+  "${deformcast_baseline_dir}/PluginRenderFocus.png" 10)
+# Two ranks, each its half of the volume, composited in order: the
+# one-rank image but at the seam (the README's ParaView section says why).
+deformcast_add_pvbatch_test(PluginRenderMPI ${deformcast_mpiexec} "${DEFORMCAST_PVBATCH}"
+  "${render}" focus "${deformcast_test_output_dir}/PluginRenderMPI.png"
+  "${deformcast_baseline_dir}/PluginRenderFocus.png" 40)
+
+deformcast_add_pvbatch_test(PluginProperties "${DEFORMCAST_PVBATCH}"
+  "${CMAKE_CURRENT_SOURCE_DIR}/PluginProperties.py"
+  "${deformcast_test_output_dir}/PluginProperties.png")
+
+# The plugin's measures, one rank and two, against the module's filter
+# through the deformcast Python package.
+foreach (ranks IN ITEMS 1 2)
+  set(name PluginMeasures)
+  if (ranks GREATER 1)
+    set(name PluginMeasuresMPI)
+  endif ()
+  deformcast_add_pvbatch_test(${name} "${Python3_EXECUTABLE}"
+    "${CMAKE_CURRENT_SOURCE_DIR}/CompareMeasures.py" --ranks ${ranks}
+    --mpiexec "${DEFORMCAST_MPIEXEC}" "${DEFORMCAST_PVBATCH}"
+    "${deformcast_test_output_dir}/${name}")
+  set_tests_properties(${name} PROPERTIES ENVIRONMENT
+    "PYTHONPATH=${deformcast_python_path};PVBATCH_PYTHONPATH=${deformcast_pvbatch_pythonpath};DEFORMCAST_PLUGIN=${deformcast_plugin}")
+endforeach ()
+
+# The GUI: the plugin's panels are built from its XML.
+find_program(DEFORMCAST_PARAVIEW paraview)
+add_test(NAME PluginGui
+  COMMAND "${CMAKE_COMMAND}" -DPARAVIEW=${DEFORMCAST_PARAVIEW}
+    -DSCRIPT=${CMAKE_CURRENT_SOURCE_DIR}/PluginGui.py
+    -DMARK=${deformcast_test_output_dir}/PluginGui.mark
+    -P "${CMAKE_CURRENT_SOURCE_DIR}/RunGui.cmake")
+set_tests_properties(PluginGui PROPERTIES
+  LABELS "slow" TIMEOUT 600
+  FIXTURES_REQUIRED deformcast_paraview_plugin
+  ENVIRONMENT "${deformcast_pvbatch_environment}")
+
+# The installed plugin: its folder is what PV_PLUGIN_PATH names.
+add_test(NAME PluginInstallTree
+  COMMAND "${CMAKE_COMMAND}" -DBUILD=${deformcast_paraview_build}
+    -DPREFIX=${CMAKE_CURRENT_BINARY_DIR}/plugin-prefix -DPVBATCH=${DEFORMCAST_PVBATCH}
+    -DSCRIPT=${CMAKE_CURRENT_SOURCE_DIR}/PluginAutoload.py
+    -P "${CMAKE_CURRENT_SOURCE_DIR}/RunInstalledPlugin.cmake")
+set_tests_properties(PluginInstallTree PROPERTIES
+  LABELS "slow" TIMEOUT 600
+  FIXTURES_REQUIRED deformcast_paraview_plugin
+  ENVIRONMENT "PYTHONPATH=${deformcast_pvbatch_pythonpath}"
+  FAIL_REGULAR_EXPRESSION "ERROR|ERR\\||Traceback")
