@@ -372,6 +372,56 @@
         <DoubleRangeDomain name="range" min="0" max="1000000.0" />
         <Documentation>Weight of the dynamic context.</Documentation>
       </DoubleVectorProperty>
+      <!-- Texture and lighting -->
+      <IntVectorProperty name="Stripes" command="SetStripes" number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>Stripes along u on the focus's surfaces (paper 3.5, fig. 6): u projected onto the axis-aligned plane closest to the surface's tangent plane, fixed to the anatomy as the camera moves.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="StripeWidth" command="SetStripeWidth" number_of_elements="1" default_values="2.0">
+        <DoubleRangeDomain name="range" min="0.000001" max="1000000.0" />
+        <Documentation>Width of a stripe, and of the gap after it, in physical units.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="StripeColoring" command="SetStripeColoring" number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Fixed colour" />
+          <Entry value="1" text="Angle to the surface" />
+          <Entry value="2" text="Magnitude" />
+        </EnumerationDomain>
+        <Documentation>What colours the stripes: StripeColor, or blue (low) to orange (high) by the angle between u and the surface (0 to 90 degrees) or by |u| (0 to StripeMagnitudeMaximum).</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="StripeColor" panel_widget="color_selector" command="SetStripeColor" number_of_elements="3" default_values="0.1 0.1 0.1">
+        <DoubleRangeDomain name="range" min="0 0 0" max="1 1 1" />
+        <Documentation>The stripes' fixed colour.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="StripeMagnitudeMaximum" command="SetStripeMagnitudeMaximum" number_of_elements="1" default_values="0.0">
+        <DoubleRangeDomain name="range" min="0" max="1000000000000.0" />
+        <Documentation>|u| at the orange end of the magnitude colouring, physical units; 0 takes the field's largest |u|.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="DeformationLighting" command="SetLighting" number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>Phong lighting (paper 3.4) by the view's first light, on the focus (normal from its measure) and on the contours and overlay (normal from the scalar's gradient). Limb darkening is the cheap alternative.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="DeformationAmbient" command="SetAmbient" number_of_elements="1" default_values="0.3">
+        <DoubleRangeDomain name="range" min="0" max="1" />
+        <Documentation>Ambient lighting coefficient.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="DeformationDiffuse" command="SetDiffuse" number_of_elements="1" default_values="0.7">
+        <DoubleRangeDomain name="range" min="0" max="1" />
+        <Documentation>Diffuse lighting coefficient.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="DeformationSpecular" command="SetSpecular" number_of_elements="1" default_values="0.3">
+        <DoubleRangeDomain name="range" min="0" max="1" />
+        <Documentation>Specular lighting coefficient.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="DeformationSpecularPower" command="SetSpecularPower" number_of_elements="1" default_values="20.0">
+        <DoubleRangeDomain name="range" min="1" max="128" />
+        <Documentation>Specular exponent.</Documentation>
+      </DoubleVectorProperty>
+      <!-- Performance -->
+      <IntVectorProperty name="EmptySpaceSkipping" command="SetEmptySpaceSkipping" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool" />
+        <Documentation>Rays jump over blocks where the focus can show nothing (the focus alone; with contours or VTK's transfer functions the scalar may show anywhere).</Documentation>
+      </IntVectorProperty>
     </Proxy>
   </ProxyGroup>
 
@@ -445,6 +495,17 @@
         <Property name="FocusWeight" />
         <Property name="StaticContextWeight" />
         <Property name="DynamicContextWeight" />
+        <Property name="Stripes" />
+        <Property name="StripeWidth" />
+        <Property name="StripeColoring" />
+        <Property name="StripeColor" />
+        <Property name="StripeMagnitudeMaximum" />
+        <Property name="DeformationLighting" />
+        <Property name="DeformationAmbient" />
+        <Property name="DeformationDiffuse" />
+        <Property name="DeformationSpecular" />
+        <Property name="DeformationSpecularPower" />
+        <Property name="EmptySpaceSkipping" />
         </ExposedProperties>
       </SubProxy>
     </RepresentationProxy>
@@ -516,6 +577,27 @@
               <Property name="SmearDensity" panel_visibility="advanced" />
               <Property name="SmearColor" />
               <Property name="SmearOpacity" />
+              <Hints>
+                <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Representation" value="Deformation Volume" />
+              </Hints>
+            </PropertyGroup>
+            <PropertyGroup label="Deformation: Texture and lighting">
+              <Property name="Stripes" />
+              <Property name="StripeWidth" />
+              <Property name="StripeColoring" />
+              <Property name="StripeColor" />
+              <Property name="StripeMagnitudeMaximum" panel_visibility="advanced" />
+              <Property name="DeformationLighting" />
+              <Property name="DeformationAmbient" panel_visibility="advanced" />
+              <Property name="DeformationDiffuse" panel_visibility="advanced" />
+              <Property name="DeformationSpecular" panel_visibility="advanced" />
+              <Property name="DeformationSpecularPower" panel_visibility="advanced" />
+              <Hints>
+                <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Representation" value="Deformation Volume" />
+              </Hints>
+            </PropertyGroup>
+            <PropertyGroup label="Deformation: Performance">
+              <Property name="EmptySpaceSkipping" panel_visibility="advanced" />
               <Hints>
                 <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Representation" value="Deformation Volume" />
               </Hints>

@@ -102,6 +102,17 @@ display.DynamicContextInterest = [0.25, 1.75]
 display.FocusWeight = 0.5
 display.StaticContextWeight = 0.625
 display.DynamicContextWeight = 0.375
+display.Stripes = 1
+display.StripeWidth = 3.5
+display.StripeColoring = "Angle to the surface"
+display.StripeColor = [0.25, 0.125, 0.5]
+display.StripeMagnitudeMaximum = 4.5
+display.DeformationLighting = 1
+display.DeformationAmbient = 0.125
+display.DeformationDiffuse = 0.625
+display.DeformationSpecular = 0.5
+display.DeformationSpecularPower = 12.0
+display.EmptySpaceSkipping = 0
 Render(view)
 
 # Read back: the Deformation Volume's VTK object prints its
@@ -123,6 +134,10 @@ expected = {
     "SmearColor": "0.875 0.75 0.625", "SmearOpacity": "0.875", "FocusInterest": "0.125 0.375",
     "StaticContextInterest": "0.0625 0.125", "DynamicContextInterest": "0.25 1.75",
     "FocusWeight": "0.5", "StaticContextWeight": "0.625", "DynamicContextWeight": "0.375",
+    "Stripes": "On", "StripeWidth": "3.5", "StripeColoring": "STRIPE_ANGLE",
+    "StripeColor": "0.25 0.125 0.5", "StripeMagnitudeMaximum": "4.5", "Lighting": "On",
+    "Ambient": "0.125", "Diffuse": "0.625", "Specular": "0.5", "SpecularPower": "12",
+    "EmptySpaceSkipping": "Off",
 }
 if field_array != "Displacement":
     print("ERROR: FieldArray is %s" % field_array)
