@@ -56,6 +56,9 @@ std::vector<OptionSpec> MakeRenderOptions()
         "growth |g| (or magnitude) where features start (default 0.1; "
         "magnitude: 30% of the largest)" },
       { "--opacity", "A", "feature opacity per unit length (default 0.5)" },
+      { "--threshold-full", "F",
+        "where the opacity reaches --opacity, above --threshold (default 3 x the threshold; "
+        "close to it, features read as surfaces, which suits --stripes)" },
       { "--limb-darkening", "L", "rim darkening in [0, 1] (default 0.6; 0 off)" },
       { "--no-folds", "", "do not flag folding (det J <= 0) in its own colour" },
       { "--shrink-color", "R,G,B", "shrinkage colour (default yellow)" },
@@ -412,7 +415,7 @@ void Configure(const ParsedOptions& options, vtkDeformationVolumeProperty* prope
     throw UsageError(
       "render: option --opacity needs A in [0, 1], not '" + options.Get("--opacity") + "'");
   }
-  if (options.Has("--threshold") || options.Has("--opacity"))
+  if (options.Has("--threshold") || options.Has("--opacity") || options.Has("--threshold-full"))
   {
     // The opacity ramps up over the threshold's width above it, which also
     // gives limb darkening its rim.
@@ -422,7 +425,12 @@ void Configure(const ParsedOptions& options, vtkDeformationVolumeProperty* prope
       throw UsageError(
         "render: option --threshold needs T >= 0, not '" + options.Get("--threshold") + "'");
     }
-    const double full = threshold * 3.0 + 1e-6;
+    const double full = options.GetNumber("--threshold-full", threshold * 3.0 + 1e-6);
+    if (!(full > threshold))
+    {
+      throw UsageError("render: option --threshold-full needs F above the threshold, not '" +
+        options.Get("--threshold-full") + "'");
+    }
     if (focus == "growth")
     {
       property->SetGrowthOpacity(

@@ -21,6 +21,9 @@ render --preset knee --context-weight 0 -o fig3a-focus.png
 render --preset knee --focus-weight 0 -o fig3b-contours.png
 render --preset knee --smear-length 3 -o fig3c-smear.png
 render --preset knee --overlay 3 --legend -o fig4-knee.png
+render --preset fig6 --stripes --stripe-width 4 --threshold-full 0.15 --opacity 1 -o fig6-stripes.png
+render --preset fig6 --stripes --stripe-width 4 --stripe-color angle --threshold-full 0.15 --opacity 1 \
+  --lighting --light-azimuth 20 --light-elevation 20 -o fig6-angle-lit.png
 if [ -f "$brain/transformix/deformationField.mhd" ]; then
   style=(--scalar "$brain/fixed.mha" --field "$brain/transformix/deformationField.mhd"
     --method gaussian --sigma 1 --threshold 0.14 --contour-opacity 0.5 --overlay 1.5

@@ -205,6 +205,7 @@ deformcast_render_test(RenderPresetFig6 EXIT 0
   OUTPUT "${cli_dir}/fig6.png")
 deformcast_render_test(RenderStripesAndLighting EXIT 0
   ARGS render --preset fig6 --stripes --stripe-width 3 --stripe-color angle --lighting
+    --threshold 0.1 --threshold-full 0.15 --opacity 1
     --light-azimuth 30 --light-elevation 20 --ambient 0.2 --diffuse 0.6 --specular 0.5
     --specular-power 30 --size 64,64 -o "${cli_dir}/fig6-stripes.png"
   OUTPUT "${cli_dir}/fig6-stripes.png")
@@ -216,6 +217,8 @@ deformcast_render_test(RenderStripesFixedColor EXIT 0
   ARGS render --preset fig2 --stripes --stripe-color 1,1,1 --size 48,48
     -o "${cli_dir}/fig2-white-stripes.png"
   OUTPUT "${cli_dir}/fig2-white-stripes.png")
+deformcast_cli_test(RenderBadThresholdFull EXIT 2 STDERR "--threshold-full needs F above the threshold"
+  ARGS render --threshold 0.2 --threshold-full 0.1 -o "${cli_dir}/none.png")
 deformcast_cli_test(RenderBadStripeWidth EXIT 2 STDERR "--stripe-width needs W > 0"
   ARGS render --stripes --stripe-width 0 -o "${cli_dir}/none.png")
 deformcast_cli_test(RenderBadStripeColor EXIT 2 STDERR "--stripe-color"
