@@ -131,7 +131,10 @@ std::vector<std::string> vtkDeformationShaderVariant::GetShaderFiles() const
   files.push_back(this->LimbDarkening ? "limb_darkening.glsl" : "limb_darkening_off.glsl");
   files.push_back(this->FoldFlag ? "fold_flag.glsl" : "fold_flag_off.glsl");
   files.push_back(this->FoldFlag ? "fold_evidence.glsl" : "fold_evidence_off.glsl");
-  files.push_back(this->Skipping ? "empty_space_skipping.glsl" : "empty_space_skipping_off.glsl");
+  // Folds alone are bounded by the field whatever the context: a held ray
+  // skips by the grid's fold radius in every variant that flags them.
+  files.push_back(this->Skipping || this->FoldFlag ? "empty_space_skipping.glsl"
+                                                   : "empty_space_skipping_off.glsl");
   if (this->StaticContext)
   {
     if (this->Overlay || this->Smear)
@@ -168,16 +171,19 @@ bool vtkDeformationShaderVariant::InjectInto(std::string& fragmentShader, std::s
   }
   // Without a scalar volume VTK's own sample would only fetch the proxy
   // volume that bounds the rays: the tag goes, and VTK's code with it.
-  // An empty block skips its steps, VTK's sample included; a held ray
-  // gathers folds alone.
+  // An empty block skips its steps, VTK's sample included (with contours
+  // only a held ray skips, by the fold radius); a held ray gathers folds
+  // alone.
   const bool injected = Splice(fragmentShader, DeclarationTag, declarations, true) &&
     Splice(fragmentShader, RayInitTag,
       "initializeRayToField();\ninitializeFolds();\ninitializeFoldEvidence();\n"
       "initializeSkipping();",
       true) &&
     Splice(fragmentShader, SampleTag,
-      "if (!skipEmptySpace(holdingSaturatedRay()) && !gatherFoldEvidenceOnly())\n{\n"
-      "  compositeDeformationSample();\n}",
+      std::string("if (!") +
+        (this->Skipping ? "skipEmptySpace(holdingSaturatedRay())"
+                        : "(holdingSaturatedRay() && skipEmptySpace(true))") +
+        " && !gatherFoldEvidenceOnly())\n{\n  compositeDeformationSample();\n}",
       this->ScalarContext) &&
     Splice(fragmentShader, TerminationTag, "holdSaturatedRay();", true) &&
     Splice(fragmentShader, RayExitTag, "releaseHeldRay();\nshowFolds();", true);

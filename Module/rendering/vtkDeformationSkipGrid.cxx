@@ -389,7 +389,7 @@ bool vtkDeformationSkipGrid::Prepare(vtkOpenGLRenderWindow* window,
   vtkImageData* measures, int measureVersion, const float physicalToIndex[9], double scale,
   const OpacityTest& canShow, int opacityVersion)
 {
-  if (!variant.Skipping)
+  if (!variant.Skipping && !variant.FoldFlag)
   {
     return true;
   }
@@ -457,7 +457,7 @@ bool vtkDeformationSkipGrid::Prepare(vtkOpenGLRenderWindow* window,
 void vtkDeformationSkipGrid::Bind(
   vtkShaderProgram* program, const vtkDeformationShaderVariant& variant)
 {
-  if (!variant.Skipping)
+  if (!variant.Skipping && !variant.FoldFlag)
   {
     return;
   }

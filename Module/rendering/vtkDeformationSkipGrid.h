@@ -91,7 +91,8 @@ public:
 
   /**
    * Rebuild what the frame's state makes stale and upload it, when the
-   * variant skips. @a measures: the measure texture's source (Gaussian
+   * variant skips or flags folds (held rays skip by the fold radius in
+   * every variant, contours included). @a measures: the measure texture's source (Gaussian
    * focus), @a measureVersion changes whenever it is recomputed.
    */
   bool Prepare(vtkOpenGLRenderWindow* window, const vtkDeformationShaderVariant& variant,

@@ -5,8 +5,8 @@
 // along -z. The ray through the fold must carry the fold colour mixed in
 // by the fold opacity its samples gather, as the CPU twin of the ray
 // predicts (within 0.04 per channel: a sample more or less of the fold,
-// 8-bit pixels); the ray beside it the shell's colour alone. Both with and
-// without empty-space skipping.
+// 8-bit pixels); the ray beside it the shell's colour alone. With and
+// without empty-space skipping, and among (empty) contours.
 #include "DeformCastTestScene.h"
 #include "DeformCastTesting.h"
 #include "DeformationMath.h"
@@ -89,10 +89,27 @@ int TestFoldBehindShell(int, char*[])
   std::cout << "predicted fold opacity " << foldOpacity << "\n";
   DC_CHECK(foldOpacity > 0.5 && foldOpacity < 0.9);
 
-  for (bool skipping : { false, true })
+  // Without skipping, with it, and among contours (a scalar rising along
+  // the line of sight has none: the focus is all there is to see), where
+  // only the held ray skips.
+  for (int setting = 0; setting < 3; ++setting)
   {
+    const bool skipping = setting == 1;
     DeformCastTestScene scene("fig2", 200);
     scene.Mapper->SetFieldInputData(MakeField());
+    if (setting == 2)
+    {
+      vtkNew<vtkImageData> scalar;
+      scalar->SetDimensions(Size[0], Size[1], Size[2]);
+      vtkNew<vtkFloatArray> values;
+      values->SetNumberOfTuples(scalar->GetNumberOfPoints());
+      for (vtkIdType id = 0; id < scalar->GetNumberOfPoints(); ++id)
+      {
+        values->SetValue(id, static_cast<float>(id / (Size[0] * Size[1])));
+      }
+      scalar->GetPointData()->SetScalars(values);
+      scene.Mapper->SetInputData(scalar);
+    }
     scene.Mapper->AutoAdjustSampleDistancesOff();
     scene.Mapper->SetSampleDistance(SampleDistance);
     vtkDeformationVolumeProperty* property = scene.Property();
@@ -108,14 +125,16 @@ int TestFoldBehindShell(int, char*[])
     scene.Renderer->ResetCameraClippingRange();
     scene.Window->Render();
     DC_CHECK(scene.Mapper->GetShaderVariant().Skipping == skipping);
+    DC_CHECK(scene.Mapper->GetShaderVariant().StaticContext == (setting == 2));
 
     const double behindFold[3] = { 16.0, 16.0, 60.0 };
     const double beside[3] = { 4.0, 4.0, 60.0 };
     const std::array<double, 3> atFold = scene.ColorAt(behindFold);
     const std::array<double, 3> atShell = scene.ColorAt(beside);
-    std::cout << (skipping ? "skipping" : "not skipping") << ": fold pixel " << atFold[0] << " "
-              << atFold[1] << " " << atFold[2] << ", shell pixel " << atShell[0] << " "
-              << atShell[1] << " " << atShell[2] << "\n";
+    const char* names[] = { "not skipping", "skipping", "among contours" };
+    std::cout << names[setting] << ": fold pixel " << atFold[0] << " " << atFold[1] << " "
+              << atFold[2] << ", shell pixel " << atShell[0] << " " << atShell[1] << " "
+              << atShell[2] << "\n";
     for (int c = 0; c < 3; ++c)
     {
       DC_CHECK_NEAR(atShell[c], shell[c], 0.02);

@@ -103,7 +103,7 @@ int TestShaderVariants(int, char*[])
   const vtkDeformationShaderVariant focusAlone =
     vtkDeformationShaderVariant::FromProperty(property, false);
   DC_CHECK(focusAlone.Skipping && Has(Composed(focusAlone), "dc_skipGrid"));
-  DC_CHECK(!context.Skipping && !both.Skipping && !Has(contextCode, "dc_skipGrid"));
+  DC_CHECK(!context.Skipping && !both.Skipping);
   property->EmptySpaceSkippingOff();
   DC_CHECK(!vtkDeformationShaderVariant::FromProperty(property, false).Skipping);
   return deformcast_testing::Result();
