@@ -19,5 +19,6 @@ void main()
   vec3 scalarTexture = (vec3(voxel) + 0.5) / vec3(dimensions);
   vec3 physical = (inverse(ip_inverseTextureDataAdjusted) * vec4(scalarTexture, 1.0)).xyz;
   uint index = voxel.x + dimensions.x * (voxel.y + dimensions.y * voxel.z);
-  results[index] = contournessAt(physical, physical);
+  vec3 gradient;
+  results[index] = contournessAt(physical, physical, gradient);
 }
