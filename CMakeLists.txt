@@ -32,7 +32,9 @@ set(deformcast_vtk_components
   CommonSystem CommonTransforms IOImage IOXML ImagingCore InteractionStyle
   RenderingCore RenderingFreeType RenderingOpenGL2 RenderingVolume RenderingVolumeOpenGL2
   opengl)
-set(deformcast_test_vtk_components FiltersGeneral FiltersSources TestingRendering)
+# BenchmarkRendering's plot: VTK's charts in an offscreen context view.
+set(deformcast_test_vtk_components FiltersGeneral FiltersSources TestingRendering
+  ChartsCore RenderingContext2D RenderingContextOpenGL2 ViewsContext2D)
 if (BUILD_TESTING)
   find_package(VTK 9.1 REQUIRED COMPONENTS
     ${deformcast_vtk_components} ${deformcast_test_vtk_components})

@@ -32,6 +32,7 @@ set(nowrap_classes
   rendering/vtkDeformationShaderLibrary
   rendering/vtkDeformationShaderVariant)
 set(nowrap_headers
+  core/DeformationHalfFloat.h
   core/DeformationMath.h)
 # Shared by the implementations, not installed.
 set(private_headers

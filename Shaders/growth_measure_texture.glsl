@@ -1,13 +1,17 @@
-//! DeformCast: growth read from a measure texture (Gaussian derivatives,
-//! computed once per sigma by vtkDeformationMeasures on the field's grid).
-//! requires: field_texture.glsl
+//! DeformCast: growth read from a measure texture of d = det J - 1,
+//! computed on the CPU by vtkDeformationMeasures (central differences at
+//! scale h, or Gaussian derivatives) once per field and parameter, stored as
+//! float or half (DeformationHalfFloat.h).
+//! requires: growth.glsl field_texture.glsl
 
-// R: growth, G: fold mask.
+// R: det J - 1. One channel holds both measures: growth and the fold flag
+// follow from it as on the live path, only interpolated after the
+// derivatives instead of before.
 uniform sampler3D dc_measures;
 
 float sampleGrowth(vec3 fieldTexture, out bool folded)
 {
-  vec2 measures = texture(dc_measures, fieldTexture).rg;
-  folded = !(measures.g < 0.5);
-  return measures.r;
+  float d = texture(dc_measures, fieldTexture).r;
+  folded = isFolded(d);
+  return growthFromDeterminantMinusOne(d);
 }

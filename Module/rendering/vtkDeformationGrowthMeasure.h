@@ -1,10 +1,11 @@
 /**
  * @class vtkDeformationGrowthMeasure
- * @brief Where the focus gets its growth: live central differences
- * (growth_central_differences.glsl: a scale uniform, nothing uploaded) or a
- * measure texture of Gaussian-derivative growth and fold mask
- * (growth_measure_texture.glsl), computed by vtkDeformationMeasures once per
- * field and sigma.
+ * @brief Where the focus gets its growth (vtkDeformationVolumeProperty's
+ * GrowthStorage): live central differences (growth_central_differences.glsl:
+ * a scale uniform, nothing uploaded) or a one-channel measure texture of
+ * det J - 1 in float or half (growth_measure_texture.glsl), computed by
+ * vtkDeformationMeasures with central differences or Gaussian derivatives
+ * whenever the field, the method or its parameter changes.
  */
 #ifndef vtkDeformationGrowthMeasure_h
 #define vtkDeformationGrowthMeasure_h
@@ -14,7 +15,10 @@
 #include "vtkNew.h"                      // For members
 #include "vtkTimeStamp.h"                // For members
 
-#include <string> // For errors
+#include <array>   // For members
+#include <cstdint> // For half floats
+#include <string>  // For errors
+#include <vector>  // For members
 
 class vtkDeformationFieldTexture;
 class vtkDeformationMeasures;
@@ -29,7 +33,7 @@ public:
   vtkDeformationGrowthMeasure();
   ~vtkDeformationGrowthMeasure();
 
-  /// Compute and upload the measure texture if the variant needs one.
+  /// Compute and upload the measure texture if the variant reads one.
   bool Prepare(vtkOpenGLRenderWindow* window, const vtkDeformationShaderVariant& variant,
     vtkImageData* field, vtkDeformationVolumeProperty* property, std::string& error);
   void Bind(vtkShaderProgram* program, const vtkDeformationShaderVariant& variant,
@@ -38,15 +42,30 @@ public:
   void ReleaseGraphicsResources();
 
   int GetNumberOfComputations() const { return this->Computations; }
+  /// Seconds of the last computation (CPU) and of the last upload.
+  double GetComputeSeconds() const { return this->ComputeSeconds; }
+  double GetUploadSeconds() const { return this->UploadSeconds; }
 
 private:
-  bool Upload(vtkOpenGLRenderWindow* window, vtkImageData* measures, std::string& error);
+  /// What a texture was computed from: method, h or sigma, precision.
+  using Parameters = std::array<double, 6>;
+  static Parameters Describe(vtkDeformationVolumeProperty* property);
+  bool Compute(vtkImageData* field, vtkDeformationVolumeProperty* property, bool half);
+  bool Upload(vtkOpenGLRenderWindow* window, std::string& error);
 
   vtkNew<vtkDeformationMeasures> Filter;
   vtkDeformationTexture Texture;
+  // Kept for a new context (another window), which needs a new upload.
+  std::vector<float> Values;
+  std::vector<std::uint16_t> HalfValues;
+  int Dimensions[3] = { 0, 0, 0 };
   vtkImageData* ComputedField = nullptr;
   vtkTimeStamp ComputeTime;
+  Parameters ComputedParameters = {};
+  bool Uploaded = false;
   int Computations = 0;
+  double ComputeSeconds = 0.0;
+  double UploadSeconds = 0.0;
 };
 
 #endif

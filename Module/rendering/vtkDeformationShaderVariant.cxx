@@ -1,6 +1,5 @@
 #include "vtkDeformationShaderVariant.h"
 
-#include "vtkDeformationMeasures.h"
 #include "vtkDeformationShaderLibrary.h"
 #include "vtkDeformationVolumeProperty.h"
 
@@ -32,13 +31,11 @@ vtkDeformationShaderVariant vtkDeformationShaderVariant::FromProperty(
   {
     variant.Focus = FocusKind::Magnitude;
   }
-  else if (property->GetDerivativeMethod() == vtkDeformationMeasures::GAUSSIAN)
-  {
-    variant.Focus = FocusKind::GrowthMeasureTexture;
-  }
   else
   {
-    variant.Focus = FocusKind::GrowthCentralDifferences;
+    variant.Focus = property->GetGrowthStorageInUse() == vtkDeformationVolumeProperty::GROWTH_LIVE
+      ? FocusKind::GrowthCentralDifferences
+      : FocusKind::GrowthMeasureTexture;
   }
   variant.LimbDarkening = property->GetLimbDarkening() > 0.0;
   variant.FoldFlag = property->GetShowFolds() != 0;
@@ -87,7 +84,7 @@ std::string vtkDeformationShaderVariant::GetName() const
       name = "growth-central";
       break;
     case FocusKind::GrowthMeasureTexture:
-      name = "growth-gaussian";
+      name = "growth-texture";
       break;
     case FocusKind::Magnitude:
       name = "magnitude";

@@ -3,6 +3,7 @@
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkShaderProgram.h"
 #include "vtkTextureObject.h"
+#include "vtk_glew.h"
 
 vtkDeformationTexture::vtkDeformationTexture() = default;
 
@@ -19,18 +20,34 @@ bool vtkDeformationTexture::IsCurrent(vtkOpenGLRenderWindow* window) const
 bool vtkDeformationTexture::Create(vtkOpenGLRenderWindow* window, unsigned int internalFormat,
   const int size[3], int components, const float* data, bool repeat)
 {
+  return this->CreateTyped(window, internalFormat, GL_FLOAT, size, components, data, repeat);
+}
+
+bool vtkDeformationTexture::CreateHalf(
+  vtkOpenGLRenderWindow* window, const int size[3], const std::uint16_t* data)
+{
+  return this->CreateTyped(window, GL_R16F, GL_HALF_FLOAT, size, 1, data, false);
+}
+
+bool vtkDeformationTexture::CreateTyped(vtkOpenGLRenderWindow* window, unsigned int internalFormat,
+  unsigned int dataType, const int size[3], int components, const void* data, bool repeat)
+{
   this->ReleaseGraphicsResources();
   this->Texture = vtkSmartPointer<vtkTextureObject>::New();
   this->Texture->SetContext(window);
-  // Full float precision: growth is a difference of neighbouring samples.
+  // Full float precision unless asked otherwise: growth is a difference of
+  // neighbouring samples.
   this->Texture->SetInternalFormat(internalFormat);
+  this->Texture->SetDataType(dataType);
   const int wrap = repeat ? vtkTextureObject::Repeat : vtkTextureObject::ClampToEdge;
   this->Texture->SetWrapS(wrap);
   this->Texture->SetWrapT(wrap);
   this->Texture->SetWrapR(wrap);
   this->Texture->SetMinificationFilter(vtkTextureObject::Linear);
   this->Texture->SetMagnificationFilter(vtkTextureObject::Linear);
-  void* texels = const_cast<float*>(data);
+  // VTK_FLOAT picks the format (GL_RED, GL_RG, GL_RGB); the data type set
+  // above says how the texels are stored in memory.
+  void* texels = const_cast<void*>(data);
   const bool created = size[2] > 0
     ? this->Texture->Create3DFromRaw(size[0], size[1], size[2], components, VTK_FLOAT, texels)
     : this->Texture->Create2DFromRaw(size[0], size[1], components, VTK_FLOAT, texels);

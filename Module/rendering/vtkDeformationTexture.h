@@ -9,6 +9,8 @@
 
 #include "vtkSmartPointer.h" // For members
 
+#include <cstdint> // For half floats
+
 class vtkOpenGLRenderWindow;
 class vtkShaderProgram;
 class vtkTextureObject;
@@ -31,12 +33,19 @@ public:
   bool Create(vtkOpenGLRenderWindow* window, unsigned int internalFormat, const int size[3],
     int components, const float* data, bool repeat = false);
 
+  /// A one-channel 3D texture of half floats (GL_R16F), rounded by the
+  /// caller (DeformationHalfFloat.h): half the bytes of GL_R32F to upload.
+  bool CreateHalf(vtkOpenGLRenderWindow* window, const int size[3], const std::uint16_t* data);
+
   /// Activate a texture unit and point @a samplerName at it.
   void Bind(vtkShaderProgram* program, const char* samplerName);
   void Unbind();
   void ReleaseGraphicsResources();
 
 private:
+  bool CreateTyped(vtkOpenGLRenderWindow* window, unsigned int internalFormat,
+    unsigned int dataType, const int size[3], int components, const void* data, bool repeat);
+
   vtkSmartPointer<vtkTextureObject> Texture;
   bool Bound = false;
 };

@@ -338,6 +338,16 @@ int vtkDeformationVolumeMapper::GetNumberOfMeasureComputations() const
   return this->Internals->Growth.GetNumberOfComputations();
 }
 
+double vtkDeformationVolumeMapper::GetMeasureComputeSeconds() const
+{
+  return this->Internals->Growth.GetComputeSeconds();
+}
+
+double vtkDeformationVolumeMapper::GetMeasureUploadSeconds() const
+{
+  return this->Internals->Growth.GetUploadSeconds();
+}
+
 int vtkDeformationVolumeMapper::GetNumberOfNoiseUploads() const
 {
   return this->Internals->Smear.GetNumberOfNoiseUploads();

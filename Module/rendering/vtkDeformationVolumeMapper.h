@@ -94,6 +94,12 @@ public:
   int GetNumberOfNoiseUploads() const;
   ///@}
 
+  ///@{
+  /// Seconds the last measure texture took to compute (CPU) and to upload.
+  double GetMeasureComputeSeconds() const;
+  double GetMeasureUploadSeconds() const;
+  ///@}
+
   void Render(vtkRenderer* renderer, vtkVolume* volume) override;
   void ReleaseGraphicsResources(vtkWindow* window) override;
 

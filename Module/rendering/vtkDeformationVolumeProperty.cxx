@@ -41,7 +41,6 @@ vtkDeformationVolumeProperty::vtkDeformationVolumeProperty()
   : GrowthOpacity(DefaultGrowthOpacity())
   , ContourOpacity(DefaultContourOpacity())
 {
-  this->SigmaTime.Modified();
 }
 
 vtkDeformationVolumeProperty::~vtkDeformationVolumeProperty() = default;
@@ -54,8 +53,22 @@ void vtkDeformationVolumeProperty::SetSigma(double x, double y, double z)
     return;
   }
   std::copy(sigma, sigma + 3, this->Sigma);
-  this->SigmaTime.Modified();
   this->Modified();
+}
+
+int vtkDeformationVolumeProperty::GetGrowthStorageInUse() const
+{
+  const bool gaussian = this->DerivativeMethod == vtkDeformationMeasures::GAUSSIAN;
+  switch (this->GrowthStorage)
+  {
+    case GROWTH_LIVE:
+      return gaussian ? GROWTH_FLOAT_TEXTURE : GROWTH_LIVE;
+    case GROWTH_FLOAT_TEXTURE:
+    case GROWTH_HALF_TEXTURE:
+      return this->GrowthStorage;
+    default:
+      return this->Interacting && !gaussian ? GROWTH_LIVE : GROWTH_HALF_TEXTURE;
+  }
 }
 
 void vtkDeformationVolumeProperty::SetGrowthOpacity(vtkPiecewiseFunction* function)
@@ -130,6 +143,10 @@ void vtkDeformationVolumeProperty::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Sigma: ";
   printTriple(this->Sigma);
   os << indent << "ReverseSemantics: " << (this->ReverseSemantics ? "On" : "Off") << "\n";
+  const char* const storages[] = { "AUTOMATIC", "LIVE", "FLOAT_TEXTURE", "HALF_TEXTURE" };
+  os << indent << "GrowthStorage: " << storages[this->GrowthStorage] << " (in use "
+     << storages[this->GetGrowthStorageInUse()] << ")\n";
+  os << indent << "Interacting: " << (this->Interacting ? "On" : "Off") << "\n";
   os << indent << "GrowthOpacity: " << this->GrowthOpacity.Get() << "\n";
   os << indent << "MagnitudeOpacity: " << this->MagnitudeOpacity.Get() << "\n";
   os << indent << "ShrinkageColor: ";

@@ -8,9 +8,9 @@
  *   GrowthOpacity (a function on [0, 1]), colour ShrinkageColor for g < 0,
  *   GrowthColor for g > 0; MAGNITUDE (fig. 2a): opacity from |u| (physical
  *   units) through MagnitudeOpacity, colour MagnitudeColor.
- * - Growth from central differences at scale Scale (voxels, h >= 1; changing
- *   it costs nothing), or from Gaussian derivatives with per-axis Sigma
- *   (voxels), computed once per sigma by vtkDeformationMeasures.
+ * - Growth from central differences at scale Scale (voxels, h >= 1), or
+ *   from Gaussian derivatives with per-axis Sigma (voxels), read live or
+ *   from a texture computed by vtkDeformationMeasures (GrowthStorage).
  * - ReverseSemantics negates growth (moving -> fixed).
  * - ShowFolds: det J <= 0 (and non-finite input) drawn in FoldColor with
  *   FoldOpacity.
@@ -59,7 +59,9 @@
  * changing SmearSeed or SmearDensity re-makes and re-uploads the noise once;
  * changing FocusMeasure, DerivativeMethod, ShowFolds, StaticContext, Overlay, Smear,
  * ScalarTransferFunction or whether LimbDarkening is zero selects another
- * shader variant; changing Sigma recomputes the measure texture.
+ * shader variant, and so does the growth storage in use (GrowthStorage,
+ * Interacting); with a texture in use, changing Sigma, or Scale with central
+ * differences, recomputes it.
  */
 #ifndef vtkDeformationVolumeProperty_h
 #define vtkDeformationVolumeProperty_h
@@ -118,6 +120,44 @@ public:
   vtkGetMacro(ReverseSemantics, vtkTypeBool);
   vtkBooleanMacro(ReverseSemantics, vtkTypeBool);
   ///@}
+
+  /**
+   * Where the focus reads growth (vtkDeformationGrowthMeasure). LIVE:
+   * central differences from six field fetches per sample, so Scale costs
+   * nothing to change. FLOAT_TEXTURE, HALF_TEXTURE: det J - 1 computed on
+   * the CPU once per field, method and Scale or Sigma (at 181 x 217 x 181
+   * that is a compute and an upload, see BenchmarkScaleChange), then one
+   * fetch per sample; half (DeformationHalfFloat.h) errs in growth by at
+   * most 4.9e-4 |g| + 3e-8 and keeps folds exact at voxels. AUTOMATIC
+   * (default): the half texture, the cheapest per frame, except while
+   * Interacting with central differences, when the live path shows each
+   * new Scale at the cost of a frame alone. Gaussian derivatives have no
+   * live path: LIVE reads a float texture for them.
+   */
+  enum GrowthStorages
+  {
+    GROWTH_AUTOMATIC = 0,
+    GROWTH_LIVE,
+    GROWTH_FLOAT_TEXTURE,
+    GROWTH_HALF_TEXTURE
+  };
+  vtkSetClampMacro(GrowthStorage, int, GROWTH_AUTOMATIC, GROWTH_HALF_TEXTURE);
+  vtkGetMacro(GrowthStorage, int);
+
+  ///@{
+  /**
+   * On while the user drags Scale or Sigma (an application sets it on the
+   * slider's start and off on its end, as vtkSliderWidget's
+   * StartInteraction and EndInteraction events): AUTOMATIC storage then
+   * renders live instead of recomputing the texture for every value.
+   */
+  vtkSetMacro(Interacting, vtkTypeBool);
+  vtkGetMacro(Interacting, vtkTypeBool);
+  vtkBooleanMacro(Interacting, vtkTypeBool);
+  ///@}
+
+  /// The storage the next frame uses: LIVE, FLOAT_TEXTURE or HALF_TEXTURE.
+  int GetGrowthStorageInUse() const;
 
   /**
    * The shape of the opacity functions: 0 up to @a start (from 0, or from
@@ -277,8 +317,6 @@ public:
   vtkGetMacro(OpacityUnitDistance, double);
   ///@}
 
-  /// When Sigma last changed: the measure texture depends on nothing else here.
-  vtkMTimeType GetSigmaMTime() const { return this->SigmaTime.GetMTime(); }
   /// Includes the opacity functions' changes.
   vtkMTimeType GetMTime() override;
 
@@ -291,6 +329,8 @@ protected:
   double Scale = 1.0;
   double Sigma[3] = { 1.0, 1.0, 1.0 };
   vtkTypeBool ReverseSemantics = false;
+  int GrowthStorage = GROWTH_AUTOMATIC;
+  vtkTypeBool Interacting = false;
   vtkSmartPointer<vtkPiecewiseFunction> GrowthOpacity;
   vtkSmartPointer<vtkPiecewiseFunction> MagnitudeOpacity;
   double ShrinkageColor[3] = { 1.0, 0.85, 0.1 };
@@ -323,7 +363,6 @@ protected:
   double DynamicContextWeight = 0.6;
   double FocusWeight = 0.8;
   double StaticContextWeight = 1.0;
-  vtkTimeStamp SigmaTime;
 
 private:
   vtkDeformationVolumeProperty(const vtkDeformationVolumeProperty&) = delete;

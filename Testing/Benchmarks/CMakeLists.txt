@@ -26,3 +26,23 @@ target_link_libraries(deformcast-gaussian-gpu PRIVATE "${OSMESA_LIBRARY}")
 add_executable(BenchmarkGaussianMeasures BenchmarkGaussianMeasures.cxx)
 target_link_libraries(BenchmarkGaussianMeasures PRIVATE
   DeformCast::DeformCast VTK::CommonCore VTK::CommonDataModel VTK::CommonSystem)
+
+# Every mode against plain VTK on fig2, knee and brain, run time against
+# error, item 4's targets; the plot through VTK's charts.
+add_executable(BenchmarkRendering BenchmarkRendering.cxx BenchmarkRenderingScenes.h)
+target_link_libraries(BenchmarkRendering PRIVATE
+  DeformCast::DeformCast VTK::ChartsCore VTK::CommonCore VTK::CommonDataModel VTK::CommonSystem
+  VTK::IOImage VTK::RenderingContext2D VTK::RenderingContextOpenGL2 VTK::RenderingCore
+  VTK::RenderingFreeType VTK::RenderingOpenGL2 VTK::RenderingVolume
+  VTK::RenderingVolumeOpenGL2 VTK::ViewsContext2D)
+vtk_module_autoinit(TARGETS BenchmarkRendering MODULES
+  VTK::RenderingContextOpenGL2 VTK::RenderingFreeType VTK::RenderingOpenGL2
+  VTK::RenderingVolumeOpenGL2)
+
+# From a change of h or sigma to the next frame at 181 x 217 x 181, split.
+add_executable(BenchmarkScaleChange BenchmarkScaleChange.cxx BenchmarkRenderingScenes.h)
+target_link_libraries(BenchmarkScaleChange PRIVATE
+  DeformCast::DeformCast VTK::CommonCore VTK::CommonDataModel VTK::CommonSystem
+  VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingVolume VTK::RenderingVolumeOpenGL2)
+vtk_module_autoinit(TARGETS BenchmarkScaleChange MODULES
+  VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2)

@@ -1,5 +1,5 @@
-// A parameter change costs only what it must: colours, scale, sign and
-// camera cost nothing; an opacity function re-uploads its table; a variant
+// A parameter change costs only what it must: colours, scale (growth
+// live), sign and camera cost nothing; an opacity function re-uploads its table; a variant
 // switch rebuilds the shader once; sigma recomputes the measure texture; a
 // new field re-uploads the field. With a scalar: contours are a variant;
 // sharpness, contour colour, morph, interest thresholds and weights, the
@@ -55,6 +55,9 @@ int TestDeformationMapperUpdates(int, char*[])
   DeformCastTestScene scene("fig2", 120);
   vtkDeformationVolumeMapper* mapper = scene.Mapper;
   vtkDeformationVolumeProperty* property = scene.Property();
+  // Growth live, where the scale costs nothing (TestGrowthStorage holds
+  // the texture paths and the automatic choice).
+  property->SetGrowthStorage(vtkDeformationVolumeProperty::GROWTH_LIVE);
   const double source[3] = { 18.0, 18.0, 32.0 };
   scene.ResetCamera();
   scene.Window->Render();

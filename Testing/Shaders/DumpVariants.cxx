@@ -52,6 +52,9 @@ void Select(vtkDeformationVolumeProperty* property, const vtkDeformationShaderVa
   property->SetDerivativeMethod(variant.Focus == FocusKind::GrowthMeasureTexture
       ? vtkDeformationMeasures::GAUSSIAN
       : vtkDeformationMeasures::CENTRAL_DIFFERENCES);
+  property->SetGrowthStorage(variant.Focus == FocusKind::GrowthCentralDifferences
+      ? vtkDeformationVolumeProperty::GROWTH_LIVE
+      : vtkDeformationVolumeProperty::GROWTH_AUTOMATIC);
   property->SetLimbDarkening(variant.LimbDarkening ? 0.5 : 0.0);
   property->SetShowFolds(variant.FoldFlag);
   property->SetStaticContext(variant.StaticContext);

@@ -1,0 +1,633 @@
+// BenchmarkRendering: DeformCast's frame time against plain VTK, and image
+// error against run time (issue 11, items 3 and 4).
+//
+// 1. For each mode combination, the median frame time of an orbiting camera
+//    as a ratio to vtkOpenGLGPUVolumeRayCastMapper on the same scalar
+//    volume, unshaded and shaded, on the same viewport, sample distance and
+//    camera. The three are drawn in turn at each orbit step, so that the
+//    load of a shared machine weighs on all three alike: ratios carry across
+//    machines, milliseconds do not.
+// 2. The focus alone at sample distances from 1/4 to 4 times the scene's,
+//    each image against a render at 1/8 of it (the fine-step reference) of
+//    the same method and of live central differences: run time against
+//    error, per derivative method; plotted as PNG (VTK's charts).
+// 3. Item 4's targets, judged from the tables, with what the pieces cost.
+//
+//   BenchmarkRendering [--frames N] [--size PIXELS] [--scenes fig2,knee,brain]
+//     [--brain PATH] [--plot OUT.png]
+#include "BenchmarkRenderingScenes.h"
+#include "vtkDeformationVolumeMapper.h"
+#include "vtkDeformationVolumeProperty.h"
+
+#include <vtkAxis.h>
+#include <vtkCamera.h>
+#include <vtkChartLegend.h>
+#include <vtkChartXY.h>
+#include <vtkColorTransferFunction.h>
+#include <vtkContextScene.h>
+#include <vtkContextView.h>
+#include <vtkDataArray.h>
+#include <vtkFloatArray.h>
+#include <vtkOpenGLGPUVolumeRayCastMapper.h>
+#include <vtkPNGWriter.h>
+#include <vtkPiecewiseFunction.h>
+#include <vtkPlot.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
+#include <vtkTable.h>
+#include <vtkTimerLog.h>
+#include <vtkUnsignedCharArray.h>
+#include <vtkVolume.h>
+#include <vtkVolumeProperty.h>
+#include <vtkWindowToImageFilter.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <functional>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace
+{
+struct Options
+{
+  int Frames = 24;
+  int Size = 300;
+  std::vector<std::string> Scenes = { "fig2", "knee", "brain" };
+  std::string Brain = "/usr/share/mricron/templates/ch2.nii.gz";
+  std::string Plot = "benchmark-rendering.png";
+};
+
+double Median(std::vector<double> values)
+{
+  std::nth_element(values.begin(), values.begin() + values.size() / 2, values.end());
+  return values[values.size() / 2];
+}
+
+/// One window drawing one volume; every view of a scene starts from the
+/// same camera and turns with it.
+struct View
+{
+  vtkNew<vtkRenderer> Renderer;
+  vtkNew<vtkRenderWindow> Window;
+  vtkNew<vtkVolume> Volume;
+
+  View(vtkVolumeMapper* mapper, vtkVolumeProperty* property, int size)
+  {
+    this->Volume->SetMapper(mapper);
+    this->Volume->SetProperty(property);
+    this->Renderer->AddVolume(this->Volume);
+    this->Renderer->SetBackground(1.0, 1.0, 1.0);
+    this->Window->SetOffScreenRendering(1);
+    this->Window->SetSize(size, size);
+    this->Window->AddRenderer(this->Renderer);
+  }
+
+  void StartOrbit(vtkCamera* start)
+  {
+    this->Renderer->GetActiveCamera()->DeepCopy(start);
+    this->Renderer->ResetCameraClippingRange();
+  }
+
+  double TimedRender()
+  {
+    vtkNew<vtkTimerLog> timer;
+    timer->StartTimer();
+    this->Window->Render();
+    this->Window->WaitForCompletion();
+    timer->StopTimer();
+    return timer->GetElapsedTime();
+  }
+
+  double Turn(double degrees)
+  {
+    this->Renderer->GetActiveCamera()->Azimuth(degrees);
+    this->Renderer->ResetCameraClippingRange();
+    return this->TimedRender();
+  }
+
+  std::vector<unsigned char> Pixels()
+  {
+    vtkNew<vtkWindowToImageFilter> grab;
+    grab->SetInput(this->Window);
+    grab->SetInputBufferTypeToRGB();
+    grab->ReadFrontBufferOff();
+    grab->Update();
+    vtkUnsignedCharArray* rgb =
+      vtkUnsignedCharArray::SafeDownCast(grab->GetOutput()->GetPointData()->GetScalars());
+    return std::vector<unsigned char>(
+      rgb->GetPointer(0), rgb->GetPointer(0) + rgb->GetNumberOfValues());
+  }
+};
+
+/// Median seconds per frame of each view, drawn in turn at each of
+/// @a frames steps of one orbit, after a first frame each (shader build,
+/// uploads) that is left out.
+std::vector<double> Orbit(const std::vector<View*>& views, vtkCamera* start, int frames)
+{
+  std::vector<std::vector<double>> seconds(views.size());
+  for (View* view : views)
+  {
+    view->StartOrbit(start);
+    view->TimedRender();
+  }
+  for (int frame = 0; frame < frames; ++frame)
+  {
+    for (size_t i = 0; i < views.size(); ++i)
+    {
+      seconds[i].push_back(views[i]->Turn(360.0 / frames));
+    }
+  }
+  std::vector<double> medians;
+  for (const std::vector<double>& row : seconds)
+  {
+    medians.push_back(Median(row));
+  }
+  return medians;
+}
+
+/// The anatomy as `deformcast render` draws it: a faint grey ramp.
+void StyleScalar(vtkImageData* scalar, vtkVolumeProperty* property, bool shaded)
+{
+  double range[2];
+  scalar->GetPointData()->GetScalars()->GetRange(range);
+  vtkNew<vtkPiecewiseFunction> opacity;
+  opacity->AddPoint(range[0], 0.0);
+  opacity->AddPoint(range[0] + 0.25 * (range[1] - range[0]), 0.0);
+  opacity->AddPoint(range[1], 0.3);
+  vtkNew<vtkColorTransferFunction> color;
+  color->AddRGBPoint(range[0], 0.3, 0.3, 0.3);
+  color->AddRGBPoint(range[1], 0.9, 0.9, 0.9);
+  property->SetScalarOpacity(opacity);
+  property->SetColor(color);
+  property->SetInterpolationTypeToLinear();
+  property->SetShade(shaded);
+}
+
+void FixSampling(vtkGPUVolumeRayCastMapper* mapper, double distance)
+{
+  mapper->AutoAdjustSampleDistancesOff();
+  mapper->SetSampleDistance(static_cast<float>(distance));
+}
+
+/// The default view of `deformcast render` (azimuth 30, elevation 20) of
+/// the union of both boxes, for every view of the scene.
+void StartCamera(const BenchmarkScene& scene, vtkCamera* camera)
+{
+  double bounds[6], field[6];
+  scene.Scalar->GetBounds(bounds);
+  scene.Field->GetBounds(field);
+  for (int k = 0; k < 3; ++k)
+  {
+    bounds[2 * k] = std::min(bounds[2 * k], field[2 * k]);
+    bounds[2 * k + 1] = std::max(bounds[2 * k + 1], field[2 * k + 1]);
+  }
+  vtkNew<vtkRenderer> renderer;
+  renderer->SetActiveCamera(camera);
+  renderer->ResetCamera(bounds);
+  camera->Azimuth(30.0);
+  camera->Elevation(20.0);
+  camera->OrthogonalizeViewUp();
+  camera->Zoom(1.2);
+}
+
+using Configure = std::function<void(vtkDeformationVolumeProperty*)>;
+
+struct Mode
+{
+  std::string Name;
+  /// With the scalar volume on port 0 (context), or the field alone.
+  bool Scalar;
+  Configure Setup;
+  /// Applied after the first frame: a mode switched on, then off again.
+  Configure ThenSwitch = nullptr;
+};
+
+void Live(vtkDeformationVolumeProperty* p)
+{
+  p->SetGrowthStorage(vtkDeformationVolumeProperty::GROWTH_LIVE);
+}
+
+void HalfTexture(vtkDeformationVolumeProperty* p)
+{
+  p->SetGrowthStorage(vtkDeformationVolumeProperty::GROWTH_HALF_TEXTURE);
+}
+
+void FloatTexture(vtkDeformationVolumeProperty* p)
+{
+  p->SetGrowthStorage(vtkDeformationVolumeProperty::GROWTH_FLOAT_TEXTURE);
+}
+
+void WithoutLimbOrFolds(vtkDeformationVolumeProperty* p)
+{
+  p->SetLimbDarkening(0.0);
+  p->SetShowFolds(false);
+}
+
+void Gaussian(vtkDeformationVolumeProperty* p)
+{
+  p->SetDerivativeMethod(vtkDeformationMeasures::GAUSSIAN);
+}
+
+void ScalarOnly(vtkDeformationVolumeProperty* p)
+{
+  p->SetStaticContext(false);
+  p->SetScalarTransferFunction(true);
+}
+
+/// Both configurations, in order.
+Configure And(Configure first, Configure second)
+{
+  return [first, second](vtkDeformationVolumeProperty* p)
+  {
+    first(p);
+    second(p);
+  };
+}
+
+void AllContexts(vtkDeformationVolumeProperty* p)
+{
+  p->SetOverlay(true);
+  p->SetSmear(true);
+}
+
+std::vector<Mode> Modes()
+{
+  auto nothing = [](vtkDeformationVolumeProperty*) {};
+  auto magnitude = [](vtkDeformationVolumeProperty* p) { p->SetFocusMeasureToMagnitude(); };
+  auto overlay = [](vtkDeformationVolumeProperty* p) { p->SetOverlay(true); };
+  auto smear = [](vtkDeformationVolumeProperty* p) { p->SetSmear(true); };
+  auto scalar = [](vtkDeformationVolumeProperty* p) { p->SetScalarTransferFunction(true); };
+  return {
+    { "growth central live h=1", false, Live },
+    { "growth central half texture", false, HalfTexture },
+    { "growth central float texture", false, FloatTexture },
+    { "growth central live, no limb/folds", false, And(Live, WithoutLimbOrFolds) },
+    { "growth gaussian s=1 (half texture)", false, Gaussian },
+    { "magnitude", false, magnitude },
+    { "growth live + scalar", true, And(Live, ScalarOnly) },
+    { "growth half texture + scalar", true, And(HalfTexture, ScalarOnly) },
+    { "growth gaussian + scalar", true, And(Gaussian, ScalarOnly) },
+    { "growth live + scalar, no limb/folds", true,
+      And(Live, And(ScalarOnly, WithoutLimbOrFolds)) },
+    { "magnitude + scalar", true, And(magnitude, ScalarOnly) },
+    { "growth live + contours", true, Live },
+    { "growth live + contours + overlay", true, And(Live, overlay) },
+    { "growth live + contours + smear", true, And(Live, smear) },
+    { "all live: contours+overlay+smear", true, And(Live, AllContexts) },
+    { "all, half texture", true, And(HalfTexture, AllContexts) },
+    { "all live + scalar", true, And(Live, And(AllContexts, scalar)) },
+    { "contours, overlay on then off", true, And(Live, overlay),
+      [](vtkDeformationVolumeProperty* p) { p->SetOverlay(false); } },
+    { "contours, smear on then off", true, And(Live, smear),
+      [](vtkDeformationVolumeProperty* p) { p->SetSmear(false); } },
+    { "live + scalar, contours on then off", true, And(Live, scalar),
+      [](vtkDeformationVolumeProperty* p) { p->SetStaticContext(false); } },
+    { "live + scalar, folds on then off", true, And(Live, ScalarOnly),
+      [](vtkDeformationVolumeProperty* p) { p->SetShowFolds(false); } },
+    { "live + scalar, no folds", true,
+      And(Live, And(ScalarOnly, [](vtkDeformationVolumeProperty* p) { p->SetShowFolds(false); })) },
+  };
+}
+
+struct Ratios
+{
+  double Milliseconds;
+  double Unshaded;
+  double Shaded;
+};
+
+vtkSmartPointer<vtkDeformationVolumeMapper> MakeMapper(
+  const BenchmarkScene& scene, bool withScalar, double sampleDistance)
+{
+  auto mapper = vtkSmartPointer<vtkDeformationVolumeMapper>::New();
+  mapper->SetFieldInputData(scene.Field);
+  if (withScalar)
+  {
+    mapper->SetInputData(scene.Scalar);
+  }
+  FixSampling(mapper, sampleDistance);
+  return mapper;
+}
+
+std::map<std::string, Ratios> FrameTimes(const BenchmarkScene& scene, const Options& options)
+{
+  vtkNew<vtkCamera> start;
+  StartCamera(scene, start);
+  vtkNew<vtkOpenGLGPUVolumeRayCastMapper> plain;
+  plain->SetInputData(scene.Scalar);
+  FixSampling(plain, scene.SampleDistance);
+  vtkNew<vtkVolumeProperty> unshadedProperty, shadedProperty, deformationProperty;
+  StyleScalar(scene.Scalar, unshadedProperty, false);
+  StyleScalar(scene.Scalar, shadedProperty, true);
+  StyleScalar(scene.Scalar, deformationProperty, false);
+  View unshaded(plain, unshadedProperty, options.Size);
+  View shaded(plain, shadedProperty, options.Size);
+
+  int dimensions[3];
+  scene.Scalar->GetDimensions(dimensions);
+  std::printf("\n== %s: scalar %d x %d x %d, %d x %d pixels, sample distance %.2f mm, "
+              "medians of %d orbit frames, interleaved with plain VTK\n",
+    scene.Name.c_str(), dimensions[0], dimensions[1], dimensions[2], options.Size, options.Size,
+    scene.SampleDistance, options.Frames);
+  std::printf("%-38s %9s %9s %9s %9s\n", "mode", "ms/frame", "plain ms", "/unshaded", "/shaded");
+  std::map<std::string, Ratios> results;
+  for (const Mode& mode : Modes())
+  {
+    vtkSmartPointer<vtkDeformationVolumeMapper> mapper =
+      MakeMapper(scene, mode.Scalar, scene.SampleDistance);
+    mode.Setup(mapper->GetDeformationProperty());
+    View deformation(mapper, deformationProperty, options.Size);
+    if (mode.ThenSwitch)
+    {
+      deformation.StartOrbit(start);
+      deformation.TimedRender();
+      mode.ThenSwitch(mapper->GetDeformationProperty());
+    }
+    const std::vector<double> medians =
+      Orbit({ &unshaded, &shaded, &deformation }, start, options.Frames);
+    const Ratios ratios = { 1e3 * medians[2], medians[2] / medians[0], medians[2] / medians[1] };
+    std::printf("%-38s %9.1f %9.1f %9.2f %9.2f\n", mode.Name.c_str(), ratios.Milliseconds,
+      1e3 * medians[0], ratios.Unshaded, ratios.Shaded);
+    results[mode.Name] = ratios;
+  }
+  return results;
+}
+
+// ---------------------------------------------------------- run time vs error
+
+struct Method
+{
+  std::string Name;
+  Configure Setup;
+};
+
+std::vector<Method> Methods()
+{
+  return {
+    { "central h=1 live", Live },
+    { "central h=1 float texture", FloatTexture },
+    { "central h=1 half texture", HalfTexture },
+    { "gaussian s=1 half texture", Gaussian },
+  };
+}
+
+/// RMS and largest difference of two RGB images, in [0, 1].
+std::pair<double, double> ImageError(
+  const std::vector<unsigned char>& image, const std::vector<unsigned char>& reference)
+{
+  double sum = 0.0, largest = 0.0;
+  for (size_t i = 0; i < image.size(); ++i)
+  {
+    const double difference = std::abs(double(image[i]) - double(reference[i])) / 255.0;
+    sum += difference * difference;
+    largest = std::max(largest, difference);
+  }
+  return { std::sqrt(sum / image.size()), largest };
+}
+
+struct ErrorSeries
+{
+  std::string Name;
+  std::vector<double> Milliseconds;
+  std::vector<double> Errors;
+};
+
+std::vector<ErrorSeries> RunTimeAgainstError(const BenchmarkScene& scene, const Options& options)
+{
+  vtkNew<vtkCamera> start;
+  StartCamera(scene, start);
+  vtkNew<vtkVolumeProperty> property;
+  const std::vector<double> factors = { 0.25, 0.5, 1.0, 2.0, 4.0 };
+  constexpr double ReferenceFactor = 0.125;
+  std::printf("\n-- %s, focus alone: error against the fine-step reference (distance %.3f mm); "
+              "RMS and max over RGB in [0, 1]\n",
+    scene.Name.c_str(), ReferenceFactor * scene.SampleDistance);
+  std::printf("%-24s %9s %9s %10s %10s %12s\n", "method", "distance", "ms/frame", "rms own",
+    "max own", "rms central");
+
+  std::vector<ErrorSeries> series;
+  std::vector<unsigned char> centralReference;
+  for (const Method& method : Methods())
+  {
+    auto render = [&](double factor, double* milliseconds)
+    {
+      vtkSmartPointer<vtkDeformationVolumeMapper> mapper =
+        MakeMapper(scene, false, factor * scene.SampleDistance);
+      method.Setup(mapper->GetDeformationProperty());
+      View view(mapper, property, options.Size);
+      view.StartOrbit(start);
+      view.TimedRender();
+      if (milliseconds)
+      {
+        std::vector<double> seconds;
+        for (int i = 0; i < 3; ++i)
+        {
+          seconds.push_back(view.TimedRender());
+        }
+        *milliseconds = 1e3 * Median(seconds);
+      }
+      return view.Pixels();
+    };
+    const std::vector<unsigned char> reference = render(ReferenceFactor, nullptr);
+    if (centralReference.empty())
+    {
+      centralReference = reference;
+    }
+    ErrorSeries line{ scene.Name + " " + method.Name, {}, {} };
+    for (double factor : factors)
+    {
+      double milliseconds = 0.0;
+      const std::vector<unsigned char> image = render(factor, &milliseconds);
+      const std::pair<double, double> own = ImageError(image, reference);
+      const std::pair<double, double> central = ImageError(image, centralReference);
+      std::printf("%-24s %9.3f %9.1f %10.5f %10.4f %12.5f\n", method.Name.c_str(),
+        factor * scene.SampleDistance, milliseconds, own.first, own.second, central.first);
+      line.Milliseconds.push_back(milliseconds);
+      line.Errors.push_back(std::max(own.first, 1e-6));
+    }
+    series.push_back(line);
+  }
+  return series;
+}
+
+bool WritePlot(const std::vector<ErrorSeries>& series, const std::string& path)
+{
+  vtkNew<vtkContextView> view;
+  view->GetRenderWindow()->SetOffScreenRendering(1);
+  view->GetRenderWindow()->SetSize(900, 600);
+  view->GetRenderer()->SetBackground(1.0, 1.0, 1.0);
+  vtkNew<vtkChartXY> chart;
+  view->GetScene()->AddItem(chart);
+  chart->SetTitle("DeformCast focus: run time against image error (llvmpipe)");
+  chart->SetShowLegend(true);
+  chart->GetLegend()->SetHorizontalAlignment(vtkChartLegend::RIGHT);
+  chart->GetAxis(vtkAxis::BOTTOM)->SetTitle("ms per frame");
+  chart->GetAxis(vtkAxis::LEFT)->SetTitle("RMS error against the fine-step reference");
+  chart->GetAxis(vtkAxis::LEFT)->SetLogScale(true);
+  const unsigned char palette[][3] = { { 31, 119, 180 }, { 255, 127, 14 }, { 44, 160, 44 },
+    { 214, 39, 40 }, { 148, 103, 189 }, { 140, 86, 75 }, { 227, 119, 194 }, { 127, 127, 127 } };
+  std::vector<vtkSmartPointer<vtkTable>> tables;
+  for (size_t i = 0; i < series.size(); ++i)
+  {
+    auto table = vtkSmartPointer<vtkTable>::New();
+    vtkNew<vtkFloatArray> time, error;
+    time->SetName("ms");
+    error->SetName(series[i].Name.c_str());
+    for (size_t k = 0; k < series[i].Errors.size(); ++k)
+    {
+      time->InsertNextValue(static_cast<float>(series[i].Milliseconds[k]));
+      error->InsertNextValue(static_cast<float>(series[i].Errors[k]));
+    }
+    table->AddColumn(time);
+    table->AddColumn(error);
+    vtkPlot* line = chart->AddPlot(vtkChart::LINE);
+    line->SetInputData(table, 0, 1);
+    const unsigned char* rgb = palette[i % 8];
+    line->SetColor(rgb[0], rgb[1], rgb[2], 255);
+    line->SetWidth(2.0);
+    tables.push_back(table);
+  }
+  view->GetRenderWindow()->Render();
+  vtkNew<vtkWindowToImageFilter> grab;
+  grab->SetInput(view->GetRenderWindow());
+  grab->ReadFrontBufferOff();
+  vtkNew<vtkPNGWriter> writer;
+  writer->SetInputConnection(grab->GetOutputPort());
+  writer->SetFileName(path.c_str());
+  writer->Write();
+  return writer->GetErrorCode() == 0;
+}
+
+// ------------------------------------------------------------------- targets
+
+void Judge(const std::string& scene, const std::map<std::string, Ratios>& r)
+{
+  auto verdict = [](bool met) { return met ? "met" : "MISSED"; };
+  auto ms = [&r](const char* name) { return r.at(name).Milliseconds; };
+  std::printf("\n-- %s: item 4's targets (ratios of one interleaved run)\n", scene.c_str());
+  for (const char* name :
+    { "growth live + scalar", "growth half texture + scalar", "growth gaussian + scalar" })
+  {
+    std::printf("%-40s %6.2fx plain unshaded (<= 1.3): %s\n", name, r.at(name).Unshaded,
+      verdict(r.at(name).Unshaded <= 1.3));
+  }
+  const Ratios all = r.at("all live: contours+overlay+smear");
+  std::printf("%-40s %6.2fx plain shaded (<= 2): %s\n", "all modes, no texture", all.Shaded,
+    verdict(all.Shaded <= 2.0));
+  const std::pair<const char*, const char*> offPairs[] = {
+    { "contours, overlay on then off", "growth live + contours" },
+    { "contours, smear on then off", "growth live + contours" },
+    { "live + scalar, contours on then off", "growth live + scalar" },
+    { "live + scalar, folds on then off", "live + scalar, no folds" },
+  };
+  for (const auto& pair : offPairs)
+  {
+    const double change = ms(pair.first) / ms(pair.second) - 1.0;
+    std::printf("%-40s %+6.1f%% of '%s' (within 3%%): %s\n", pair.first, 1e2 * change,
+      pair.second, verdict(std::abs(change) <= 0.03));
+  }
+  // What the pieces cost: each the difference of two measured rows.
+  const double plain = ms("growth live + scalar") / r.at("growth live + scalar").Unshaded;
+  std::printf("cost of the pieces, ms/frame (plain unshaded %.1f):\n", plain);
+  const struct
+  {
+    const char* Piece;
+    const char* With;
+    const char* Without;
+  } pieces[] = {
+    { "focus from a half texture, with scalar", "growth half texture + scalar", nullptr },
+    { "six field fetches instead of one", "growth live + scalar", "growth half texture + scalar" },
+    { "limb darkening and fold flag", "growth live + scalar",
+      "growth live + scalar, no limb/folds" },
+    { "fold flag alone", "growth live + scalar", "live + scalar, no folds" },
+    { "contours instead of VTK's scalar", "growth live + contours", "growth live + scalar" },
+    { "overlay", "growth live + contours + overlay", "growth live + contours" },
+    { "smear", "growth live + contours + smear", "growth live + contours" },
+  };
+  for (const auto& piece : pieces)
+  {
+    const double without = piece.Without ? ms(piece.Without) : plain;
+    std::printf("  %-40s %+8.1f  ('%s' - '%s')\n", piece.Piece, ms(piece.With) - without,
+      piece.With, piece.Without ? piece.Without : "plain unshaded");
+  }
+}
+
+Options Parse(int argc, char* argv[])
+{
+  Options options;
+  for (int i = 1; i + 1 < argc; i += 2)
+  {
+    const std::string name = argv[i], value = argv[i + 1];
+    if (name == "--frames")
+    {
+      options.Frames = std::max(3, std::atoi(value.c_str()));
+    }
+    else if (name == "--size")
+    {
+      options.Size = std::max(64, std::atoi(value.c_str()));
+    }
+    else if (name == "--brain")
+    {
+      options.Brain = value;
+    }
+    else if (name == "--plot")
+    {
+      options.Plot = value;
+    }
+    else if (name == "--scenes")
+    {
+      options.Scenes.clear();
+      std::istringstream words(value);
+      for (std::string word; std::getline(words, word, ',');)
+      {
+        options.Scenes.push_back(word);
+      }
+    }
+    else
+    {
+      std::fprintf(stderr, "unknown option %s\n", name.c_str());
+      std::exit(2);
+    }
+  }
+  return options;
+}
+}
+
+int main(int argc, char* argv[])
+{
+  const Options options = Parse(argc, argv);
+  std::vector<ErrorSeries> allSeries;
+  std::vector<std::pair<std::string, std::map<std::string, Ratios>>> judged;
+  for (const std::string& name : options.Scenes)
+  {
+    BenchmarkScene scene = name == "fig2" ? MakeFig2Scene()
+      : name == "knee"                    ? MakeKneeScene()
+      : name == "brain"                   ? MakeBrainScene(options.Brain)
+                                          : BenchmarkScene{};
+    if (!scene.Scalar || !scene.Field)
+    {
+      std::fprintf(stderr, "scene '%s' left out (fig2, knee or brain)\n", name.c_str());
+      continue;
+    }
+    judged.emplace_back(scene.Name, FrameTimes(scene, options));
+    for (ErrorSeries& line : RunTimeAgainstError(scene, options))
+    {
+      allSeries.push_back(line);
+    }
+  }
+  for (const auto& scene : judged)
+  {
+    Judge(scene.first, scene.second);
+  }
+  if (!allSeries.empty())
+  {
+    const bool written = WritePlot(allSeries, options.Plot);
+    std::printf("\nplot: %s%s\n", options.Plot.c_str(), written ? "" : " (could not be written)");
+  }
+  return 0;
+}
