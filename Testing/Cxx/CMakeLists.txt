@@ -19,6 +19,7 @@ set(unit_tests
   TestDeformationMeasuresThinVolumes.cxx
   TestDeformationMessageCapture.cxx
   TestDeformationNIfTIConventions.cxx
+  TestHalfFloat.cxx
   TestShaderLibrary.cxx
   TestShaderVariants.cxx
   TestSyntheticDeformationSource.cxx)
@@ -38,13 +39,15 @@ set(render_tests
   TestContextOverlay.cxx
   TestContextSmear.cxx
   TestFocusWithGeometry.cxx
+  TestGrowthStorage.cxx
   TestStaticContextFig3b.cxx)
 
 # Tests with arguments of their own.
 set(harness_tests
   TestDeformationNIfTIThroughITK.cxx
   TestGLSLAgreement.cxx
-  TestGLSLContourness.cxx)
+  TestGLSLContourness.cxx
+  TestGLSLStress.cxx)
 
 create_test_sourcelist(test_sources DeformCastCxxTests.cxx
   ${unit_tests} ${render_tests} ${harness_tests})
@@ -94,6 +97,11 @@ add_test(NAME TestGLSLAgreement
   COMMAND DeformCastCxxTests TestGLSLAgreement
     "${deformcast_glsl_harness}" "${deformcast_growth_kernel}" "${deformcast_test_output_dir}")
 set_tests_properties(TestGLSLAgreement PROPERTIES LABELS "shader")
+
+add_test(NAME TestGLSLStress
+  COMMAND DeformCastCxxTests TestGLSLStress
+    "${deformcast_glsl_harness}" "${deformcast_growth_kernel}" "${deformcast_test_output_dir}")
+set_tests_properties(TestGLSLStress PROPERTIES LABELS "shader")
 
 add_test(NAME TestGLSLContourness
   COMMAND DeformCastCxxTests TestGLSLContourness

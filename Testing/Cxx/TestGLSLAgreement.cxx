@@ -2,21 +2,16 @@
 // path (Shaders/ functions, run by the OSMesa harness at every voxel) equal
 // vtkDeformationMeasures to 1e-4, for integer and fractional scales, on an
 // anisotropic, rotated grid where boundaries, spacing and direction matter.
+#include "DeformCastGlslHarness.h"
 #include "DeformCastTesting.h"
 #include "vtkDeformationMeasures.h"
-#include "vtkDeformationShaderLibrary.h"
 
 #include <vtkFloatArray.h>
 #include <vtkImageData.h>
-#include <vtkMatrix3x3.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
 
 #include <cmath>
-#include <cstdlib>
-#include <fstream>
-#include <string>
-#include <vector>
 
 namespace
 {
@@ -68,65 +63,6 @@ vtkSmartPointer<vtkImageData> MakeField()
   return field;
 }
 
-std::string Quoted(const std::string& text)
-{
-  return "'" + text + "'";
-}
-
-bool RunHarness(const std::string& harness, const std::string& kernel, const std::string& work,
-  vtkImageData* field, double scale, std::vector<float>& results)
-{
-  const std::string shaderPath = work + "/agreement.glsl";
-  const std::string fieldPath = work + "/agreement-field.raw";
-  const std::string outputPath = work + "/agreement-growth.raw";
-  std::string error;
-  std::ofstream(shaderPath) << vtkDeformationShaderLibrary::Compose(
-    { "growth_central_differences.glsl" }, &error);
-  auto u = vtkFloatArray::SafeDownCast(field->GetPointData()->GetVectors());
-  std::ofstream(fieldPath, std::ios::binary)
-    .write(reinterpret_cast<const char*>(u->GetPointer(0)), u->GetDataSize() * sizeof(float));
-
-  vtkNew<vtkMatrix3x3> physicalToIndex;
-  physicalToIndex->DeepCopy(field->GetDirectionMatrix());
-  for (int row = 0; row < 3; ++row)
-  {
-    for (int column = 0; column < 3; ++column)
-    {
-      physicalToIndex->SetElement(
-        row, column, physicalToIndex->GetElement(row, column) * field->GetSpacing()[column]);
-    }
-  }
-  physicalToIndex->Invert();
-  int dimensions[3];
-  field->GetDimensions(dimensions);
-  std::string command =
-    Quoted(harness) + " " + Quoted(shaderPath) + " " + Quoted(kernel) + " " + Quoted(fieldPath);
-  for (int k = 0; k < 3; ++k)
-  {
-    command += " " + std::to_string(dimensions[k]);
-  }
-  command += " " + std::to_string(scale);
-  for (int column = 0; column < 3; ++column)
-  {
-    for (int row = 0; row < 3; ++row)
-    {
-      std::ostringstream number;
-      number.precision(17);
-      number << physicalToIndex->GetElement(row, column);
-      command += " " + number.str();
-    }
-  }
-  command += " " + Quoted(outputPath);
-  if (std::system(command.c_str()) != 0)
-  {
-    std::cerr << "harness failed: " << command << "\n";
-    return false;
-  }
-  results.assign(4 * field->GetNumberOfPoints(), 0.0f);
-  std::ifstream(outputPath, std::ios::binary)
-    .read(reinterpret_cast<char*>(results.data()), results.size() * sizeof(float));
-  return true;
-}
 }
 
 int TestGLSLAgreement(int argc, char* argv[])
@@ -141,7 +77,7 @@ int TestGLSLAgreement(int argc, char* argv[])
   for (double scale : { 1.0, 1.5, 2.0 })
   {
     std::vector<float> gpu;
-    DC_CHECK(RunHarness(argv[1], argv[2], argv[3], field, scale, gpu));
+    DC_CHECK(RunGlslHarness(argv[1], argv[2], argv[3], "agreement", field, scale, gpu));
     vtkNew<vtkDeformationMeasures> cpu;
     cpu->SetInputData(field);
     cpu->SetScale(scale);
