@@ -4,7 +4,7 @@
 // while Interacting, live and computing nothing; once it ends, the texture
 // once); and the images of the paths on fig2. Tolerances, in 8-bit
 // channel steps: half against float texture within 2 steps everywhere (the
-// half's growth error, 4.9e-4 |g|, is a tenth of a step through the
+// half's growth error, 4.9e-4 |g|, is a fraction of a step through the
 // opacity table and colours); the float texture against live within 4
 // steps everywhere (the texture interpolates det J - 1 between voxels, the
 // live path differentiates the interpolated field: they differ by the
