@@ -90,6 +90,12 @@ inline std::uint16_t HalfDeterminantMinusOne(float d)
   }
   const float clamped = std::fmax(-LargestHalfFloat, std::fmin(LargestHalfFloat, d));
   const std::uint16_t half = HalfFromFloat(clamped);
+  // Rounding moves d by at most 2^-11 near -1: farther away it cannot
+  // cross -1, and the check below is not needed.
+  if (std::fabs(clamped + 1.0f) > 0x1p-9f)
+  {
+    return half;
+  }
   const bool halfFolded = !(FloatFromHalf(half) > -1.0f);
   if (folded != halfFolded)
   {

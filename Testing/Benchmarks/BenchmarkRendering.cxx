@@ -425,7 +425,7 @@ std::vector<ErrorSeries> RunTimeAgainstError(const BenchmarkScene& scene, const 
       if (milliseconds)
       {
         std::vector<double> seconds;
-        for (int i = 0; i < 3; ++i)
+        for (int i = 0; i < std::max(1, options.Frames / 4); ++i)
         {
           seconds.push_back(view.TimedRender());
         }
@@ -596,11 +596,30 @@ Options Parse(int argc, char* argv[])
   }
   return options;
 }
+
+/// Which OpenGL draws: llvmpipe's numbers are not a GPU's.
+void PrintRenderer()
+{
+  vtkNew<vtkRenderWindow> window;
+  window->SetOffScreenRendering(1);
+  window->SetSize(8, 8);
+  window->Render();
+  std::istringstream lines(window->ReportCapabilities());
+  for (std::string line; std::getline(lines, line);)
+  {
+    if (line.find("OpenGL renderer string") != std::string::npos ||
+      line.find("OpenGL version string") != std::string::npos)
+    {
+      std::printf("%s\n", line.c_str());
+    }
+  }
+}
 }
 
 int main(int argc, char* argv[])
 {
   const Options options = Parse(argc, argv);
+  PrintRenderer();
   std::vector<ErrorSeries> allSeries;
   std::vector<std::pair<std::string, std::map<std::string, Ratios>>> judged;
   for (const std::string& name : options.Scenes)

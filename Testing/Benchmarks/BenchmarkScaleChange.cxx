@@ -200,15 +200,19 @@ int main(int argc, char* argv[])
   }
 
   // A drag: the slider's start sets Interacting, each value renders live,
-  // its end computes the half texture once.
+  // its end (a last value, then the release) computes the half texture once.
   Scene scene(brainScene, size);
   scene.Frame();
   scene.Property()->InteractingOn();
   scene.Frame();
   const Split drag = TimeChanges(scene, changes, scaleStep);
   PrintRow("h dragged (automatic: live)", drag, 0.0);
-  const Split settle =
-    TimeChanges(scene, 1, [](Property* p, int) { p->InteractingOff(); });
+  const Split settle = TimeChanges(scene, 1,
+    [](Property* p, int)
+    {
+      p->SetScale(1.75);
+      p->InteractingOff();
+    });
   PrintRow("drag ends (automatic: half texture)", settle, 2.0 * voxels);
   std::printf("frame = total - compute - upload; 'at 10 GB/s' = total with the upload at "
               "10 GB/s instead.\n");
