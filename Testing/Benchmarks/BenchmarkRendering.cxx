@@ -621,7 +621,6 @@ int main(int argc, char* argv[])
   const Options options = Parse(argc, argv);
   PrintRenderer();
   std::vector<ErrorSeries> allSeries;
-  std::vector<std::pair<std::string, std::map<std::string, Ratios>>> judged;
   for (const std::string& name : options.Scenes)
   {
     BenchmarkScene scene = name == "fig2" ? MakeFig2Scene()
@@ -633,18 +632,13 @@ int main(int argc, char* argv[])
       std::fprintf(stderr, "scene '%s' left out (fig2, knee or brain)\n", name.c_str());
       continue;
     }
-    judged.emplace_back(scene.Name, FrameTimes(scene, options));
+    const std::map<std::string, Ratios> ratios = FrameTimes(scene, options);
+    Judge(scene.Name, ratios);
     for (ErrorSeries& line : RunTimeAgainstError(scene, options))
     {
       allSeries.push_back(line);
     }
-  }
-  for (const auto& scene : judged)
-  {
-    Judge(scene.first, scene.second);
-  }
-  if (!allSeries.empty())
-  {
+    // After each scene, so that a long run leaves what it has measured.
     const bool written = WritePlot(allSeries, options.Plot);
     std::printf("\nplot: %s%s\n", options.Plot.c_str(), written ? "" : " (could not be written)");
   }
