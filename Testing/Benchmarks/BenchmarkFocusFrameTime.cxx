@@ -118,15 +118,24 @@ int main(int argc, char* argv[])
     std::function<void(vtkDeformationVolumeProperty*)> Configure;
     bool Context = false;
   };
+  auto live = [](vtkDeformationVolumeProperty* p)
+  { p->SetGrowthStorage(vtkDeformationVolumeProperty::GROWTH_LIVE); };
   const std::vector<Mode> modes = {
-    { "focus growth, central h=1", [](vtkDeformationVolumeProperty*) {} },
-    { "focus growth, central h=2", [](vtkDeformationVolumeProperty* p) { p->SetScale(2.0); } },
-    { "focus growth, no limb/folds",
-      [](vtkDeformationVolumeProperty* p)
+    { "focus growth, central h=1 live", live },
+    { "focus growth, central h=2 live",
+      [live](vtkDeformationVolumeProperty* p)
       {
+        live(p);
+        p->SetScale(2.0);
+      } },
+    { "focus growth, live, no limb/folds",
+      [live](vtkDeformationVolumeProperty* p)
+      {
+        live(p);
         p->SetLimbDarkening(0.0);
         p->SetShowFolds(false);
       } },
+    { "focus growth, central half texture", [](vtkDeformationVolumeProperty*) {} },
     { "focus growth, gaussian sigma=1",
       [](vtkDeformationVolumeProperty* p)
       { p->SetDerivativeMethod(vtkDeformationMeasures::GAUSSIAN); } },
