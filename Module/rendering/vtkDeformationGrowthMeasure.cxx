@@ -149,8 +149,9 @@ bool vtkDeformationGrowthMeasure::Upload(vtkOpenGLRenderWindow* window, std::str
   vtkNew<vtkTimerLog> timer;
   timer->StartTimer();
   const bool half = !this->HalfValues.empty();
-  const bool created = half ? this->Texture.CreateHalf(window, this->Dimensions, this->HalfValues.data())
-                            : this->Texture.Create(window, GL_R32F, this->Dimensions, 1, this->Values.data());
+  const bool created = half
+    ? this->Texture.CreateHalf(window, this->Dimensions, this->HalfValues.data())
+    : this->Texture.Create(window, GL_R32F, this->Dimensions, 1, this->Values.data());
   if (!created)
   {
     error = "the GPU refused the measure texture (out of memory?)";

@@ -272,8 +272,7 @@ std::vector<Mode> Modes()
     { "growth live + scalar", true, And(Live, ScalarOnly) },
     { "growth half texture + scalar", true, And(HalfTexture, ScalarOnly) },
     { "growth gaussian + scalar", true, And(Gaussian, ScalarOnly) },
-    { "growth live + scalar, no limb/folds", true,
-      And(Live, And(ScalarOnly, WithoutLimbOrFolds)) },
+    { "growth live + scalar, no limb/folds", true, And(Live, And(ScalarOnly, WithoutLimbOrFolds)) },
     { "magnitude + scalar", true, And(magnitude, ScalarOnly) },
     { "growth live + contours", true, Live },
     { "growth live + contours + overlay", true, And(Live, overlay) },
@@ -508,7 +507,12 @@ bool WritePlot(const std::vector<ErrorSeries>& series, const std::string& path)
 void Judge(const std::string& scene, const std::map<std::string, Ratios>& r)
 {
   auto verdict = [](bool met) { return met ? "met" : "MISSED"; };
-  auto ms = [&r](const char* name) { return r.at(name).Milliseconds; };
+  // Rows measured minutes apart are compared through their ratios to the
+  // plain frames drawn beside them, in plain milliseconds: a shared
+  // machine's load changes between rows, not within one.
+  const double plain =
+    r.at("growth live + scalar").Milliseconds / r.at("growth live + scalar").Unshaded;
+  auto ms = [&r, plain](const char* name) { return r.at(name).Unshaded * plain; };
   std::printf("\n-- %s: item 4's targets (ratios of one interleaved run)\n", scene.c_str());
   for (const char* name :
     { "growth live + scalar", "growth half texture + scalar", "growth gaussian + scalar" })
@@ -528,12 +532,11 @@ void Judge(const std::string& scene, const std::map<std::string, Ratios>& r)
   for (const auto& pair : offPairs)
   {
     const double change = ms(pair.first) / ms(pair.second) - 1.0;
-    std::printf("%-40s %+6.1f%% of '%s' (within 3%%): %s\n", pair.first, 1e2 * change,
-      pair.second, verdict(std::abs(change) <= 0.03));
+    std::printf("%-40s %+6.1f%% of '%s' (within 3%%): %s\n", pair.first, 1e2 * change, pair.second,
+      verdict(std::abs(change) <= 0.03));
   }
   // What the pieces cost: each the difference of two measured rows.
-  const double plain = ms("growth live + scalar") / r.at("growth live + scalar").Unshaded;
-  std::printf("cost of the pieces, ms/frame (plain unshaded %.1f):\n", plain);
+  std::printf("cost of the pieces, in ms of the plain frame of one row (%.1f):\n", plain);
   const struct
   {
     const char* Piece;

@@ -82,8 +82,8 @@ struct Split
 };
 
 /// Medians over @a changes parameter changes, each followed by one frame.
-Split TimeChanges(Scene& scene, int changes,
-  const std::function<void(vtkDeformationVolumeProperty*, int)>& change)
+Split TimeChanges(
+  Scene& scene, int changes, const std::function<void(vtkDeformationVolumeProperty*, int)>& change)
 {
   std::vector<double> total, compute, upload;
   const int computedBefore = scene.Mapper->GetNumberOfMeasureComputations();
@@ -156,8 +156,8 @@ int main(int argc, char* argv[])
   std::printf("brain %d x %d x %d, growth and contours, %d x %d pixels, medians of %d changes; "
               "a loaded machine (llvmpipe), so say which run a number comes from\n",
     dimensions[0], dimensions[1], dimensions[2], size, size, changes);
-  std::printf("%-36s %8s %8s %8s %8s %8s %12s\n", "change -> next frame (ms)", "total",
-    "compute", "upload", "frame", "GB/s", "at 10 GB/s");
+  std::printf("%-36s %8s %8s %8s %8s %8s %12s\n", "change -> next frame (ms)", "total", "compute",
+    "upload", "frame", "GB/s", "at 10 GB/s");
 
   using Property = vtkDeformationVolumeProperty;
   auto scaleStep = [](Property* p, int i) { p->SetScale(1.0 + 0.5 * ((i + 1) % 4)); };

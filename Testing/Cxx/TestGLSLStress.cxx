@@ -91,8 +91,8 @@ double TermMagnitudes(const glm::dmat3& a)
   {
     sum += std::abs(a[p[0]][p[0]] * a[p[1]][p[1]]) + std::abs(a[p[1]][p[0]] * a[p[0]][p[1]]);
   }
-  const int permutations[6][3] = { { 0, 1, 2 }, { 1, 2, 0 }, { 2, 0, 1 }, { 0, 2, 1 },
-    { 2, 1, 0 }, { 1, 0, 2 } };
+  const int permutations[6][3] = { { 0, 1, 2 }, { 1, 2, 0 }, { 2, 0, 1 }, { 0, 2, 1 }, { 2, 1, 0 },
+    { 1, 0, 2 } };
   for (const auto& p : permutations)
   {
     sum += std::abs(a[0][p[0]] * a[1][p[1]] * a[2][p[2]]);
@@ -113,8 +113,8 @@ std::vector<StressCase> Cases()
 {
   std::vector<StressCase> cases;
   // Isotropic stretches and shrinks with |J| - 1 = t exactly: (1 + a)^3 = 1 + t.
-  for (double t : { 1e-6, -1e-6, 1e-4, -1e-4, 1e-2, -1e-2, 0.5, -0.5, 1.0, 10.0, 100.0, 1e3,
-         -0.9, -0.999 })
+  for (double t :
+    { 1e-6, -1e-6, 1e-4, -1e-4, 1e-2, -1e-2, 0.5, -0.5, 1.0, 10.0, 100.0, 1e3, -0.9, -0.999 })
   {
     const double a = std::cbrt(1.0 + t) - 1.0;
     cases.push_back({ "|J|-1 = " + std::to_string(t), Diagonal(a, a, a) });
@@ -130,13 +130,13 @@ std::vector<StressCase> Cases()
   shear[1][0] = 0.05;
   shear[2][1] = 0.02;
   shear[0][2] = 0.03;
-  cases.push_back({ "spacing 1e-3 x 1 x 1e3, shear", shear, glm::dvec3(0.0),
-    glm::dvec3(1e-3, 1.0, 1e3) });
+  cases.push_back(
+    { "spacing 1e-3 x 1 x 1e3, shear", shear, glm::dvec3(0.0), glm::dvec3(1e-3, 1.0, 1e3) });
   cases.push_back(
     { "translation 1e4", Diagonal(0.1, 0.1, 0.1), glm::dvec3(1e4, -1e4, 5e3), glm::dvec3(1.0) });
   cases.push_back({ "denormal displacements", Diagonal(1e-39, 1e-39, 1e-39) });
-  cases.push_back({ "NaN and Inf voxels", Diagonal(0.1, 0.1, 0.1), glm::dvec3(0.0),
-    glm::dvec3(1.0), true });
+  cases.push_back(
+    { "NaN and Inf voxels", Diagonal(0.1, 0.1, 0.1), glm::dvec3(0.0), glm::dvec3(1.0), true });
   return cases;
 }
 }
@@ -169,8 +169,8 @@ int TestGLSLStress(int argc, char* argv[])
     for (vtkIdType i = 0; i < u->GetNumberOfTuples(); ++i)
     {
       const double* value = u->GetTuple3(i);
-      const double length = std::sqrt(
-        value[0] * value[0] + value[1] * value[1] + value[2] * value[2]);
+      const double length =
+        std::sqrt(value[0] * value[0] + value[1] * value[1] + value[2] * value[2]);
       largestU = std::isfinite(length) ? std::max(largestU, length) : largestU;
     }
     for (int k = 0; k < 3; ++k)
@@ -207,8 +207,8 @@ int TestGLSLStress(int argc, char* argv[])
       {
         continue;
       }
-      const double error = std::max(
-        std::abs(sample[1] - d), std::abs(sample[0] - growth->GetComponent(i, 0)));
+      const double error =
+        std::max(std::abs(sample[1] - d), std::abs(sample[0] - growth->GetComponent(i, 0)));
       worst = std::max(worst, std::isfinite(error) ? error : std::numeric_limits<double>::max());
     }
     std::cout << c.Name << ": det J = " << analyticDeterminant << ", worst " << worst

@@ -79,8 +79,9 @@ int TestHalfFloat(int, char*[])
       const float single = static_cast<float>(d);
       const double g = Growth(single);
       const double gHalf = Growth(FloatFromHalf(HalfDeterminantMinusOne(single)));
-      const double bound = d > LargestHalfFloat ? 1.0 / LargestHalfFloat
-                                                : std::ldexp(std::abs(g), -11) + std::ldexp(1.0, -25);
+      const double bound = d > LargestHalfFloat
+        ? 1.0 / LargestHalfFloat
+        : std::ldexp(std::abs(g), -11) + std::ldexp(1.0, -25);
       worstRatio = std::max(worstRatio, std::abs(gHalf - g) / bound);
     }
   }
@@ -99,8 +100,8 @@ int TestHalfFloat(int, char*[])
     below = std::nextafter(below, -2.0f);
     above = std::nextafter(above, 0.0f);
   }
-  for (float value : { -1e30f, -std::numeric_limits<float>::infinity(),
-         std::numeric_limits<float>::quiet_NaN() })
+  for (float value :
+    { -1e30f, -std::numeric_limits<float>::infinity(), std::numeric_limits<float>::quiet_NaN() })
   {
     foldFailures += !isFolded(FloatFromHalf(HalfDeterminantMinusOne(value)));
   }
