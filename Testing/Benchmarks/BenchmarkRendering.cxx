@@ -14,7 +14,7 @@
 // 3. Item 4's targets, judged from the tables, with what the pieces cost.
 //
 //   BenchmarkRendering [--frames N] [--size PIXELS] [--scenes fig2,knee,brain]
-//     [--brain PATH] [--plot OUT.png]
+//     [--brain PATH] [--plot OUT.png] [--errors-only 1]
 #include "BenchmarkRenderingScenes.h"
 #include "vtkDeformationVolumeMapper.h"
 #include "vtkDeformationVolumeProperty.h"
@@ -60,6 +60,8 @@ struct Options
   std::vector<std::string> Scenes = { "fig2", "knee", "brain" };
   std::string Brain = "/usr/share/mricron/templates/ch2.nii.gz";
   std::string Plot = "benchmark-rendering.png";
+  /// Part 2 (run time against error) alone.
+  bool ErrorsOnly = false;
 };
 
 double Median(std::vector<double> values)
@@ -582,6 +584,10 @@ Options Parse(int argc, char* argv[])
     {
       options.Plot = value;
     }
+    else if (name == "--errors-only")
+    {
+      options.ErrorsOnly = value == "1";
+    }
     else if (name == "--scenes")
     {
       options.Scenes.clear();
@@ -635,8 +641,10 @@ int main(int argc, char* argv[])
       std::fprintf(stderr, "scene '%s' left out (fig2, knee or brain)\n", name.c_str());
       continue;
     }
-    const std::map<std::string, Ratios> ratios = FrameTimes(scene, options);
-    Judge(scene.Name, ratios);
+    if (!options.ErrorsOnly)
+    {
+      Judge(scene.Name, FrameTimes(scene, options));
+    }
     for (ErrorSeries& line : RunTimeAgainstError(scene, options))
     {
       allSeries.push_back(line);
