@@ -41,7 +41,9 @@ set(deformcast_vtk_components
   CommonSystem CommonTransforms IOImage IOXML ImagingCore InteractionStyle
   RenderingAnnotation RenderingCore RenderingFreeType RenderingOpenGL2 RenderingVolume
   RenderingVolumeOpenGL2 metaio opengl)
-set(deformcast_test_vtk_components FiltersGeneral FiltersSources TestingRendering)
+# BenchmarkRendering's plot: VTK's charts in an offscreen context view.
+set(deformcast_test_vtk_components FiltersGeneral FiltersSources TestingRendering
+  ChartsCore RenderingContext2D RenderingContextOpenGL2 ViewsContext2D)
 
 # import deformcast from Debian's python3 with python3-vtk9 (Wrapping/Python).
 option(DEFORMCAST_WRAP_PYTHON "Wrap the module for VTK's Python as the package deformcast" ON)

@@ -1,8 +1,10 @@
 #include "vtkDeformationSkipGrid.h"
 
+#include "DeformationMath.h"
+
 #include "vtkAOSDataArrayTemplate.h"
 #include "vtkDataArray.h"
-#include "vtkDeformationMeasures.h"
+#include "vtkDeformationGrowthMeasure.h"
 #include "vtkImageData.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkPointData.h"
@@ -149,8 +151,8 @@ void vtkDeformationSkipGrid::ComputeFromDisplacement(
   this->VoxelPassSeconds = Seconds(start);
 }
 
-void vtkDeformationSkipGrid::ComputeFromMeasures(
-  const float* growth, const float* foldMask, const int dimensions[3])
+void vtkDeformationSkipGrid::ComputeFromDeterminants(
+  const std::function<float(vtkIdType)>& determinantMinusOne, const int dimensions[3])
 {
   const auto start = std::chrono::steady_clock::now();
   this->StartVoxelPass(FocusKind::GrowthMeasureTexture, dimensions);
@@ -169,14 +171,17 @@ void vtkDeformationSkipGrid::ComputeFromMeasures(
           for (int x = 0; x < nx; ++x, ++i)
           {
             BlockRanges& block = row[x / SubBlockSize];
-            // The shader reads a fold where the interpolated mask is not
-            // below 0.5: only a voxel at or above it (or NaN) can make one.
-            if (!std::isfinite(growth[i]) || !(foldMask[i] < 0.5f))
+            // The shader interpolates d and folds where it is not above -1:
+            // only a voxel there (or NaN) can make one. Elsewhere growth is
+            // monotone in d, so the voxels' growths bound the interpolated one.
+            const float d = determinantMinusOne(i);
+            if (!(d > -1.0f))
             {
               block.Flagged = true;
               continue;
             }
-            Include(growth[i], block.Measure.Low, block.Measure.High);
+            Include(deformcast::growthFromDeterminantMinusOne(d), block.Measure.Low,
+              block.Measure.High);
           }
         }
       }
@@ -386,7 +391,8 @@ std::vector<float> vtkDeformationSkipGrid::EmptyRadii(
 
 bool vtkDeformationSkipGrid::Prepare(vtkOpenGLRenderWindow* window,
   const vtkDeformationShaderVariant& variant, vtkImageData* field, vtkDataArray* displacement,
-  vtkImageData* measures, int measureVersion, const float physicalToIndex[9], double scale,
+  const vtkDeformationGrowthMeasure& measures, int measureVersion, const float physicalToIndex[9],
+  double scale,
   const OpacityTest& canShow, int opacityVersion)
 {
   if (!variant.Skipping && !variant.FoldFlag)
@@ -403,24 +409,8 @@ bool vtkDeformationSkipGrid::Prepare(vtkOpenGLRenderWindow* window,
     field->GetDimensions(dimensions);
     if (variant.Focus == FocusKind::GrowthMeasureTexture)
     {
-      using FloatArray = vtkAOSDataArrayTemplate<float>;
-      vtkPointData* data = measures->GetPointData();
-      vtkSmartPointer<FloatArray> growth =
-        FloatArray::FastDownCast(data->GetArray(vtkDeformationMeasures::GrowthArrayName()));
-      vtkSmartPointer<FloatArray> folds =
-        FloatArray::FastDownCast(data->GetArray(vtkDeformationMeasures::FoldMaskArrayName()));
-      for (auto* pair : { &growth, &folds })
-      {
-        if (!*pair)
-        {
-          vtkDataArray* original =
-            data->GetArray(pair == &growth ? vtkDeformationMeasures::GrowthArrayName()
-                                           : vtkDeformationMeasures::FoldMaskArrayName());
-          *pair = vtkSmartPointer<FloatArray>::New();
-          (*pair)->DeepCopy(original);
-        }
-      }
-      this->ComputeFromMeasures(growth->GetPointer(0), folds->GetPointer(0), dimensions);
+      this->ComputeFromDeterminants(
+        [&measures](vtkIdType i) { return measures.GetDeterminantMinusOne(i); }, dimensions);
     }
     else
     {

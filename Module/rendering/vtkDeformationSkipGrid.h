@@ -36,12 +36,14 @@
 #include "vtkDeformationShaderVariant.h" // For variants
 #include "vtkDeformationTexture.h"       // For members
 #include "vtkTimeStamp.h"                // For members
+#include "vtkType.h"                     // For vtkIdType
 
 #include <array>      // For members
-#include <functional> // For the opacity test
+#include <functional> // For the opacity test and the measure texture
 #include <vector>     // For members
 
 class vtkDataArray;
+class vtkDeformationGrowthMeasure;
 class vtkImageData;
 class vtkOpenGLRenderWindow;
 class vtkShaderProgram;
@@ -65,11 +67,12 @@ public:
   /**
    * The voxel pass: ranges per block of what the focus @a kind reads.
    * @a displacement: xyz floats, x fastest, on a grid of @a dimensions;
-   * @a growth and @a foldMask: the measure texture's two channels.
+   * @a determinantMinusOne: the measure texture's det J - 1 per voxel.
    */
   void ComputeFromDisplacement(vtkDeformationShaderVariant::FocusKind kind,
     const float* displacement, const int dimensions[3]);
-  void ComputeFromMeasures(const float* growth, const float* foldMask, const int dimensions[3]);
+  void ComputeFromDeterminants(
+    const std::function<float(vtkIdType)>& determinantMinusOne, const int dimensions[3]);
   ///@}
 
   /**
@@ -92,11 +95,12 @@ public:
   /**
    * Rebuild what the frame's state makes stale and upload it, when the
    * variant skips or flags folds (held rays skip by the fold radius in
-   * every variant, contours included). @a measures: the measure texture's source (Gaussian
-   * focus), @a measureVersion changes whenever it is recomputed.
+   * every variant, contours included). @a measures: the measure texture
+   * (texture focus), @a measureVersion changes whenever it is recomputed.
    */
   bool Prepare(vtkOpenGLRenderWindow* window, const vtkDeformationShaderVariant& variant,
-    vtkImageData* field, vtkDataArray* displacement, vtkImageData* measures, int measureVersion,
+    vtkImageData* field, vtkDataArray* displacement, const vtkDeformationGrowthMeasure& measures,
+    int measureVersion,
     const float physicalToIndex[9], double scale, const OpacityTest& canShow, int opacityVersion);
   void Bind(vtkShaderProgram* program, const vtkDeformationShaderVariant& variant);
   void Unbind();

@@ -282,7 +282,7 @@ bool vtkDeformationVolumeMapper::PrepareResources(vtkRenderer* renderer, vtkImag
   internals.Context.Prepare(window, variant, internals.Property);
   vtkDeformationTransferTable& opacity = internals.Focus.ActiveTable(variant);
   if (!internals.Skip.Prepare(
-        window, variant, field, internals.FrameDisplacement, internals.Growth.GetMeasures(),
+        window, variant, field, internals.FrameDisplacement, internals.Growth,
         internals.Growth.GetNumberOfComputations(), internals.Field.GetPhysicalToIndex(),
         internals.Property->GetScale(),
         [&opacity](double low, double high) { return opacity.CanBeNonZero(low, high); },
@@ -396,6 +396,16 @@ int vtkDeformationVolumeMapper::GetNumberOfFieldUploads() const
 int vtkDeformationVolumeMapper::GetNumberOfMeasureComputations() const
 {
   return this->Internals->Growth.GetNumberOfComputations();
+}
+
+double vtkDeformationVolumeMapper::GetMeasureComputeSeconds() const
+{
+  return this->Internals->Growth.GetComputeSeconds();
+}
+
+double vtkDeformationVolumeMapper::GetMeasureUploadSeconds() const
+{
+  return this->Internals->Growth.GetUploadSeconds();
 }
 
 int vtkDeformationVolumeMapper::GetNumberOfNoiseUploads() const

@@ -22,6 +22,7 @@ set(unit_tests
   TestDeformationMeasuresThinVolumes.cxx
   TestDeformationMessageCapture.cxx
   TestDeformationNIfTIConventions.cxx
+  TestHalfFloat.cxx
   TestShaderLibrary.cxx
   TestShaderVariants.cxx
   TestSkipGrid.cxx
@@ -44,6 +45,7 @@ set(render_tests
   TestContextSmear.cxx
   TestFocusWithGeometry.cxx
   TestFoldBehindShell.cxx
+  TestGrowthStorage.cxx
   TestSkippingAgreement.cxx
   TestStaticContextFig3b.cxx
   TestStripesFig6Angle.cxx
@@ -58,6 +60,7 @@ set(harness_tests
   TestDeformationNIfTIThroughITK.cxx
   TestGLSLAgreement.cxx
   TestGLSLContourness.cxx
+  TestGLSLStress.cxx
   TestGLSLSurfaces.cxx)
 
 create_test_sourcelist(test_sources DeformCastCxxTests.cxx
@@ -110,6 +113,11 @@ add_test(NAME TestGLSLAgreement
   COMMAND DeformCastCxxTests TestGLSLAgreement
     "${deformcast_glsl_harness}" "${deformcast_growth_kernel}" "${deformcast_test_output_dir}")
 set_tests_properties(TestGLSLAgreement PROPERTIES LABELS "shader")
+
+add_test(NAME TestGLSLStress
+  COMMAND DeformCastCxxTests TestGLSLStress
+    "${deformcast_glsl_harness}" "${deformcast_growth_kernel}" "${deformcast_test_output_dir}")
+set_tests_properties(TestGLSLStress PROPERTIES LABELS "shader")
 
 add_test(NAME TestGLSLContourness
   COMMAND DeformCastCxxTests TestGLSLContourness

@@ -320,7 +320,8 @@ int TestSkipGrid(int, char*[])
   DC_CHECK(2 * Count(grid.GetVisible()) <= int(grid.GetVisible().size()));
   CheckRadii(grid);
 
-  // The Gaussian measure texture: growth and fold mask, trilinear.
+  // The Gaussian measure texture: det J - 1, trilinear, growth and folds
+  // from the interpolated value as the shader reads them.
   vtkNew<vtkImageData> image;
   image->SetDimensions(Dimensions[0], Dimensions[1], Dimensions[2]);
   image->SetSpacing(Spacing[0], Spacing[1], Spacing[2]);
@@ -332,30 +333,24 @@ int TestSkipGrid(int, char*[])
   vtkNew<vtkDeformationMeasures> measures;
   measures->SetInputData(image);
   measures->SetDerivativeMethodToGaussian();
+  measures->ComputeDeterminantOn();
   measures->Update();
-  Grid texture{ std::vector<float>(2 * size_t(image->GetNumberOfPoints())), 2 };
-  vtkPointData* data = measures->GetOutput()->GetPointData();
+  Grid texture{ std::vector<float>(size_t(image->GetNumberOfPoints())), 1 };
+  vtkDataArray* determinant =
+    measures->GetOutput()->GetPointData()->GetArray(vtkDeformationMeasures::DeterminantArrayName());
   for (vtkIdType i = 0; i < image->GetNumberOfPoints(); ++i)
   {
-    texture.Values[2 * i] =
-      float(data->GetArray(vtkDeformationMeasures::GrowthArrayName())->GetComponent(i, 0));
-    texture.Values[2 * i + 1] =
-      float(data->GetArray(vtkDeformationMeasures::FoldMaskArrayName())->GetComponent(i, 0));
+    texture.Values[i] = float(determinant->GetComponent(i, 0) - 1.0);
   }
-  std::vector<float> growth(image->GetNumberOfPoints()), folds(image->GetNumberOfPoints());
-  for (size_t i = 0; i < growth.size(); ++i)
-  {
-    growth[i] = texture.Values[2 * i];
-    folds[i] = texture.Values[2 * i + 1];
-  }
-  grid.ComputeFromMeasures(growth.data(), folds.data(), Dimensions);
+  grid.ComputeFromDeterminants([&](vtkIdType i) { return texture.Values[i]; }, Dimensions);
   grid.Classify(physicalToIndex, 1.0, growthCanShow);
   const int textureVisible = CheckConservative(
     grid,
     [&](dvec3 p, double& opacity, bool& folded)
     {
-      folded = !(texture.Trilinear(1, p) < 0.5);
-      opacity = growthTable.Opacity(std::abs(texture.Trilinear(0, p)));
+      const double d = texture.Trilinear(0, p);
+      folded = deformcast::isFolded(d);
+      opacity = growthTable.Opacity(std::abs(deformcast::growthFromDeterminantMinusOne(d)));
     },
     foldBlocks);
   std::cout << "measure texture: " << textureVisible << " blocks show, " << Count(grid.GetVisible())
