@@ -45,6 +45,10 @@ deformcast_add_pvbatch_test(PluginProperties "${DEFORMCAST_PVBATCH}"
   "${CMAKE_CURRENT_SOURCE_DIR}/PluginProperties.py"
   "${deformcast_test_output_dir}/PluginProperties.png")
 
+# pvpython (from python3-paraview, unpacked beside pvbatch's modules).
+deformcast_add_pvbatch_test(PluginPvpython
+  "${DEFORMCAST_PARAVIEW_PYTHON_ROOT}/usr/bin/pvpython" "${CMAKE_CURRENT_SOURCE_DIR}/PluginPvpython.py")
+
 # The plugin's measures, one rank and two, against the module's filter
 # through the deformcast Python package.
 foreach (ranks IN ITEMS 1 2)
