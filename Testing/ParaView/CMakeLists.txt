@@ -23,6 +23,10 @@ function (deformcast_add_pvbatch_test name)
     LABELS "slow"
     TIMEOUT 600
     FIXTURES_REQUIRED deformcast_paraview_plugin
+    # One ParaView at a time on the X server: a pvbatch whose display
+    # connection was refused while another one started (two MPI ranks
+    # among them) aborted, and left its MPI partner waiting.
+    RESOURCE_LOCK deformcast_pvbatch_display
     ENVIRONMENT "${deformcast_pvbatch_environment}"
     # ParaView reports a bad property or a failed render on stderr and
     # goes on: any error fails the test.
@@ -40,6 +44,8 @@ deformcast_add_pvbatch_test(PluginRenderFocus "${DEFORMCAST_PVBATCH}" "${render}
 deformcast_add_pvbatch_test(PluginRenderMPI ${deformcast_mpiexec} "${DEFORMCAST_PVBATCH}"
   "${render}" focus "${deformcast_test_output_dir}/PluginRenderMPI.png"
   "${deformcast_baseline_dir}/PluginRenderFocus.png" 40)
+# Its two ranks open two displays at once: nothing else runs beside it.
+set_tests_properties(PluginRenderMPI PROPERTIES RUN_SERIAL TRUE)
 
 deformcast_add_pvbatch_test(PluginProperties "${DEFORMCAST_PVBATCH}"
   "${CMAKE_CURRENT_SOURCE_DIR}/PluginProperties.py"
@@ -74,6 +80,7 @@ add_test(NAME PluginGui
 set_tests_properties(PluginGui PROPERTIES
   LABELS "slow" TIMEOUT 600
   FIXTURES_REQUIRED deformcast_paraview_plugin
+  RESOURCE_LOCK deformcast_pvbatch_display
   ENVIRONMENT "${deformcast_pvbatch_environment}")
 
 # The installed plugin: its folder is what PV_PLUGIN_PATH names.
