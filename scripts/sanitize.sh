@@ -12,7 +12,7 @@ cmake --build build-sanitize
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 export LSAN_OPTIONS="suppressions=$(pwd)/Testing/sanitizer-leaks.supp:print_suppressions=0"
 run() {
-  xvfb-run -a -s "-screen 0 1024x768x24" \
+  xvfb-run -a -s "-screen 0 1024x768x24 -noreset" \
     ctest --test-dir build-sanitize --output-on-failure --timeout 1800 -j "$(nproc)" "$@"
 }
 # Without OpenGL: every error, leaks included.

@@ -23,9 +23,8 @@ function (deformcast_add_pvbatch_test name)
     LABELS "slow"
     TIMEOUT 600
     FIXTURES_REQUIRED deformcast_paraview_plugin
-    # One ParaView at a time on the X server: a pvbatch whose display
-    # connection was refused while another one started (two MPI ranks
-    # among them) aborted, and left its MPI partner waiting.
+    # One ParaView at a time on the X server: a rank whose display
+    # connection is refused aborts and leaves its MPI partner waiting.
     RESOURCE_LOCK deformcast_pvbatch_display
     ENVIRONMENT "${deformcast_pvbatch_environment}"
     # ParaView reports a bad property or a failed render on stderr and
