@@ -64,12 +64,6 @@ struct Options
   bool ErrorsOnly = false;
 };
 
-double Median(std::vector<double> values)
-{
-  std::nth_element(values.begin(), values.begin() + values.size() / 2, values.end());
-  return values[values.size() / 2];
-}
-
 /// One window drawing one volume; every view of a scene starts from the
 /// same camera and turns with it.
 struct View

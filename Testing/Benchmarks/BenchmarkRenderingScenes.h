@@ -16,8 +16,10 @@
 #include <vtkPointData.h>
 #include <vtkSmartPointer.h>
 
+#include <algorithm>
 #include <iostream>
 #include <string>
+#include <vector>
 
 struct BenchmarkScene
 {
@@ -28,6 +30,13 @@ struct BenchmarkScene
   /// finest spacing, or its mean where that is very anisotropic (the knee).
   double SampleDistance = 0.5;
 };
+
+/// The median of @a values (the upper one of an even count).
+inline double Median(std::vector<double> values)
+{
+  std::nth_element(values.begin(), values.begin() + values.size() / 2, values.end());
+  return values[values.size() / 2];
+}
 
 inline BenchmarkScene MakeFig2Scene()
 {

@@ -31,12 +31,6 @@ namespace
 {
 constexpr double RealGpuUploadBytesPerSecond = 10e9;
 
-double Median(std::vector<double> values)
-{
-  std::nth_element(values.begin(), values.begin() + values.size() / 2, values.end());
-  return values[values.size() / 2];
-}
-
 struct Scene
 {
   vtkNew<vtkDeformationVolumeMapper> Mapper;
