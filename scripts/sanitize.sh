@@ -11,7 +11,14 @@ cmake -S . -B build-sanitize -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DBUILD_
 cmake --build build-sanitize
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 export LSAN_OPTIONS="suppressions=$(pwd)/Testing/sanitizer-leaks.supp:print_suppressions=0"
+# Runs one selection, or says it is empty: extra arguments (-L unit) can leave
+# one of the two passes below with nothing, and ctest alone would print
+# "No tests were found" as if the suite had gone missing.
 run() {
+  if ! ctest --test-dir build-sanitize -N "$@" | grep -q 'Total Tests: [1-9]'; then
+    echo "sanitize: no test matches $*: this pass is skipped"
+    return 0
+  fi
   xvfb-run -a -s "-screen 0 1024x768x24 -noreset" \
     ctest --test-dir build-sanitize --output-on-failure --timeout 1800 -j "$(nproc)" "$@"
 }
