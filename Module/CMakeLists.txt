@@ -16,6 +16,7 @@ set(private_classes
   rendering/vtkDeformationContextMode
   rendering/vtkDeformationFieldTexture
   rendering/vtkDeformationFocusMode
+  rendering/vtkDeformationGPUMemory
   rendering/vtkDeformationGrowthMeasure
   rendering/vtkDeformationLighting
   rendering/vtkDeformationProxyVolume

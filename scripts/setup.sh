@@ -14,7 +14,8 @@ packages=(
   xvfb xauth                      # an X server for VTK's render windows
   mricron-data                    # the Colin27 brain (ch2.nii.gz)
   elastix                         # registration; transformix reads fields as ITK does
-  imagemagick                     # deformcast render --orbit/--morph-frames: animated GIF (ffmpeg: MP4)
+  imagemagick                     # deformcast render --orbit/--morph-frames: animated GIF
+  ffmpeg                          # ... and MP4
 )
 
 missing=()

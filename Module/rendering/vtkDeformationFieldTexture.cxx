@@ -96,6 +96,11 @@ bool vtkDeformationFieldTexture::Upload(vtkOpenGLRenderWindow* window, vtkImageD
   return true;
 }
 
+vtkIdType vtkDeformationFieldTexture::TextureBytes(vtkImageData* field)
+{
+  return field->GetNumberOfPoints() * 3 * vtkIdType(sizeof(float));
+}
+
 void vtkDeformationFieldTexture::Bind(vtkShaderProgram* program)
 {
   this->Texture.Bind(program, "dc_field");

@@ -40,6 +40,9 @@ public:
   double GetMaximumMagnitude() const { return this->MaximumMagnitude; }
   /// inverse(D diag(spacing)), column-major: physical to index derivatives.
   int GetNumberOfUploads() const { return this->Uploads; }
+  /// GPU bytes the field's texture holds now, and would hold for @a field.
+  vtkIdType GetTextureBytes() const { return this->Texture.GetBytes(); }
+  static vtkIdType TextureBytes(vtkImageData* field);
 
 private:
   void UpdateGeometry(vtkImageData* field);

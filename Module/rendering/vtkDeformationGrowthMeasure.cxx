@@ -85,6 +85,18 @@ bool vtkDeformationGrowthMeasure::Prepare(vtkOpenGLRenderWindow* window,
   return this->Upload(window, error);
 }
 
+vtkIdType vtkDeformationGrowthMeasure::TextureBytes(const vtkDeformationShaderVariant& variant,
+  vtkImageData* field, vtkDeformationVolumeProperty* property)
+{
+  if (variant.Focus != FocusKind::GrowthMeasureTexture)
+  {
+    return 0;
+  }
+  const bool half =
+    property->GetGrowthStorageInUse() == vtkDeformationVolumeProperty::GROWTH_HALF_TEXTURE;
+  return field->GetNumberOfPoints() * (half ? 2 : 4);
+}
+
 bool vtkDeformationGrowthMeasure::Compute(
   vtkImageData* field, vtkDeformationVolumeProperty* property, bool half)
 {

@@ -41,6 +41,10 @@ public:
   void ReleaseGraphicsResources();
 
   int GetNumberOfComputations() const { return this->Computations; }
+  /// GPU bytes the measure texture holds now, and would hold for @a field.
+  vtkIdType GetTextureBytes() const { return this->Texture.GetBytes(); }
+  static vtkIdType TextureBytes(const vtkDeformationShaderVariant& variant, vtkImageData* field,
+    vtkDeformationVolumeProperty* property);
   /// Seconds of the last computation (CPU) and of the last upload.
   double GetComputeSeconds() const { return this->ComputeSeconds; }
   double GetUploadSeconds() const { return this->UploadSeconds; }

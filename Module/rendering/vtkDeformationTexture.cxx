@@ -5,6 +5,8 @@
 #include "vtkTextureObject.h"
 #include "vtk_glew.h"
 
+#include <algorithm>
+
 vtkDeformationTexture::vtkDeformationTexture() = default;
 
 vtkDeformationTexture::~vtkDeformationTexture()
@@ -48,14 +50,23 @@ bool vtkDeformationTexture::CreateTyped(vtkOpenGLRenderWindow* window, unsigned 
   // VTK_FLOAT picks the format (GL_RED, GL_RG, GL_RGB); the data type set
   // above says how the texels are stored in memory.
   void* texels = const_cast<void*>(data);
-  const bool created = size[2] > 0
+  // VTK's texture object does not look for GL_OUT_OF_MEMORY, after which
+  // the texture is undefined: errors pending from before are not ours.
+  while (glGetError() != GL_NO_ERROR)
+  {
+  }
+  bool created = size[2] > 0
     ? this->Texture->Create3DFromRaw(size[0], size[1], size[2], components, VTK_FLOAT, texels)
     : this->Texture->Create2DFromRaw(size[0], size[1], components, VTK_FLOAT, texels);
+  created = created && glGetError() != GL_OUT_OF_MEMORY;
   if (!created)
   {
-    this->Texture = nullptr;
+    this->ReleaseGraphicsResources();
+    return false;
   }
-  return created;
+  this->Bytes = vtkIdType(size[0]) * size[1] * std::max(size[2], 1) * components *
+    (dataType == GL_HALF_FLOAT ? 2 : 4);
+  return true;
 }
 
 void vtkDeformationTexture::Bind(vtkShaderProgram* program, const char* samplerName)
@@ -83,4 +94,9 @@ void vtkDeformationTexture::ReleaseGraphicsResources()
     this->Texture = nullptr;
   }
   this->Bound = false;
+}
+
+vtkIdType vtkDeformationTexture::GetBytes() const
+{
+  return this->Texture ? this->Bytes : 0;
 }

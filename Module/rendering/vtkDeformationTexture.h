@@ -8,6 +8,7 @@
 #define vtkDeformationTexture_h
 
 #include "vtkSmartPointer.h" // For members
+#include "vtkType.h"         // For vtkIdType
 
 #include <cstdint> // For half floats
 
@@ -28,7 +29,8 @@ public:
    * Replace the texture with @a data: @a components floats per texel,
    * stored as @a internalFormat (GL_R32F, GL_RG32F, GL_RGB32F); a depth of
    * 0 makes a 2D texture; @a repeat tiles it (for noise) instead of
-   * clamping to its edge. False when the GPU refuses it.
+   * clamping to its edge. False when the GPU refuses it, out of memory
+   * (GL_OUT_OF_MEMORY) included.
    */
   bool Create(vtkOpenGLRenderWindow* window, unsigned int internalFormat, const int size[3],
     int components, const float* data, bool repeat = false);
@@ -36,6 +38,9 @@ public:
   /// A one-channel 3D texture of half floats (GL_R16F), rounded by the
   /// caller (DeformationHalfFloat.h): half the bytes of GL_R32F to upload.
   bool CreateHalf(vtkOpenGLRenderWindow* window, const int size[3], const std::uint16_t* data);
+
+  /// Bytes the texture holds on the GPU (0 when there is none).
+  vtkIdType GetBytes() const;
 
   /// Activate a texture unit and point @a samplerName at it.
   void Bind(vtkShaderProgram* program, const char* samplerName);
@@ -47,6 +52,7 @@ private:
     unsigned int dataType, const int size[3], int components, const void* data, bool repeat);
 
   vtkSmartPointer<vtkTextureObject> Texture;
+  vtkIdType Bytes = 0;
   bool Bound = false;
 };
 

@@ -7,6 +7,7 @@
 #include "vtkDeformationContextMode.h"
 #include "vtkDeformationFieldTexture.h"
 #include "vtkDeformationFocusMode.h"
+#include "vtkDeformationGPUMemory.h"
 #include "vtkDeformationGrowthMeasure.h"
 #include "vtkDeformationLighting.h"
 #include "vtkDeformationProxyVolume.h"
@@ -61,8 +62,10 @@ struct vtkDeformationVolumeMapper::Resources
   std::string ReportedError;
   vtkMTimeType ReportedErrorTime = 0;
   vtkWeakPointer<vtkRenderWindow> LastWindow;
-  /// The blocks the scalar volume is split into (SplitForTextureLimit).
+  /// The blocks the scalar volume is split into (SplitScalarVolume), and
+  /// the bytes one of them holds on the GPU.
   std::array<unsigned short, 3> Partitions = { 1, 1, 1 };
+  vtkIdType ScalarBlockBytes = 0;
 
   void Bind(vtkShaderProgram* program)
   {
@@ -300,13 +303,33 @@ bool vtkDeformationVolumeMapper::PrepareResources(vtkRenderer* renderer, vtkImag
   return true;
 }
 
-void vtkDeformationVolumeMapper::SplitForTextureLimit(vtkRenderer* renderer)
+vtkImageData* vtkDeformationVolumeMapper::FieldWithin(vtkImageData* field, vtkIdType budget)
+{
+  Resources& internals = *this->Internals;
+  const vtkIdType needed = vtkDeformationFieldTexture::TextureBytes(field) +
+    vtkDeformationGrowthMeasure::TextureBytes(
+      internals.Pass->GetVariant(), field, internals.Property);
+  if (budget == vtkDeformationGPUMemory::Unknown || needed <= budget)
+  {
+    return field;
+  }
+  this->ReportOnce("the field's textures need " + vtkDeformationGPUMemory::Describe(needed) +
+      " of GPU memory, more than the " + vtkDeformationGPUMemory::Describe(budget) +
+      (this->GPUMemoryLimit > 0 ? " its GPUMemoryLimit allows" : " the GPU has free") +
+      ": crop or downsample the field (vtkExtractVOI, vtkImageResample)",
+    field->GetMTime());
+  internals.Field.ReleaseGraphicsResources();
+  internals.Growth.ReleaseGraphicsResources();
+  return nullptr;
+}
+
+bool vtkDeformationVolumeMapper::SplitScalarVolume(vtkRenderer* renderer, vtkIdType budget)
 {
   auto window = vtkOpenGLRenderWindow::SafeDownCast(renderer->GetRenderWindow());
   vtkImageData* scalar = vtkImageData::SafeDownCast(this->GetInput());
   if (!window || !scalar)
   {
-    return;
+    return true;
   }
   const int largest = vtkTextureObject::GetMaximumTextureSize3D(window);
   int dimensions[3];
@@ -321,21 +344,65 @@ void vtkDeformationVolumeMapper::SplitForTextureLimit(vtkRenderer* renderer)
         std::min(65535, (dimensions[axis] - 1 + largest - 2) / (largest - 1)));
     }
   }
+  vtkDataArray* scalars = this->GetScalars(scalar, this->ScalarMode, this->ArrayAccessMode,
+    this->ArrayId, this->ArrayName, this->CellFlag);
+  const vtkIdType texelBytes = vtkDeformationGPUMemory::TexelBytes(scalars);
+  if (budget != vtkDeformationGPUMemory::Unknown &&
+    !vtkDeformationGPUMemory::SplitWithin(dimensions, texelBytes, budget, partitions))
+  {
+    this->ReportOnce("the scalar volume does not fit the " +
+        vtkDeformationGPUMemory::Describe(std::max<vtkIdType>(budget, 0)) +
+        " of GPU memory left to it, even split into blocks of two planes",
+      scalar->GetMTime());
+    return false;
+  }
   if (partitions != this->Internals->Partitions)
   {
     this->SetPartitions(partitions[0], partitions[1], partitions[2]);
     this->Internals->Partitions = partitions;
   }
+  this->Internals->ScalarBlockBytes =
+    vtkDeformationGPUMemory::BlockBytes(dimensions, texelBytes, partitions);
+  return true;
+}
+
+void vtkDeformationVolumeMapper::GetScalarBlocks(int blocks[3]) const
+{
+  std::copy(this->Internals->Partitions.begin(), this->Internals->Partitions.end(), blocks);
 }
 
 void vtkDeformationVolumeMapper::GPURender(vtkRenderer* renderer, vtkVolume* volume)
 {
-  this->SplitForTextureLimit(renderer);
-  vtkImageData* field = this->Internals->FrameField;
+  Resources& internals = *this->Internals;
+  vtkImageData* field = internals.FrameField;
   if (field && this->GetBlendMode() != vtkVolumeMapper::COMPOSITE_BLEND)
   {
     vtkWarningMacro("Deformation is shown with COMPOSITE_BLEND only; rendering the scalar alone.");
     field = nullptr;
+  }
+  // What this mapper holds counts as free: a new upload replaces it.
+  const vtkIdType budget =
+    vtkDeformationGPUMemory::Budget(vtkOpenGLRenderWindow::SafeDownCast(renderer->GetRenderWindow()),
+      this->GPUMemoryLimit,
+      internals.Field.GetTextureBytes() + internals.Growth.GetTextureBytes() +
+        internals.ScalarBlockBytes);
+  if (field)
+  {
+    internals.Pass->SetVariant(
+      vtkDeformationShaderVariant::FromProperty(internals.Property, internals.ScalarConnected));
+    field = this->FieldWithin(field, budget);
+  }
+  if (!field && !internals.ScalarConnected)
+  {
+    return;
+  }
+  const vtkIdType fieldBytes = field ? vtkDeformationFieldTexture::TextureBytes(field) +
+      vtkDeformationGrowthMeasure::TextureBytes(internals.Pass->GetVariant(), field, internals.Property)
+                                     : 0;
+  if (!this->SplitScalarVolume(renderer,
+        budget == vtkDeformationGPUMemory::Unknown ? budget : budget - fieldBytes))
+  {
+    return;
   }
   if (!field)
   {
@@ -343,7 +410,6 @@ void vtkDeformationVolumeMapper::GPURender(vtkRenderer* renderer, vtkVolume* vol
     return;
   }
 
-  Resources& internals = *this->Internals;
   vtkRenderWindow* window = renderer->GetRenderWindow();
   if (internals.LastWindow && internals.LastWindow != window)
   {
@@ -355,8 +421,6 @@ void vtkDeformationVolumeMapper::GPURender(vtkRenderer* renderer, vtkVolume* vol
   internals.LastWindow = window;
   window->MakeCurrent();
 
-  internals.Pass->SetVariant(
-    vtkDeformationShaderVariant::FromProperty(internals.Property, internals.ScalarConnected));
   if (!this->PrepareResources(renderer, field))
   {
     if (internals.ScalarConnected)
@@ -433,6 +497,9 @@ void vtkDeformationVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MeasureComputations: " << this->GetNumberOfMeasureComputations() << "\n";
   os << indent << "TableUploads: " << this->GetNumberOfTableUploads() << "\n";
   os << indent << "NoiseUploads: " << this->GetNumberOfNoiseUploads() << "\n";
+  os << indent << "GPUMemoryLimit: " << this->GPUMemoryLimit << "\n";
+  const std::array<unsigned short, 3>& blocks = this->Internals->Partitions;
+  os << indent << "ScalarBlocks: " << blocks[0] << " " << blocks[1] << " " << blocks[2] << "\n";
   os << indent << "DeformationProperty:\n";
   this->Internals->Property->PrintSelf(os, indent.GetNextIndent());
 }

@@ -102,6 +102,22 @@ public:
   double GetMeasureUploadSeconds() const;
   ///@}
 
+  ///@{
+  /**
+   * GPU memory the mapper's textures may take, in bytes. 0 (the default):
+   * what the GPU reports free (NVIDIA, AMD), or no bound where it reports
+   * nothing (Mesa, Intel), leaving only the driver's out-of-memory error.
+   * The field's textures must fit whole, or the field is refused with an
+   * error saying what it needs; the scalar volume is split into blocks
+   * (VTK's partitioning, one block on the GPU at a time) to fit the rest.
+   */
+  vtkSetClampMacro(GPUMemoryLimit, vtkIdType, 0, VTK_ID_MAX);
+  vtkGetMacro(GPUMemoryLimit, vtkIdType);
+  ///@}
+
+  /// The blocks the last frame split the scalar volume into, per axis.
+  void GetScalarBlocks(int blocks[3]) const;
+
   void Render(vtkRenderer* renderer, vtkVolume* volume) override;
   void ReleaseGraphicsResources(vtkWindow* window) override;
 
@@ -120,12 +136,21 @@ private:
   bool PrepareResources(vtkRenderer* renderer, vtkImageData* field);
   void ReportOnce(const std::string& error, vtkMTimeType fieldTime);
   /**
-   * VTK 9.1 uploads the scalar volume as one 3D texture and draws none of
-   * it where an axis exceeds GL_MAX_3D_TEXTURE_SIZE: such a volume is split
-   * into as many blocks along that axis as it needs (SetPartitions, which
-   * this overrides whenever the blocks needed change).
+   * The field, or nullptr with an error reported when its textures exceed
+   * @a budget (vtkDeformationGPUMemory::Unknown: no bound).
    */
-  void SplitForTextureLimit(vtkRenderer* renderer);
+  vtkImageData* FieldWithin(vtkImageData* field, vtkIdType budget);
+  /**
+   * VTK 9.1 uploads the scalar volume as one 3D texture and draws none of
+   * it where an axis exceeds GL_MAX_3D_TEXTURE_SIZE, nor any when the GPU
+   * runs out of memory: such a volume is split into as many blocks as it
+   * needs for one to fit both (SetPartitions, which this overrides whenever
+   * the blocks needed change). False, with an error reported, when no split
+   * fits @a budget.
+   */
+  bool SplitScalarVolume(vtkRenderer* renderer, vtkIdType budget);
+
+  vtkIdType GPUMemoryLimit = 0;
 
   struct Resources;
   std::unique_ptr<Resources> Internals;

@@ -84,12 +84,20 @@ deformcast_cli_test(RenderOrbitAndMorphFrames EXIT 2 STDERR "not both"
 deformcast_cli_test(RenderOneMorphFrame EXIT 2 STDERR "--morph-frames needs a whole N in \\[2, 3600\\]"
   ARGS render --morph-frames 1 -o "${cli_dir}/none.png")
 
-# ---- animation (setup.sh installs ImageMagick): a GIF of the frames; with
+# ---- animation (setup.sh installs ImageMagick and ffmpeg): a GIF or an MP4 of the frames; with
 # neither tool on PATH, one line says what to install, before any rendering.
 deformcast_render_test(RenderOrbitGif EXIT 0
   ARGS render ${small_knee} --orbit 3 --fps 5 --animation "${cli_dir}/orbit.gif"
     -o "${cli_dir}/orbit-gif.png"
   OUTPUT "${cli_dir}/orbit.gif" CONTAINS "GIF89a")
+deformcast_render_test(RenderOrbitMp4 EXIT 0 SETUP orbit_mp4
+  ARGS render ${small_knee} --orbit 3 --fps 5 --animation "${cli_dir}/orbit.mp4"
+    -o "${cli_dir}/orbit-mp4.png"
+  OUTPUT "${cli_dir}/orbit.mp4")
+add_test(NAME Cli.OrbitMp4HasEveryFrame
+  COMMAND "${CMAKE_COMMAND}" "-DVIDEO=${cli_dir}/orbit.mp4" -DFRAMES=3 -DWIDTH=48 -DHEIGHT=48
+    -P "${CMAKE_CURRENT_SOURCE_DIR}/CheckVideo.cmake")
+set_tests_properties(Cli.OrbitMp4HasEveryFrame PROPERTIES LABELS "render" FIXTURES_REQUIRED orbit_mp4)
 deformcast_cli_test(RenderAnimationWithoutTools EXIT 2
   STDERR "'${cli_dir}/orbit.mp4': an MP4 needs ffmpeg on PATH, and none was found \\(apt-get install ffmpeg\\)"
   ARGS render --orbit 3 --animation "${cli_dir}/orbit.mp4" -o "${cli_dir}/none.png")

@@ -32,6 +32,7 @@ set(render_tests
   TestDeformationMapperBadInput.cxx
   TestDeformationMapperCoverage.cxx
   TestDeformationMapperGrids.cxx
+  TestDeformationMapperGPUMemory.cxx
   TestDeformationMapperLargeVolumes.cxx
   TestDeformationMapperResources.cxx
   TestDeformationMapperUpdates.cxx

@@ -1,0 +1,117 @@
+#include "vtkDeformationGPUMemory.h"
+
+#include "vtkDataArray.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtk_glew.h"
+
+#include <algorithm>
+#include <cstdio>
+
+namespace
+{
+// The extensions' enums, which GLEW may not name.
+constexpr GLenum CurrentAvailableVideoMemoryNVX = 0x9049;
+constexpr GLenum TextureFreeMemoryATI = 0x87FC;
+
+bool HasExtension(const char* name)
+{
+  GLint count = 0;
+  glGetIntegerv(GL_NUM_EXTENSIONS, &count);
+  for (GLint i = 0; i < count; ++i)
+  {
+    const auto* extension = reinterpret_cast<const char*>(glGetStringi(GL_EXTENSIONS, i));
+    if (extension && std::string(extension) == name)
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
+// Planes of one block along an axis of @a size split @a blocks ways.
+vtkIdType BlockPlanes(int size, int blocks)
+{
+  return blocks <= 1 ? size : (size - 1 + blocks - 1) / blocks + 1;
+}
+}
+
+vtkIdType vtkDeformationGPUMemory::ReportedFree(vtkOpenGLRenderWindow* window)
+{
+  if (!window)
+  {
+    return Unknown;
+  }
+  window->MakeCurrent();
+  // Both report kibibytes; ATI's first value is the largest free pool.
+  GLint values[4] = { 0, 0, 0, 0 };
+  if (HasExtension("GL_NVX_gpu_memory_info"))
+  {
+    glGetIntegerv(CurrentAvailableVideoMemoryNVX, values);
+  }
+  else if (HasExtension("GL_ATI_meminfo"))
+  {
+    glGetIntegerv(TextureFreeMemoryATI, values);
+  }
+  else
+  {
+    return Unknown;
+  }
+  return glGetError() == GL_NO_ERROR && values[0] > 0 ? vtkIdType(values[0]) * 1024 : Unknown;
+}
+
+vtkIdType vtkDeformationGPUMemory::Budget(
+  vtkOpenGLRenderWindow* window, vtkIdType limit, vtkIdType held)
+{
+  if (limit > 0)
+  {
+    return limit;
+  }
+  const vtkIdType free = ReportedFree(window);
+  return free == Unknown ? Unknown : free + held;
+}
+
+vtkIdType vtkDeformationGPUMemory::TexelBytes(vtkDataArray* scalars)
+{
+  if (!scalars)
+  {
+    return 0;
+  }
+  const int size = scalars->GetDataType() == VTK_DOUBLE ? 4 : scalars->GetDataTypeSize();
+  return vtkIdType(size) * scalars->GetNumberOfComponents();
+}
+
+vtkIdType vtkDeformationGPUMemory::BlockBytes(
+  const int dimensions[3], vtkIdType texelBytes, const std::array<unsigned short, 3>& partitions)
+{
+  vtkIdType bytes = texelBytes;
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    bytes *= BlockPlanes(dimensions[axis], partitions[axis]);
+  }
+  return bytes;
+}
+
+bool vtkDeformationGPUMemory::SplitWithin(const int dimensions[3], vtkIdType texelBytes,
+  vtkIdType budget, std::array<unsigned short, 3>& partitions)
+{
+  std::array<int, 3> axes = { 0, 1, 2 };
+  std::stable_sort(axes.begin(), axes.end(),
+    [dimensions](int a, int b) { return dimensions[a] > dimensions[b]; });
+  for (int axis : axes)
+  {
+    while (BlockBytes(dimensions, texelBytes, partitions) > budget &&
+      BlockPlanes(dimensions[axis], partitions[axis]) > 2 && partitions[axis] < 65535)
+    {
+      ++partitions[axis];
+    }
+  }
+  return BlockBytes(dimensions, texelBytes, partitions) <= budget;
+}
+
+std::string vtkDeformationGPUMemory::Describe(vtkIdType bytes)
+{
+  char text[64];
+  std::snprintf(text, sizeof text, "%.1f MiB (%lld bytes)", double(bytes) / (1024.0 * 1024.0),
+    static_cast<long long>(bytes));
+  return text;
+}
