@@ -11,6 +11,7 @@
 //   xvfb-run -a build/bin/SoakRender [FRAMES] [SIZE]
 #include "vtkDeformationVolumeMapper.h"
 #include "vtkDeformationVolumeProperty.h"
+#include "vtkDeformationGPUMemory.h"
 #include "vtkDeformationMeasures.h"
 #include "vtkSyntheticDeformationSource.h"
 
@@ -30,7 +31,6 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <cstring>
 #include <fstream>
 #include <string>
 #include <vector>
@@ -48,34 +48,12 @@ double ResidentMiB()
   return resident * (4096.0 / (1024.0 * 1024.0));
 }
 
-bool HasExtension(const char* name)
-{
-  GLint count = 0;
-  glGetIntegerv(GL_NUM_EXTENSIONS, &count);
-  for (GLint i = 0; i < count; ++i)
-  {
-    const char* extension = reinterpret_cast<const char*>(glGetStringi(GL_EXTENSIONS, i));
-    if (extension && std::strcmp(extension, name) == 0)
-    {
-      return true;
-    }
-  }
-  return false;
-}
-
 /// Free texture memory the driver reports, in MiB; -1 where it reports none.
-double FreeTextureMiB()
+double FreeTextureMiB(vtkRenderWindow* window)
 {
-  GLint kib[4] = { -1, -1, -1, -1 };
-  if (HasExtension("GL_NVX_gpu_memory_info"))
-  {
-    glGetIntegerv(0x9049, kib); // GPU_MEMORY_INFO_CURRENT_AVAILABLE_VIDMEM_NVX
-  }
-  else if (HasExtension("GL_ATI_meminfo"))
-  {
-    glGetIntegerv(0x87FC, kib); // TEXTURE_FREE_MEMORY_ATI
-  }
-  return kib[0] < 0 ? -1.0 : kib[0] / 1024.0;
+  const vtkIdType bytes =
+    vtkDeformationGPUMemory::ReportedFree(vtkOpenGLRenderWindow::SafeDownCast(window));
+  return bytes == vtkDeformationGPUMemory::Unknown ? -1.0 : bytes / (1024.0 * 1024.0);
 }
 
 /// Paper fig. 2's field times @a factor: a new image each, as a reader makes them.
@@ -195,7 +173,7 @@ int main(int argc, char* argv[])
     {
       rss = ResidentMiB();
       rssAfterWarmUp = frame == WarmUpFrames ? rss : rssAfterWarmUp;
-      const double freeTexture = FreeTextureMiB();
+      const double freeTexture = FreeTextureMiB(window);
       std::printf("%6d %9.1f %16s %8d %8d %8d\n", frame, rss,
         freeTexture < 0 ? "n/a" : std::to_string(freeTexture).c_str(),
         mapper->GetNumberOfShaderBuilds(), mapper->GetNumberOfFieldUploads(),
@@ -203,7 +181,7 @@ int main(int argc, char* argv[])
       std::fflush(stdout);
     }
   }
-  if (FreeTextureMiB() < 0)
+  if (FreeTextureMiB(window) < 0)
   {
     std::printf("free texture memory: not reported by this driver (neither GL_NVX_gpu_memory_info "
                 "nor GL_ATI_meminfo); llvmpipe keeps textures in host memory, inside RSS\n");
