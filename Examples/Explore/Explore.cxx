@@ -1,7 +1,7 @@
 // Explore: the knee scene in a VTK window, its parameters on keys, so that a
 // user can feel what scale, thresholds, morph and overlay do (paper 3.1-3.3).
 //
-//   Explore [--offscreen -o OUT.png] [--keys KEYS]
+//   Explore [--offscreen -o OUT.png] [--keys KEYS] [--drag KEYS]
 //
 // Keys (a capital raises, a small letter lowers):
 //   h / H   derivative scale h (central differences, voxels)
@@ -15,8 +15,13 @@
 //   m       focus: growth / magnitude
 //   x       stripes along u: off / fixed colour / by angle / by |u| (paper fig. 6)
 //   p       Phong lighting on / off
+// h and H drag the scale: while they repeat, the mapper shows growth live
+// (the property's Interacting), and half a second after the last one it
+// settles on the measure texture of the final h.
 // --keys replays KEYS before the first frame; --offscreen renders one frame
 // to OUT.png and prints the parameters it ended with (the test's path).
+// --drag then presses KEYS one frame each, as a held key would, settles,
+// and prints where each frame read growth from.
 #include "vtkDeformationVolumeMapper.h"
 #include "vtkDeformationVolumeProperty.h"
 #include "vtkSyntheticDeformationSource.h"
@@ -33,6 +38,7 @@
 #include <vtkRenderer.h>
 #include <vtkTextActor.h>
 #include <vtkTextProperty.h>
+#include <vtkTimerLog.h>
 #include <vtkVolume.h>
 #include <vtkVolumeProperty.h>
 #include <vtkWindowToImageFilter.h>
@@ -162,9 +168,23 @@ struct Parameters
   }
 };
 
+const char* StorageName(int storage)
+{
+  switch (storage)
+  {
+    case vtkDeformationVolumeProperty::GROWTH_LIVE:
+      return "live";
+    case vtkDeformationVolumeProperty::GROWTH_FLOAT_TEXTURE:
+      return "float texture";
+    default:
+      return "half texture";
+  }
+}
+
 struct Scene
 {
   Parameters State;
+  vtkDeformationVolumeMapper* Mapper = nullptr;
   vtkDeformationVolumeProperty* Property = nullptr;
   vtkTextActor* Legend = nullptr;
   vtkRenderWindow* Window = nullptr;
@@ -175,16 +195,72 @@ struct Scene
     this->Legend->SetInput(
       (this->State.Describe() + "\nkeys h/H g/G c/C t/T o y/Y s l/L m (capitals raise)").c_str());
   }
+
+  /// A key's change; h and H start (or go on) dragging the scale.
+  bool Press(char key)
+  {
+    if (!this->State.Press(key))
+    {
+      return false;
+    }
+    if (key == 'h' || key == 'H')
+    {
+      this->Property->InteractingOn();
+    }
+    this->Update();
+    return true;
+  }
+
+  /// The drag is over: the next frame reads the measure texture.
+  void Settle() { this->Property->InteractingOff(); }
+
+  std::string DescribeFrame() const
+  {
+    std::ostringstream text;
+    text << "h " << this->State.Scale << ", growth "
+         << StorageName(this->Property->GetGrowthStorageInUse()) << ", measures computed "
+         << this->Mapper->GetNumberOfMeasureComputations();
+    return text.str();
+  }
 };
 
-void OnKey(vtkObject* caller, unsigned long, void* clientData, void*)
+/// Half a second without a scale key ends the drag.
+constexpr unsigned long SettleMilliseconds = 500;
+
+struct Window
 {
-  auto* scene = static_cast<Scene*>(clientData);
-  const char key = static_cast<vtkRenderWindowInteractor*>(caller)->GetKeyCode();
-  if (scene->State.Press(key))
+  Scene* View = nullptr;
+  vtkRenderWindowInteractor* Interactor = nullptr;
+  int SettleTimer = 0;
+};
+
+void OnKey(vtkObject*, unsigned long, void* clientData, void*)
+{
+  auto* window = static_cast<Window*>(clientData);
+  const char key = window->Interactor->GetKeyCode();
+  if (!window->View->Press(key))
   {
-    scene->Update();
-    scene->Window->Render();
+    return;
+  }
+  if (window->View->Property->GetInteracting())
+  {
+    if (window->SettleTimer)
+    {
+      window->Interactor->DestroyTimer(window->SettleTimer);
+    }
+    window->SettleTimer = window->Interactor->CreateOneShotTimer(SettleMilliseconds);
+  }
+  window->View->Window->Render();
+}
+
+void OnTimer(vtkObject*, unsigned long, void* clientData, void* callData)
+{
+  auto* window = static_cast<Window*>(clientData);
+  if (window->SettleTimer && *static_cast<int*>(callData) == window->SettleTimer)
+  {
+    window->SettleTimer = 0;
+    window->View->Settle();
+    window->View->Window->Render();
   }
 }
 }
@@ -194,6 +270,7 @@ int main(int argc, char* argv[])
   bool offscreen = false;
   std::string output;
   std::string keys;
+  std::string drag;
   for (int i = 1; i < argc; ++i)
   {
     const std::string argument = argv[i];
@@ -201,19 +278,24 @@ int main(int argc, char* argv[])
     {
       offscreen = true;
     }
-    else if ((argument == "-o" || argument == "--keys") && i + 1 < argc)
+    else if ((argument == "-o" || argument == "--keys" || argument == "--drag") && i + 1 < argc)
     {
-      (argument == "-o" ? output : keys) = argv[++i];
+      (argument == "-o" ? output : argument == "--keys" ? keys : drag) = argv[++i];
     }
     else
     {
-      std::cerr << "usage: Explore [--offscreen -o OUT.png] [--keys KEYS]\n";
+      std::cerr << "usage: Explore [--offscreen -o OUT.png] [--keys KEYS] [--drag KEYS]\n";
       return 2;
     }
   }
   if (offscreen && output.empty())
   {
     std::cerr << "Explore: --offscreen needs -o OUT.png\n";
+    return 2;
+  }
+  if (!drag.empty() && !offscreen)
+  {
+    std::cerr << "Explore: --drag needs --offscreen\n";
     return 2;
   }
 
@@ -246,16 +328,21 @@ int main(int argc, char* argv[])
   window->AddRenderer(renderer);
 
   Scene scene;
+  scene.Mapper = mapper;
   scene.Property = mapper->GetDeformationProperty();
   scene.Legend = legend;
   scene.Window = window;
-  for (const char key : keys)
+  for (const char key : keys + drag)
   {
-    if (!scene.State.Press(key))
+    if (!Parameters().Press(key))
     {
       std::cerr << "Explore: '" << key << "' is not a key of this example\n";
       return 2;
     }
+  }
+  for (const char key : keys)
+  {
+    scene.State.Press(key);
   }
   scene.Update();
 
@@ -271,6 +358,23 @@ int main(int argc, char* argv[])
   if (offscreen)
   {
     window->Render();
+    if (!drag.empty())
+    {
+      std::cout << "first frame: " << scene.DescribeFrame() << "\n";
+      for (const char key : drag)
+      {
+        scene.Press(key);
+        vtkNew<vtkTimerLog> timer;
+        timer->StartTimer();
+        window->Render();
+        timer->StopTimer();
+        std::cout << "drag " << key << ": " << scene.DescribeFrame() << "\n";
+        std::cerr << "drag " << key << ": " << timer->GetElapsedTime() * 1e3 << " ms\n";
+      }
+      scene.Settle();
+      window->Render();
+      std::cout << "settled: " << scene.DescribeFrame() << "\n";
+    }
     vtkNew<vtkWindowToImageFilter> capture;
     capture->SetInput(window);
     vtkNew<vtkPNGWriter> writer;
@@ -282,10 +386,15 @@ int main(int argc, char* argv[])
   }
   vtkNew<vtkRenderWindowInteractor> interactor;
   interactor->SetRenderWindow(window);
+  Window events{ &scene, interactor };
   vtkNew<vtkCallbackCommand> onKey;
   onKey->SetCallback(OnKey);
-  onKey->SetClientData(&scene);
+  onKey->SetClientData(&events);
   interactor->AddObserver(vtkCommand::KeyPressEvent, onKey);
+  vtkNew<vtkCallbackCommand> onTimer;
+  onTimer->SetCallback(OnTimer);
+  onTimer->SetClientData(&events);
+  interactor->AddObserver(vtkCommand::TimerEvent, onTimer);
   window->Render();
   interactor->Start();
   return 0;

@@ -316,6 +316,15 @@ add_test(NAME Examples.ExploreKeys
     "-DOUTPUT=${cli_dir}/explore.png" -DCONTAINS=
     -P "${CMAKE_CURRENT_SOURCE_DIR}/RunDeformcast.cmake")
 set_tests_properties(Examples.ExploreKeys PROPERTIES LABELS "render")
+# Dragging h: each frame live, no measure recomputed, until it settles on
+# the texture of the last h.
+add_test(NAME Examples.ExploreDrag
+  COMMAND "${CMAKE_COMMAND}" "-DTOOL=$<TARGET_FILE:Explore>"
+    "-DARGS=--offscreen|--drag|HH|-o|${cli_dir}/explore-drag.png" -DEXIT=0
+    "-DSTDOUT=^first frame: h 1, growth half texture, measures computed 1\ndrag H: h 1.5, growth live, measures computed 1\ndrag H: h 2, growth live, measures computed 1\nsettled: h 2, growth half texture, measures computed 2\n"
+    "-DOUTPUT=${cli_dir}/explore-drag.png" -DCONTAINS=
+    -P "${CMAKE_CURRENT_SOURCE_DIR}/RunDeformcast.cmake")
+set_tests_properties(Examples.ExploreDrag PROPERTIES LABELS "render")
 add_test(NAME Examples.ExploreBadKey
   COMMAND "${CMAKE_COMMAND}" "-DTOOL=$<TARGET_FILE:Explore>"
     "-DARGS=--offscreen|--keys|q|-o|${cli_dir}/explore-bad.png" -DEXIT=2
