@@ -477,6 +477,14 @@ int vtkDeformationVolumeMapper::GetNumberOfNoiseUploads() const
   return this->Internals->Smear.GetNumberOfNoiseUploads();
 }
 
+void vtkDeformationVolumeMapper::GetSkipGridCounts(int& blocks, int& visible, int& mayFold) const
+{
+  const vtkDeformationSkipGrid& grid = this->Internals->Skip;
+  blocks = static_cast<int>(grid.GetVisible().size());
+  visible = static_cast<int>(std::count(grid.GetVisible().begin(), grid.GetVisible().end(), 1));
+  mayFold = static_cast<int>(std::count(grid.GetMayFold().begin(), grid.GetMayFold().end(), 1));
+}
+
 int vtkDeformationVolumeMapper::GetNumberOfTableUploads() const
 {
   return this->Internals->Focus.GetNumberOfTableUploads() +

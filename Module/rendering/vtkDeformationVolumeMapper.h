@@ -96,6 +96,14 @@ public:
   int GetNumberOfNoiseUploads() const;
   ///@}
 
+  /**
+   * The last frame's empty-space skipping grid (vtkDeformationSkipGrid):
+   * its blocks, those where anything may show, and those where a fold may
+   * (which a ray held past early termination still samples). All 0 when the
+   * variant needs no grid.
+   */
+  void GetSkipGridCounts(int& blocks, int& visible, int& mayFold) const;
+
   ///@{
   /// Seconds the last measure texture took to compute (CPU) and to upload.
   double GetMeasureComputeSeconds() const;

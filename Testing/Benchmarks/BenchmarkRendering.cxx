@@ -329,7 +329,10 @@ std::map<std::string, Ratios> FrameTimes(const BenchmarkScene& scene, const Opti
               "medians of %d orbit frames, interleaved with plain VTK\n",
     scene.Name.c_str(), dimensions[0], dimensions[1], dimensions[2], options.Size, options.Size,
     scene.SampleDistance, options.Frames);
-  std::printf("%-38s %9s %9s %9s %9s\n", "mode", "ms/frame", "plain ms", "/unshaded", "/shaded");
+  // The skip grid's blocks where anything may show, and where a fold may
+  // (held rays sample those past early termination).
+  std::printf("%-38s %9s %9s %9s %9s %8s %8s\n", "mode", "ms/frame", "plain ms", "/unshaded",
+    "/shaded", "shown %", "fold %");
   std::map<std::string, Ratios> results;
   for (const Mode& mode : Modes())
   {
@@ -346,8 +349,12 @@ std::map<std::string, Ratios> FrameTimes(const BenchmarkScene& scene, const Opti
     const std::vector<double> medians =
       Orbit({ &unshaded, &shaded, &deformation }, start, options.Frames);
     const Ratios ratios = { 1e3 * medians[2], medians[2] / medians[0], medians[2] / medians[1] };
-    std::printf("%-38s %9.1f %9.1f %9.2f %9.2f\n", mode.Name.c_str(), ratios.Milliseconds,
-      1e3 * medians[0], ratios.Unshaded, ratios.Shaded);
+    int blocks = 0, visible = 0, mayFold = 0;
+    mapper->GetSkipGridCounts(blocks, visible, mayFold);
+    const double percent = blocks > 0 ? 100.0 / blocks : 0.0;
+    std::printf("%-38s %9.1f %9.1f %9.2f %9.2f %8.1f %8.1f\n", mode.Name.c_str(),
+      ratios.Milliseconds, 1e3 * medians[0], ratios.Unshaded, ratios.Shaded, visible * percent,
+      mayFold * percent);
     results[mode.Name] = ratios;
   }
   return results;

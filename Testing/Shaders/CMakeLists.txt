@@ -38,12 +38,18 @@ target_link_libraries(deformcast-shader-variants PRIVATE
   VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2)
 vtk_module_autoinit(TARGETS deformcast-shader-variants MODULES
   VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2)
-add_test(NAME Glslang.ComposedVariants
-  COMMAND "${CMAKE_COMMAND}"
-    -DDUMPER=$<TARGET_FILE:deformcast-shader-variants>
-    -DVALIDATOR=${GLSLANG_VALIDATOR}
-    -DOUTPUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/variants
-    -P "${CMAKE_CURRENT_SOURCE_DIR}/ValidateVariants.cmake")
-set_tests_properties(Glslang.ComposedVariants PROPERTIES LABELS "shader;render")
+# In four shards, so that the suite's longest test runs on every core.
+set(variant_shards 4)
+math(EXPR last_shard "${variant_shards} - 1")
+foreach (shard RANGE ${last_shard})
+  add_test(NAME Glslang.ComposedVariants.${shard}of${variant_shards}
+    COMMAND "${CMAKE_COMMAND}"
+      -DDUMPER=$<TARGET_FILE:deformcast-shader-variants>
+      -DVALIDATOR=${GLSLANG_VALIDATOR} -DSHARD=${shard} -DSHARDS=${variant_shards}
+      -DOUTPUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/variants-${shard}
+      -P "${CMAKE_CURRENT_SOURCE_DIR}/ValidateVariants.cmake")
+  set_tests_properties(Glslang.ComposedVariants.${shard}of${variant_shards}
+    PROPERTIES LABELS "shader;render")
+endforeach ()
 
 deformcast_label_sanitized_tests()

@@ -1,6 +1,8 @@
-// deformcast-shader-variants OUTDIR: renders one tiny frame per shader
-// variant the mapper can produce and writes the fragment shader VTK compiled
-// for it to OUTDIR/<variant>.frag, for glslangValidator. Needs X (Xvfb).
+// deformcast-shader-variants OUTDIR [SHARD SHARDS]: renders one tiny frame
+// per shader variant the mapper can produce and writes the fragment shader
+// VTK compiled for it to OUTDIR/<variant>.frag, for glslangValidator. Needs
+// X (Xvfb). With SHARD and SHARDS, only the variants whose index is SHARD
+// modulo SHARDS: ctest runs the shards side by side.
 #include "vtkDeformationShaderVariant.h"
 #include "vtkDeformationVolumeMapper.h"
 #include "vtkDeformationVolumeProperty.h"
@@ -16,8 +18,10 @@
 #include <vtkShaderProgram.h>
 #include <vtkVolume.h>
 
+#include <cstdlib>
 #include <fstream>
 #include <iostream>
+#include <vector>
 
 namespace
 {
@@ -69,9 +73,11 @@ void Select(vtkDeformationVolumeProperty* property, const vtkDeformationShaderVa
 
 int main(int argc, char* argv[])
 {
-  if (argc != 2)
+  const int shards = argc == 4 ? std::atoi(argv[3]) : 1;
+  const int shard = argc == 4 ? std::atoi(argv[2]) : 0;
+  if ((argc != 2 && argc != 4) || shards < 1 || shard < 0 || shard >= shards)
   {
-    std::cerr << "usage: deformcast-shader-variants OUTDIR\n";
+    std::cerr << "usage: deformcast-shader-variants OUTDIR [SHARD SHARDS]\n";
     return 2;
   }
   const std::string directory = argv[1];
@@ -81,8 +87,10 @@ int main(int argc, char* argv[])
   window->SetSize(32, 32);
   window->AddRenderer(renderer);
   int written = 0;
-  for (const vtkDeformationShaderVariant& variant : vtkDeformationShaderVariant::Enumerate())
+  const std::vector<vtkDeformationShaderVariant> variants = vtkDeformationShaderVariant::Enumerate();
+  for (size_t index = shard; index < variants.size(); index += shards)
   {
+    const vtkDeformationShaderVariant& variant = variants[index];
     vtkNew<vtkDeformationVolumeMapper> mapper;
     mapper->SetFieldInputData(MakeImage(3));
     if (variant.ScalarContext || variant.StaticContext)

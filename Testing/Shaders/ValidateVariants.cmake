@@ -1,8 +1,9 @@
-# cmake -P script: DUMPER writes every composed variant into OUTPUT_DIR;
-# each must pass VALIDATOR, and there must be as many as DUMPER enumerated.
+# cmake -P script: DUMPER writes every composed variant of shard SHARD of
+# SHARDS into OUTPUT_DIR; each must pass VALIDATOR, and there must be as many
+# as DUMPER enumerated.
 file(REMOVE_RECURSE "${OUTPUT_DIR}")
 file(MAKE_DIRECTORY "${OUTPUT_DIR}")
-execute_process(COMMAND "${DUMPER}" "${OUTPUT_DIR}"
+execute_process(COMMAND "${DUMPER}" "${OUTPUT_DIR}" ${SHARD} ${SHARDS}
   OUTPUT_VARIABLE dump_output ERROR_VARIABLE dump_error RESULT_VARIABLE dump_result)
 if (NOT dump_result EQUAL 0)
   message(FATAL_ERROR "could not dump the variants:\n${dump_output}${dump_error}")
