@@ -14,7 +14,7 @@
 // 3. Item 4's targets, judged from the tables, with what the pieces cost.
 //
 //   BenchmarkRendering [--frames N] [--size PIXELS] [--scenes fig2,knee,brain]
-//     [--brain PATH] [--plot OUT.png] [--errors-only 1]
+//     [--brain PATH] [--plot OUT.png] [--errors-only 1 | --frames-only 1]
 #include "BenchmarkRenderingScenes.h"
 #include "vtkDeformationVolumeMapper.h"
 #include "vtkDeformationVolumeProperty.h"
@@ -60,8 +60,9 @@ struct Options
   std::vector<std::string> Scenes = { "fig2", "knee", "brain" };
   std::string Brain = "/usr/share/mricron/templates/ch2.nii.gz";
   std::string Plot = "benchmark-rendering.png";
-  /// Part 2 (run time against error) alone.
+  /// Part 2 (run time against error) alone, or parts 1 and 3 alone.
   bool ErrorsOnly = false;
+  bool FramesOnly = false;
 };
 
 /// One window drawing one volume; every view of a scene starts from the
@@ -589,6 +590,10 @@ Options Parse(int argc, char* argv[])
     {
       options.ErrorsOnly = value == "1";
     }
+    else if (name == "--frames-only")
+    {
+      options.FramesOnly = value == "1";
+    }
     else if (name == "--scenes")
     {
       options.Scenes.clear();
@@ -629,6 +634,9 @@ void PrintRenderer()
 int main(int argc, char* argv[])
 {
   const Options options = Parse(argc, argv);
+  // Line by line, so that a long run redirected to a file shows its tables
+  // as they are measured.
+  std::setvbuf(stdout, nullptr, _IOLBF, 0);
   PrintRenderer();
   std::vector<ErrorSeries> allSeries;
   for (const std::string& name : options.Scenes)
@@ -645,6 +653,10 @@ int main(int argc, char* argv[])
     if (!options.ErrorsOnly)
     {
       Judge(scene.Name, FrameTimes(scene, options));
+    }
+    if (options.FramesOnly)
+    {
+      continue;
     }
     for (ErrorSeries& line : RunTimeAgainstError(scene, options))
     {
