@@ -21,10 +21,17 @@ bool insideScalar(vec3 scalarTexture)
     all(lessThanEqual(scalarTexture, 1.0 - halfTexel));
 }
 
-// The first component normalised to its range: VTK's scale and bias take
-// the texel to (value - minimum) / (maximum - minimum), as
-// vtkDeformationContourness normalises s.
+// VTK's scale and bias normalise the texel to the range of the volume VTK
+// uploads, a piece's own when distributed; this affine map (scale, offset)
+// takes that to the context's range (vtkDeformationVolumeMapper's
+// ScalarContextRange), (1, 0) when that is the volume's own.
+uniform vec2 dc_scalarRenormalisation;
+
+// The first component normalised to the context's range, (value - minimum)
+// / (maximum - minimum), as vtkDeformationContourness normalises s.
 float sampleScalar(vec3 scalarTexture)
 {
-  return texture(in_volume[0], scalarTexture).r * in_volume_scale[0].r + in_volume_bias[0].r;
+  float uploaded =
+    texture(in_volume[0], scalarTexture).r * in_volume_scale[0].r + in_volume_bias[0].r;
+  return uploaded * dc_scalarRenormalisation.x + dc_scalarRenormalisation.y;
 }

@@ -10,12 +10,15 @@ vtkDeformationContextMode::vtkDeformationContextMode() = default;
 vtkDeformationContextMode::~vtkDeformationContextMode() = default;
 
 void vtkDeformationContextMode::Prepare(vtkOpenGLRenderWindow* window,
-  const vtkDeformationShaderVariant& variant, vtkDeformationVolumeProperty* property)
+  const vtkDeformationShaderVariant& variant, vtkDeformationVolumeProperty* property,
+  const double renormalisation[2])
 {
   if (!variant.StaticContext)
   {
     return;
   }
+  this->Renormalisation[0] = static_cast<float>(renormalisation[0]);
+  this->Renormalisation[1] = static_cast<float>(renormalisation[1]);
   vtkPiecewiseFunction* opacity = property->GetContourOpacity();
   double domain[2];
   opacity->GetRange(domain);
@@ -33,6 +36,7 @@ void vtkDeformationContextMode::Bind(vtkShaderProgram* program,
   }
   this->ContourTable.Bind(program, "dc_contourOpacityTable", "dc_contourOpacityDomain");
   this->Bound = true;
+  program->SetUniform2f("dc_scalarRenormalisation", this->Renormalisation);
   program->SetUniformf("dc_contourSharpness", static_cast<float>(property->GetContourSharpness()));
   program->SetUniform3f("dc_contourColor", property->GetContourColor());
   program->SetUniformf("dc_morph", static_cast<float>(property->GetMorph()));

@@ -279,7 +279,9 @@ bool vtkDeformationVolumeMapper::PrepareResources(vtkRenderer* renderer, vtkImag
   }
   internals.Focus.Prepare(
     window, variant, internals.Property, internals.Field.GetMaximumMagnitude());
-  internals.Context.Prepare(window, variant, internals.Property);
+  double renormalisation[2];
+  this->GetScalarContextRenormalisation(renormalisation);
+  internals.Context.Prepare(window, variant, internals.Property, renormalisation);
   vtkDeformationTransferTable& opacity = internals.Focus.ActiveTable(variant);
   if (!internals.Skip.Prepare(
         window, variant, field, internals.FrameDisplacement, internals.Growth,
@@ -298,6 +300,35 @@ bool vtkDeformationVolumeMapper::PrepareResources(vtkRenderer* renderer, vtkImag
   }
   internals.ParallelProjection = renderer->GetActiveCamera()->GetParallelProjection() != 0;
   return true;
+}
+
+void vtkDeformationVolumeMapper::GetScalarContextRenormalisation(double renormalisation[2])
+{
+  renormalisation[0] = 1.0;
+  renormalisation[1] = 0.0;
+  vtkImageData* scalar =
+    this->Internals->ScalarConnected ? vtkImageData::SafeDownCast(this->GetInput()) : nullptr;
+  if (this->AutomaticScalarContextRange || !scalar)
+  {
+    return;
+  }
+  int cellFlag = 0;
+  vtkDataArray* scalars = vtkAbstractMapper::GetScalars(
+    scalar, this->ScalarMode, this->ArrayAccessMode, this->ArrayId, this->ArrayName, cellFlag);
+  if (!scalars)
+  {
+    return;
+  }
+  double uploaded[2];
+  scalars->GetFiniteRange(uploaded, 0);
+  const double low = static_cast<float>(uploaded[0]);
+  const double high = static_cast<float>(uploaded[1]);
+  const double width = this->ScalarContextRange[1] - this->ScalarContextRange[0];
+  const double inverse = width > 0.0 ? 1.0 / width : 0.0;
+  // VTK's value is (s - low) / (high - low), 0 where high == low (every
+  // texel is low then), so the map holds in that case too.
+  renormalisation[0] = (high - low) * inverse;
+  renormalisation[1] = (low - this->ScalarContextRange[0]) * inverse;
 }
 
 void vtkDeformationVolumeMapper::SplitForTextureLimit(vtkRenderer* renderer)
@@ -427,6 +458,11 @@ void vtkDeformationVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent
      << "FieldInput: " << (this->GetNumberOfInputConnections(FIELD_PORT) > 0 ? "connected" : "none")
      << "\n";
+  os << indent
+     << "AutomaticScalarContextRange: " << (this->AutomaticScalarContextRange ? "On" : "Off")
+     << "\n";
+  os << indent << "ScalarContextRange: " << this->ScalarContextRange[0] << ", "
+     << this->ScalarContextRange[1] << "\n";
   os << indent << "ShaderVariant: " << this->Internals->Pass->GetVariant().GetName() << "\n";
   os << indent << "ShaderBuilds: " << this->GetNumberOfShaderBuilds() << "\n";
   os << indent << "FieldUploads: " << this->GetNumberOfFieldUploads() << "\n";

@@ -80,6 +80,33 @@ public:
   vtkDeformationVolumeProperty* GetDeformationProperty();
   ///@}
 
+  ///@{
+  /**
+   * The scalar range the context normalises s against (the s of
+   * contourness, for the contours, the morph and the overlay). On (the
+   * default), that is the scalar input's own range, the one VTK normalises
+   * its texture by. A piece of a distributed volume turns it off and sets
+   * the whole volume's range (vtkDeformationVolumeRepresentation does), so
+   * that each piece draws the contours of the whole rather than of its own
+   * range. A range of zero width makes s 0, as vtkDeformationContourness
+   * does for a constant scalar.
+   */
+  vtkSetMacro(AutomaticScalarContextRange, vtkTypeBool);
+  vtkGetMacro(AutomaticScalarContextRange, vtkTypeBool);
+  vtkBooleanMacro(AutomaticScalarContextRange, vtkTypeBool);
+  vtkSetVector2Macro(ScalarContextRange, double);
+  vtkGetVector2Macro(ScalarContextRange, double);
+  ///@}
+
+  /**
+   * The affine map (scale, offset) the shader applies to VTK's normalised
+   * scalar to normalise it to ScalarContextRange: (1, 0) when automatic.
+   * VTK normalises to the finite range of the array it uploads (component
+   * 0, kept in float: vtkVolumeTexture, VTK 9.1 and 9.2), so that is the
+   * range this undoes.
+   */
+  void GetScalarContextRenormalisation(double renormalisation[2]);
+
   /// The variant the last frame compiled.
   vtkDeformationShaderVariant GetShaderVariant() const;
 
@@ -112,6 +139,9 @@ protected:
   void GPURender(vtkRenderer* renderer, vtkVolume* volume) override;
   int FillInputPortInformation(int port, vtkInformation* info) override;
   void ReportReferences(vtkGarbageCollector* collector) override;
+
+  vtkTypeBool AutomaticScalarContextRange = true;
+  double ScalarContextRange[2] = { 0.0, 1.0 };
 
 private:
   /// The field, or nullptr with an error reported when it cannot be used.

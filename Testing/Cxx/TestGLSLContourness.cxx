@@ -5,9 +5,13 @@
 // (float against double; c itself reaches about 0.3 here), for a
 // perspective camera close to the volume and for a parallel one, kappa 1
 // and 4, on an anisotropic, rotated, shifted grid whose boundaries matter.
+// Also as a piece of a distributed volume draws it: VTK's scale and bias
+// normalise to the piece's own range, and the mapper's renormalisation to
+// the whole range (SetScalarContextRange) gives the whole's contourness.
 #include "DeformCastTesting.h"
 #include "vtkDeformationContourness.h"
 #include "vtkDeformationShaderLibrary.h"
+#include "vtkDeformationVolumeMapper.h"
 
 #include <vtkFloatArray.h>
 #include <vtkImageData.h>
@@ -74,8 +78,17 @@ struct Camera
   bool Parallel;
 };
 
+/// VTK's in_volume_scale and in_volume_bias for a volume of range @a range,
+/// and the mapper's renormalisation of it.
+struct Normalisation
+{
+  double Scale;
+  double Bias;
+  double Renormalisation[2];
+};
+
 bool RunHarness(char* argv[], vtkImageData* scalar, const Camera& camera, double kappa,
-  std::vector<float>& results)
+  const Normalisation& normalisation, std::vector<float>& results)
 {
   const std::string work = argv[4];
   const std::string shaderPath = work + "/contourness.glsl";
@@ -103,10 +116,6 @@ bool RunHarness(char* argv[], vtkImageData* scalar, const Camera& camera, double
         (toTexture->GetElement(row, column) + (column == 3 ? 0.5 : 0.0)) / dimensions[row]);
     }
   }
-  double range[2];
-  values->GetRange(range);
-  const double scale = 1.0 / (range[1] - range[0]), bias = -range[0] * scale;
-
   std::string command = Quoted(argv[1]) + " --contourness " + Quoted(argv[2]) + " " +
     Quoted(shaderPath) + " " + Quoted(argv[3]) + " " + Quoted(scalarPath);
   for (int k = 0; k < 3; ++k)
@@ -120,7 +129,8 @@ bool RunHarness(char* argv[], vtkImageData* scalar, const Camera& camera, double
       command += " " + Number(toTexture->GetElement(row, column));
     }
   }
-  command += " " + Number(scale) + " " + Number(bias);
+  command += " " + Number(normalisation.Scale) + " " + Number(normalisation.Bias) + " " +
+    Number(normalisation.Renormalisation[0]) + " " + Number(normalisation.Renormalisation[1]);
   for (double value : camera.Eye)
   {
     command += " " + Number(value);
@@ -141,6 +151,38 @@ bool RunHarness(char* argv[], vtkImageData* scalar, const Camera& camera, double
     .read(reinterpret_cast<char*>(results.data()), results.size() * sizeof(float));
   return true;
 }
+
+Normalisation VolumeNormalisation(vtkImageData* volume)
+{
+  double range[2];
+  volume->GetPointData()->GetScalars()->GetRange(range);
+  Normalisation normalisation;
+  normalisation.Scale = 1.0 / (range[1] - range[0]);
+  normalisation.Bias = -range[0] * normalisation.Scale;
+  normalisation.Renormalisation[0] = 1.0;
+  normalisation.Renormalisation[1] = 0.0;
+  return normalisation;
+}
+
+/// A piece's (the inner ellipsoid's box, whose range is narrower than the
+/// whole's), renormalised by the mapper to the whole's range.
+Normalisation PieceNormalisation(vtkImageData* scalar)
+{
+  vtkNew<vtkImageData> piece;
+  piece->DeepCopy(scalar);
+  const int inner[6] = { 8, 13, 6, 11, 4, 9 };
+  piece->Crop(inner);
+  Normalisation normalisation = VolumeNormalisation(piece);
+  double whole[2];
+  scalar->GetPointData()->GetScalars()->GetRange(whole);
+  vtkNew<vtkDeformationVolumeMapper> mapper;
+  mapper->SetInputData(piece);
+  mapper->GetInputAlgorithm()->Update();
+  mapper->AutomaticScalarContextRangeOff();
+  mapper->SetScalarContextRange(whole);
+  mapper->GetScalarContextRenormalisation(normalisation.Renormalisation);
+  return normalisation;
+}
 }
 
 int TestGLSLContourness(int argc, char* argv[])
@@ -153,32 +195,41 @@ int TestGLSLContourness(int argc, char* argv[])
   vtkSmartPointer<vtkImageData> scalar = MakeScalar();
   const Camera cameras[2] = { { { 40.0, -25.0, 30.0 }, { 0.0, 0.0, 0.0 }, false },
     { { 0.0, 0.0, 0.0 }, { -0.3, 0.5, -0.8 }, true } };
+  const Normalisation whole = VolumeNormalisation(scalar);
+  const Normalisation piece = PieceNormalisation(scalar);
+  std::cout << "piece: renormalisation " << piece.Renormalisation[0] << ", "
+            << piece.Renormalisation[1] << "\n";
+  DC_CHECK(std::abs(piece.Renormalisation[0] - 1.0) > 0.1);
   for (const Camera& camera : cameras)
   {
     for (double kappa : { 1.0, 4.0 })
     {
-      std::vector<float> gpu;
-      DC_CHECK(RunHarness(argv, scalar, camera, kappa, gpu));
-      vtkNew<vtkDeformationContourness> cpu;
-      cpu->SetInputData(scalar);
-      cpu->SetSharpness(kappa);
-      cpu->SetParallelProjection(camera.Parallel);
-      cpu->SetCameraPosition(camera.Eye[0], camera.Eye[1], camera.Eye[2]);
-      cpu->SetViewDirection(camera.View[0], camera.View[1], camera.View[2]);
-      cpu->Update();
-      vtkDataArray* expected = cpu->GetOutput()->GetPointData()->GetArray(
-        vtkDeformationContourness::ContournessArrayName());
-      double worst = 0.0, largest = 0.0;
-      for (vtkIdType i = 0; i < scalar->GetNumberOfPoints(); ++i)
+      for (const Normalisation* normalisation : { &whole, &piece })
       {
-        worst = std::max(worst, std::abs(gpu[i] - expected->GetComponent(i, 0)));
-        largest = std::max(largest, expected->GetComponent(i, 0));
+        std::vector<float> gpu;
+        DC_CHECK(RunHarness(argv, scalar, camera, kappa, *normalisation, gpu));
+        vtkNew<vtkDeformationContourness> cpu;
+        cpu->SetInputData(scalar);
+        cpu->SetSharpness(kappa);
+        cpu->SetParallelProjection(camera.Parallel);
+        cpu->SetCameraPosition(camera.Eye[0], camera.Eye[1], camera.Eye[2]);
+        cpu->SetViewDirection(camera.View[0], camera.View[1], camera.View[2]);
+        cpu->Update();
+        vtkDataArray* expected = cpu->GetOutput()->GetPointData()->GetArray(
+          vtkDeformationContourness::ContournessArrayName());
+        double worst = 0.0, largest = 0.0;
+        for (vtkIdType i = 0; i < scalar->GetNumberOfPoints(); ++i)
+        {
+          worst = std::max(worst, std::abs(gpu[i] - expected->GetComponent(i, 0)));
+          largest = std::max(largest, expected->GetComponent(i, 0));
+        }
+        std::cout << (camera.Parallel ? "parallel" : "perspective") << ", kappa " << kappa
+                  << (normalisation == &piece ? ", piece" : ", whole")
+                  << ": max |c_gpu - c_cpu| = " << worst << ", max c = " << largest << "\n";
+        DC_CHECK_NEAR(worst, 0.0, 5e-6);
+        // The scalar must exercise contourness, not agree on zeros.
+        DC_CHECK(largest > 0.05);
       }
-      std::cout << (camera.Parallel ? "parallel" : "perspective") << ", kappa " << kappa
-                << ": max |c_gpu - c_cpu| = " << worst << ", max c = " << largest << "\n";
-      DC_CHECK_NEAR(worst, 0.0, 5e-6);
-      // The scalar must exercise contourness, not agree on zeros.
-      DC_CHECK(largest > 0.05);
     }
   }
   return deformcast_testing::Result();

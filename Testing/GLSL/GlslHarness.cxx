@@ -11,10 +11,11 @@
 // Contourness of a scalar, with VTK's ray-caster names declared by
 // INTERFACE.glsl and set here as VTK sets them:
 //   deformcast-glsl-harness --contourness INTERFACE.glsl SHADER.glsl KERNEL.comp
-//     SCALAR.raw NX NY NZ T(16) SCALE BIAS EX EY EZ VX VY VZ PARALLEL KAPPA OUT.raw
+//     SCALAR.raw NX NY NZ T(16) SCALE BIAS RA RB EX EY EZ VX VY VZ PARALLEL KAPPA OUT.raw
 // SCALAR.raw float32 per voxel, T the column-major physical-to-texture
 // matrix (ip_inverseTextureDataAdjusted), SCALE and BIAS VTK's in_volume_scale
-// and in_volume_bias, E the eye position, V the view direction (parallel
+// and in_volume_bias, RA RB the mapper's dc_scalarRenormalisation (1 0: the
+// scalar's own range), E the eye position, V the view direction (parallel
 // projection), PARALLEL 0 or 1, OUT.raw one float32 per voxel.
 #define GL_GLEXT_PROTOTYPES
 #include <GL/glcorearb.h>
@@ -114,10 +115,10 @@ bool Dispatch(int nx, int ny, int nz, std::vector<float>& results)
 
 int RunContourness(int argc, char* argv[])
 {
-  if (argc != 36)
+  if (argc != 38)
   {
     std::cerr << "usage: deformcast-glsl-harness --contourness INTERFACE SHADER KERNEL SCALAR "
-                 "NX NY NZ T(16) SCALE BIAS EX EY EZ VX VY VZ PARALLEL KAPPA OUT\n";
+                 "NX NY NZ T(16) SCALE BIAS RA RB EX EY EZ VX VY VZ PARALLEL KAPPA OUT\n";
     return 2;
   }
   auto number = [argv](int i) { return static_cast<float>(std::atof(argv[i])); };
@@ -150,19 +151,20 @@ int RunContourness(int argc, char* argv[])
   const float bias[4] = { number(26), 0.0f, 0.0f, 0.0f };
   glUniform4fv(glGetUniformLocation(program, "in_volume_scale[0]"), 1, scale);
   glUniform4fv(glGetUniformLocation(program, "in_volume_bias[0]"), 1, bias);
+  glUniform2f(glGetUniformLocation(program, "dc_scalarRenormalisation"), number(27), number(28));
   glUniform4f(
-    glGetUniformLocation(program, "g_eyePosObj"), number(27), number(28), number(29), 1.0f);
+    glGetUniformLocation(program, "g_eyePosObj"), number(29), number(30), number(31), 1.0f);
   glUniform3f(
-    glGetUniformLocation(program, "dc_harnessViewDirection"), number(30), number(31), number(32));
-  glUniform1i(glGetUniformLocation(program, "dc_parallelProjection"), std::atoi(argv[33]));
-  glUniform1f(glGetUniformLocation(program, "dc_contourSharpness"), number(34));
+    glGetUniformLocation(program, "dc_harnessViewDirection"), number(32), number(33), number(34));
+  glUniform1i(glGetUniformLocation(program, "dc_parallelProjection"), std::atoi(argv[35]));
+  glUniform1f(glGetUniformLocation(program, "dc_contourSharpness"), number(36));
 
   std::vector<float> results(voxels);
   if (!Dispatch(nx, ny, nz, results))
   {
     return 1;
   }
-  std::ofstream(argv[35], std::ios::binary)
+  std::ofstream(argv[37], std::ios::binary)
     .write(reinterpret_cast<const char*>(results.data()), results.size() * sizeof(float));
   OSMesaDestroyContext(context);
   return 0;
