@@ -1,5 +1,10 @@
 #include "vtkDeformationVolumeRepresentation.h"
 
+#include "DeformationGrid.h"
+
+#include "vtkCellData.h"
+#include "vtkCommand.h"
+#include "vtkCommunicator.h"
 #include "vtkDataArray.h"
 #include "vtkDataObject.h"
 #include "vtkDeformationMeasures.h"
@@ -8,24 +13,43 @@
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkMultiProcessController.h"
 #include "vtkObjectFactory.h"
 #include "vtkPVLODVolume.h"
 #include "vtkPVRenderView.h"
 #include "vtkPointData.h"
 #include "vtkPolyDataMapper.h"
+#include "vtkRenderWindow.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkTrivialProducer.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 
 vtkStandardNewMacro(vtkDeformationVolumeRepresentation);
 
+namespace
+{
+// vtkSmartVolumeMapper's default InteractiveUpdateRate: ParaView asks 5 of
+// an interactive render and 0.002 of a still one.
+const double InteractiveUpdateRate = 1.0;
+}
+
 vtkDeformationVolumeRepresentation::vtkDeformationVolumeRepresentation()
 {
   this->VolumeMapper = vtkSmartPointer<vtkDeformationVolumeMapper>::New();
+  this->GhostedScalarProducer->SetOutput(this->GhostedScalar);
+  this->ObserveProperty();
 }
 
-vtkDeformationVolumeRepresentation::~vtkDeformationVolumeRepresentation() = default;
+vtkDeformationVolumeRepresentation::~vtkDeformationVolumeRepresentation()
+{
+  if (this->ObservedProperty)
+  {
+    this->ObservedProperty->RemoveObserver(this->PropertyObserver);
+  }
+}
 
 vtkDeformationVolumeMapper* vtkDeformationVolumeRepresentation::GetDeformationMapper()
 {
@@ -36,7 +60,34 @@ void vtkDeformationVolumeRepresentation::SetDeformationProperty(
   vtkDeformationVolumeProperty* property)
 {
   this->GetDeformationMapper()->SetDeformationProperty(property);
+  this->ObserveProperty();
   this->Modified();
+}
+
+void vtkDeformationVolumeRepresentation::ObserveProperty()
+{
+  vtkDeformationVolumeProperty* property = this->GetDeformationProperty();
+  if (property == this->ObservedProperty)
+  {
+    return;
+  }
+  if (this->ObservedProperty)
+  {
+    this->ObservedProperty->RemoveObserver(this->PropertyObserver);
+  }
+  this->ObservedProperty = property;
+  this->PropertyObserver = property->AddObserver(
+    vtkCommand::ModifiedEvent, this, &vtkDeformationVolumeRepresentation::PropertyModified);
+}
+
+void vtkDeformationVolumeRepresentation::PropertyModified()
+{
+  // A morph or an overlay reaching beyond the granted ghost layers needs
+  // the data again; the property's other changes only need a render.
+  if (this->Distributed && this->GetGhostLevelsNeeded() > this->GrantedGhostLevels)
+  {
+    this->MarkModified();
+  }
 }
 
 vtkDeformationVolumeProperty* vtkDeformationVolumeRepresentation::GetDeformationProperty()
@@ -74,6 +125,81 @@ int vtkDeformationVolumeRepresentation::GetFieldStencilReach()
   return *std::max_element(reach, reach + 3);
 }
 
+void vtkDeformationVolumeRepresentation::RememberGrid(vtkInformation* inInfo)
+{
+  if (inInfo->Has(vtkDataObject::SPACING()))
+  {
+    const double* spacing = inInfo->Get(vtkDataObject::SPACING());
+    this->SmallestSpacing =
+      std::min({ std::abs(spacing[0]), std::abs(spacing[1]), std::abs(spacing[2]) });
+  }
+  if (inInfo->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
+  {
+    const int* whole = inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT());
+    this->LargestDimension =
+      std::max({ whole[1] - whole[0] + 1, whole[3] - whole[2] + 1, whole[5] - whole[4] + 1, 1 });
+  }
+}
+
+int vtkDeformationVolumeRepresentation::GetGhostLevelsNeeded()
+{
+  int levels = this->GetFieldStencilReach();
+  vtkDeformationVolumeProperty* property = this->GetDeformationProperty();
+  if (property->GetStaticContext() && this->HasScalarContext())
+  {
+    double morph = std::abs(property->GetMorph());
+    if (property->GetOverlay())
+    {
+      morph = std::max(morph, std::abs(property->GetOverlayMorph()));
+    }
+    // |u| along an index axis is at most |u| / the smallest spacing, in
+    // any direction matrix. The smear samples its noise, not the scalar,
+    // along u, and reads u only at the sample.
+    const double voxels = this->SmallestSpacing > 0.0
+      ? std::ceil(morph * this->MaximumDisplacement / this->SmallestSpacing)
+      : 0.0;
+    levels =
+      std::max(levels, static_cast<int>(std::min<double>(voxels, this->LargestDimension)) + 2);
+  }
+  return std::min(levels, this->LargestDimension);
+}
+
+void vtkDeformationVolumeRepresentation::ReduceOverRanks(vtkImageData* input)
+{
+  // With nothing on this rank, the identities of the reduction.
+  double local[3] = { -VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX, 0.0 };
+  vtkDataArray* scalars =
+    input && this->HasScalarContext() ? this->GetInputArrayToProcess(0, input) : nullptr;
+  if (scalars && scalars->GetNumberOfTuples() > 0)
+  {
+    // Component 0, as VTK normalises the texel the context reads.
+    double range[2];
+    scalars->GetFiniteRange(range, 0);
+    local[0] = -range[0];
+    local[1] = range[1];
+  }
+  vtkDataArray* displacement =
+    input && this->HasField ? deformcast::FindDisplacement(this->Field->GetPointData()) : nullptr;
+  if (displacement && displacement->GetNumberOfTuples() > 0)
+  {
+    double magnitude[2];
+    displacement->GetFiniteRange(magnitude, -1);
+    local[2] = std::isfinite(magnitude[1]) ? magnitude[1] : 0.0;
+  }
+  double global[3] = { local[0], local[1], local[2] };
+  vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
+  if (controller && controller->GetNumberOfProcesses() > 1)
+  {
+    controller->AllReduce(local, global, 3, vtkCommunicator::MAX_OP);
+  }
+  if (-global[0] <= global[1])
+  {
+    this->ScalarContextRange[0] = -global[0];
+    this->ScalarContextRange[1] = global[1];
+  }
+  this->MaximumDisplacement = global[2];
+}
+
 int vtkDeformationVolumeRepresentation::RequestUpdateExtent(
   vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
@@ -89,8 +215,9 @@ int vtkDeformationVolumeRepresentation::RequestUpdateExtent(
     vtkInformation* info = inputVector[0]->GetInformationObject(i);
     if (info->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES()) > 1)
     {
+      this->RememberGrid(info);
       info->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS(),
-        this->GetFieldStencilReach());
+        this->GetGhostLevelsNeeded());
     }
   }
   return 1;
@@ -101,9 +228,13 @@ int vtkDeformationVolumeRepresentation::RequestData(
 {
   // Before the superclass crops the ghost layers away.
   this->HasField = false;
+  vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
   vtkImageData* input = inputVector[0]->GetNumberOfInformationObjects() == 1
     ? vtkImageData::GetData(inputVector[0], 0)
     : nullptr;
+  this->Distributed =
+    inInfo && inInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES()) > 1;
+  this->GhostedScalar->Initialize();
   if (input)
   {
     this->Field->ShallowCopy(input);
@@ -122,10 +253,37 @@ int vtkDeformationVolumeRepresentation::RequestData(
     }
     this->HasField = true;
     this->GetDeformationMapper()->SetFieldInputData(this->Field);
+    if (this->Distributed)
+    {
+      this->GhostedScalar->ShallowCopy(input);
+      this->GhostedScalar->GetPointData()->RemoveArray(vtkDataSetAttributes::GhostArrayName());
+      this->GhostedScalar->GetCellData()->RemoveArray(vtkDataSetAttributes::GhostArrayName());
+    }
   }
   else
   {
     this->GetDeformationMapper()->SetFieldInputData(nullptr);
+  }
+  // Every rank, with data or without: the reduction is collective.
+  this->ReduceOverRanks(input);
+
+  if (inInfo)
+  {
+    this->RememberGrid(inInfo);
+  }
+  this->GrantedGhostLevels = this->Distributed
+    ? inInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS())
+    : 0;
+  // Once more, asking for the reach of this data's |u|, when the request
+  // fell short. The executive sets the key on each continuation, so it
+  // must go when done. Both counts are the same on every rank.
+  if (this->Distributed && this->GetGhostLevelsNeeded() > this->GrantedGhostLevels)
+  {
+    request->Set(vtkStreamingDemandDrivenPipeline::CONTINUE_EXECUTING(), 1);
+  }
+  else
+  {
+    request->Remove(vtkStreamingDemandDrivenPipeline::CONTINUE_EXECUTING());
   }
   return this->Superclass::RequestData(request, inputVector, outputVector);
 }
@@ -154,12 +312,28 @@ int vtkDeformationVolumeRepresentation::ProcessViewRequest(
   }
   // The superclass's render step, but port 0 gets the piece only as the
   // scalar context: without one the mapper casts through the field's box.
+  // Distributed, the context reads the ghosted scalar (the rays stay in the
+  // piece: UpdateMapperParameters) normalised to the whole volume's range.
   if (!this->vtkVolumeRepresentation::ProcessViewRequest(request, inInfo, outInfo))
   {
     return 0;
   }
-  this->GetDeformationMapper()->SetInputConnection(vtkDeformationVolumeMapper::SCALAR_PORT,
-    this->HasScalarContext() ? vtkPVRenderView::GetPieceProducer(inInfo, this, 0) : nullptr);
+  vtkDeformationVolumeMapper* mapper = this->GetDeformationMapper();
+  vtkAlgorithmOutput* scalar = nullptr;
+  if (this->HasScalarContext())
+  {
+    scalar = this->Distributed && this->HasField
+      ? this->GhostedScalarProducer->GetOutputPort()
+      : vtkPVRenderView::GetPieceProducer(inInfo, this, 0);
+  }
+  mapper->SetInputConnection(vtkDeformationVolumeMapper::SCALAR_PORT, scalar);
+  mapper->SetAutomaticScalarContextRange(!this->Distributed);
+  mapper->SetScalarContextRange(this->ScalarContextRange);
+
+  vtkPVView* view = vtkPVView::SafeDownCast(inInfo->Get(vtkPVView::VIEW()));
+  vtkRenderWindow* window = view ? view->GetRenderWindow() : nullptr;
+  this->GetDeformationProperty()->SetInteracting(inInfo->Has(vtkPVRenderView::USE_LOD()) ||
+    (window && window->GetDesiredUpdateRate() >= InteractiveUpdateRate));
   this->UpdateMapperParameters();
   this->OutlineMapper->SetInputConnection(vtkPVRenderView::GetPieceProducer(inInfo, this, 1));
   return 1;
@@ -212,6 +386,12 @@ void vtkDeformationVolumeRepresentation::PrintSelf(ostream& os, vtkIndent indent
      << "\n";
   os << indent << "HasField: " << (this->HasField ? "yes" : "no") << "\n";
   os << indent << "UserCropping: " << (this->UserCropping ? "On" : "Off") << "\n";
+  os << indent << "Distributed: " << (this->Distributed ? "yes" : "no") << "\n";
+  os << indent << "GrantedGhostLevels: " << this->GrantedGhostLevels << "\n";
+  os << indent << "GhostLevelsNeeded: " << this->GetGhostLevelsNeeded() << "\n";
+  os << indent << "ScalarContextRange: " << this->ScalarContextRange[0] << ", "
+     << this->ScalarContextRange[1] << "\n";
+  os << indent << "MaximumDisplacement: " << this->MaximumDisplacement << "\n";
   os << indent << "DeformationProperty:\n";
   this->GetDeformationMapper()->GetDeformationProperty()->PrintSelf(os, indent.GetNextIndent());
 }

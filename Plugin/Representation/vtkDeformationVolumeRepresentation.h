@@ -13,11 +13,28 @@
  *
  * The field reaches the mapper through its field setter, never through
  * VTK's port list. Distributed, the superclass crops the ghost layers away
- * from what port 0 and ordered compositing see; the field keeps them, since
- * its derivatives at the piece's faces need its neighbour's voxels: the
- * representation asks for as many ghost levels as the mapper's derivative
- * stencil reaches (ceil(Scale) for central differences, the kernel radius
- * for Gaussian) and crops the rays to the piece.
+ * from what ordered compositing sees; the field and the scalar context keep
+ * them, since the field's derivatives at the piece's faces and the
+ * context's reads (the scalar's gradient, the morph's p + t u and the
+ * overlay's p + t1 u) reach into the neighbours' voxels. The representation
+ * asks for as many ghost levels as the farthest of those reads
+ * (GetGhostLevelsNeeded), gives the mapper the ghosted scalar with the
+ * whole volume's scalar range, and crops the rays to the piece.
+ *
+ * How far the morph reaches depends on the largest |u| of the whole
+ * volume, which is known only once the data is there: RequestData reduces
+ * it over the ranks (collectively, as the scalar range; every rank updates
+ * its representations together) and, when the ghost levels it was given
+ * fall short of what that reach needs, has the pipeline execute once more
+ * with the larger request (CONTINUE_EXECUTING), so the image of that very
+ * update is right. The count is the same on every rank, so every rank
+ * executes the same number of times. A change of the morph or the overlay
+ * that needs more than was granted marks the representation modified.
+ *
+ * While ParaView renders interactively (the render window's desired update
+ * rate is the interactive one, as vtkSmartVolumeMapper tells them apart;
+ * USE_LOD alone is set only when the data is large enough for LOD), the
+ * property is Interacting, so automatic growth storage renders live.
  *
  * The deformation parameters are a vtkDeformationVolumeProperty, ParaView's
  * subproxy "DeformationVolumeProperty" (SetDeformationProperty).
@@ -27,12 +44,14 @@
 
 #include "DeformCastParaViewRepresentationModule.h" // For export macro
 #include "vtkImageVolumeRepresentation.h"
-#include "vtkNew.h" // For the field
+#include "vtkNew.h"         // For the field
+#include "vtkWeakPointer.h" // For the observed property
 
 #include <string> // For the field array
 
 class vtkDeformationVolumeMapper;
 class vtkDeformationVolumeProperty;
+class vtkTrivialProducer;
 
 class DEFORMCASTPARAVIEWREPRESENTATION_EXPORT vtkDeformationVolumeRepresentation
   : public vtkImageVolumeRepresentation
@@ -61,6 +80,19 @@ public:
   int ProcessViewRequest(vtkInformationRequestKey* request, vtkInformation* inInfo,
     vtkInformation* outInfo) override;
 
+  /**
+   * Ghost levels the mapper's reads reach from a sample in the piece: the
+   * field's derivative stencil and, with the contours of a scalar context,
+   * the scalar's gradient (one voxel and one more to interpolate) around
+   * p + t u, t the morph or the overlay's t1, |u| at most the whole
+   * volume's largest (from the last RequestData), bounded by the whole
+   * extent.
+   */
+  int GetGhostLevelsNeeded();
+
+  /// The ghost levels the last RequestData was given (0 when not distributed).
+  int GetGrantedGhostLevels() const { return this->GrantedGhostLevels; }
+
 protected:
   vtkDeformationVolumeRepresentation();
   ~vtkDeformationVolumeRepresentation() override;
@@ -76,12 +108,32 @@ private:
   bool HasScalarContext();
   /// Voxels the mapper's derivatives reach from a sample.
   int GetFieldStencilReach();
+  /// The scalar context's range and the largest |u| over all ranks (collective).
+  void ReduceOverRanks(vtkImageData* input);
+  /// Watches the property for a morph that needs more ghost levels.
+  void ObserveProperty();
+  void PropertyModified();
+  /// The input's spacing and whole extent, from its pipeline information.
+  void RememberGrid(vtkInformation* inInfo);
 
   /// The input with its ghost layers and the field array active.
   vtkNew<vtkImageData> Field;
+  /// The same, without ghost arrays (VTK would blank those voxels), for
+  /// port 0 when distributed: the context reads across the piece's faces.
+  vtkNew<vtkImageData> GhostedScalar;
+  vtkNew<vtkTrivialProducer> GhostedScalarProducer;
   bool HasField = false;
   std::string FieldArrayName;
   bool UserCropping = false;
+  bool Distributed = false;
+  int GrantedGhostLevels = 0;
+  /// Over all ranks; when not distributed, the piece's own.
+  double ScalarContextRange[2] = { 0.0, 1.0 };
+  double MaximumDisplacement = 0.0;
+  double SmallestSpacing = 1.0;
+  int LargestDimension = 1;
+  vtkWeakPointer<vtkDeformationVolumeProperty> ObservedProperty;
+  unsigned long PropertyObserver = 0;
 
   vtkDeformationVolumeRepresentation(const vtkDeformationVolumeRepresentation&) = delete;
   void operator=(const vtkDeformationVolumeRepresentation&) = delete;

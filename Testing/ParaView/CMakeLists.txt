@@ -46,6 +46,21 @@ deformcast_add_pvbatch_test(PluginRenderMPI ${deformcast_mpiexec} "${DEFORMCAST_
 # Its two ranks open two displays at once: nothing else runs beside it.
 set_tests_properties(PluginRenderMPI PROPERTIES RUN_SERIAL TRUE)
 
+# The scalar context, the morph, the overlay and the smear, one rank (the
+# baselines) and two: the two-rank images differ only as the seam allows
+# (PluginRenderContext.py and the README's ParaView section say how much).
+set(render_context "${CMAKE_CURRENT_SOURCE_DIR}/PluginRenderContext.py")
+deformcast_add_pvbatch_test(PluginRenderContext "${DEFORMCAST_PVBATCH}" "${render_context}"
+  "${deformcast_test_output_dir}/PluginContext" "${deformcast_baseline_dir}" 10 0.005)
+deformcast_add_pvbatch_test(PluginRenderContextMPI ${deformcast_mpiexec} "${DEFORMCAST_PVBATCH}"
+  "${render_context}" "${deformcast_test_output_dir}/PluginContextMPI"
+  "${deformcast_baseline_dir}" 40 0.025)
+set_tests_properties(PluginRenderContextMPI PROPERTIES RUN_SERIAL TRUE)
+
+# Interactive renders make the property Interacting, still ones not.
+deformcast_add_pvbatch_test(PluginInteraction "${DEFORMCAST_PVBATCH}"
+  "${CMAKE_CURRENT_SOURCE_DIR}/PluginInteraction.py")
+
 deformcast_add_pvbatch_test(PluginProperties "${DEFORMCAST_PVBATCH}"
   "${CMAKE_CURRENT_SOURCE_DIR}/PluginProperties.py"
   "${deformcast_test_output_dir}/PluginProperties.png")

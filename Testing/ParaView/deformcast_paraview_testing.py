@@ -7,10 +7,12 @@ PV_PLUGIN_PATH would name.
 import os
 import sys
 
+import numpy
 from paraview.simple import *  # noqa: F401,F403 (the scripts use paraview.simple)
 from paraview import simple
 from paraview.vtk.vtkIOImage import vtkPNGReader
 from paraview.vtk.vtkImagingCore import vtkImageDifference
+from paraview.vtk.util.numpy_support import vtk_to_numpy
 
 
 def load_plugin(namespace):
@@ -41,9 +43,21 @@ def deformation_view(width=320, height=320):
 
 def compare_with_baseline(image, baseline, threshold):
     """VTK's regression-test difference of two PNGs; fails the script above threshold."""
+    if not image_matches_baseline(image, baseline, threshold):
+        sys.exit(1)
+
+
+def image_matches_baseline(image, baseline, threshold, seam_fraction=None):
+    """compare_with_baseline's test, reported with how the pixels differ:
+    how many at all, how many by more than 8 of 255 (in any channel), the
+    largest difference, and the same after a 3 x 3 mean of each image.
+    With seam_fraction, also at most that fraction of the pixels may differ
+    by more than 8 after the mean: two ranks restart their samples at the
+    seam, which shifts fine structure (a smear's speckle) by a sample and
+    averages out, while contours missing or misplaced there do not."""
     if not os.path.exists(baseline):
         print("ERROR: no baseline %s (the image is %s)" % (baseline, image))
-        sys.exit(1)
+        return False
     readers = []
     for path in (image, baseline):
         reader = vtkPNGReader()
@@ -56,6 +70,35 @@ def compare_with_baseline(image, baseline, threshold):
     difference.Update()
     error = difference.GetThresholdedError()
     print("image difference %g (threshold %g): %s against %s" % (error, threshold, image, baseline))
-    if error > threshold:
+    matches = error <= threshold
+    if not matches:
         print("ERROR: %s differs from %s by %g" % (image, baseline, error))
-        sys.exit(1)
+    pixels = [rgb_pixels(reader) for reader in readers]
+    if pixels[0].shape != pixels[1].shape:
+        return False
+    for name, first, second in (("", pixels[0], pixels[1]),
+                                (" after a 3 x 3 mean", box_mean(pixels[0]), box_mean(pixels[1]))):
+        largest = numpy.abs(first - second).max(axis=2)
+        beyond = (largest > 8).sum()
+        print("pixels differing%s: %d of %d, by more than 8: %d (%.2f%%), largest difference %.0f"
+              % (name, (largest > 0).sum(), largest.size, beyond, 100.0 * beyond / largest.size,
+                 largest.max()))
+    if seam_fraction is not None and beyond > seam_fraction * largest.size:
+        print("ERROR: %s differs from %s by more than 8 in %d pixels after a 3 x 3 mean "
+              "(at most %.2f%% allowed)" % (image, baseline, beyond, 100.0 * seam_fraction))
+        matches = False
+    return matches
+
+
+def rgb_pixels(reader):
+    """A PNG reader's image as rows of RGB, in float."""
+    width, height, _ = reader.GetOutput().GetDimensions()
+    scalars = vtk_to_numpy(reader.GetOutput().GetPointData().GetScalars())
+    return scalars[:, :3].astype(float).reshape(height, width, 3)
+
+
+def box_mean(pixels):
+    """Each pixel the mean of its 3 x 3 neighbourhood (edges repeated)."""
+    padded = numpy.pad(pixels, ((1, 1), (1, 1), (0, 0)), mode="edge")
+    height, width = pixels.shape[:2]
+    return sum(padded[i:i + height, j:j + width] for i in range(3) for j in range(3)) / 9.0
