@@ -54,7 +54,7 @@ deformcast_add_pvbatch_test(PluginRenderContext "${DEFORMCAST_PVBATCH}" "${rende
   "${deformcast_test_output_dir}/PluginContext" "${deformcast_baseline_dir}" 10 0.005)
 deformcast_add_pvbatch_test(PluginRenderContextMPI ${deformcast_mpiexec} "${DEFORMCAST_PVBATCH}"
   "${render_context}" "${deformcast_test_output_dir}/PluginContextMPI"
-  "${deformcast_baseline_dir}" 40 0.025)
+  "${deformcast_baseline_dir}" 40 0.02)
 set_tests_properties(PluginRenderContextMPI PROPERTIES RUN_SERIAL TRUE)
 
 # Interactive renders make the property Interacting, still ones not.

@@ -5,9 +5,10 @@ each screenshot compared with its baseline.
 
     pvbatch PluginRenderContext.py OUT_PREFIX BASELINE_DIR THRESHOLD SEAM_FRACTION
 
-The scene is fig. 2's field; the context is |u| (1 + z / 32), whose range
-differs between the pieces of a two-rank run, so that each piece must
-normalise it to the whole volume's range. The modes: "Static" (the static
+The scene is fig. 2's field; the context is |u| + z / 16, whose range
+differs between the pieces of a two-rank run (its minimum lies in the
+lower, its maximum in the upper), so that each piece must normalise it to
+the whole volume's range. The modes: "Static" (the static
 context, contours of the scalar), "Morph" (the context at p + 3 u),
 "Overlay" (the contours moved by 3 u beside the static ones) and "Smear"
 (noise smeared along 3 u, with the morph). The modes follow one another on
@@ -28,7 +29,7 @@ out_prefix, baseline_dir, threshold, seam_fraction = sys.argv[1:5]
 load_plugin(globals())
 source, measures = fig2_measures(globals())
 context = Calculator(Input=measures, ResultArrayName="Context",
-                     Function="Magnitude*(1+coordsZ/32)")
+                     Function="Magnitude+coordsZ/16")
 view = deformation_view(240, 240)
 display = Show(context, view)
 display.SetRepresentationType("Deformation Volume")
