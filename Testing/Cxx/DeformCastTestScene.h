@@ -17,6 +17,7 @@
 #include <vtkPointData.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
+#include <vtkTestErrorObserver.h>
 #include <vtkUnsignedCharArray.h>
 #include <vtkVolume.h>
 #include <vtkVolumeProperty.h>
@@ -94,6 +95,16 @@ struct DeformCastTestScene
     vtkNew<vtkUnsignedCharArray> pixel;
     this->Window->GetPixelData(px, py, px, py, 0, pixel);
     return { pixel->GetValue(0) / 255.0, pixel->GetValue(1) / 255.0, pixel->GetValue(2) / 255.0 };
+  }
+
+  /// Renders a frame; what the mapper reported as errors meanwhile.
+  std::string RenderErrors()
+  {
+    vtkNew<vtkTest::ErrorObserver> errors;
+    this->Mapper->AddObserver(vtkCommand::ErrorEvent, errors);
+    this->Window->Render();
+    this->Mapper->RemoveObserver(errors);
+    return errors->GetErrorMessage();
   }
 
   /// The rendered image, RGB.

@@ -11,20 +11,10 @@
 
 #include <vtkOpenGLRenderWindow.h>
 #include <vtkPointData.h>
-#include <vtkTestErrorObserver.h>
 
 namespace
 {
-std::string RenderErrors(DeformCastTestScene& scene)
-{
-  vtkNew<vtkTest::ErrorObserver> errors;
-  scene.Mapper->AddObserver(vtkCommand::ErrorEvent, errors);
-  scene.Window->Render();
-  scene.Mapper->RemoveObserver(errors);
-  return errors->GetErrorMessage();
-}
-
-int LargestBlocks(vtkDeformationVolumeMapper* mapper)
+int ScalarBlockCount(vtkDeformationVolumeMapper* mapper)
 {
   int blocks[3];
   mapper->GetScalarBlocks(blocks);
@@ -37,8 +27,8 @@ int TestDeformationMapperGPUMemory(int, char*[])
 {
   DeformCastKneeScene scene(200);
   scene.SideView();
-  DC_CHECK(RenderErrors(scene).empty());
-  DC_CHECK(LargestBlocks(scene.Mapper) == 1);
+  DC_CHECK(scene.RenderErrors().empty());
+  DC_CHECK(ScalarBlockCount(scene.Mapper) == 1);
   vtkSmartPointer<vtkUnsignedCharArray> reference = scene.Pixels();
   std::cout << "GPU memory reported free: "
             << vtkDeformationGPUMemory::ReportedFree(
@@ -56,15 +46,15 @@ int TestDeformationMapperGPUMemory(int, char*[])
 
   // Room for the field and a third of the scalar: blocks, the same image.
   scene.Mapper->SetGPUMemoryLimit(fieldBytes + scalarBytes / 3);
-  DC_CHECK(RenderErrors(scene).empty());
-  DC_CHECK(LargestBlocks(scene.Mapper) >= 3);
+  DC_CHECK(scene.RenderErrors().empty());
+  DC_CHECK(ScalarBlockCount(scene.Mapper) >= 3);
   const double differing = FractionDiffering(reference, scene.Pixels(), 8);
   std::cout << "scalar in blocks, channels differing from one block: " << differing << "\n";
   DC_CHECK(differing < 0.002);
 
   // No room for the field: refused, saying what it needs; the scalar alone.
   scene.Mapper->SetGPUMemoryLimit(fieldBytes - 1);
-  const std::string refused = RenderErrors(scene);
+  const std::string refused = scene.RenderErrors();
   std::cout << refused << "\n";
   DC_CHECK(refused.find("the field's textures need " + vtkDeformationGPUMemory::Describe(fieldBytes) +
              " of GPU memory, more than the") != std::string::npos);
@@ -73,13 +63,13 @@ int TestDeformationMapperGPUMemory(int, char*[])
 
   // Room for no block of two planes (32 bytes): an error, and no crash.
   scene.Mapper->SetGPUMemoryLimit(16);
-  const std::string nothing = RenderErrors(scene);
+  const std::string nothing = scene.RenderErrors();
   std::cout << nothing << "\n";
   DC_CHECK(nothing.find("the scalar volume does not fit") != std::string::npos);
 
   // The limit lifted: the scene draws as before.
   scene.Mapper->SetGPUMemoryLimit(0);
-  DC_CHECK(RenderErrors(scene).empty());
+  DC_CHECK(scene.RenderErrors().empty());
   DC_CHECK(FractionDiffering(reference, scene.Pixels(), 8) < 0.002);
   return deformcast_testing::Result();
 }

@@ -9,7 +9,6 @@
 #include <vtkFloatArray.h>
 #include <vtkOpenGLRenderWindow.h>
 #include <vtkPointData.h>
-#include <vtkTestErrorObserver.h>
 #include <vtkTextureObject.h>
 
 namespace
@@ -25,15 +24,6 @@ vtkSmartPointer<vtkImageData> Constant(int nx, int components, double length)
   values->FillValue(0.0f);
   image->GetPointData()->SetScalars(values);
   return image;
-}
-
-std::string RenderErrors(DeformCastTestScene& scene)
-{
-  vtkNew<vtkTest::ErrorObserver> errors;
-  scene.Mapper->AddObserver(vtkCommand::ErrorEvent, errors);
-  scene.Window->Render();
-  scene.Mapper->RemoveObserver(errors);
-  return errors->GetErrorMessage();
 }
 }
 
@@ -58,7 +48,7 @@ int TestDeformationMapperLargeVolumes(int, char*[])
   DC_CHECK(FractionDiffering(reference, white, 8) > 0.05); // the focus shows
 
   scene.Mapper->SetInputData(Constant(longer, 1, 63.0));
-  DC_CHECK(RenderErrors(scene).empty());
+  DC_CHECK(scene.RenderErrors().empty());
   const double differing = FractionDiffering(reference, scene.Pixels(), 8);
   std::cout << "long scalar volume, pixels differing from the short one: " << differing << "\n";
   DC_CHECK(differing < 0.001);
@@ -66,7 +56,7 @@ int TestDeformationMapperLargeVolumes(int, char*[])
   // A field that long: a clear error and no crash.
   scene.Mapper->SetInputConnection(nullptr);
   scene.Mapper->SetFieldInputData(Constant(longer, 3, 63.0));
-  const std::string fieldErrors = RenderErrors(scene);
+  const std::string fieldErrors = scene.RenderErrors();
   DC_CHECK(fieldErrors.find("the field exceeds the GPU's largest 3D texture (" +
              std::to_string(largest) + ")") != std::string::npos);
   return deformcast_testing::Result();
