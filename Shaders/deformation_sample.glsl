@@ -4,6 +4,7 @@
 
 vec4 focusColor(vec3 fieldTexture, out float measure);
 vec4 focusSurfaceColor(vec4 color, vec3 fieldTexture, vec3 physical);
+bool focusMayMatter();
 
 void compositeDeformationSample()
 {
@@ -12,7 +13,7 @@ void compositeDeformationSample()
     return;
   }
   vec3 fieldTexture = fieldTextureCoordinate(g_dataPos);
-  if (!insideField(fieldTexture))
+  if (!insideField(fieldTexture) || !focusMayMatter())
   {
     return;
   }

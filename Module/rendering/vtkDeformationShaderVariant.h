@@ -61,7 +61,8 @@ public:
   bool Stripes = false;
   /// Phong lighting of the focus and the contours.
   bool Lighting = false;
-  /// Rays jump over empty blocks (vtkDeformationSkipGrid): the focus alone.
+  /// Skip where the focus cannot matter (vtkDeformationSkipGrid): whole
+  /// steps when it is drawn alone, its own evaluation with the scalar.
   bool Skipping = false;
 
   /// The variant a property selects; without a scalar, no context at all.

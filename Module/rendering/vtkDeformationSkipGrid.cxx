@@ -392,8 +392,7 @@ std::vector<float> vtkDeformationSkipGrid::EmptyRadii(
 bool vtkDeformationSkipGrid::Prepare(vtkOpenGLRenderWindow* window,
   const vtkDeformationShaderVariant& variant, vtkImageData* field, vtkDataArray* displacement,
   const vtkDeformationGrowthMeasure& measures, int measureVersion, const float physicalToIndex[9],
-  double scale,
-  const OpacityTest& canShow, int opacityVersion)
+  double scale, const OpacityTest& canShow, int opacityVersion, double interestFloor)
 {
   if (!variant.Skipping && !variant.FoldFlag)
   {
@@ -429,11 +428,13 @@ bool vtkDeformationSkipGrid::Prepare(vtkOpenGLRenderWindow* window,
     this->VoxelPassTime.Modified();
     this->BuiltOpacityVersion = -1;
   }
-  if (!fieldCurrent || scale != this->BuiltScale || opacityVersion != this->BuiltOpacityVersion)
+  if (!fieldCurrent || scale != this->BuiltScale || opacityVersion != this->BuiltOpacityVersion ||
+    interestFloor != this->BuiltInterestFloor)
   {
     this->Classify(physicalToIndex, scale, canShow);
     this->BuiltScale = scale;
     this->BuiltOpacityVersion = opacityVersion;
+    this->BuiltInterestFloor = interestFloor;
     this->Uploaded = false;
   }
   if (!this->Uploaded || !this->Texture.IsCurrent(window))
