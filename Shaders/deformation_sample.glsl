@@ -4,7 +4,6 @@
 
 vec4 focusColor(vec3 fieldTexture, out float measure);
 vec4 focusSurfaceColor(vec4 color, vec3 fieldTexture, vec3 physical);
-bool focusMayMatter();
 
 void compositeDeformationSample()
 {
@@ -13,7 +12,7 @@ void compositeDeformationSample()
     return;
   }
   vec3 fieldTexture = fieldTextureCoordinate(g_dataPos);
-  if (!insideField(fieldTexture) || !focusMayMatter())
+  if (!insideField(fieldTexture))
   {
     return;
   }

@@ -20,7 +20,6 @@ vec4 focusColor(vec3 fieldTexture, out float measure);
 vec4 focusSurfaceColor(vec4 color, vec3 fieldTexture, vec3 physical);
 vec4 lit(vec4 color, vec3 gradient, vec3 physical);
 float dynamicContext(vec3 physical, vec3 displacement, out vec4 color);
-bool focusMayMatter();
 
 void compositeDeformationSample()
 {
@@ -35,12 +34,9 @@ void compositeDeformationSample()
   vec3 displacement = vec3(0.0);
   if (insideField(fieldTexture))
   {
-    if (focusMayMatter())
-    {
-      float measure;
-      focus = focusColor(fieldTexture, measure);
-      focusInterest = dc_focusWeight * interest(measure, dc_focusInterest);
-    }
+    float measure;
+    focus = focusColor(fieldTexture, measure);
+    focusInterest = dc_focusWeight * interest(measure, dc_focusInterest);
     displacement = sampleDisplacement(fieldTexture);
   }
   vec3 contextGradient;

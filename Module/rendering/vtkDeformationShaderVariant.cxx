@@ -46,9 +46,10 @@ vtkDeformationShaderVariant vtkDeformationShaderVariant::FromProperty(
   variant.Smear = variant.StaticContext && property->GetSmear();
   variant.Stripes = property->GetStripes() != 0;
   variant.Lighting = property->GetLighting() != 0;
-  // Alone, the focus skips empty steps; with the scalar drawn (which the
-  // grid does not bound) it skips only its own evaluation there.
-  variant.Skipping = property->GetEmptySpaceSkipping() != 0;
+  // Contours and VTK's transfer functions read the scalar, which the skip
+  // grid does not bound.
+  variant.Skipping =
+    property->GetEmptySpaceSkipping() && !variant.StaticContext && !variant.ScalarContext;
   return variant;
 }
 
@@ -68,17 +69,19 @@ std::vector<vtkDeformationShaderVariant> vtkDeformationShaderVariant::Enumerate(
           {
             for (bool lighting : { false, true })
             {
-              for (bool skipping : { false, true })
+              variants.push_back({ focus, limbDarkening, foldFlag, scalarContext, false, false,
+                false, stripes, lighting, false });
+              if (!scalarContext)
               {
                 variants.push_back({ focus, limbDarkening, foldFlag, scalarContext, false, false,
-                  false, stripes, lighting, skipping });
-                for (bool overlay : { false, true })
+                  false, stripes, lighting, true });
+              }
+              for (bool overlay : { false, true })
+              {
+                for (bool smear : { false, true })
                 {
-                  for (bool smear : { false, true })
-                  {
-                    variants.push_back({ focus, limbDarkening, foldFlag, scalarContext, true,
-                      overlay, smear, stripes, lighting, skipping });
-                  }
+                  variants.push_back({ focus, limbDarkening, foldFlag, scalarContext, true,
+                    overlay, smear, stripes, lighting, false });
                 }
               }
             }
@@ -150,7 +153,6 @@ std::vector<std::string> vtkDeformationShaderVariant::GetShaderFiles() const
   // skips by the grid's fold radius in every variant that flags them.
   files.push_back(this->Skipping || this->FoldFlag ? "empty_space_skipping.glsl"
                                                    : "empty_space_skipping_off.glsl");
-  files.push_back(this->Skipping ? "focus_gate.glsl" : "focus_gate_off.glsl");
   if (this->StaticContext)
   {
     if (this->Overlay || this->Smear)
@@ -187,10 +189,9 @@ bool vtkDeformationShaderVariant::InjectInto(std::string& fragmentShader, std::s
   }
   // Without a scalar volume VTK's own sample would only fetch the proxy
   // volume that bounds the rays: the tag goes, and VTK's code with it.
-  // An empty block skips its steps, VTK's sample included, where the focus
-  // is drawn alone (with the scalar drawn only a held ray skips, by the
-  // fold radius); a held ray gathers folds alone.
-  const bool raysSkip = this->Skipping && !this->StaticContext && !this->ScalarContext;
+  // An empty block skips its steps, VTK's sample included (with contours
+  // only a held ray skips, by the fold radius); a held ray gathers folds
+  // alone.
   const bool injected = Splice(fragmentShader, DeclarationTag, declarations, true) &&
     Splice(fragmentShader, RayInitTag,
       "initializeRayToField();\ninitializeFolds();\ninitializeFoldEvidence();\n"
@@ -198,7 +199,7 @@ bool vtkDeformationShaderVariant::InjectInto(std::string& fragmentShader, std::s
       true) &&
     Splice(fragmentShader, SampleTag,
       std::string("if (!") +
-        (raysSkip ? "skipEmptySpace(holdingSaturatedRay())"
+        (this->Skipping ? "skipEmptySpace(holdingSaturatedRay())"
                         : "(holdingSaturatedRay() && skipEmptySpace(true))") +
         " && !gatherFoldEvidenceOnly())\n{\n  compositeDeformationSample();\n}",
       this->ScalarContext) &&

@@ -61,8 +61,7 @@ public:
   bool Stripes = false;
   /// Phong lighting of the focus and the contours.
   bool Lighting = false;
-  /// Skip where the focus cannot matter (vtkDeformationSkipGrid): whole
-  /// steps when it is drawn alone, its own evaluation with the scalar.
+  /// Rays jump over empty blocks (vtkDeformationSkipGrid): the focus alone.
   bool Skipping = false;
 
   /// The variant a property selects; without a scalar, no context at all.

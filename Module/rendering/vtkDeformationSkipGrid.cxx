@@ -392,7 +392,8 @@ std::vector<float> vtkDeformationSkipGrid::EmptyRadii(
 bool vtkDeformationSkipGrid::Prepare(vtkOpenGLRenderWindow* window,
   const vtkDeformationShaderVariant& variant, vtkImageData* field, vtkDataArray* displacement,
   const vtkDeformationGrowthMeasure& measures, int measureVersion, const float physicalToIndex[9],
-  double scale, const OpacityTest& canShow, int opacityVersion, double interestFloor)
+  double scale,
+  const OpacityTest& canShow, int opacityVersion)
 {
   if (!variant.Skipping && !variant.FoldFlag)
   {
@@ -428,13 +429,11 @@ bool vtkDeformationSkipGrid::Prepare(vtkOpenGLRenderWindow* window,
     this->VoxelPassTime.Modified();
     this->BuiltOpacityVersion = -1;
   }
-  if (!fieldCurrent || scale != this->BuiltScale || opacityVersion != this->BuiltOpacityVersion ||
-    interestFloor != this->BuiltInterestFloor)
+  if (!fieldCurrent || scale != this->BuiltScale || opacityVersion != this->BuiltOpacityVersion)
   {
     this->Classify(physicalToIndex, scale, canShow);
     this->BuiltScale = scale;
     this->BuiltOpacityVersion = opacityVersion;
-    this->BuiltInterestFloor = interestFloor;
     this->Uploaded = false;
   }
   if (!this->Uploaded || !this->Texture.IsCurrent(window))

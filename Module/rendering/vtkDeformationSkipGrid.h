@@ -26,17 +26,9 @@
  * may show something. The grid covers the field; outside it the focus has
  * nothing to show.
  *
- * With the scalar drawn too (contours, VTK's transfer functions) rays
- * cannot skip, since the scalar is everywhere; the grid then spares the
- * focus's evaluation where it cannot matter (focus_gate.glsl). With
- * contours the focus matters where its interest is above 0, which may
- * suppress the context even where its opacity is 0: canShow then tests the
- * interest's floor instead of the opacity.
- *
  * The voxel pass (ranges per block) runs when the field or the measure
- * texture changes; a change of h, of the opacity function, of the focus
- * interest or of the fold flag only re-dilates and re-classifies the
- * blocks.
+ * texture changes; a change of h, of the opacity function or of the fold
+ * flag only re-dilates and re-classifies the blocks.
  */
 #ifndef vtkDeformationSkipGrid_h
 #define vtkDeformationSkipGrid_h
@@ -104,14 +96,12 @@ public:
    * Rebuild what the frame's state makes stale and upload it, when the
    * variant skips or flags folds (held rays skip by the fold radius in
    * every variant, contours included). @a measures: the measure texture
-   * (texture focus), @a measureVersion changes whenever it is recomputed;
-   * @a canShow's answers may change with @a opacityVersion (the opacity
-   * table's uploads) and @a interestFloor (where the focus interest starts).
+   * (texture focus), @a measureVersion changes whenever it is recomputed.
    */
   bool Prepare(vtkOpenGLRenderWindow* window, const vtkDeformationShaderVariant& variant,
     vtkImageData* field, vtkDataArray* displacement, const vtkDeformationGrowthMeasure& measures,
-    int measureVersion, const float physicalToIndex[9], double scale, const OpacityTest& canShow,
-    int opacityVersion, double interestFloor);
+    int measureVersion,
+    const float physicalToIndex[9], double scale, const OpacityTest& canShow, int opacityVersion);
   void Bind(vtkShaderProgram* program, const vtkDeformationShaderVariant& variant);
   void Unbind();
   void ReleaseGraphicsResources();
@@ -166,7 +156,6 @@ private:
   int BuiltMeasureVersion = -1;
   double BuiltScale = -1.0;
   int BuiltOpacityVersion = -1;
-  double BuiltInterestFloor = 0.0;
   bool Uploaded = false;
 
   int VoxelPasses = 0;

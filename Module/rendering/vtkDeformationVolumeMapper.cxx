@@ -286,17 +286,12 @@ bool vtkDeformationVolumeMapper::PrepareResources(vtkRenderer* renderer, vtkImag
   this->GetScalarContextRenormalisation(renormalisation);
   internals.Context.Prepare(window, variant, internals.Property, renormalisation);
   vtkDeformationTransferTable& opacity = internals.Focus.ActiveTable(variant);
-  // With contours the focus shows only where its interest wins, and its
-  // interest suppresses the context wherever it is above 0.
-  const double interestFloor = !variant.StaticContext ? -VTK_DOUBLE_MAX
-    : internals.Property->GetFocusWeight() > 0.0     ? internals.Property->GetFocusInterest()[0]
-                                                      : VTK_DOUBLE_MAX;
-  auto canShow = [&opacity, &variant, interestFloor](double low, double high)
-  { return variant.StaticContext ? high >= interestFloor : opacity.CanBeNonZero(low, high); };
-  if (!internals.Skip.Prepare(window, variant, field, internals.FrameDisplacement,
-        internals.Growth, internals.Growth.GetNumberOfComputations(),
-        internals.Field.GetPhysicalToIndex(), internals.Property->GetScale(), canShow,
-        internals.Focus.GetNumberOfTableUploads(), interestFloor))
+  if (!internals.Skip.Prepare(
+        window, variant, field, internals.FrameDisplacement, internals.Growth,
+        internals.Growth.GetNumberOfComputations(), internals.Field.GetPhysicalToIndex(),
+        internals.Property->GetScale(),
+        [&opacity](double low, double high) { return opacity.CanBeNonZero(low, high); },
+        internals.Focus.GetNumberOfTableUploads()))
   {
     this->ReportOnce("the GPU refused the skip grid", field->GetMTime());
     return false;

@@ -379,9 +379,8 @@ public:
 
   ///@{
   /// Rays jump over blocks where the focus can show nothing
-  /// (vtkDeformationSkipGrid; default on). With contours or VTK's own
-  /// transfer functions the scalar may show anywhere: rays then take every
-  /// step, and only the focus's evaluation is skipped in those blocks.
+  /// (vtkDeformationSkipGrid; default on). Only the focus alone skips: with
+  /// contours or VTK's own transfer functions the scalar may show anywhere.
   vtkSetMacro(EmptySpaceSkipping, vtkTypeBool);
   vtkGetMacro(EmptySpaceSkipping, vtkTypeBool);
   vtkBooleanMacro(EmptySpaceSkipping, vtkTypeBool);

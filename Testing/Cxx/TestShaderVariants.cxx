@@ -106,9 +106,9 @@ int TestShaderVariants(int, char*[])
   }
   std::cout << names.size() << " variants\n";
   DC_CHECK(names.size() == vtkDeformationShaderVariant::Enumerate().size());
-  // Focus, limb, folds, stripes, lighting, then 2 x 5 context choices,
-  // each with skipping and without.
-  DC_CHECK(names.size() == 3 * 2 * 2 * 2 * 2 * (2 * 5 * 2));
+  // Skipping only without context: focus, limb, folds, stripes, lighting,
+  // then 2 x 5 context choices and the skipping one.
+  DC_CHECK(names.size() == 3 * 2 * 2 * 2 * 2 * (2 * 5 + 1));
 
   const std::string tags = "//VTK::DepthPeeling::Dec\n//VTK::Shading::Init\n"
                            "//VTK::Shading::Impl\n//VTK::Terminate::Impl\n"
@@ -119,21 +119,12 @@ int TestShaderVariants(int, char*[])
   DC_CHECK(!Has(withoutVtkSample, "//VTK::Shading::Impl"));
   DC_CHECK(Has(withVtkSample, "//VTK::Shading::Impl"));
 
-  // Skipping, on by default: the focus alone jumps empty steps; with the
-  // scalar drawn the rays take every step and the focus is gated.
+  // Skipping: on by default for the focus alone, never with the scalar.
   const vtkDeformationShaderVariant focusAlone =
     vtkDeformationShaderVariant::FromProperty(property, false);
   DC_CHECK(focusAlone.Skipping && Has(Composed(focusAlone), "dc_skipGrid"));
-  DC_CHECK(!Has(withoutVtkSample, "skipEmptySpace(holdingSaturatedRay())"));
-  std::string focusAloneCode = tags;
-  DC_CHECK(focusAlone.InjectInto(focusAloneCode, nullptr));
-  DC_CHECK(Has(focusAloneCode, "skipEmptySpace(holdingSaturatedRay())"));
-  DC_CHECK(context.Skipping && both.Skipping);
-  DC_CHECK(Has(withVtkSample, "(holdingSaturatedRay() && skipEmptySpace(true))"));
-  DC_CHECK(Has(Composed(both), "texelFetch(dc_skipGrid, cell, 0).r < 1.0"));
+  DC_CHECK(!context.Skipping && !both.Skipping);
   property->EmptySpaceSkippingOff();
-  const vtkDeformationShaderVariant unskipped =
-    vtkDeformationShaderVariant::FromProperty(property, false);
-  DC_CHECK(!unskipped.Skipping && !Has(Composed(unskipped), "texelFetch(dc_skipGrid, cell, 0).r < 1.0"));
+  DC_CHECK(!vtkDeformationShaderVariant::FromProperty(property, false).Skipping);
   return deformcast_testing::Result();
 }

@@ -5,15 +5,10 @@
 // on fig. 2's growth at h = 1 and, jittered, at h = 2.5, its Gaussian growth
 // and its |u|, the knee's growth, fig. 2 among opaque geometry, with a
 // clipping plane, and in the coverage of a scalar volume on another grid
-// with contours off (the rays then cross both grids). With the scalar drawn
-// the rays take every step and skipping spares only the focus where it
-// cannot matter: the knee with contours, with the overlay and the smear,
-// with a focus interest starting below its opacity (the empty shell), and
-// fig. 2's live growth over VTK's own drawing of a scalar. Every image
-// shows features, and the mapper compiled what each render asked for.
+// with contours off (the rays then cross both grids). Every image shows
+// features, and the mapper compiled what each render asked for.
 #include "DeformCastTestScene.h"
 #include "DeformCastTesting.h"
-#include "vtkSyntheticKneeSource.h"
 
 #include <vtkActor.h>
 #include <vtkPlane.h>
@@ -46,14 +41,6 @@ void AddGeometry(vtkRenderer* renderer)
   vtkNew<vtkActor> planeActor;
   planeActor->SetMapper(planeMapper);
   renderer->AddActor(planeActor);
-}
-
-void UseKneeAnatomy(DeformCastTestScene& scene)
-{
-  vtkNew<vtkSyntheticKneeSource> knee;
-  knee->SetDimensions(128, 128, 40);
-  knee->Update();
-  scene.Mapper->SetInputData(knee->GetOutput());
 }
 
 int CountFeaturePixels(vtkUnsignedCharArray* pixels)
@@ -133,28 +120,6 @@ int TestSkippingAgreement(int, char*[])
       ball->SetOrigin(-3.0, -2.0, -4.0);
       scene.Mapper->SetInputData(ball);
       scene.Property()->StaticContextOff();
-    });
-  Compare("knee with contours", "knee", UseKneeAnatomy);
-  Compare("knee with contours, overlay and smear", "knee",
-    [](DeformCastTestScene& scene)
-    {
-      UseKneeAnatomy(scene);
-      scene.Property()->OverlayOn();
-      scene.Property()->SmearOn();
-    });
-  Compare("knee with contours, an empty shell", "knee",
-    [](DeformCastTestScene& scene)
-    {
-      UseKneeAnatomy(scene);
-      scene.Property()->SetFocusInterest(0.02, 0.1);
-    });
-  Compare("fig2 live growth over VTK's scalar", "fig2",
-    [](DeformCastTestScene& scene)
-    {
-      scene.Mapper->SetInputData(DeformCastBall(20.0, 2.0));
-      scene.Property()->StaticContextOff();
-      scene.Property()->ScalarTransferFunctionOn();
-      scene.Property()->SetGrowthStorage(vtkDeformationVolumeProperty::GROWTH_LIVE);
     });
   return deformcast_testing::Result();
 }

@@ -1,6 +1,0 @@
-//! DeformCast: the focus evaluated at every sample inside the field.
-
-bool focusMayMatter()
-{
-  return true;
-}
