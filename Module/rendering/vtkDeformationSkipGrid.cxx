@@ -333,6 +333,8 @@ void vtkDeformationSkipGrid::Classify(
     });
   const std::vector<float> all = EmptyRadii(this->Visible, this->Blocks);
   const std::vector<float> folds = EmptyRadii(this->MayFold, this->Blocks);
+  this->FoldsPossible =
+    std::find(this->MayFold.begin(), this->MayFold.end(), 1) != this->MayFold.end();
   this->Radii.resize(2 * count);
   for (size_t i = 0; i < count; ++i)
   {
@@ -453,6 +455,10 @@ void vtkDeformationSkipGrid::Bind(
   }
   this->Texture.Bind(program, "dc_skipGrid");
   program->SetUniformf("dc_skipBlockSize", static_cast<float>(BlockSize));
+  if (variant.FoldFlag)
+  {
+    program->SetUniformi("dc_foldsPossible", this->FoldsPossible ? 1 : 0);
+  }
 }
 
 void vtkDeformationSkipGrid::Unbind()

@@ -88,6 +88,9 @@ public:
   /// Per block, x fastest: may anything show there / may a fold.
   const std::vector<unsigned char>& GetVisible() const { return this->Visible; }
   const std::vector<unsigned char>& GetMayFold() const { return this->MayFold; }
+  /// Whether any block may fold: where none can, a saturated ray has no
+  /// fold evidence to gather and ends as VTK ends it.
+  bool GetFoldsPossible() const { return this->FoldsPossible; }
   /// Per block two floats: the empty radius for anything, for folds alone.
   const std::vector<float>& GetRadii() const { return this->Radii; }
   ///@}
@@ -146,6 +149,7 @@ private:
   std::vector<BlockRanges> Ranges;
   std::vector<unsigned char> Visible;
   std::vector<unsigned char> MayFold;
+  bool FoldsPossible = true;
   std::vector<float> Radii;
 
   vtkDeformationTexture Texture;

@@ -15,6 +15,7 @@
 //
 //   BenchmarkRendering [--frames N] [--size PIXELS] [--scenes fig2,knee,brain]
 //     [--brain PATH] [--plot OUT.png] [--errors-only 1 | --frames-only 1]
+//     [--modes TEXT,...]   (part 1's rows whose names contain one; no verdicts)
 #include "BenchmarkRenderingScenes.h"
 #include "vtkDeformationVolumeMapper.h"
 #include "vtkDeformationVolumeProperty.h"
@@ -63,6 +64,8 @@ struct Options
   /// Part 2 (run time against error) alone, or parts 1 and 3 alone.
   bool ErrorsOnly = false;
   bool FramesOnly = false;
+  /// Part 1's rows whose names contain one of these; empty: every row.
+  std::vector<std::string> Modes;
 };
 
 /// One window drawing one volume; every view of a scene starts from the
@@ -337,6 +340,12 @@ std::map<std::string, Ratios> FrameTimes(const BenchmarkScene& scene, const Opti
   std::map<std::string, Ratios> results;
   for (const Mode& mode : Modes())
   {
+    if (!options.Modes.empty() &&
+      std::none_of(options.Modes.begin(), options.Modes.end(),
+        [&mode](const std::string& part) { return mode.Name.find(part) != std::string::npos; }))
+    {
+      continue;
+    }
     vtkSmartPointer<vtkDeformationVolumeMapper> mapper =
       MakeMapper(scene, mode.Scalar, scene.SampleDistance);
     mode.Setup(mapper->GetDeformationProperty());
@@ -594,13 +603,14 @@ Options Parse(int argc, char* argv[])
     {
       options.FramesOnly = value == "1";
     }
-    else if (name == "--scenes")
+    else if (name == "--scenes" || name == "--modes")
     {
-      options.Scenes.clear();
+      std::vector<std::string>& list = name == "--scenes" ? options.Scenes : options.Modes;
+      list.clear();
       std::istringstream words(value);
       for (std::string word; std::getline(words, word, ',');)
       {
-        options.Scenes.push_back(word);
+        list.push_back(word);
       }
     }
     else
@@ -652,7 +662,11 @@ int main(int argc, char* argv[])
     }
     if (!options.ErrorsOnly)
     {
-      Judge(scene.Name, FrameTimes(scene, options));
+      const std::map<std::string, Ratios> ratios = FrameTimes(scene, options);
+      if (options.Modes.empty())
+      {
+        Judge(scene.Name, ratios);
+      }
     }
     if (options.FramesOnly)
     {

@@ -288,6 +288,8 @@ int TestSkipGrid(int, char*[])
         std::max({ std::abs(x - 4), std::abs(y - 3), std::abs(z - 3) }) <= 2);
     }
     CheckRadii(grid);
+    // No ray is held past early termination where no block may fold.
+    DC_CHECK(grid.GetFoldsPossible() == (Count(grid.GetMayFold()) > 0));
   }
 
   // |u| through a ramp from 30 % to 100 % of its largest value.
