@@ -309,27 +309,33 @@ include(RenderOutputsTests.cmake)
 include(BrainExampleTest.cmake)
 
 # ---- Examples/Explore: its offscreen path replays keys and renders a frame
-add_test(NAME Examples.ExploreKeys
-  COMMAND "${CMAKE_COMMAND}" "-DTOOL=$<TARGET_FILE:Explore>"
-    "-DARGS=--offscreen|--keys|HGCTToYsLmxxp|-o|${cli_dir}/explore.png" -DEXIT=0
-    "-DSTDOUT=^h 1.5, growth threshold 0.12, contour threshold 0.02\nmorph t 0.5, overlay on at t1 3.5\nsmear on of length 2.5, focus magnitude\nstripes by angle, lighting on\n$"
-    "-DOUTPUT=${cli_dir}/explore.png" -DCONTAINS=
-    -P "${CMAKE_CURRENT_SOURCE_DIR}/RunDeformcast.cmake")
-set_tests_properties(Examples.ExploreKeys PROPERTIES LABELS "render")
+#   deformcast_explore_test(name LABEL label EXIT code ARGS arg...
+#     [STDOUT regex] [STDERR regex] [OUTPUT file])
+function (deformcast_explore_test name)
+  cmake_parse_arguments(PARSE_ARGV 1 explore "" "LABEL;EXIT;STDOUT;STDERR;OUTPUT" "ARGS")
+  string(REPLACE ";" "|" joined_arguments "${explore_ARGS}")
+  set(options "-DTOOL=$<TARGET_FILE:Explore>" "-DARGS=${joined_arguments}" "-DEXIT=${explore_EXIT}")
+  foreach (option STDOUT STDERR OUTPUT)
+    if (DEFINED explore_${option})
+      list(APPEND options "-D${option}=${explore_${option}}")
+    endif ()
+  endforeach ()
+  add_test(NAME Examples.${name}
+    COMMAND "${CMAKE_COMMAND}" ${options} -DCONTAINS= -P "${CMAKE_CURRENT_SOURCE_DIR}/RunDeformcast.cmake")
+  set_tests_properties(Examples.${name} PROPERTIES LABELS "${explore_LABEL}")
+endfunction ()
+deformcast_explore_test(ExploreKeys LABEL render EXIT 0
+  ARGS --offscreen --keys HGCTToYsLmxxp -o "${cli_dir}/explore.png"
+  STDOUT "^h 1.5, growth threshold 0.12, contour threshold 0.02\nmorph t 0.5, overlay on at t1 3.5\nsmear on of length 2.5, focus magnitude\nstripes by angle, lighting on\n$"
+  OUTPUT "${cli_dir}/explore.png")
 # Dragging h: each frame live, no measure recomputed, until it settles on
 # the texture of the last h.
-add_test(NAME Examples.ExploreDrag
-  COMMAND "${CMAKE_COMMAND}" "-DTOOL=$<TARGET_FILE:Explore>"
-    "-DARGS=--offscreen|--drag|HH|-o|${cli_dir}/explore-drag.png" -DEXIT=0
-    "-DSTDOUT=^first frame: h 1, growth half texture, measures computed 1\ndrag H: h 1.5, growth live, measures computed 1\ndrag H: h 2, growth live, measures computed 1\nsettled: h 2, growth half texture, measures computed 2\n"
-    "-DOUTPUT=${cli_dir}/explore-drag.png" -DCONTAINS=
-    -P "${CMAKE_CURRENT_SOURCE_DIR}/RunDeformcast.cmake")
-set_tests_properties(Examples.ExploreDrag PROPERTIES LABELS "render")
-add_test(NAME Examples.ExploreBadKey
-  COMMAND "${CMAKE_COMMAND}" "-DTOOL=$<TARGET_FILE:Explore>"
-    "-DARGS=--offscreen|--keys|q|-o|${cli_dir}/explore-bad.png" -DEXIT=2
-    "-DSTDERR=Explore: 'q' is not a key of this example"
-    -P "${CMAKE_CURRENT_SOURCE_DIR}/RunDeformcast.cmake")
-set_tests_properties(Examples.ExploreBadKey PROPERTIES LABELS "unit")
+deformcast_explore_test(ExploreDrag LABEL render EXIT 0
+  ARGS --offscreen --drag HH -o "${cli_dir}/explore-drag.png"
+  STDOUT "^first frame: h 1, growth half texture, measures computed 1\ndrag H: h 1.5, growth live, measures computed 1\ndrag H: h 2, growth live, measures computed 1\nsettled: h 2, growth half texture, measures computed 2\n"
+  OUTPUT "${cli_dir}/explore-drag.png")
+deformcast_explore_test(ExploreBadKey LABEL unit EXIT 2
+  ARGS --offscreen --keys q -o "${cli_dir}/explore-bad.png"
+  STDERR "Explore: 'q' is not a key of this example")
 
 deformcast_label_sanitized_tests()
