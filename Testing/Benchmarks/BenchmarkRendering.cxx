@@ -36,7 +36,6 @@
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 #include <vtkTable.h>
-#include <vtkTimerLog.h>
 #include <vtkUnsignedCharArray.h>
 #include <vtkVolume.h>
 #include <vtkVolumeProperty.h>
@@ -93,15 +92,7 @@ struct View
     this->Renderer->ResetCameraClippingRange();
   }
 
-  double TimedRender()
-  {
-    vtkNew<vtkTimerLog> timer;
-    timer->StartTimer();
-    this->Window->Render();
-    this->Window->WaitForCompletion();
-    timer->StopTimer();
-    return timer->GetElapsedTime();
-  }
+  double TimedRender() { return ::TimedRender(this->Window); }
 
   double Turn(double degrees)
   {

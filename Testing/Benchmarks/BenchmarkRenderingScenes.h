@@ -14,7 +14,9 @@
 #include <vtkImageData.h>
 #include <vtkMatrix3x3.h>
 #include <vtkPointData.h>
+#include <vtkRenderWindow.h>
 #include <vtkSmartPointer.h>
+#include <vtkTimerLog.h>
 
 #include <algorithm>
 #include <iostream>
@@ -32,6 +34,17 @@ struct BenchmarkScene
 };
 
 /// The median of @a values (the upper one of an even count).
+/// Seconds one finished frame of @a window takes, the GPU's work included.
+inline double TimedRender(vtkRenderWindow* window)
+{
+  vtkNew<vtkTimerLog> timer;
+  timer->StartTimer();
+  window->Render();
+  window->WaitForCompletion();
+  timer->StopTimer();
+  return timer->GetElapsedTime();
+}
+
 inline double Median(std::vector<double> values)
 {
   std::nth_element(values.begin(), values.begin() + values.size() / 2, values.end());

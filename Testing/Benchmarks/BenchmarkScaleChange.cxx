@@ -59,15 +59,7 @@ struct Scene
 
   vtkDeformationVolumeProperty* Property() { return this->Mapper->GetDeformationProperty(); }
 
-  double Frame()
-  {
-    vtkNew<vtkTimerLog> timer;
-    timer->StartTimer();
-    this->Window->Render();
-    this->Window->WaitForCompletion();
-    timer->StopTimer();
-    return timer->GetElapsedTime();
-  }
+  double Frame() { return TimedRender(this->Window); }
 };
 
 struct Split

@@ -3,6 +3,7 @@
 #ifndef DeformCastGlslHarness_h
 #define DeformCastGlslHarness_h
 
+#include "vtkDeformationMeasures.h"
 #include "vtkDeformationShaderLibrary.h"
 
 #include <vtkFloatArray.h>
@@ -83,6 +84,18 @@ inline bool RunGlslHarness(const std::string& harness, const std::string& kernel
   std::ifstream(outputPath, std::ios::binary)
     .read(reinterpret_cast<char*>(results.data()), results.size() * sizeof(float));
   return true;
+}
+
+/// The CPU reference the harness is held to: every measure of @a field by
+/// central differences at @a scale, in double precision.
+inline vtkSmartPointer<vtkImageData> CpuReferenceMeasures(vtkImageData* field, double scale)
+{
+  vtkNew<vtkDeformationMeasures> cpu;
+  cpu->SetInputData(field);
+  cpu->SetScale(scale);
+  cpu->SetOutputPrecision(vtkAlgorithm::DOUBLE_PRECISION);
+  cpu->Update();
+  return cpu->GetOutput();
 }
 
 #endif

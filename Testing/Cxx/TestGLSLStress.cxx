@@ -154,12 +154,8 @@ int TestGLSLStress(int argc, char* argv[])
     vtkSmartPointer<vtkImageData> field = MakeField(c);
     std::vector<float> gpu;
     DC_CHECK(RunGlslHarness(argv[1], argv[2], argv[3], "stress", field, scale, gpu));
-    vtkNew<vtkDeformationMeasures> cpu;
-    cpu->SetInputData(field);
-    cpu->SetScale(scale);
-    cpu->SetOutputPrecision(vtkAlgorithm::DOUBLE_PRECISION);
-    cpu->Update();
-    vtkPointData* measures = cpu->GetOutput()->GetPointData();
+    vtkSmartPointer<vtkImageData> reference = CpuReferenceMeasures(field, scale);
+    vtkPointData* measures = reference->GetPointData();
     vtkDataArray* growth = measures->GetArray(vtkDeformationMeasures::GrowthArrayName());
     vtkDataArray* determinant = measures->GetArray(vtkDeformationMeasures::DeterminantArrayName());
     vtkDataArray* folds = measures->GetArray(vtkDeformationMeasures::FoldMaskArrayName());
