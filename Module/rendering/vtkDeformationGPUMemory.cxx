@@ -9,25 +9,6 @@
 
 namespace
 {
-// The extensions' enums, which GLEW may not name.
-constexpr GLenum CurrentAvailableVideoMemoryNVX = 0x9049;
-constexpr GLenum TextureFreeMemoryATI = 0x87FC;
-
-bool HasExtension(const char* name)
-{
-  GLint count = 0;
-  glGetIntegerv(GL_NUM_EXTENSIONS, &count);
-  for (GLint i = 0; i < count; ++i)
-  {
-    const auto* extension = reinterpret_cast<const char*>(glGetStringi(GL_EXTENSIONS, i));
-    if (extension && std::string(extension) == name)
-    {
-      return true;
-    }
-  }
-  return false;
-}
-
 // Planes of one block along an axis of @a size split @a blocks ways.
 vtkIdType BlockPlanes(int size, int blocks)
 {
@@ -42,15 +23,16 @@ vtkIdType vtkDeformationGPUMemory::ReportedFree(vtkOpenGLRenderWindow* window)
     return Unknown;
   }
   window->MakeCurrent();
-  // Both report kibibytes; ATI's first value is the largest free pool.
+  // GLEW's flags, set once per context: no extension scan per frame. Both
+  // report kibibytes; ATI's first value is the largest free pool.
   GLint values[4] = { 0, 0, 0, 0 };
-  if (HasExtension("GL_NVX_gpu_memory_info"))
+  if (GLEW_NVX_gpu_memory_info)
   {
-    glGetIntegerv(CurrentAvailableVideoMemoryNVX, values);
+    glGetIntegerv(GL_GPU_MEMORY_INFO_CURRENT_AVAILABLE_VIDMEM_NVX, values);
   }
-  else if (HasExtension("GL_ATI_meminfo"))
+  else if (GLEW_ATI_meminfo)
   {
-    glGetIntegerv(TextureFreeMemoryATI, values);
+    glGetIntegerv(GL_TEXTURE_FREE_MEMORY_ATI, values);
   }
   else
   {

@@ -334,12 +334,10 @@ void vtkDeformationVolumeMapper::GetScalarContextRenormalisation(double renormal
   renormalisation[1] = (low - this->ScalarContextRange[0]) * inverse;
 }
 
-vtkImageData* vtkDeformationVolumeMapper::FieldWithin(vtkImageData* field, vtkIdType budget)
+vtkImageData* vtkDeformationVolumeMapper::FieldWithin(
+  vtkImageData* field, vtkIdType needed, vtkIdType budget)
 {
   Resources& internals = *this->Internals;
-  const vtkIdType needed = vtkDeformationFieldTexture::TextureBytes(field) +
-    vtkDeformationGrowthMeasure::TextureBytes(
-      internals.Pass->GetVariant(), field, internals.Property);
   if (budget == vtkDeformationGPUMemory::Unknown || needed <= budget)
   {
     return field;
@@ -417,19 +415,21 @@ void vtkDeformationVolumeMapper::GPURender(vtkRenderer* renderer, vtkVolume* vol
       this->GPUMemoryLimit,
       internals.Field.GetTextureBytes() + internals.Growth.GetTextureBytes() +
         internals.ScalarBlockBytes);
+  vtkIdType fieldBytes = 0;
   if (field)
   {
     internals.Pass->SetVariant(
       vtkDeformationShaderVariant::FromProperty(internals.Property, internals.ScalarConnected));
-    field = this->FieldWithin(field, budget);
+    fieldBytes = vtkDeformationFieldTexture::TextureBytes(field) +
+      vtkDeformationGrowthMeasure::TextureBytes(
+        internals.Pass->GetVariant(), field, internals.Property);
+    field = this->FieldWithin(field, fieldBytes, budget);
+    fieldBytes = field ? fieldBytes : 0;
   }
   if (!field && !internals.ScalarConnected)
   {
     return;
   }
-  const vtkIdType fieldBytes = field ? vtkDeformationFieldTexture::TextureBytes(field) +
-      vtkDeformationGrowthMeasure::TextureBytes(internals.Pass->GetVariant(), field, internals.Property)
-                                     : 0;
   if (!this->SplitScalarVolume(renderer,
         budget == vtkDeformationGPUMemory::Unknown ? budget : budget - fieldBytes))
   {

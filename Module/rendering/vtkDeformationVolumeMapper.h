@@ -174,10 +174,11 @@ private:
   bool PrepareResources(vtkRenderer* renderer, vtkImageData* field);
   void ReportOnce(const std::string& error, vtkMTimeType fieldTime);
   /**
-   * The field, or nullptr with an error reported when its textures exceed
-   * @a budget (vtkDeformationGPUMemory::Unknown: no bound).
+   * The field, or nullptr with an error reported when its textures'
+   * @a needed bytes exceed @a budget (vtkDeformationGPUMemory::Unknown: no
+   * bound).
    */
-  vtkImageData* FieldWithin(vtkImageData* field, vtkIdType budget);
+  vtkImageData* FieldWithin(vtkImageData* field, vtkIdType needed, vtkIdType budget);
   /**
    * VTK 9.1 uploads the scalar volume as one 3D texture and draws none of
    * it where an axis exceeds GL_MAX_3D_TEXTURE_SIZE, nor any when the GPU
