@@ -341,6 +341,10 @@ int vtkDeformationVolumeRepresentation::ProcessViewRequest(
 
 void vtkDeformationVolumeRepresentation::UpdateMapperParameters()
 {
+  // The superclass places the user's cropping planes, as its release reads
+  // CroppingOrigin and CroppingScale (ParaView 5.13 changed the formula),
+  // where the mapper crops.
+  this->VolumeMapper->SetCropping(this->UserCropping);
   this->Superclass::UpdateMapperParameters();
   const bool scalarContext = this->HasScalarContext();
   this->Actor->SetVisibility(this->GetVisibility() && (this->HasField || scalarContext));
@@ -354,24 +358,23 @@ void vtkDeformationVolumeRepresentation::UpdateMapperParameters()
 
   // Distributed, the field keeps ghost layers its piece does not own: the
   // rays stay in the piece (DataBounds, without ghosts), which ordered
-  // compositing puts in order.
+  // compositing puts in order, and within the user's planes.
   vtkImageData* piece = vtkImageData::SafeDownCast(this->Cache);
   const bool ghosted = this->HasField && piece &&
     !std::equal(piece->GetExtent(), piece->GetExtent() + 6, this->Field->GetExtent());
   if (!ghosted)
   {
-    this->VolumeMapper->SetCropping(this->UserCropping);
     return;
   }
   double planes[6];
   std::copy(this->DataBounds, this->DataBounds + 6, planes);
   if (this->UserCropping)
   {
+    const double* user = this->VolumeMapper->GetCroppingRegionPlanes();
     for (int side = 0; side < 6; ++side)
     {
-      const double user =
-        this->CroppingOrigin[side / 2] + this->DataBounds[side] * this->CroppingScale[side / 2];
-      planes[side] = side % 2 == 0 ? std::max(planes[side], user) : std::min(planes[side], user);
+      planes[side] =
+        side % 2 == 0 ? std::max(planes[side], user[side]) : std::min(planes[side], user[side]);
     }
   }
   this->VolumeMapper->SetCropping(true);
@@ -386,6 +389,20 @@ void vtkDeformationVolumeRepresentation::PrintSelf(ostream& os, vtkIndent indent
      << "\n";
   os << indent << "HasField: " << (this->HasField ? "yes" : "no") << "\n";
   os << indent << "UserCropping: " << (this->UserCropping ? "On" : "Off") << "\n";
+  os << indent << "CroppingRegionPlanes:";
+  if (this->VolumeMapper->GetCropping())
+  {
+    const double* planes = this->VolumeMapper->GetCroppingRegionPlanes();
+    for (int side = 0; side < 6; ++side)
+    {
+      os << " " << planes[side];
+    }
+    os << "\n";
+  }
+  else
+  {
+    os << " (none)\n";
+  }
   os << indent << "Distributed: " << (this->Distributed ? "yes" : "no") << "\n";
   os << indent << "GrantedGhostLevels: " << this->GrantedGhostLevels << "\n";
   os << indent << "GhostLevelsNeeded: " << this->GetGhostLevelsNeeded() << "\n";

@@ -1,5 +1,6 @@
 # cmake -P script: configure and build SOURCE (Plugin/) in BUILD against
-# ParaView 5.11, with python3-paraview unpacked in PARAVIEW_PYTHON_ROOT.
+# the installed ParaView, with python3-paraview unpacked in
+# PARAVIEW_PYTHON_ROOT where it could not be installed.
 include("${CMAKE_CURRENT_LIST_DIR}/RunStep.cmake")
 
 run_step("${CMAKE_COMMAND}" -S "${SOURCE}" -B "${BUILD}" -G "${GENERATOR}" -DCMAKE_BUILD_TYPE=Release

@@ -14,16 +14,17 @@ add_test(NAME InstallConsumer
 set_tests_properties(InstallConsumer PROPERTIES LABELS "slow" TIMEOUT 900
   FIXTURES_SETUP deformcast_install_prefix)
 
-# The ParaView plugin, built against ParaView 5.11 and its VTK 9.2: what
-# the pvbatch tests in ParaView/ load.
+# The ParaView plugin, built against the installed ParaView and its VTK
+# (5.11 with VTK 9.2, 5.13 with 9.3, 6.1 with 9.6): what the pvbatch tests in
+# ParaView/ load.
 add_test(NAME ParaViewPluginBuild
   COMMAND "${CMAKE_COMMAND}"
     -DSOURCE=${PROJECT_SOURCE_DIR}/Plugin
     -DBUILD=${deformcast_paraview_build}
     -DGENERATOR=${CMAKE_GENERATOR}
-    -DPARAVIEW_PYTHON_ROOT=${DEFORMCAST_PARAVIEW_PYTHON_ROOT}
+    -DPARAVIEW_PYTHON_ROOT=${deformcast_paraview_python_root}
     -P "${CMAKE_CURRENT_SOURCE_DIR}/BuildParaViewPlugin.cmake")
 set_tests_properties(ParaViewPluginBuild PROPERTIES LABELS "slow" TIMEOUT 1800
   FIXTURES_SETUP deformcast_paraview_plugin)
 
-deformcast_label_sanitized_tests()
+deformcast_finish_test_folder()

@@ -1,14 +1,14 @@
 # The ParaView plugin, through pvbatch (label slow: they need the plugin,
-# which ParaViewPluginBuild in OutsideBuilds/ builds against ParaView 5.11).
-# pvbatch runs with python3-paraview unpacked by scripts/setup.sh (it
-# conflicts with python3-vtk9 in dpkg); the render tests need X, which the
-# test command's xvfb-run gives.
+# which ParaViewPluginBuild in OutsideBuilds/ builds against the installed
+# ParaView, 5.11 to 6.1). pvbatch runs with python3-paraview, unpacked by
+# scripts/setup.sh where it conflicts with python3-vtk9 in dpkg; the render
+# tests need X, which the test command's xvfb-run gives.
 find_program(DEFORMCAST_PVBATCH pvbatch)
 find_program(DEFORMCAST_MPIEXEC NAMES mpiexec mpirun)
 set(deformcast_pvbatch_pythonpath
-  "${CMAKE_CURRENT_SOURCE_DIR}:${DEFORMCAST_PARAVIEW_PYTHON_ROOT}/usr/lib/python3/dist-packages")
+  "${CMAKE_CURRENT_SOURCE_DIR}:${deformcast_paraview_python_root}/usr/lib/python3/dist-packages")
 set(deformcast_plugin
-  "${deformcast_paraview_build}/lib/paraview-5.11/plugins/DeformCastPlugin/DeformCastPlugin.so")
+  "${deformcast_paraview_build}/lib/paraview-${deformcast_paraview_version}/plugins/DeformCastPlugin/DeformCastPlugin.so")
 set(deformcast_pvbatch_environment
   "PYTHONPATH=${deformcast_pvbatch_pythonpath}"
   "DEFORMCAST_PLUGIN=${deformcast_plugin}"
@@ -57,6 +57,15 @@ deformcast_add_pvbatch_test(PluginRenderContextMPI ${deformcast_mpiexec} "${DEFO
   "${deformcast_baseline_dir}" 40 0.02)
 set_tests_properties(PluginRenderContextMPI PROPERTIES RUN_SERIAL TRUE)
 
+# User cropping, as each ParaView release reads its properties, one rank
+# and two (where the representation crops the rays to the piece itself).
+set(cropping "${CMAKE_CURRENT_SOURCE_DIR}/PluginCropping.py")
+deformcast_add_pvbatch_test(PluginCropping "${DEFORMCAST_PVBATCH}" "${cropping}"
+  "${deformcast_test_output_dir}/PluginCropping")
+deformcast_add_pvbatch_test(PluginCroppingMPI ${deformcast_mpiexec} "${DEFORMCAST_PVBATCH}"
+  "${cropping}" "${deformcast_test_output_dir}/PluginCroppingMPI")
+set_tests_properties(PluginCroppingMPI PROPERTIES RUN_SERIAL TRUE)
+
 # Interactive renders make the property Interacting, still ones not.
 deformcast_add_pvbatch_test(PluginInteraction "${DEFORMCAST_PVBATCH}"
   "${CMAKE_CURRENT_SOURCE_DIR}/PluginInteraction.py")
@@ -67,7 +76,7 @@ deformcast_add_pvbatch_test(PluginProperties "${DEFORMCAST_PVBATCH}"
 
 # pvpython (from python3-paraview, unpacked beside pvbatch's modules).
 deformcast_add_pvbatch_test(PluginPvpython
-  "${DEFORMCAST_PARAVIEW_PYTHON_ROOT}/usr/bin/pvpython" "${CMAKE_CURRENT_SOURCE_DIR}/PluginPvpython.py")
+  "${deformcast_paraview_python_root}/usr/bin/pvpython" "${CMAKE_CURRENT_SOURCE_DIR}/PluginPvpython.py")
 
 # The plugin's measures, one rank and two, against the module's filter
 # through the deformcast Python package.
@@ -91,8 +100,9 @@ add_test(NAME PluginGui
     -DSCRIPT=${CMAKE_CURRENT_SOURCE_DIR}/PluginGui.py
     -DMARK=${deformcast_test_output_dir}/PluginGui.mark
     -P "${CMAKE_CURRENT_SOURCE_DIR}/RunGui.cmake")
+# Qt's window needs X whatever VTK can do without it (label x11).
 set_tests_properties(PluginGui PROPERTIES
-  LABELS "slow" TIMEOUT 600
+  LABELS "slow;x11" TIMEOUT 600
   FIXTURES_REQUIRED deformcast_paraview_plugin
   RESOURCE_LOCK deformcast_pvbatch_display
   ENVIRONMENT "${deformcast_pvbatch_environment}")
@@ -101,6 +111,7 @@ set_tests_properties(PluginGui PROPERTIES
 add_test(NAME PluginInstallTree
   COMMAND "${CMAKE_COMMAND}" -DBUILD=${deformcast_paraview_build}
     -DPREFIX=${CMAKE_CURRENT_BINARY_DIR}/plugin-prefix -DPVBATCH=${DEFORMCAST_PVBATCH}
+    -DPARAVIEW_VERSION=${deformcast_paraview_version}
     -DSCRIPT=${CMAKE_CURRENT_SOURCE_DIR}/PluginAutoload.py
     -P "${CMAKE_CURRENT_SOURCE_DIR}/RunInstalledPlugin.cmake")
 set_tests_properties(PluginInstallTree PROPERTIES
@@ -108,3 +119,5 @@ set_tests_properties(PluginInstallTree PROPERTIES
   FIXTURES_REQUIRED deformcast_paraview_plugin
   ENVIRONMENT "PYTHONPATH=${deformcast_pvbatch_pythonpath}"
   FAIL_REGULAR_EXPRESSION "ERROR|ERR\\||Traceback")
+
+deformcast_finish_test_folder(NO_SANITIZER)
