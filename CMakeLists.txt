@@ -40,7 +40,7 @@ set(deformcast_vtk_components
   CommonCore CommonDataModel CommonExecutionModel CommonMath CommonMisc
   CommonSystem CommonTransforms IOImage IOXML ImagingCore InteractionStyle
   RenderingAnnotation RenderingCore RenderingFreeType RenderingOpenGL2 RenderingVolume
-  RenderingVolumeOpenGL2 metaio opengl)
+  RenderingVolumeOpenGL2 metaio)
 # BenchmarkRendering's plot: VTK's charts in an offscreen context view.
 set(deformcast_test_vtk_components FiltersGeneral FiltersSources TestingRendering
   ChartsCore RenderingContext2D RenderingContextOpenGL2 ViewsContext2D)

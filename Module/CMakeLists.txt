@@ -33,6 +33,8 @@ set(private_classes
 set(nowrap_classes
   core/vtkDeformationMessageCapture
   io/vtkDeformationIO
+  rendering/vtkDeformationHeadlessRendering
+  rendering/vtkDeformationRaycasterInterface
   rendering/vtkDeformationShaderLibrary
   rendering/vtkDeformationShaderVariant)
 set(nowrap_headers
@@ -53,7 +55,8 @@ set(private_headers
   measures/DeformationMeasureWriter.h
   measures/DeformationProgress.h
   measures/DeformationUnitScaleDifferences.h
-  measures/DeformationVectorisation.h)
+  measures/DeformationVectorisation.h
+  rendering/DeformationOpenGL.h)
 set(private_sources
   core/DeformationGrid.cxx
   core/DeformationLargeAllocation.cxx

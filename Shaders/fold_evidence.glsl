@@ -21,6 +21,7 @@ vec4 g_dvHeldColor;
 void initializeFoldEvidence()
 {
   g_dvHolding = false;
+  g_dvHeldColor = vec4(0.0);
 }
 
 bool holdingSaturatedRay()

@@ -24,8 +24,10 @@ float growth(mat3 displacementGradient)
   return growthFromDeterminantMinusOne(determinantMinusOne(displacementGradient));
 }
 
-// det J <= 0, or NaN from bad input.
+// det J <= 0, or NaN from bad input. NaN is asked for by name: GLSL
+// promises no NaN semantics, and Mesa 25 and later rewrite !(d > -1.0) as
+// d <= -1.0, which NaN fails (the CPU twin's !(d > -1) is exact in C++).
 bool isFolded(float d)
 {
-  return !(d > -1.0);
+  return d <= -1.0 || isnan(d);
 }

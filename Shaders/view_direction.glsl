@@ -4,6 +4,11 @@
 
 uniform int dc_parallelProjection;
 
+// VTK's camera position in the volume's dataset frame. VTK releases keep it
+// in different names: vtkDeformationRaycasterInterface::Complete() defines
+// this function at the end of the finished shader from the one it holds.
+vec3 eyePositionInDataset();
+
 // Unit vector from the sample towards a perspective camera; zero at the
 // camera itself, where no direction exists.
 vec3 directionTowardsCamera(vec3 samplePosition, vec3 cameraPosition)
@@ -14,9 +19,9 @@ vec3 directionTowardsCamera(vec3 samplePosition, vec3 cameraPosition)
 }
 
 // Per sample, so that a perspective camera sees each sample along its own
-// line of sight; VTK's eye position is in the volume's dataset frame.
+// line of sight.
 vec3 towardsCamera(vec3 physical)
 {
   return dc_parallelProjection != 0 ? -computeRayDirection()
-                                    : directionTowardsCamera(physical, g_eyePosObj.xyz);
+                                    : directionTowardsCamera(physical, eyePositionInDataset());
 }

@@ -7,6 +7,7 @@
 #include "ProgressBar.h"
 #include "TissueMask.h"
 
+#include "vtkDeformationHeadlessRendering.h"
 #include "vtkDeformationMeasures.h"
 #include "vtkDeformationMessageCapture.h"
 #include "vtkDeformationVolumeMapper.h"
@@ -506,9 +507,10 @@ int RunRender(const std::vector<std::string>& arguments)
   vtkSmartPointer<vtkImageData> field = LoadField(options);
   const OutputSequence sequence = OutputSequence::Parse(options, scalar != nullptr);
   ApplyMask(options, scalar, field, mapper);
-  if (!std::getenv("DISPLAY"))
+  std::string noDisplay;
+  if (!vtkDeformationHeadlessRendering::Prepare(&noDisplay))
   {
-    throw UsageError("render: no X display for OpenGL (run it under xvfb-run -a)");
+    throw UsageError("render: " + noDisplay);
   }
 
   vtkNew<vtkVolume> volume;

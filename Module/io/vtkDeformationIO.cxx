@@ -7,9 +7,11 @@
 
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
+#include "vtkInformation.h"
 #include "vtkMatrix3x3.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkXMLImageDataReader.h"
 #include "vtkXMLImageDataWriter.h"
 
@@ -123,10 +125,21 @@ vtkSmartPointer<vtkImageData> NameSingleArray(vtkSmartPointer<vtkImageData> imag
   return image;
 }
 
-vtkSmartPointer<vtkImageData> ReadXMLImage(const std::string& path)
+vtkSmartPointer<vtkImageData> ReadXMLImage(const std::string& path, std::string& problem)
 {
   vtkNew<vtkXMLImageDataReader> reader;
   reader->SetFileName(path.c_str());
+  reader->UpdateInformation();
+  // VTK 9.6 builds an inverted extent's points with a negative count and
+  // asserts: such a file is refused before its data is read.
+  int extent[6];
+  reader->GetOutputInformation(0)->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent);
+  if (reader->GetErrorCode() == 0 &&
+    (extent[1] < extent[0] || extent[3] < extent[2] || extent[5] < extent[4]))
+  {
+    problem = "the image has no points";
+    return nullptr;
+  }
   reader->Update();
   return reader->GetErrorCode() == 0 ? vtkSmartPointer<vtkImageData>(reader->GetOutput()) : nullptr;
 }
@@ -162,7 +175,7 @@ vtkSmartPointer<vtkImageData> ReadFormat(Format format, const std::string& path,
     return NameSingleArray(deformcast::ReadNIfTI(path, frame, warnings, problem));
   }
   vtkSmartPointer<vtkImageData> image = format == Format::XMLImage
-    ? ReadXMLImage(path)
+    ? ReadXMLImage(path, problem)
     : NameSingleArray(deformcast::ReadMetaImage(path, problem));
   ApplyNamedFrame(image, frame);
   return image;

@@ -1,13 +1,13 @@
 #include "vtkDeformationFieldTexture.h"
 
 #include "DeformationGrid.h"
+#include "DeformationOpenGL.h"
 
 #include "vtkAOSDataArrayTemplate.h"
 #include "vtkImageData.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkShaderProgram.h"
 #include "vtkTextureObject.h"
-#include "vtk_glew.h"
 
 #include <cmath>
 

@@ -1,14 +1,26 @@
 #include "vtkDeformationGPUMemory.h"
 
+#include "DeformationOpenGL.h"
+
 #include "vtkDataArray.h"
 #include "vtkOpenGLRenderWindow.h"
-#include "vtk_glew.h"
 
 #include <algorithm>
 #include <cstdio>
+#include <cstring>
 
 namespace
 {
+// Mesa's software rasterisers keep textures in host memory, and what they
+// report is no budget: Mesa 25.0's llvmpipe says 0.3 to 32 MiB "available"
+// (of 627 GiB in all, on a 24 GiB machine), Mesa 26's 0.
+bool IsSoftwareRasterizer()
+{
+  const char* renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+  return renderer &&
+    (std::strncmp(renderer, "llvmpipe", 8) == 0 || std::strncmp(renderer, "softpipe", 8) == 0);
+}
+
 // Planes of one block along an axis of @a size split @a blocks ways.
 vtkIdType BlockPlanes(int size, int blocks)
 {
@@ -23,14 +35,17 @@ vtkIdType vtkDeformationGPUMemory::ReportedFree(vtkOpenGLRenderWindow* window)
     return Unknown;
   }
   window->MakeCurrent();
-  // GLEW's flags, set once per context: no extension scan per frame. Both
-  // report kibibytes; ATI's first value is the largest free pool.
+  if (IsSoftwareRasterizer())
+  {
+    return Unknown;
+  }
+  // Both report kibibytes; ATI's first value is the largest free pool.
   GLint values[4] = { 0, 0, 0, 0 };
-  if (GLEW_NVX_gpu_memory_info)
+  if (DEFORMATION_GL_HAS_EXTENSION(NVX_gpu_memory_info))
   {
     glGetIntegerv(GL_GPU_MEMORY_INFO_CURRENT_AVAILABLE_VIDMEM_NVX, values);
   }
-  else if (GLEW_ATI_meminfo)
+  else if (DEFORMATION_GL_HAS_EXTENSION(ATI_meminfo))
   {
     glGetIntegerv(GL_TEXTURE_FREE_MEMORY_ATI, values);
   }

@@ -11,9 +11,11 @@
  *
  * The budget is vtkDeformationVolumeMapper's GPUMemoryLimit when set, else
  * what the GPU reports free (NVIDIA's GL_NVX_gpu_memory_info, AMD's
- * GL_ATI_meminfo) plus what the mapper holds already. Mesa and Intel report
- * nothing: there only the driver's GL_OUT_OF_MEMORY (vtkDeformationTexture)
- * stands between a too-large field and the draw.
+ * GL_ATI_meminfo) plus what the mapper holds already. Mesa's software
+ * rasterisers (llvmpipe, softpipe) keep textures in host memory and their
+ * reports are ignored; Intel reports nothing: there only the driver's
+ * GL_OUT_OF_MEMORY (vtkDeformationTexture) stands between a too-large field
+ * and the draw.
  */
 #ifndef vtkDeformationGPUMemory_h
 #define vtkDeformationGPUMemory_h

@@ -1,6 +1,7 @@
 #include "vtkDeformationGrowthMeasure.h"
 
 #include "DeformationHalfFloat.h"
+#include "DeformationOpenGL.h"
 
 #include "vtkDataArray.h"
 #include "vtkDataArrayRange.h"
@@ -13,7 +14,6 @@
 #include "vtkSMPTools.h"
 #include "vtkShaderProgram.h"
 #include "vtkTimerLog.h"
-#include "vtk_glew.h"
 
 #include <algorithm>
 

@@ -107,3 +107,38 @@ std::string vtkDeformationShaderLibrary::Compose(
   }
   return composed;
 }
+
+void vtkDeformationShaderLibrary::SplitDefinitions(
+  const std::string& composed, std::string& declarations, std::string& definitions)
+{
+  declarations.clear();
+  definitions.clear();
+  std::string header;
+  bool inBody = false;
+  std::istringstream lines(composed);
+  for (std::string line; std::getline(lines, line);)
+  {
+    if (inBody)
+    {
+      definitions += line + "\n";
+      inBody = line != "}";
+    }
+    else if (line == "{")
+    {
+      declarations += header.substr(0, header.size() - 1) + ";\n";
+      definitions += header + line + "\n";
+      header.clear();
+      inBody = true;
+    }
+    else if (line.empty() || line.compare(0, 2, "//") == 0 || line.back() == ';')
+    {
+      declarations += header + line + "\n";
+      header.clear();
+    }
+    else
+    {
+      header += line + "\n";
+    }
+  }
+  declarations += header;
+}

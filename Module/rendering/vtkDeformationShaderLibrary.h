@@ -6,7 +6,7 @@
  * Each file holds one concept. A file names the files it builds on in a line
  * `//! requires: a.glsl b.glsl`; Compose() returns the text of the requested
  * files preceded by everything they require, each file once, requirements
- * first. The mapper composes its shader variants with it, the OSMesa harness
+ * first. The mapper composes its shader variants with it, the GLSL harness
  * its unit programs, and the glslang check one translation unit per file.
  */
 #ifndef vtkDeformationShaderLibrary_h
@@ -35,6 +35,20 @@ public:
    * a requirement cycle.
    */
   static std::string Compose(const std::vector<std::string>& fileNames, std::string* error);
+
+  /**
+   * Compose()'s text in two: @a declarations holds everything but the
+   * functions' bodies, each function left as its prototype, and
+   * @a definitions the functions, in their order. The mapper puts the
+   * definitions after all of VTK's code, where each global that VTK sets has
+   * been assigned earlier in the source: Mesa warns of a global read before
+   * its first assignment in the source, whatever the order of the calls. A
+   * function is what every file of Shaders/ writes: a header at column 0
+   * (one line or more, the last not ending in ';'), a line "{", its body,
+   * and a line "}".
+   */
+  static void SplitDefinitions(
+    const std::string& composed, std::string& declarations, std::string& definitions);
 };
 
 #endif

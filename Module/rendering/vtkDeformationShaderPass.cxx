@@ -1,5 +1,6 @@
 #include "vtkDeformationShaderPass.h"
 
+#include "vtkDeformationRaycasterInterface.h"
 #include "vtkInformation.h"
 #include "vtkInformationObjectBaseVectorKey.h"
 #include "vtkObjectFactory.h"
@@ -78,6 +79,18 @@ bool vtkDeformationShaderPass::PreReplaceShaderValues(
     return false;
   }
   ++this->ShaderBuilds;
+  return true;
+}
+
+bool vtkDeformationShaderPass::PostReplaceShaderValues(
+  std::string&, std::string&, std::string& fragmentShader, vtkAbstractMapper*, vtkProp*)
+{
+  std::string error;
+  if (!vtkDeformationRaycasterInterface::Complete(fragmentShader, &error))
+  {
+    vtkErrorMacro("Cannot complete the deformation shader: " << error);
+    return false;
+  }
   return true;
 }
 

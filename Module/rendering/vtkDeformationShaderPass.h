@@ -5,7 +5,9 @@
  * the duration of one GPURender.
  *
  * VTK's mapper asks every such pass to edit the shader template before its
- * own substitutions (PreReplaceShaderValues: the variant's code goes in),
+ * own substitutions (PreReplaceShaderValues: the variant's code goes in) and
+ * the finished shader after them (PostReplaceShaderValues: what depends on
+ * the VTK release, vtkDeformationRaycasterInterface::Complete()),
  * rebuilds when a pass's GetShaderStageMTime moves (only when the variant
  * changes), and lets each pass set uniforms on the bound program every frame,
  * the frame that rebuilds the shader included (SetShaderParameters: the
@@ -46,6 +48,8 @@ public:
 
   void Render(const vtkRenderState*) override {}
   bool PreReplaceShaderValues(std::string& vertexShader, std::string& geometryShader,
+    std::string& fragmentShader, vtkAbstractMapper* mapper, vtkProp* prop) override;
+  bool PostReplaceShaderValues(std::string& vertexShader, std::string& geometryShader,
     std::string& fragmentShader, vtkAbstractMapper* mapper, vtkProp* prop) override;
   bool SetShaderParameters(vtkShaderProgram* program, vtkAbstractMapper* mapper, vtkProp* prop,
     vtkOpenGLVertexArrayObject* vao = nullptr) override;

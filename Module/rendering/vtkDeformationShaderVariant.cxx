@@ -1,26 +1,19 @@
 #include "vtkDeformationShaderVariant.h"
 
+#include "vtkDeformationRaycasterInterface.h"
 #include "vtkDeformationShaderLibrary.h"
 #include "vtkDeformationVolumeProperty.h"
 
 namespace
 {
-const char* const DeclarationTag = "//VTK::DepthPeeling::Dec";
-const char* const RayInitTag = "//VTK::Shading::Init";
-const char* const SampleTag = "//VTK::Shading::Impl";
-const char* const RayExitTag = "//VTK::Shading::Exit";
-const char* const TerminationTag = "//VTK::Terminate::Impl";
+using Interface = vtkDeformationRaycasterInterface;
 
-// Put @a code at the first @a tag, keeping the tag after it or not.
-bool Splice(std::string& source, const std::string& tag, const std::string& code, bool keepTag)
+// Put @a code at the first @a tag (which the template has), keeping the tag
+// after it or not.
+void Splice(std::string& source, Interface::TagIndex tag, const std::string& code, bool keepTag)
 {
-  const size_t position = source.find(tag);
-  if (position == std::string::npos)
-  {
-    return false;
-  }
-  source.replace(position, keepTag ? 0 : tag.size(), keepTag ? code + "\n" : code);
-  return true;
+  const std::string name = Interface::GetTagName(tag);
+  source.replace(source.find(name), keepTag ? 0 : name.size(), keepTag ? code + "\n" : code);
 }
 }
 
@@ -177,9 +170,9 @@ std::vector<std::string> vtkDeformationShaderVariant::GetShaderFiles() const
 bool vtkDeformationShaderVariant::InjectInto(std::string& fragmentShader, std::string* error) const
 {
   std::string message;
-  const std::string declarations =
+  const std::string composed =
     vtkDeformationShaderLibrary::Compose(this->GetShaderFiles(), &message);
-  if (declarations.empty())
+  if (composed.empty())
   {
     if (error)
     {
@@ -187,29 +180,41 @@ bool vtkDeformationShaderVariant::InjectInto(std::string& fragmentShader, std::s
     }
     return false;
   }
+  const std::vector<std::string> missing = Interface::MissingTags(fragmentShader);
+  if (!missing.empty())
+  {
+    if (error)
+    {
+      *error = "VTK's ray-cast shader has no " + missing.front() +
+        ", one of the tags DeformCast injects at (README: VTK's ray caster)";
+    }
+    return false;
+  }
+  std::string prototypes, definitions;
+  vtkDeformationShaderLibrary::SplitDefinitions(composed, prototypes, definitions);
+  Splice(fragmentShader, Interface::DeclarationTag, prototypes, true);
+  // After all of VTK's functions, the shader's main among them, so that
+  // VTK's globals are assigned in the source before DeformCast's code reads
+  // them.
+  fragmentShader += "\n" + definitions;
+  Splice(fragmentShader, Interface::RayInitTag,
+    "initializeRayToField();\ninitializeFolds();\ninitializeFoldEvidence();\n"
+    "initializeSkipping();",
+    true);
   // Without a scalar volume VTK's own sample would only fetch the proxy
   // volume that bounds the rays: the tag goes, and VTK's code with it.
   // An empty block skips its steps, VTK's sample included (with contours
   // only a held ray skips, by the fold radius); a held ray gathers folds
   // alone.
-  const bool injected = Splice(fragmentShader, DeclarationTag, declarations, true) &&
-    Splice(fragmentShader, RayInitTag,
-      "initializeRayToField();\ninitializeFolds();\ninitializeFoldEvidence();\n"
-      "initializeSkipping();",
-      true) &&
-    Splice(fragmentShader, SampleTag,
-      std::string("if (!") +
-        (this->Skipping ? "skipEmptySpace(holdingSaturatedRay())"
-                        : "(holdingSaturatedRay() && skipEmptySpace(true))") +
-        " && !gatherFoldEvidenceOnly())\n{\n  compositeDeformationSample();\n}",
-      this->ScalarContext) &&
-    Splice(fragmentShader, TerminationTag, "holdSaturatedRay();", true) &&
-    Splice(fragmentShader, RayExitTag, "releaseHeldRay();\nshowFolds();", true);
-  if (!injected && error)
-  {
-    *error = "VTK's ray-cast shader lacks one of the tags DeformCast injects at";
-  }
-  return injected;
+  Splice(fragmentShader, Interface::SampleTag,
+    std::string("if (!") +
+      (this->Skipping ? "skipEmptySpace(holdingSaturatedRay())"
+                      : "(holdingSaturatedRay() && skipEmptySpace(true))") +
+      " && !gatherFoldEvidenceOnly())\n{\n  compositeDeformationSample();\n}",
+    this->ScalarContext);
+  Splice(fragmentShader, Interface::TerminationTag, "holdSaturatedRay();", true);
+  Splice(fragmentShader, Interface::RayExitTag, "releaseHeldRay();\nshowFolds();", true);
+  return true;
 }
 
 bool vtkDeformationShaderVariant::operator==(const vtkDeformationShaderVariant& other) const

@@ -10,21 +10,14 @@
  * can produce, so each can be validated offline.
  *
  * InjectInto() splices the composed code into VTK's raycasterfs.glsl before
- * VTK's own substitutions, at five tags that VTK 9.1 and 9.2 both have:
- *   //VTK::DepthPeeling::Dec  the last declaration tag: DeformCast's uniforms
- *                             and functions follow all of VTK's
- *   //VTK::Shading::Init      per ray, before the loop: the ray-to-field map
- *   //VTK::Shading::Impl      per step: the focus sample, or with static
- *                             context the integrated sample (focus and
- *                             contours by interest), composited before VTK's
- *                             own scalar sample (kept only when the scalar's
- *                             transfer functions are to show)
- *   //VTK::Terminate::Impl    per step, before VTK's early ray termination: a
- *                             saturated ray is held while folds behind it
- *                             can still change the pixel (fold_evidence.glsl)
- *   //VTK::Shading::Exit      per ray, after the loop: folds laid over all
- * Each tag is kept after the inserted code so that VTK (and render passes
- * such as dual depth peeling) still find it.
+ * VTK's own substitutions, at the tags vtkDeformationRaycasterInterface
+ * lists (where each tag takes what); the functions' bodies go after all of
+ * VTK's code (vtkDeformationShaderLibrary::SplitDefinitions()). Each tag
+ * but the per-step sample's is kept after the inserted code so that VTK (and
+ * render passes such as dual depth peeling) still find it; the sample's
+ * goes, with VTK's own scalar sample, unless the scalar's transfer functions
+ * are to show. vtkDeformationRaycasterInterface::Complete() completes the
+ * finished shader.
  */
 #ifndef vtkDeformationShaderVariant_h
 #define vtkDeformationShaderVariant_h
@@ -79,8 +72,8 @@ public:
 
   /**
    * Splice this variant into VTK's fragment shader template. False, with
-   * @a error set, when a tag is missing (a VTK version this code does not
-   * know) or the shader files do not compose.
+   * @a error set, when a tag is missing (a VTK release this code does not
+   * know; the error names the tag) or the shader files do not compose.
    */
   bool InjectInto(std::string& fragmentShader, std::string* error) const;
 

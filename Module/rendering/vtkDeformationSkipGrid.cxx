@@ -1,6 +1,7 @@
 #include "vtkDeformationSkipGrid.h"
 
 #include "DeformationMath.h"
+#include "DeformationOpenGL.h"
 
 #include "vtkAOSDataArrayTemplate.h"
 #include "vtkDataArray.h"
@@ -11,7 +12,6 @@
 #include "vtkSMPTools.h"
 #include "vtkShaderProgram.h"
 #include "vtkSmartPointer.h"
-#include "vtk_glew.h"
 
 #include <algorithm>
 #include <chrono>

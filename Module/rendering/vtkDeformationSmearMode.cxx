@@ -1,10 +1,11 @@
 #include "vtkDeformationSmearMode.h"
 
+#include "DeformationOpenGL.h"
+
 #include "vtkDeformationVolumeProperty.h"
 #include "vtkImageData.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkShaderProgram.h"
-#include "vtk_glew.h"
 
 #include <algorithm>
 #include <random>

@@ -1,9 +1,10 @@
 #include "vtkDeformationTexture.h"
 
+#include "DeformationOpenGL.h"
+
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkShaderProgram.h"
 #include "vtkTextureObject.h"
-#include "vtk_glew.h"
 
 #include <algorithm>
 

@@ -1,9 +1,10 @@
 #include "vtkDeformationTransferTable.h"
 
+#include "DeformationOpenGL.h"
+
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkShaderProgram.h"
-#include "vtk_glew.h"
 
 #include <algorithm>
 #include <cmath>

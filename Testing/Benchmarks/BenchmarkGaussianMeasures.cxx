@@ -1,6 +1,6 @@
 // The measure texture of Gaussian-derivative growth: built on the CPU by
 // vtkDeformationMeasures (what the mapper does) or on the GPU by compute
-// shaders (deformcast-gaussian-gpu, OSMesa), on the 181 x 217 x 181 grid,
+// shaders (deformcast-gaussian-gpu, headless OSMesa or EGL), on the 181 x 217 x 181 grid,
 // in one run, with the largest difference between the two.
 //   BenchmarkGaussianMeasures build/bin/deformcast-gaussian-gpu WORKDIR
 #include "vtkDeformationMeasures.h"

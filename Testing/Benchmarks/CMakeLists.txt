@@ -19,10 +19,10 @@ target_link_libraries(BenchmarkFocusFrameTime PRIVATE
 vtk_module_autoinit(TARGETS BenchmarkFocusFrameTime MODULES
   VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2)
 
-# The GPU alternative for the Gaussian measure texture links OSMesa only.
+# The GPU alternative for the Gaussian measure texture links the headless
+# context of the GLSL harness only (OSMesa or EGL).
 add_executable(deformcast-gaussian-gpu GaussianMeasuresGpu.cxx)
-target_include_directories(deformcast-gaussian-gpu PRIVATE "${OSMESA_INCLUDE_DIR}")
-target_link_libraries(deformcast-gaussian-gpu PRIVATE "${OSMESA_LIBRARY}")
+target_link_libraries(deformcast-gaussian-gpu PRIVATE ${deformcast_headless_context})
 add_executable(BenchmarkGaussianMeasures BenchmarkGaussianMeasures.cxx)
 target_link_libraries(BenchmarkGaussianMeasures PRIVATE
   DeformCast::DeformCast VTK::CommonCore VTK::CommonDataModel VTK::CommonSystem)
@@ -36,7 +36,7 @@ target_link_libraries(BenchmarkMetaImageRead PRIVATE
 add_executable(SoakRender SoakRender.cxx)
 target_link_libraries(SoakRender PRIVATE
   DeformCast::DeformCast VTK::CommonCore VTK::CommonDataModel VTK::RenderingCore
-  VTK::RenderingOpenGL2 VTK::RenderingVolume VTK::RenderingVolumeOpenGL2 VTK::opengl)
+  VTK::RenderingOpenGL2 VTK::RenderingVolume VTK::RenderingVolumeOpenGL2)
 vtk_module_autoinit(TARGETS SoakRender MODULES VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2)
 
 # Every mode against plain VTK on fig2, knee and brain, run time against

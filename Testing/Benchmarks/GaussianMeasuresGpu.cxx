@@ -1,15 +1,13 @@
 // deformcast-gaussian-gpu: the Gaussian-derivative growth of a field
-// computed on the GPU (OpenGL 4.3 compute shaders in a headless OSMesa
-// context): the alternative to building DeformCast's measure texture with
+// computed on the GPU (OpenGL 4.3 compute shaders in a headless context,
+// Testing/GLSL/HeadlessContext.h): the alternative to building DeformCast's measure texture with
 // vtkDeformationMeasures on the CPU, timed so the two can be compared.
 //   deformcast-gaussian-gpu GROWTH.glsl FIELD.raw NX NY NZ SX SY SZ FACTOR M(9) OUT.raw
 // The kernels follow vtkDeformationMeasures: sampled Gaussian and derivative
 // half-kernels to ceil(FACTOR sigma), normalised to sum 1 and first moment
 // 1, edge voxels replicated. Prints upload_seconds, compute_seconds and
 // readback_seconds.
-#define GL_GLEXT_PROTOTYPES
-#include <GL/glcorearb.h>
-#include <GL/osmesa.h>
+#include "HeadlessContext.h"
 
 #include <chrono>
 #include <cmath>
@@ -166,13 +164,9 @@ int main(int argc, char* argv[])
   std::ifstream(argv[2], std::ios::binary)
     .read(reinterpret_cast<char*>(field.data()), field.size() * sizeof(float));
 
-  const int attributes[] = { OSMESA_FORMAT, OSMESA_RGBA, OSMESA_PROFILE, OSMESA_CORE_PROFILE,
-    OSMESA_CONTEXT_MAJOR_VERSION, 4, OSMESA_CONTEXT_MINOR_VERSION, 5, 0 };
-  OSMesaContext context = OSMesaCreateContextAttribs(attributes, nullptr);
-  std::vector<unsigned char> pixels(64);
-  if (!context || !OSMesaMakeCurrent(context, pixels.data(), GL_UNSIGNED_BYTE, 4, 4))
+  HeadlessContext context;
+  if (!context.IsCurrent())
   {
-    std::cerr << "no OSMesa OpenGL 4.5 core context\n";
     return 1;
   }
   const GLuint convolve = Program(ConvolveSource);
@@ -250,6 +244,5 @@ int main(int argc, char* argv[])
     .write(reinterpret_cast<const char*>(result.data()), result.size() * sizeof(float));
   std::cout << "upload_seconds=" << upload << " compute_seconds=" << compute
             << " readback_seconds=" << readback << "\n";
-  OSMesaDestroyContext(context);
   return 0;
 }

@@ -26,7 +26,6 @@
 #include <vtkRenderer.h>
 #include <vtkVolume.h>
 #include <vtkVolumeProperty.h>
-#include <vtk_glew.h>
 
 #include <cmath>
 #include <cstdio>
@@ -156,7 +155,14 @@ int main(int argc, char* argv[])
   renderer->ResetCamera();
   window->Render();
 
-  std::printf("GL: %s\n", reinterpret_cast<const char*>(glGetString(GL_RENDERER)));
+  // VTK's own report of the context, whatever loader (GLEW, glad) it uses.
+  const std::string capabilities =
+    vtkOpenGLRenderWindow::SafeDownCast(window)->ReportCapabilities();
+  const size_t line = capabilities.find("OpenGL renderer string: ");
+  std::printf("GL: %s\n",
+    line == std::string::npos
+      ? "unknown"
+      : capabilities.substr(line + 24, capabilities.find('\n', line) - line - 24).c_str());
   std::printf("%6s %9s %16s %8s %8s %8s\n", "frame", "RSS MiB", "free tex MiB", "shaders",
     "uploads", "measures");
   double rssAfterWarmUp = 0.0, rss = 0.0;

@@ -338,4 +338,13 @@ deformcast_explore_test(ExploreBadKey LABEL unit EXIT 2
   ARGS --offscreen --keys q -o "${cli_dir}/explore-bad.png"
   STDERR "Explore: 'q' is not a key of this example")
 
-deformcast_label_sanitized_tests()
+# Where VTK renders through X alone, render says so without a display and
+# exits 2; elsewhere every render test here runs without one.
+if (NOT deformcast_renders_without_display)
+  deformcast_cli_test(RenderNeedsDisplay EXIT 2
+    STDERR "render: no X display for OpenGL \\(this VTK renders through X only: run it under xvfb-run -a\\)"
+    ARGS render --preset fig2 -o "${cli_dir}/none.png")
+  set_tests_properties(Cli.RenderNeedsDisplay PROPERTIES ENVIRONMENT_MODIFICATION "DISPLAY=unset:")
+endif ()
+
+deformcast_finish_test_folder()

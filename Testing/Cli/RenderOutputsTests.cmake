@@ -179,7 +179,8 @@ add_test(NAME Cli.ProgressOnTerminal
     "-DSHOWS=uploading and rendering \\[.*frames \\[#+\\] 100% +[0-9.]+ s"
     -P "${CMAKE_CURRENT_SOURCE_DIR}/RunInTerminal.cmake")
 set_tests_properties(Cli.ProgressOnTerminal PROPERTIES LABELS "render"
-  ENVIRONMENT "DEFORMCAST_PROGRESS_AFTER=0")
+  ENVIRONMENT "DEFORMCAST_PROGRESS_AFTER=0"
+  SKIP_REGULAR_EXPRESSION "skipped: no pseudo-terminal on this machine")
 deformcast_render_test(ProgressQuietInPipe EXIT 0 STDERR "^$"
   ARGS render --preset fig2 --size 32,32 --orbit 2 -o "${cli_dir}/quiet.png"
   OUTPUT "${cli_dir}/quiet_001.png")

@@ -1,6 +1,8 @@
 # cmake -P script: runs TOOL with ARGS ("|"-separated) on a pseudo-terminal
 # (util-linux's script), as a user at a terminal would, and checks that what
-# the terminal shows matches the regular expression SHOWS.
+# the terminal shows matches the regular expression SHOWS. Where the machine
+# gives no pseudo-terminal (the matrix's chroots mount no devpts), it says
+# so and ctest counts the test skipped (SKIP_REGULAR_EXPRESSION).
 cmake_minimum_required(VERSION 3.16)
 string(REPLACE "|" ";" arguments "${ARGS}")
 set(command "'${TOOL}'")
@@ -13,7 +15,10 @@ execute_process(
   OUTPUT_VARIABLE shown
   ERROR_VARIABLE shown
   TIMEOUT 120)
-if (NOT status EQUAL 0)
+if (NOT status EQUAL 0 AND shown MATCHES "failed to create pseudo-terminal")
+  message(STATUS "skipped: no pseudo-terminal on this machine (${shown})")
+  return()
+elseif (NOT status EQUAL 0)
   message(FATAL_ERROR "${command}\nexit ${status}\n${shown}")
 endif ()
 if (NOT shown MATCHES "${SHOWS}")

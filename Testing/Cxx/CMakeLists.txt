@@ -54,7 +54,9 @@ set(render_tests
   TestStripesFig6None.cxx
   TestStripesFig6Stripes.cxx
   TestStripesOrientation.cxx
-  TestLightingFollowsLight.cxx)
+  TestLightingFollowsLight.cxx
+  TestPerspectiveEyePosition.cxx
+  TestRaycasterInterface.cxx)
 
 # Tests with arguments of their own.
 set(harness_tests
@@ -125,9 +127,18 @@ add_test(NAME TestGLSLContourness
     "${deformcast_glsl_harness}" "${deformcast_contourness_interface}"
     "${deformcast_contourness_kernel}" "${deformcast_test_output_dir}")
 set_tests_properties(TestGLSLContourness PROPERTIES LABELS "shader")
+# The same through EGL, where the first harness is OSMesa (Testing/GLSL).
+if (deformcast_glsl_harness_egl)
+  add_test(NAME TestGLSLContourness.EGL
+    COMMAND DeformCastCxxTests TestGLSLContourness
+      "${deformcast_glsl_harness_egl}" "${deformcast_contourness_interface}"
+      "${deformcast_contourness_kernel}" "${deformcast_test_output_dir}/egl")
+  set_tests_properties(TestGLSLContourness.EGL PROPERTIES LABELS "shader")
+  file(MAKE_DIRECTORY "${deformcast_test_output_dir}/egl")
+endif ()
 add_test(NAME TestGLSLSurfaces
   COMMAND DeformCastCxxTests TestGLSLSurfaces
     "${deformcast_glsl_harness}" "${deformcast_surface_kernel}" "${deformcast_test_output_dir}")
 set_tests_properties(TestGLSLSurfaces PROPERTIES LABELS "shader")
 
-deformcast_label_sanitized_tests()
+deformcast_finish_test_folder()

@@ -1,4 +1,4 @@
-// Runs the OSMesa GLSL harness (Testing/GLSL) on a field: the Shaders/
+// Runs the GLSL harness (Testing/GLSL) on a field: the Shaders/
 // growth functions at every voxel centre, as the ray caster calls them.
 #ifndef DeformCastGlslHarness_h
 #define DeformCastGlslHarness_h

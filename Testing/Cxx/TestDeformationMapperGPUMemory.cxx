@@ -30,10 +30,17 @@ int TestDeformationMapperGPUMemory(int, char*[])
   DC_CHECK(scene.RenderErrors().empty());
   DC_CHECK(ScalarBlockCount(scene.Mapper) == 1);
   vtkSmartPointer<vtkUnsignedCharArray> reference = scene.Pixels();
-  std::cout << "GPU memory reported free: "
-            << vtkDeformationGPUMemory::ReportedFree(
-                 vtkOpenGLRenderWindow::SafeDownCast(scene.Window.Get()))
+  auto* window = vtkOpenGLRenderWindow::SafeDownCast(scene.Window.Get());
+  const vtkIdType reportedFree = vtkDeformationGPUMemory::ReportedFree(window);
+  std::cout << "GPU memory reported free: " << reportedFree
             << " bytes (-1: the GPU does not say)\n";
+  // llvmpipe's reports (Mesa 25.0's a few MiB, whatever the host has) are
+  // no budget: it keeps textures in host memory.
+  const std::string capabilities = window->ReportCapabilities();
+  if (capabilities.find("OpenGL renderer string: llvmpipe") != std::string::npos)
+  {
+    DC_CHECK(reportedFree == vtkDeformationGPUMemory::Unknown);
+  }
 
   // The knee's field (float xyz) and its half-float measure texture; the
   // knee scalar as VTK uploads it.

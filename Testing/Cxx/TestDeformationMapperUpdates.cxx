@@ -1,21 +1,80 @@
 // A parameter change costs only what it must: colours, scale (growth
-// live), sign and camera cost nothing; an opacity function re-uploads its table; a variant
-// switch rebuilds the shader once; sigma recomputes the measure texture; a
-// new field re-uploads the field. With a scalar: contours are a variant;
-// sharpness, contour colour, morph, interest thresholds and weights, the
-// overlay's t and colour cost nothing; the overlay is a variant; the contour opacity function
-// re-uploads its table. The smear is a variant that uploads its noise once; its length, sample
-// count, colour and opacity cost nothing; a new seed or density re-uploads the noise once. And each
-// change shows in the image.
+// live), sign and camera cost nothing (a camera move composes VTK's shader
+// again only where plain VTK does so too: VTK 9.2 and later compose it again
+// whenever a light changed, and the headlight follows the camera; the
+// program itself comes from VTK's shader cache); an opacity function re-uploads its table; a
+// variant switch rebuilds the shader once; sigma recomputes the measure texture; a new field
+// re-uploads the field. With a scalar: contours are a variant; sharpness, contour colour, morph,
+// interest thresholds and weights, the overlay's t and colour cost nothing; the overlay is a
+// variant; the contour opacity function re-uploads its table. The smear is a variant that uploads
+// its noise once; its length, sample count, colour and opacity cost nothing; a new seed or density
+// re-uploads the noise once. And each change shows in the image.
 #include "DeformCastTestScene.h"
 #include "DeformCastTesting.h"
 
 #include <vtkFloatArray.h>
+#include <vtkInformation.h>
+#include <vtkInformationObjectBaseVectorKey.h>
+#include <vtkObjectFactory.h>
+#include <vtkOpenGLGPUVolumeRayCastMapper.h>
+#include <vtkOpenGLRenderPass.h>
 #include <vtkPiecewiseFunction.h>
 #include <vtkPointData.h>
 
 namespace
 {
+/// Counts how often VTK composes its ray caster's shader for a volume.
+class CompositionCounter : public vtkOpenGLRenderPass
+{
+public:
+  static CompositionCounter* New();
+  vtkTypeMacro(CompositionCounter, vtkOpenGLRenderPass);
+  void Render(const vtkRenderState*) override {}
+  bool PreReplaceShaderValues(
+    std::string&, std::string&, std::string&, vtkAbstractMapper*, vtkProp*) override
+  {
+    ++this->Compositions;
+    return true;
+  }
+  int Compositions = 0;
+
+protected:
+  CompositionCounter() = default;
+};
+vtkStandardNewMacro(CompositionCounter);
+
+/// How many times plain VTK composes its shader again when the camera turns
+/// by @a degrees: the truth a camera move of the mapper is held to.
+int PlainVtkCompositionsForTurn(double degrees)
+{
+  vtkNew<vtkImageData> image;
+  image->SetDimensions(8, 8, 8);
+  vtkNew<vtkFloatArray> values;
+  values->SetNumberOfTuples(image->GetNumberOfPoints());
+  values->Fill(0.5);
+  image->GetPointData()->SetScalars(values);
+  vtkNew<vtkOpenGLGPUVolumeRayCastMapper> mapper;
+  mapper->SetInputData(image);
+  vtkNew<vtkVolume> volume;
+  volume->SetMapper(mapper);
+  vtkNew<CompositionCounter> counter;
+  vtkNew<vtkInformation> keys;
+  vtkOpenGLRenderPass::RenderPasses()->Append(keys, counter);
+  volume->SetPropertyKeys(keys);
+  vtkNew<vtkRenderer> renderer;
+  renderer->AddVolume(volume);
+  vtkNew<vtkRenderWindow> window;
+  window->SetOffScreenRendering(1);
+  window->SetSize(32, 32);
+  window->AddRenderer(renderer);
+  renderer->ResetCamera();
+  window->Render();
+  const int before = counter->Compositions;
+  renderer->GetActiveCamera()->Azimuth(degrees);
+  window->Render();
+  return counter->Compositions - before;
+}
+
 struct Counts
 {
   int Builds, Fields, Measures, Tables;
@@ -95,9 +154,13 @@ int TestDeformationMapperUpdates(int, char*[])
 
   property->SetScale(3.0);
   expect("scale", 0, 0, 0, 0);
+  const int vtkCompositions = PlainVtkCompositionsForTurn(10.0);
+  std::cout << "a camera turn composes plain VTK's shader " << vtkCompositions << " times\n";
+  DC_CHECK(vtkCompositions <= 1);
   scene.Renderer->GetActiveCamera()->Azimuth(10.0);
-  expect("camera", 0, 0, 0, 0);
+  expect("camera", vtkCompositions, 0, 0, 0);
   scene.Renderer->GetActiveCamera()->Azimuth(-10.0);
+  expect("camera back", vtkCompositions, 0, 0, 0);
   property->SetScale(1.0);
 
   property->GetGrowthOpacity()->AddPoint(0.5, 0.8);

@@ -1,5 +1,5 @@
 // Growth, determinant, fold flag and magnitude evaluated by the GPU code
-// path (Shaders/ functions, run by the OSMesa harness at every voxel) equal
+// path (Shaders/ functions, run by the GLSL harness at every voxel) equal
 // vtkDeformationMeasures to 1e-4, for integer and fractional scales, on an
 // anisotropic, rotated grid where boundaries, spacing and direction matter.
 #include "DeformCastGlslHarness.h"

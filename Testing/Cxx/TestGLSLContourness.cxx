@@ -1,6 +1,6 @@
 // Contourness evaluated by the GPU code path (static_context.glsl's
 // contournessAt and the scalar texture, gradient and camera functions it
-// calls, run by the OSMesa harness at every voxel with VTK's ray-caster
+// calls, run by the GLSL harness at every voxel with VTK's ray-caster
 // names set as VTK sets them) equals vtkDeformationContourness to 5e-6
 // (float against double; c itself reaches about 0.3 here), for a
 // perspective camera close to the volume and for a parallel one, kappa 1
@@ -10,6 +10,7 @@
 // the whole range (SetScalarContextRange) gives the whole's contourness.
 #include "DeformCastTesting.h"
 #include "vtkDeformationContourness.h"
+#include "vtkDeformationRaycasterInterface.h"
 #include "vtkDeformationShaderLibrary.h"
 #include "vtkDeformationVolumeMapper.h"
 
@@ -94,9 +95,19 @@ bool RunHarness(char* argv[], vtkImageData* scalar, const Camera& camera, double
   const std::string shaderPath = work + "/contourness.glsl";
   const std::string scalarPath = work + "/contourness-scalar.raw";
   const std::string outputPath = work + "/contourness-gpu.raw";
+  // The stand-in for VTK's names, the code, and the eye position defined
+  // from what the stand-in declares, as the mapper completes VTK's shader.
+  std::ostringstream standIn;
+  standIn << std::ifstream(argv[2]).rdbuf();
   std::string error;
-  std::ofstream(shaderPath) << vtkDeformationShaderLibrary::Compose(
-    { "static_context.glsl" }, &error);
+  std::string shader =
+    standIn.str() + vtkDeformationShaderLibrary::Compose({ "static_context.glsl" }, &error);
+  if (!error.empty() || !vtkDeformationRaycasterInterface::Complete(shader, &error))
+  {
+    std::cerr << argv[2] << ": " << error << "\n";
+    return false;
+  }
+  std::ofstream(shaderPath) << shader;
   auto values = vtkFloatArray::SafeDownCast(scalar->GetPointData()->GetScalars());
   std::ofstream(scalarPath, std::ios::binary)
     .write(
@@ -116,8 +127,8 @@ bool RunHarness(char* argv[], vtkImageData* scalar, const Camera& camera, double
         (toTexture->GetElement(row, column) + (column == 3 ? 0.5 : 0.0)) / dimensions[row]);
     }
   }
-  std::string command = Quoted(argv[1]) + " --contourness " + Quoted(argv[2]) + " " +
-    Quoted(shaderPath) + " " + Quoted(argv[3]) + " " + Quoted(scalarPath);
+  std::string command = Quoted(argv[1]) + " --contourness " + Quoted(shaderPath) + " " +
+    Quoted(argv[3]) + " " + Quoted(scalarPath);
   for (int k = 0; k < 3; ++k)
   {
     command += " " + std::to_string(dimensions[k]);

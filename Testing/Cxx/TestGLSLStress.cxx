@@ -1,6 +1,6 @@
 // GPU growth under numerical stress (issue 11, item 6): the Shaders/ code
 // (central differences, det J - 1, growth, the fold flag, run at every
-// voxel by the OSMesa harness in float) against its CPU twin
+// voxel by the GLSL harness in float) against its CPU twin
 // (vtkDeformationMeasures in double on the same float field), on linear
 // fields u = A (x - c) + t, where central differences are exact, so every
 // difference is rounding:

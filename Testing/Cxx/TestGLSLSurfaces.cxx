@@ -1,11 +1,12 @@
 // Stripes and lighting evaluated by the GPU code path (Shaders/ functions,
-// run by the OSMesa harness at every voxel, SurfaceKernel.comp) equal their
+// run by the GLSL harness at every voxel, SurfaceKernel.comp) equal their
 // CPU twins in DeformationMath.h, with the normal the focus's gradient of
 // |u| on an anisotropic grid: the closest axis plane exactly (away from
 // ties), the stripe coverage and the angle to the surface to 2e-3, the lit
 // colour to 1e-3.
 #include "DeformCastTesting.h"
 #include "DeformationMath.h"
+#include "vtkDeformationRaycasterInterface.h"
 #include "vtkDeformationShaderLibrary.h"
 #include "vtkSyntheticDeformationSource.h"
 
@@ -68,16 +69,15 @@ int TestGLSLSurfaces(int argc, char* argv[])
   const std::string fieldPath = work + "/surfaces-field.raw";
   const std::string outputPath = work + "/surfaces-out.raw";
   std::string error;
-  // The harness has no ray caster: the view direction's two names stand in.
-  std::ofstream(shaderPath) << "vec4 g_eyePosObj = vec4(0.0);\n"
-                               "vec3 computeRayDirection() { return vec3(0.0, 0.0, -1.0); }\n"
-                            << vtkDeformationShaderLibrary::Compose({ "fold_flag_off.glsl",
-                                                                      "focus_magnitude.glsl",
-                                                                      "focus_gradient.glsl",
-                                                                      "stripes.glsl",
-                                                                      "lighting.glsl" },
-                                 &error);
-  DC_CHECK(error.empty());
+  // The harness has no ray caster: the view direction's two names stand in
+  // (the eye at the origin), completed as the mapper completes VTK's shader.
+  std::string shader = "uniform vec3 in_eyePosObjs[1];\n"
+                       "vec3 computeRayDirection() { return vec3(0.0, 0.0, -1.0); }\n" +
+    vtkDeformationShaderLibrary::Compose({ "fold_flag_off.glsl", "focus_magnitude.glsl",
+                                           "focus_gradient.glsl", "stripes.glsl", "lighting.glsl" },
+      &error);
+  DC_CHECK(error.empty() && vtkDeformationRaycasterInterface::Complete(shader, &error));
+  std::ofstream(shaderPath) << shader;
   std::ofstream(fieldPath, std::ios::binary)
     .write(reinterpret_cast<const char*>(floats->GetPointer(0)),
       floats->GetDataSize() * sizeof(float));

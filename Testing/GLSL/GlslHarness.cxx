@@ -1,5 +1,6 @@
 // deformcast-glsl-harness: runs DeformCast's GLSL functions on every voxel
-// of a volume in a headless OSMesa OpenGL 4.5 core context (no X, no VTK).
+// of a volume in a headless OpenGL 4.5 core context (HeadlessContext.h:
+// OSMesa or EGL; no X, no VTK).
 //
 // Measures of a field: growth, det J - 1, the fold flag and |u| per voxel.
 //   deformcast-glsl-harness SHADER.glsl KERNEL.comp FIELD.raw NX NY NZ SCALE
@@ -8,18 +9,17 @@
 // FIELD.raw float32 xyz per voxel (x fastest), M the column-major
 // physical-to-index matrix, OUT.raw four float32 per voxel.
 //
-// Contourness of a scalar, with VTK's ray-caster names declared by
-// INTERFACE.glsl and set here as VTK sets them:
-//   deformcast-glsl-harness --contourness INTERFACE.glsl SHADER.glsl KERNEL.comp
+// Contourness of a scalar, with VTK's ray-caster names declared in SHADER
+// (the stand-in RaycasterStandIn.glsl first, completed as the mapper
+// completes VTK's shader) and set here as VTK sets them:
+//   deformcast-glsl-harness --contourness SHADER.glsl KERNEL.comp
 //     SCALAR.raw NX NY NZ T(16) SCALE BIAS RA RB EX EY EZ VX VY VZ PARALLEL KAPPA OUT.raw
 // SCALAR.raw float32 per voxel, T the column-major physical-to-texture
 // matrix (ip_inverseTextureDataAdjusted), SCALE and BIAS VTK's in_volume_scale
 // and in_volume_bias, RA RB the mapper's dc_scalarRenormalisation (1 0: the
 // scalar's own range), E the eye position, V the view direction (parallel
 // projection), PARALLEL 0 or 1, OUT.raw one float32 per voxel.
-#define GL_GLEXT_PROTOTYPES
-#include <GL/glcorearb.h>
-#include <GL/osmesa.h>
+#include "HeadlessContext.h"
 
 #include <cstdlib>
 #include <fstream>
@@ -64,20 +64,6 @@ bool Compile(const std::string& source, GLuint& program)
   return ok != 0;
 }
 
-bool MakeContext(OSMesaContext& context, std::vector<unsigned char>& pixels)
-{
-  const int attributes[] = { OSMESA_FORMAT, OSMESA_RGBA, OSMESA_PROFILE, OSMESA_CORE_PROFILE,
-    OSMESA_CONTEXT_MAJOR_VERSION, 4, OSMESA_CONTEXT_MINOR_VERSION, 5, 0 };
-  context = OSMesaCreateContextAttribs(attributes, nullptr);
-  pixels.assign(4 * 4 * 4, 0);
-  if (!context || !OSMesaMakeCurrent(context, pixels.data(), GL_UNSIGNED_BYTE, 4, 4))
-  {
-    std::cerr << "no OSMesa OpenGL 4.5 core context\n";
-    return false;
-  }
-  return true;
-}
-
 void Upload3D(GLenum internalFormat, GLenum format, int nx, int ny, int nz, const float* values)
 {
   GLuint texture = 0;
@@ -115,30 +101,28 @@ bool Dispatch(int nx, int ny, int nz, std::vector<float>& results)
 
 int RunContourness(int argc, char* argv[])
 {
-  if (argc != 38)
+  if (argc != 37)
   {
-    std::cerr << "usage: deformcast-glsl-harness --contourness INTERFACE SHADER KERNEL SCALAR "
+    std::cerr << "usage: deformcast-glsl-harness --contourness SHADER KERNEL SCALAR "
                  "NX NY NZ T(16) SCALE BIAS RA RB EX EY EZ VX VY VZ PARALLEL KAPPA OUT\n";
     return 2;
   }
   auto number = [argv](int i) { return static_cast<float>(std::atof(argv[i])); };
-  const int nx = std::atoi(argv[6]), ny = std::atoi(argv[7]), nz = std::atoi(argv[8]);
+  const int nx = std::atoi(argv[5]), ny = std::atoi(argv[6]), nz = std::atoi(argv[7]);
   float toTexture[16];
   for (int i = 0; i < 16; ++i)
   {
-    toTexture[i] = number(9 + i);
+    toTexture[i] = number(8 + i);
   }
   const size_t voxels = static_cast<size_t>(nx) * ny * nz;
   std::vector<float> scalar(voxels);
-  std::ifstream(argv[5], std::ios::binary)
+  std::ifstream(argv[4], std::ios::binary)
     .read(reinterpret_cast<char*>(scalar.data()), scalar.size() * sizeof(float));
 
-  OSMesaContext context;
-  std::vector<unsigned char> pixels;
+  HeadlessContext context;
   GLuint program = 0;
-  if (!MakeContext(context, pixels) ||
-    !Compile(
-      "#version 430 core\n" + ReadText(argv[2]) + ReadText(argv[3]) + ReadText(argv[4]), program))
+  if (!context.IsCurrent() ||
+    !Compile("#version 430 core\n" + ReadText(argv[2]) + ReadText(argv[3]), program))
   {
     return 1;
   }
@@ -147,26 +131,25 @@ int RunContourness(int argc, char* argv[])
   glUniform1i(glGetUniformLocation(program, "in_volume[0]"), 0);
   glUniformMatrix4fv(
     glGetUniformLocation(program, "ip_inverseTextureDataAdjusted"), 1, GL_FALSE, toTexture);
-  const float scale[4] = { number(25), 1.0f, 1.0f, 1.0f };
-  const float bias[4] = { number(26), 0.0f, 0.0f, 0.0f };
+  const float scale[4] = { number(24), 1.0f, 1.0f, 1.0f };
+  const float bias[4] = { number(25), 0.0f, 0.0f, 0.0f };
   glUniform4fv(glGetUniformLocation(program, "in_volume_scale[0]"), 1, scale);
   glUniform4fv(glGetUniformLocation(program, "in_volume_bias[0]"), 1, bias);
-  glUniform2f(glGetUniformLocation(program, "dc_scalarRenormalisation"), number(27), number(28));
-  glUniform4f(
-    glGetUniformLocation(program, "g_eyePosObj"), number(29), number(30), number(31), 1.0f);
+  glUniform2f(glGetUniformLocation(program, "dc_scalarRenormalisation"), number(26), number(27));
   glUniform3f(
-    glGetUniformLocation(program, "dc_harnessViewDirection"), number(32), number(33), number(34));
-  glUniform1i(glGetUniformLocation(program, "dc_parallelProjection"), std::atoi(argv[35]));
-  glUniform1f(glGetUniformLocation(program, "dc_contourSharpness"), number(36));
+    glGetUniformLocation(program, "in_eyePosObjs[0]"), number(28), number(29), number(30));
+  glUniform3f(
+    glGetUniformLocation(program, "dc_harnessViewDirection"), number(31), number(32), number(33));
+  glUniform1i(glGetUniformLocation(program, "dc_parallelProjection"), std::atoi(argv[34]));
+  glUniform1f(glGetUniformLocation(program, "dc_contourSharpness"), number(35));
 
   std::vector<float> results(voxels);
   if (!Dispatch(nx, ny, nz, results))
   {
     return 1;
   }
-  std::ofstream(argv[37], std::ios::binary)
+  std::ofstream(argv[36], std::ios::binary)
     .write(reinterpret_cast<const char*>(results.data()), results.size() * sizeof(float));
-  OSMesaDestroyContext(context);
   return 0;
 }
 }
@@ -194,10 +177,9 @@ int main(int argc, char* argv[])
   std::ifstream(argv[3], std::ios::binary)
     .read(reinterpret_cast<char*>(field.data()), field.size() * sizeof(float));
 
-  OSMesaContext context;
-  std::vector<unsigned char> pixels;
+  HeadlessContext context;
   GLuint program = 0;
-  if (!MakeContext(context, pixels) ||
+  if (!context.IsCurrent() ||
     !Compile("#version 430 core\n" + ReadText(argv[1]) + ReadText(argv[2]), program))
   {
     return 1;
@@ -217,6 +199,5 @@ int main(int argc, char* argv[])
   }
   std::ofstream(argv[17], std::ios::binary)
     .write(reinterpret_cast<const char*>(results.data()), results.size() * sizeof(float));
-  OSMesaDestroyContext(context);
   return 0;
 }

@@ -29,3 +29,5 @@ set_tests_properties(PythonInstallTree PROPERTIES
 
 # Not labelled sanitized: Debian's python3 cannot load an extension built
 # with AddressSanitizer (its runtime must come first).
+
+deformcast_finish_test_folder(NO_SANITIZER)

@@ -52,4 +52,4 @@ foreach (shard RANGE ${last_shard})
     PROPERTIES LABELS "shader;render")
 endforeach ()
 
-deformcast_label_sanitized_tests()
+deformcast_finish_test_folder()

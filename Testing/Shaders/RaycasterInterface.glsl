@@ -1,14 +1,16 @@
 // What VTK's raycasterfs.glsl and vtkVolumeShaderComposer.h declare before
-// DeformCast's snippets, reduced to the names those snippets use. Keeping the
-// list here documents exactly which VTK internals DeformCast depends on.
-out vec4 fragOutput0;
+// DeformCast's snippets, reduced to the names those snippets use
+// (vtkDeformationRaycasterInterface::GetNames()). The eye position is
+// declared as current VTK (9.3.1 and later) declares it, the uniform
+// in_eyePosObjs, and not as the global g_eyePosObj, which those releases
+// still declare but never set: a snippet that read it would not compile
+// here, and deformcast-shader-unit defines eyePositionInDataset() from this
+// text as the mapper does from VTK's finished shader.
 vec3 g_dataPos;
 vec3 g_dirStep;
 vec4 g_fragColor;
-vec4 g_srcColor;
-vec4 g_eyePosObj;
+uniform vec3 in_eyePosObjs[1];
 bool g_skip;
-bool g_exit;
 uniform sampler3D in_volume[1];
 uniform vec4 in_volume_scale[1];
 uniform vec4 in_volume_bias[1];

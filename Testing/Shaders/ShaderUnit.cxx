@@ -1,6 +1,8 @@
 // deformcast-shader-unit: prints one fragment-shader translation unit for
 // glslangValidator: #version, VTK's interface stub, a Shaders/ file with its
-// requirements, an optional extra snippet, and an empty main.
+// requirements, an optional extra snippet and an empty main, completed as
+// the mapper completes VTK's finished shader (the eye position).
+#include "vtkDeformationRaycasterInterface.h"
 #include "vtkDeformationShaderLibrary.h"
 
 #include <fstream>
@@ -51,7 +53,13 @@ int main(int argc, char* argv[])
     std::cerr << error << "\n";
     return 2;
   }
-  std::cout << "#version 150 core\n"
-            << interfaceText << composed << extraText << "void main()\n{\n}\n";
+  std::string unit =
+    "#version 150 core\n" + interfaceText + composed + extraText + "void main()\n{\n}\n";
+  if (!vtkDeformationRaycasterInterface::Complete(unit, &error))
+  {
+    std::cerr << interfacePath << ": " << error << "\n";
+    return 2;
+  }
+  std::cout << unit;
   return 0;
 }
