@@ -22,11 +22,11 @@ file(MAKE_DIRECTORY "${deformcast_test_output_dir}")
 # at all, on EGL, so that the suite shows nothing else needs one there; the
 # test command's Xvfb then serves the x11 tests alone. Elsewhere every test
 # has Xvfb's display.
-get_target_property(deformcast_vtk_include_dirs VTK::RenderingOpenGL2 INTERFACE_INCLUDE_DIRECTORIES)
-find_file(deformcast_vtk_opengl_configure vtkRenderingOpenGLConfigure.h
-  PATHS ${deformcast_vtk_include_dirs} NO_DEFAULT_PATH)
-file(STRINGS "${deformcast_vtk_opengl_configure}" deformcast_renders_without_display
-  REGEX "^#define VTK_OPENGL_HAS_EGL")
+include(CheckCXXSymbolExists)
+set(CMAKE_REQUIRED_LIBRARIES VTK::RenderingOpenGL2)
+check_cxx_symbol_exists(VTK_OPENGL_HAS_EGL vtkRenderingOpenGLConfigure.h
+  deformcast_renders_without_display)
+unset(CMAKE_REQUIRED_LIBRARIES)
 if (deformcast_renders_without_display)
   message(STATUS "DeformCast's tests run without an X display, but those labelled x11")
 endif ()

@@ -9,9 +9,10 @@
 #
 # The chroot lives in DEFORMCAST_MATRIX_CACHE (/var/cache/deformcast-matrix)
 # /SUITE, the checkout is copied to its /src with modification times kept, so
-# that a second run builds only what changed. Only proc and a tmpfs on
-# /dev/shm (Xvfb, MPI) are mounted in it, never the host's /dev, and both are
-# unmounted on the way out, whatever happens.
+# that a second run builds only what changed; DEFORMCAST_MATRIX_REMOVE=1
+# removes it after the run (CI's fresh machines keep nothing). Only proc and
+# a tmpfs on /dev/shm (Xvfb, MPI) are mounted in it, never the host's /dev,
+# and both are unmounted on the way out, whatever happens (a signal too).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 suite=${1:-}
@@ -30,8 +31,8 @@ started=$SECONDS
 say() { echo "matrix($suite, $((SECONDS - started)) s): $*"; }
 
 # The Debian mirror the host's apt already uses.
-mirror=$(grep -rhoE '^(deb|URIs:)[[:space:]]+https?://[^[:space:]]+/debian/?' \
-  /etc/apt/sources.list /etc/apt/sources.list.d/ 2>/dev/null | head -n 1 | awk '{print $2}')
+mirror=$({ grep -rhoE '^(deb|URIs:)[[:space:]]+https?://[^[:space:]]+/debian/?' \
+  /etc/apt/sources.list /etc/apt/sources.list.d/ 2>/dev/null || true; } | awk 'NR == 1 {print $2}')
 mirror=${mirror:-http://deb.debian.org/debian}
 
 if [ ! -e "$root/.deformcast-ready" ]; then
@@ -65,8 +66,13 @@ unmount() {
       umount "$mount_point" || umount -l "$mount_point"
     fi
   done
+  if [ "${DEFORMCAST_MATRIX_REMOVE:-0}" = 1 ]; then
+    say "removing $root"
+    rm -rf --one-file-system "$root"
+  fi
 }
 trap unmount EXIT
+trap 'exit 143' TERM INT
 mountpoint -q "$root/proc" || mount -t proc proc "$root/proc"
 mkdir -p "$root/dev/shm"
 mountpoint -q "$root/dev/shm" || mount -t tmpfs -o mode=1777 tmpfs "$root/dev/shm"

@@ -47,4 +47,28 @@ struct DeformCastSphereScene : DeformCastTestScene
   double PixelsPerMillimetre() const { return 300.0 / (2.0 * 16.0); }
 };
 
+/// Centroid (pixels from the image centre) of the pixels brighter than 95%
+/// of the brightest (on a black background, the highlight).
+inline std::array<double, 2> HighlightOffset(vtkUnsignedCharArray* pixels, int size)
+{
+  auto brightness = [&](vtkIdType p)
+  { return pixels->GetValue(3 * p) + pixels->GetValue(3 * p + 1) + pixels->GetValue(3 * p + 2); };
+  int brightest = 0;
+  for (vtkIdType p = 0; p < size * size; ++p)
+  {
+    brightest = std::max(brightest, brightness(p));
+  }
+  double sx = 0.0, sy = 0.0, count = 0.0;
+  for (vtkIdType p = 0; p < size * size; ++p)
+  {
+    if (brightness(p) >= 0.95 * brightest)
+    {
+      sx += p % size;
+      sy += p / size;
+      count += 1.0;
+    }
+  }
+  return { sx / count - 0.5 * size, sy / count - 0.5 * size };
+}
+
 #endif

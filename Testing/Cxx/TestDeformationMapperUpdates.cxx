@@ -9,15 +9,12 @@
 // variant; the contour opacity function re-uploads its table. The smear is a variant that uploads
 // its noise once; its length, sample count, colour and opacity cost nothing; a new seed or density
 // re-uploads the noise once. And each change shows in the image.
+#include "DeformCastPlainVtkScene.h"
 #include "DeformCastTestScene.h"
 #include "DeformCastTesting.h"
 
 #include <vtkFloatArray.h>
-#include <vtkInformation.h>
-#include <vtkInformationObjectBaseVectorKey.h>
 #include <vtkObjectFactory.h>
-#include <vtkOpenGLGPUVolumeRayCastMapper.h>
-#include <vtkOpenGLRenderPass.h>
 #include <vtkPiecewiseFunction.h>
 #include <vtkPointData.h>
 
@@ -47,31 +44,12 @@ vtkStandardNewMacro(CompositionCounter);
 /// by @a degrees: the truth a camera move of the mapper is held to.
 int PlainVtkCompositionsForTurn(double degrees)
 {
-  vtkNew<vtkImageData> image;
-  image->SetDimensions(8, 8, 8);
-  vtkNew<vtkFloatArray> values;
-  values->SetNumberOfTuples(image->GetNumberOfPoints());
-  values->Fill(0.5);
-  image->GetPointData()->SetScalars(values);
-  vtkNew<vtkOpenGLGPUVolumeRayCastMapper> mapper;
-  mapper->SetInputData(image);
-  vtkNew<vtkVolume> volume;
-  volume->SetMapper(mapper);
   vtkNew<CompositionCounter> counter;
-  vtkNew<vtkInformation> keys;
-  vtkOpenGLRenderPass::RenderPasses()->Append(keys, counter);
-  volume->SetPropertyKeys(keys);
-  vtkNew<vtkRenderer> renderer;
-  renderer->AddVolume(volume);
-  vtkNew<vtkRenderWindow> window;
-  window->SetOffScreenRendering(1);
-  window->SetSize(32, 32);
-  window->AddRenderer(renderer);
-  renderer->ResetCamera();
-  window->Render();
+  DeformCastPlainVtkScene plain(counter);
+  plain.Window->Render();
   const int before = counter->Compositions;
-  renderer->GetActiveCamera()->Azimuth(degrees);
-  window->Render();
+  plain.Renderer->GetActiveCamera()->Azimuth(degrees);
+  plain.Window->Render();
   return counter->Compositions - before;
 }
 

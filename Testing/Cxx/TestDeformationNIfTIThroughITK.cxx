@@ -1,8 +1,10 @@
 // What DeformCast writes as a NIfTI field reads through ITK's rules as the
-// same field: transformix (elastix 5.0, ITK 5.2) loads it as a
+// same field: transformix (elastix 5.0 with ITK 5.2 on Debian 12, 5.2 with
+// ITK 5.4.3 on Debian 13, 5.3.1 with ITK 5.4.7 on forky) loads it as a
 // DeformationFieldTransform on a rotated, anisotropic, shifted grid, and its
 // `-def all` output (a MetaImage, ITK's own writer) holds the vectors and the
-// geometry DeformCast wrote.
+// geometry DeformCast wrote. The same data marked DISPVECT reads as one of
+// the two things ITK releases make of it, which the test names.
 //   DeformCastCxxTests TestDeformationNIfTIThroughITK TRANSFORMIX OUTPUT_DIR
 #include "DeformCastTesting.h"
 #include "vtkDeformationIO.h"
@@ -16,9 +18,12 @@
 #include <vtksys/SystemTools.hxx>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <fstream>
+#include <limits>
 #include <string>
 
 namespace
@@ -83,6 +88,57 @@ void WriteParameters(const std::string& path, const std::string& fieldPath, vtkI
        << "(DefaultPixelValue 0)\n(ResultImageFormat \"mhd\")\n"
        << "(ResultImagePixelType \"float\")\n";
 }
+
+/// transformix -def all on @a fieldPath in @a run; the field it wrote, read
+/// back, or null (the reason on stderr).
+vtkSmartPointer<vtkImageData> ThroughTransformix(const std::string& transformix,
+  const std::string& run, const std::string& fieldPath, vtkImageData* grid)
+{
+  WriteParameters(run + "/parameters.txt", fieldPath, grid);
+  const std::string command = "'" + transformix + "' -def all -out '" + run + "' -tp '" + run +
+    "/parameters.txt' > '" + run + "/stdout.txt' 2>&1";
+  if (std::system(command.c_str()) != 0)
+  {
+    std::cerr << "  " << command << " failed: see " << run << "/transformix.log\n";
+    return nullptr;
+  }
+  std::string error;
+  vtkSmartPointer<vtkImageData> itk = vtkDeformationIO::Read(run + "/deformationField.mhd", error);
+  if (!itk)
+  {
+    std::cerr << "  " << error << "\n";
+  }
+  return itk;
+}
+
+/// The largest difference between @a read and @a expected with each vector's
+/// components mapped by @a map.
+template <typename Map>
+double LargestDifference(vtkDataArray* read, vtkDataArray* expected, Map map)
+{
+  if (!read || read->GetNumberOfTuples() != expected->GetNumberOfTuples())
+  {
+    return std::numeric_limits<double>::infinity();
+  }
+  double largest = 0.0;
+  for (vtkIdType id = 0; id < expected->GetNumberOfTuples(); ++id)
+  {
+    const std::array<double, 3> mapped = map(expected->GetTuple3(id));
+    for (int component = 0; component < 3; ++component)
+    {
+      largest = std::max(largest, std::abs(read->GetComponent(id, component) - mapped[component]));
+    }
+  }
+  return largest;
+}
+
+/// Rewrites a NIfTI-1 file's intent_code (a 16-bit integer at byte 68).
+void SetIntent(const std::string& path, std::int16_t intent)
+{
+  std::fstream file(path, std::ios::in | std::ios::out | std::ios::binary);
+  file.seekp(68);
+  file.write(reinterpret_cast<const char*>(&intent), sizeof(intent));
+}
 }
 
 int TestDeformationNIfTIThroughITK(int argc, char* argv[])
@@ -93,7 +149,15 @@ int TestDeformationNIfTIThroughITK(int argc, char* argv[])
     return EXIT_FAILURE;
   }
   const std::string transformix = argv[1];
+  // Which transformix (and so which ITK) read the files, for the README.
+  const std::string versionPath = std::string(argv[2]) + "/transformix-version.txt";
+  DC_CHECK(std::system(("'" + transformix + "' --version > '" + versionPath + "'").c_str()) == 0);
+  std::string version;
+  std::getline(std::ifstream(versionPath) >> std::ws, version);
+  std::cout << version << "\n";
   vtkSmartPointer<vtkImageData> field = MakeField();
+  vtkDataArray* expected = field->GetPointData()->GetVectors();
+  const auto same = [](const double* u) { return std::array<double, 3>{ u[0], u[1], u[2] }; };
   std::string error;
   for (const std::string name : { "field.nii", "field.nii.gz" })
   {
@@ -101,22 +165,10 @@ int TestDeformationNIfTIThroughITK(int argc, char* argv[])
     vtksys::SystemTools::MakeDirectory(run);
     const std::string fieldPath = run + "/" + name;
     DC_CHECK(vtkDeformationIO::Write(field, fieldPath, error));
-    WriteParameters(run + "/parameters.txt", fieldPath, field);
-    const std::string command = "'" + transformix + "' -def all -out '" + run + "' -tp '" + run +
-      "/parameters.txt' > '" + run + "/stdout.txt' 2>&1";
-    const int status = std::system(command.c_str());
-    DC_CHECK(status == 0);
-    if (status != 0)
-    {
-      std::cerr << "  " << command << " failed: see " << run << "/transformix.log\n";
-      continue;
-    }
-    vtkSmartPointer<vtkImageData> itk =
-      vtkDeformationIO::Read(run + "/deformationField.mhd", error);
+    vtkSmartPointer<vtkImageData> itk = ThroughTransformix(transformix, run, fieldPath, field);
     DC_CHECK(itk != nullptr);
     if (!itk)
     {
-      std::cerr << "  " << error << "\n";
       continue;
     }
     for (int axis = 0; axis < 3; ++axis)
@@ -129,21 +181,41 @@ int TestDeformationNIfTIThroughITK(int argc, char* argv[])
     {
       DC_CHECK_NEAR(itk->GetDirectionMatrix()->GetData()[entry], Rotation[entry], 1e-6);
     }
-    vtkDataArray* expected = field->GetPointData()->GetVectors();
-    vtkDataArray* read = itk->GetPointData()->GetVectors();
-    DC_CHECK(read && read->GetNumberOfTuples() == expected->GetNumberOfTuples());
-    double largest = 0.0;
-    for (vtkIdType id = 0; read && id < expected->GetNumberOfTuples(); ++id)
-    {
-      for (int component = 0; component < 3; ++component)
-      {
-        largest = std::max(largest,
-          std::abs(read->GetComponent(id, component) - expected->GetComponent(id, component)));
-      }
-    }
     // Linear interpolation at the grid's own points: float round-off only.
+    const double largest = LargestDifference(itk->GetPointData()->GetVectors(), expected, same);
     std::cout << name << ": largest |u_ITK - u| = " << largest << "\n";
     DC_CHECK_NEAR(largest, 0.0, 1e-4);
   }
+
+  // The same file marked DISPVECT (1006), which DeformCast never writes:
+  // ITK before 5.4 reads it as a scalar (one value three times a vector),
+  // ITK 5.4 and later (pull request 3884) as RAS vectors, converted to LPS.
+  const std::string run = std::string(argv[2]) + "/through-itk-dispvect";
+  vtksys::SystemTools::MakeDirectory(run);
+  const std::string dispvect = run + "/field.nii";
+  DC_CHECK(vtkDeformationIO::Write(field, dispvect, error));
+  SetIntent(dispvect, 1006);
+  vtkSmartPointer<vtkImageData> itk = ThroughTransformix(transformix, run, dispvect, field);
+  DC_CHECK(itk != nullptr);
+  vtkDataArray* read = itk ? itk->GetPointData()->GetVectors() : nullptr;
+  // A scalar's vectors repeat one value (read on a grid of its own: the
+  // values need not be the field's x).
+  double spread = read ? 0.0 : std::numeric_limits<double>::infinity();
+  for (vtkIdType id = 0; read && id < read->GetNumberOfTuples(); ++id)
+  {
+    const double* u = read->GetTuple3(id);
+    spread = std::max(spread, std::max(std::abs(u[1] - u[0]), std::abs(u[2] - u[0])));
+  }
+  const double asRas = LargestDifference(read, expected,
+    [](const double* u) {
+      return std::array<double, 3>{ -u[0], -u[1], u[2] };
+    });
+  std::cout << "intent 1006: read as "
+            << (spread < 1e-6     ? "a scalar"
+                   : asRas < 1e-4 ? "RAS vectors"
+                                  : "neither")
+            << " (largest spread of a vector's components " << spread
+            << ", largest difference from the field read as RAS " << asRas << ")\n";
+  DC_CHECK(spread < 1e-6 || asRas < 1e-4);
   return deformcast_testing::Result();
 }

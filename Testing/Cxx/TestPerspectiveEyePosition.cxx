@@ -82,30 +82,14 @@ int TestPerspectiveEyePosition(int argc, char* argv[])
   sphere.Renderer->AddLight(headlight);
   LookFromDistance(sphere, 60.0);
   sphere.Window->Render();
-  vtkSmartPointer<vtkUnsignedCharArray> litPixels = sphere.Pixels();
-  int brightest = 0;
-  for (vtkIdType p = 0; p < Size * Size; ++p)
-  {
-    brightest = std::max(brightest,
-      int(litPixels->GetValue(3 * p)) + litPixels->GetValue(3 * p + 1) +
-        litPixels->GetValue(3 * p + 2));
-  }
-  double sx = 0.0, sy = 0.0, highlight = 0.0;
-  for (vtkIdType p = 0; p < Size * Size; ++p)
-  {
-    if (int(litPixels->GetValue(3 * p)) + litPixels->GetValue(3 * p + 1) +
-        litPixels->GetValue(3 * p + 2) >=
-      0.95 * brightest)
-    {
-      sx += p % Size + 0.5;
-      sy += p / Size + 0.5;
-      highlight += 1.0;
-    }
-  }
-  const double offset[2] = { sx / highlight - 0.5 * Size, sy / highlight - 0.5 * Size };
-  std::cout << "highlight of " << highlight << " pixels at " << offset[0] << ", " << offset[1]
-            << " pixels from the centre (brightest " << brightest << ")\n";
-  DC_CHECK(brightest > 300);
+  const std::array<double, 2> offset = HighlightOffset(sphere.Pixels(), Size);
+  const double c = DeformCastSphereScene::Center;
+  const double front[3] = { c, c, c };
+  const std::array<double, 3> rgb = sphere.ColorAt(front);
+  std::cout << "highlight at " << offset[0] << ", " << offset[1]
+            << " pixels from the centre, the centre's colour " << rgb[0] << " " << rgb[1] << " "
+            << rgb[2] << "\n";
+  DC_CHECK(rgb[0] + rgb[1] + rgb[2] > 1.5);
   DC_CHECK(std::abs(offset[0]) < 1.5 && std::abs(offset[1]) < 1.5);
 
   // Contours: a ball's silhouette, nothing inside it.

@@ -7,23 +7,12 @@
 // read from what a finished shader holds: VTK 9.1's assignment to
 // g_eyePosObj, VTK 9.6's uniform in_eyePosObjs (which still declares the
 // global), neither.
+#include "DeformCastPlainVtkScene.h"
 #include "DeformCastTesting.h"
 #include "vtkDeformationRaycasterInterface.h"
 
-#include <vtkCamera.h>
-#include <vtkFloatArray.h>
-#include <vtkImageData.h>
-#include <vtkInformation.h>
-#include <vtkInformationObjectBaseVectorKey.h>
-#include <vtkNew.h>
 #include <vtkObjectFactory.h>
-#include <vtkOpenGLGPUVolumeRayCastMapper.h>
-#include <vtkOpenGLRenderPass.h>
-#include <vtkPointData.h>
-#include <vtkRenderWindow.h>
-#include <vtkRenderer.h>
 #include <vtkVersion.h>
-#include <vtkVolume.h>
 #include <vtkVolumeProperty.h>
 
 namespace
@@ -55,33 +44,6 @@ protected:
 };
 vtkStandardNewMacro(ShaderCapture);
 
-/// Plain VTK's shader for a small scalar volume, shaded or not.
-void CaptureShaders(bool shade, ShaderCapture* capture)
-{
-  vtkNew<vtkImageData> image;
-  image->SetDimensions(8, 8, 8);
-  vtkNew<vtkFloatArray> values;
-  values->SetNumberOfTuples(image->GetNumberOfPoints());
-  values->Fill(0.5);
-  image->GetPointData()->SetScalars(values);
-  vtkNew<vtkOpenGLGPUVolumeRayCastMapper> mapper;
-  mapper->SetInputData(image);
-  vtkNew<vtkVolume> volume;
-  volume->SetMapper(mapper);
-  volume->GetProperty()->SetShade(shade);
-  vtkNew<vtkInformation> keys;
-  vtkOpenGLRenderPass::RenderPasses()->Append(keys, capture);
-  volume->SetPropertyKeys(keys);
-  vtkNew<vtkRenderer> renderer;
-  renderer->AddVolume(volume);
-  vtkNew<vtkRenderWindow> window;
-  window->SetOffScreenRendering(1);
-  window->SetSize(32, 32);
-  window->AddRenderer(renderer);
-  renderer->ResetCamera();
-  window->Render();
-}
-
 std::string Joined(const std::vector<std::string>& names)
 {
   std::string joined;
@@ -100,7 +62,9 @@ int TestRaycasterInterface(int, char*[])
   for (bool shade : { false, true })
   {
     vtkNew<ShaderCapture> capture;
-    CaptureShaders(shade, capture);
+    DeformCastPlainVtkScene plain(capture);
+    plain.Volume->GetProperty()->SetShade(shade);
+    plain.Window->Render();
     DC_CHECK(!capture->Template.empty() && !capture->Finished.empty());
     const std::vector<std::string> tags = Interface::MissingTags(capture->Template);
     if (!tags.empty())
