@@ -57,14 +57,11 @@ const std::vector<vtkDeformationRaycasterInterface::Tag>&
 vtkDeformationRaycasterInterface::GetTags()
 {
   static const std::vector<Tag> tags = {
-    { "//VTK::DepthPeeling::Dec",
-      "the last declaration tag: DeformCast's uniforms and functions follow all of VTK's" },
-    { "//VTK::Shading::Init", "per ray, before the loop: the ray-to-field map" },
-    { "//VTK::Shading::Impl",
-      "per step: the focus sample (or focus and contours by interest), before VTK's own sample" },
-    { "//VTK::Terminate::Impl",
-      "per step, before VTK's early ray termination: a saturated ray is held for folds" },
-    { "//VTK::Shading::Exit", "per ray, after the loop: folds laid over all" },
+    { "//VTK::DepthPeeling::Dec", "its declarations, after all of VTK's" },
+    { "//VTK::Shading::Init", "each ray's set-up: the ray-to-field map, folds, skipping" },
+    { "//VTK::Shading::Impl", "each step's sample: the focus, or focus and contours by interest" },
+    { "//VTK::Terminate::Impl", "the hold of a saturated ray, before VTK's early termination" },
+    { "//VTK::Shading::Exit", "the folds over each ray's colour, after the loop" },
   };
   return tags;
 }
@@ -78,15 +75,15 @@ const std::vector<std::string>& vtkDeformationRaycasterInterface::GetNames()
   return names;
 }
 
-std::vector<std::string> vtkDeformationRaycasterInterface::MissingTags(
+std::vector<vtkDeformationRaycasterInterface::Tag> vtkDeformationRaycasterInterface::MissingTags(
   const std::string& fragmentTemplate)
 {
-  std::vector<std::string> missing;
+  std::vector<Tag> missing;
   for (const Tag& tag : GetTags())
   {
     if (fragmentTemplate.find(tag.Name) == std::string::npos)
     {
-      missing.emplace_back(tag.Name);
+      missing.push_back(tag);
     }
   }
   return missing;

@@ -25,7 +25,8 @@
 class DEFORMCAST_EXPORT vtkDeformationRaycasterInterface
 {
 public:
-  /// A tag of VTK's template where the splice puts code, and what goes there.
+  /// A tag of VTK's template where the splice puts code, and what DeformCast
+  /// puts there.
   struct Tag
   {
     const char* Name;
@@ -49,7 +50,7 @@ public:
   static const std::vector<std::string>& GetNames();
 
   /// The tags @a fragmentTemplate lacks: empty when the splice can go in.
-  static std::vector<std::string> MissingTags(const std::string& fragmentTemplate);
+  static std::vector<Tag> MissingTags(const std::string& fragmentTemplate);
 
   /// The names of GetNames() that @a finishedShader never mentions.
   static std::vector<std::string> MissingNames(const std::string& finishedShader);

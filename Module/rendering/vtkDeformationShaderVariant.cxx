@@ -180,13 +180,13 @@ bool vtkDeformationShaderVariant::InjectInto(std::string& fragmentShader, std::s
     }
     return false;
   }
-  const std::vector<std::string> missing = Interface::MissingTags(fragmentShader);
+  const std::vector<Interface::Tag> missing = Interface::MissingTags(fragmentShader);
   if (!missing.empty())
   {
     if (error)
     {
-      *error = "VTK's ray-cast shader has no " + missing.front() +
-        ", one of the tags DeformCast injects at (README: VTK's ray caster)";
+      *error = std::string("VTK's ray-cast shader has no ") + missing.front().Name +
+        ", where DeformCast puts " + missing.front().Purpose + " (README: VTK's ray caster)";
     }
     return false;
   }

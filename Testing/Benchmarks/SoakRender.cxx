@@ -158,11 +158,13 @@ int main(int argc, char* argv[])
   // VTK's own report of the context, whatever loader (GLEW, glad) it uses.
   const std::string capabilities =
     vtkOpenGLRenderWindow::SafeDownCast(window)->ReportCapabilities();
-  const size_t line = capabilities.find("OpenGL renderer string: ");
+  const std::string label = "OpenGL renderer string:";
+  const size_t line = capabilities.find(label);
+  const size_t name = capabilities.find_first_not_of(' ', line + label.size());
   std::printf("GL: %s\n",
     line == std::string::npos
       ? "unknown"
-      : capabilities.substr(line + 24, capabilities.find('\n', line) - line - 24).c_str());
+      : capabilities.substr(name, capabilities.find('\n', name) - name).c_str());
   std::printf("%6s %9s %16s %8s %8s %8s\n", "frame", "RSS MiB", "free tex MiB", "shaders",
     "uploads", "measures");
   double rssAfterWarmUp = 0.0, rss = 0.0;
@@ -189,8 +191,9 @@ int main(int argc, char* argv[])
   }
   if (FreeTextureMiB(window) < 0)
   {
-    std::printf("free texture memory: not reported by this driver (neither GL_NVX_gpu_memory_info "
-                "nor GL_ATI_meminfo); llvmpipe keeps textures in host memory, inside RSS\n");
+    std::printf("free texture memory: unknown (the driver reports neither GL_NVX_gpu_memory_info "
+                "nor GL_ATI_meminfo, or is a software rasteriser, which keeps textures in host "
+                "memory, inside RSS)\n");
   }
   const bool held = frames < WarmUpFrames || rss - rssAfterWarmUp <= RssBoundMiB;
   std::printf("RSS growth from frame %d to %d: %.1f MiB (bound %.0f MiB): %s\n", WarmUpFrames,

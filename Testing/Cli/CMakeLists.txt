@@ -92,7 +92,7 @@ deformcast_cli_test(MeasuresGarbageVti EXIT 2 STDERR "'${cli_dir}/garbage.vti': 
   MAKE_FILE "${cli_dir}/garbage.vti" MAKE_CONTENT "<VTKFile type=\"ImageData\"><ImageData"
   ARGS measures --field "${cli_dir}/garbage.vti" -o "${cli_dir}/none.vti")
 deformcast_cli_test(MeasuresEmptyField EXIT 2 STDERR "'${cli_dir}/empty.nii': the file is empty"
-  MAKE_FILE "${cli_dir}/empty.nii" MAKE_CONTENT ""
+  MAKE_FILE "${cli_dir}/empty.nii"
   ARGS measures --field "${cli_dir}/empty.nii" -o "${cli_dir}/none.vti")
 set(cli_header "NDims = 3\nDimSize = 8 8 8\nElementNumberOfChannels = 3\nElementType = MET_FLOAT\n")
 deformcast_cli_test(MeasuresTruncatedField EXIT 2 STDERR "'${cli_dir}/truncated.mha': truncated"

@@ -8,7 +8,8 @@
 // interest thresholds and weights, the overlay's t and colour cost nothing; the overlay is a
 // variant; the contour opacity function re-uploads its table. The smear is a variant that uploads
 // its noise once; its length, sample count, colour and opacity cost nothing; a new seed or density
-// re-uploads the noise once. And each change shows in the image.
+// re-uploads the noise once. And each change shows in the image, as a fresh
+// mapper with the same settings would show it.
 #include "DeformCastPlainVtkScene.h"
 #include "DeformCastTestScene.h"
 #include "DeformCastTesting.h"
@@ -101,6 +102,24 @@ int TestDeformationMapperUpdates(int, char*[])
   Counts last = Snapshot(mapper);
   DC_CHECK(last.Builds == 1 && last.Fields == 1 && last.Tables == 1 && last.Measures == 0);
   DC_CHECK(Bluish(scene.ColorAt(source)));
+
+  // A mapper that has lived through the changes so far draws what a fresh
+  // one with the same settings (the same property) draws in its place.
+  auto sameAsFresh = [&](const char* state)
+  {
+    scene.Window->Render();
+    vtkSmartPointer<vtkUnsignedCharArray> lived = scene.Pixels();
+    vtkNew<vtkDeformationVolumeMapper> fresh;
+    fresh->SetDeformationProperty(property);
+    fresh->SetFieldInputConnection(scene.Source->GetOutputPort());
+    fresh->SetInputData(vtkImageData::SafeDownCast(mapper->GetInputDataObject(0, 0)));
+    scene.Volume->SetMapper(fresh);
+    scene.Window->Render();
+    const double differing = FractionDiffering(lived, scene.Pixels(), 2);
+    std::cout << state << ": a fresh mapper differs in " << differing << " of the channels\n";
+    DC_CHECK(differing < 0.001);
+    scene.Volume->SetMapper(mapper);
+  };
 
   auto expect = [&](const char* change, int builds, int fields, int measures, int tables)
   {
@@ -232,6 +251,7 @@ int TestDeformationMapperUpdates(int, char*[])
   DC_CHECK(mapper->GetNumberOfNoiseUploads() == 2);
   property->SetSmearDensity(0.05);
   expect("smear density", 0, 0, 0, 0);
+  sameAsFresh("after the smear's changes");
   DC_CHECK(mapper->GetNumberOfNoiseUploads() == 3);
   expect("nothing", 0, 0, 0, 0);
   DC_CHECK(mapper->GetNumberOfNoiseUploads() == 3);
@@ -247,5 +267,6 @@ int TestDeformationMapperUpdates(int, char*[])
   expect("contours off", 1, 0, 0, 0);
   DC_CHECK(scene.Mapper->GetShaderVariant().ScalarContext);
   DC_CHECK(!scene.Mapper->GetShaderVariant().StaticContext);
+  sameAsFresh("at the end");
   return deformcast_testing::Result();
 }

@@ -66,11 +66,10 @@ int TestRaycasterInterface(int, char*[])
     plain.Volume->GetProperty()->SetShade(shade);
     plain.Window->Render();
     DC_CHECK(!capture->Template.empty() && !capture->Finished.empty());
-    const std::vector<std::string> tags = Interface::MissingTags(capture->Template);
-    if (!tags.empty())
+    for (const Interface::Tag& tag : Interface::MissingTags(capture->Template))
     {
-      std::cerr << vtk << "'s ray-cast shader template has no " << Joined(tags)
-                << ": DeformCast's splice puts code there (README: VTK's ray caster)\n";
+      std::cerr << vtk << "'s ray-cast shader template has no " << tag.Name
+                << ", where DeformCast puts " << tag.Purpose << " (README: VTK's ray caster)\n";
       ++deformcast_testing::FailureCount();
     }
     const std::vector<std::string> names = Interface::MissingNames(capture->Finished);

@@ -118,6 +118,18 @@ int TestShaderVariants(int, char*[])
   DC_CHECK(both.InjectInto(withVtkSample, nullptr));
   DC_CHECK(!Has(withoutVtkSample, "//VTK::Shading::Impl"));
   DC_CHECK(Has(withVtkSample, "//VTK::Shading::Impl"));
+  // Prototypes at the declaration tag, bodies after all of VTK's code.
+  const size_t prototype = withVtkSample.find("void compositeDeformationSample();");
+  const size_t body = withVtkSample.find("void compositeDeformationSample()\n{");
+  DC_CHECK(prototype < withVtkSample.find("//VTK::DepthPeeling::Dec"));
+  DC_CHECK(body != std::string::npos && body > withVtkSample.find("//VTK::Shading::Exit"));
+  // A template without a tag is refused, naming it.
+  std::string noExit = "//VTK::DepthPeeling::Dec\n//VTK::Shading::Init\n"
+                       "//VTK::Shading::Impl\n//VTK::Terminate::Impl\n";
+  std::string error;
+  DC_CHECK(!both.InjectInto(noExit, &error));
+  std::cout << error << "\n";
+  DC_CHECK(Has(error, "has no //VTK::Shading::Exit, where DeformCast puts the folds"));
 
   // Skipping: on by default for the focus alone, never with the scalar.
   const vtkDeformationShaderVariant focusAlone =
