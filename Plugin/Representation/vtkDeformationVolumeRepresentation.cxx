@@ -341,10 +341,16 @@ int vtkDeformationVolumeRepresentation::ProcessViewRequest(
 
 void vtkDeformationVolumeRepresentation::UpdateMapperParameters()
 {
-  // The superclass places the user's cropping planes, as its release reads
-  // CroppingOrigin and CroppingScale (ParaView 5.13 changed the formula),
-  // where the mapper crops.
-  this->VolumeMapper->SetCropping(this->UserCropping);
+  // Distributed, the field keeps ghost layers its piece does not own: the
+  // rays stay in the piece (DataBounds, without ghosts), which ordered
+  // compositing puts in order, and within the user's planes. Those the
+  // superclass places, as its release reads CroppingOrigin and CroppingScale
+  // (ParaView 5.13 changed the formula), where the mapper crops: set before
+  // it runs, and the same from frame to frame.
+  vtkImageData* piece = vtkImageData::SafeDownCast(this->Cache);
+  const bool ghosted = this->HasField && piece &&
+    !std::equal(piece->GetExtent(), piece->GetExtent() + 6, this->Field->GetExtent());
+  this->VolumeMapper->SetCropping(this->UserCropping || ghosted);
   this->Superclass::UpdateMapperParameters();
   const bool scalarContext = this->HasScalarContext();
   this->Actor->SetVisibility(this->GetVisibility() && (this->HasField || scalarContext));
@@ -355,13 +361,6 @@ void vtkDeformationVolumeRepresentation::UpdateMapperParameters()
     this->VolumeMapper->SetScalarMode(VTK_SCALAR_MODE_DEFAULT);
     this->VolumeMapper->SelectScalarArray(static_cast<const char*>(nullptr));
   }
-
-  // Distributed, the field keeps ghost layers its piece does not own: the
-  // rays stay in the piece (DataBounds, without ghosts), which ordered
-  // compositing puts in order, and within the user's planes.
-  vtkImageData* piece = vtkImageData::SafeDownCast(this->Cache);
-  const bool ghosted = this->HasField && piece &&
-    !std::equal(piece->GetExtent(), piece->GetExtent() + 6, this->Field->GetExtent());
   if (!ghosted)
   {
     return;
@@ -377,7 +376,6 @@ void vtkDeformationVolumeRepresentation::UpdateMapperParameters()
         side % 2 == 0 ? std::max(planes[side], user[side]) : std::min(planes[side], user[side]);
     }
   }
-  this->VolumeMapper->SetCropping(true);
   this->VolumeMapper->SetCroppingRegionFlagsToSubVolume();
   this->VolumeMapper->SetCroppingRegionPlanes(planes);
 }
