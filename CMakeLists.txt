@@ -37,12 +37,15 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}"
 include(CTest)
 
 set(deformcast_vtk_components
-  CommonCore CommonDataModel CommonExecutionModel CommonMath CommonMisc
-  CommonSystem CommonTransforms IOImage IOXML ImagingCore InteractionStyle
-  RenderingAnnotation RenderingCore RenderingFreeType RenderingOpenGL2 RenderingVolume
-  RenderingVolumeOpenGL2 metaio)
+  CommonColor CommonCore CommonDataModel CommonExecutionModel CommonMath CommonMisc
+  CommonSystem CommonTransforms FiltersCore FiltersGeneral FiltersSources IOImage IOXML
+  ImagingCore InteractionStyle RenderingAnnotation RenderingCore RenderingFreeType
+  RenderingOpenGL2 RenderingVolume RenderingVolumeOpenGL2 metaio)
+# The slice view's (Module/CMakeLists.txt): every system VTK has them, the
+# VTKs ParaView bundles do not.
+set(deformcast_optional_vtk_components ImagingStatistics RenderingImage)
 # BenchmarkRendering's plot: VTK's charts in an offscreen context view.
-set(deformcast_test_vtk_components FiltersGeneral FiltersSources TestingRendering
+set(deformcast_test_vtk_components TestingRendering
   ChartsCore RenderingContext2D RenderingContextOpenGL2 ViewsContext2D)
 
 # import deformcast from Debian's python3 with python3-vtk9 (Wrapping/Python).
@@ -52,9 +55,11 @@ if (DEFORMCAST_WRAP_PYTHON)
 endif ()
 if (BUILD_TESTING)
   find_package(VTK 9.1 REQUIRED COMPONENTS
-    ${deformcast_vtk_components} ${deformcast_test_vtk_components})
+    ${deformcast_vtk_components} ${deformcast_test_vtk_components}
+    OPTIONAL_COMPONENTS ${deformcast_optional_vtk_components})
 else ()
-  find_package(VTK 9.1 REQUIRED COMPONENTS ${deformcast_vtk_components})
+  find_package(VTK 9.1 REQUIRED COMPONENTS ${deformcast_vtk_components}
+    OPTIONAL_COMPONENTS ${deformcast_optional_vtk_components})
 endif ()
 
 set(deformcast_cmake_destination "${CMAKE_INSTALL_LIBDIR}/cmake/DeformCast")

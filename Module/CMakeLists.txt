@@ -1,19 +1,29 @@
 # One module, its sources grouped by concern: core/ (the grid and the CPU
 # twins of the shader math, shared by all), measures/ (the CPU reference
 # filters), io/ (files), sources/ (synthetic scenes), rendering/ (the mapper
-# and the parts it splices into VTK's ray caster).
+# and the parts it splices into VTK's ray caster), slices/ (planes through
+# field and anatomy, from VTK's own filters).
 set(classes
   measures/vtkDeformationContourness
   measures/vtkDeformationMeasures
+  measures/vtkDeformationStatistics
   io/vtkDeformationFieldReader
   rendering/vtkDeformationVolumeMapper
   rendering/vtkDeformationVolumeProperty
   sources/vtkSyntheticDeformationSource
   sources/vtkSyntheticKneeSource)
+# The slice view needs two modules that the VTKs ParaView bundles (5.11's
+# 9.2, 5.13's 9.3) leave out; the plugin has ParaView's own slices.
+set(deformcast_slices OFF)
+if (TARGET VTK::ImagingStatistics AND TARGET VTK::RenderingImage)
+  set(deformcast_slices ON)
+  list(APPEND classes slices/vtkDeformationSliceView)
+endif ()
 
 # The mapper's parts: not installed, not for embedding.
 set(private_classes
   rendering/vtkDeformationContextMode
+  rendering/vtkDeformationDigitalFolds
   rendering/vtkDeformationFieldTexture
   rendering/vtkDeformationFocusMode
   rendering/vtkDeformationGPUMemory
@@ -48,6 +58,7 @@ set(private_headers
   io/DeformationNIfTI.h
   io/DeformationVectorConventions.h
   measures/DeformationCentralDifferences.h
+  measures/DeformationDigitalJacobians.h
   measures/DeformationFieldValues.h
   measures/DeformationGaussianDerivatives.h
   measures/DeformationGaussianKernels.h
@@ -64,13 +75,14 @@ set(private_sources
   io/DeformationNIfTI.cxx
   io/DeformationVectorConventions.cxx
   measures/DeformationCentralDifferences.cxx
+  measures/DeformationDigitalJacobians.cxx
   measures/DeformationGaussianDerivatives.cxx
   measures/DeformationGaussianKernels.cxx
   measures/DeformationMeasureOutputs.cxx
   measures/DeformationMeasureWriter.cxx
   measures/DeformationProgress.cxx
   measures/DeformationUnitScaleDifferences.cxx)
-set(source_folders core io measures rendering sources)
+set(source_folders core io measures rendering slices sources)
 
 # Every file in Shaders/ is compiled into the library as a C string, and a
 # table maps file names to those strings: nothing is read from disk at run
@@ -128,3 +140,8 @@ endforeach ()
 
 vtk_module_find_package(PACKAGE glm)
 vtk_module_link(DeformCast::DeformCast PUBLIC glm::glm)
+# Optional dependencies are linked only where the VTK release's module
+# system counts them as found; the slice view needs them wherever it is built.
+if (deformcast_slices)
+  vtk_module_link(DeformCast::DeformCast PRIVATE VTK::ImagingStatistics VTK::RenderingImage)
+endif ()

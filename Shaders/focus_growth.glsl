@@ -11,6 +11,7 @@ uniform float dc_growthSign;
 
 float sampleGrowth(vec3 fieldTexture, out bool folded);
 vec4 foldAware(vec4 color, bool folded);
+bool foldedByCriterion(vec3 fieldTexture, bool centralFolded, bool nonFinite);
 
 // Colour and opacity per unit length, not premultiplied, before the
 // surface's texture and shading; |g| is the interest functions' domain value.
@@ -21,7 +22,7 @@ vec4 focusColor(vec3 fieldTexture, out float measure)
   measure = abs(g);
   float opacity = lookUpOpacity(dc_growthOpacityTable, dc_growthOpacityDomain, abs(g));
   vec3 color = g < 0.0 ? dc_shrinkageColor : dc_growthColor;
-  return foldAware(vec4(color, opacity), folded);
+  return foldAware(vec4(color, opacity), foldedByCriterion(fieldTexture, folded, isnan(g)));
 }
 
 // The domain value alone, whose gradient is the features' normal.

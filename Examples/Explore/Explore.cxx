@@ -1,7 +1,11 @@
 // Explore: the knee scene in a VTK window, its parameters on keys, so that a
-// user can feel what scale, thresholds, morph and overlay do (paper 3.1-3.3).
+// user can feel what scale, thresholds, morph and overlay do (paper 3.1-3.3),
+// and beside it one slice through the field (vtkDeformationSliceView: the
+// knee's scalar in grey, growth over it, folds in the fold colour), its plane
+// drawn as an outline in the volume, and under the mouse there the values
+// `deformcast probe` prints.
 //
-//   Explore [--offscreen -o OUT.png] [--keys KEYS] [--drag KEYS]
+//   Explore [--offscreen -o OUT.png] [--keys KEYS] [--drag KEYS] [--hover X,Y]
 //
 // Keys (a capital raises, a small letter lowers):
 //   h / H   derivative scale h (central differences, voxels)
@@ -15,24 +19,51 @@
 //   m       focus: growth / magnitude
 //   x       stripes along u: off / fixed colour / by angle / by |u| (paper fig. 6)
 //   p       Phong lighting on / off
+//   f       folds by central differences / by the digital criterion (Liu et al.)
+//   v       the slice's plane: axial / coronal / sagittal (each keeps its place)
+//   [ / ]   the slice one voxel plane down / up its normal (so does the mouse
+//           wheel over the slice, in the window)
+// The window is split: the volume on the left, the slice on the right (the
+// volume's camera keys and mouse act on the volume wherever the pointer is;
+// the wheel over the slice moves the plane instead of zooming). Over the
+// slice, the text at its bottom left reads, at the point under the mouse:
+// the physical point, the field's voxel nearest to it, u interpolated
+// trilinearly there and u at the voxel, det J, g and the fold flag (central
+// differences at h = 1, the slice's own measures, and the digital criterion),
+// as `deformcast probe --point` prints them.
 // h and H drag the scale: while they repeat, the mapper shows growth live
 // (the property's Interacting), and half a second after the last one it
 // settles on the measure texture of the final h.
 // --keys replays KEYS before the first frame; --offscreen renders one frame
-// to OUT.png and prints the parameters it ended with (the test's path).
-// --drag then presses KEYS one frame each, as a held key would, settles,
-// and prints where each frame read growth from.
+// to OUT.png and prints the parameters it ended with, the slice's plane and
+// position last (the test's path). --drag then presses KEYS one frame each,
+// as a held key would, settles, and prints where each frame read growth from.
+// --hover X,Y (with --offscreen) puts the mouse on pixel X,Y of OUT.png
+// (x from the left, y from the top) after the keys and prints the readout
+// there, which OUT.png then shows too.
+#include "vtkDeformationMeasures.h"
+#include "vtkDeformationSliceView.h"
 #include "vtkDeformationVolumeMapper.h"
 #include "vtkDeformationVolumeProperty.h"
 #include "vtkSyntheticDeformationSource.h"
 #include "vtkSyntheticKneeSource.h"
 
+#include <vtkActor.h>
 #include <vtkCallbackCommand.h>
 #include <vtkCamera.h>
+#include <vtkCellArray.h>
 #include <vtkColorTransferFunction.h>
+#include <vtkDataArray.h>
+#include <vtkImageData.h>
+#include <vtkMatrix3x3.h>
 #include <vtkNew.h>
 #include <vtkPNGWriter.h>
 #include <vtkPiecewiseFunction.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkProperty.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderWindowInteractor.h>
 #include <vtkRenderer.h>
@@ -44,6 +75,8 @@
 #include <vtkWindowToImageFilter.h>
 
 #include <algorithm>
+#include <cmath>
+#include <iomanip>
 #include <iostream>
 #include <sstream>
 #include <string>
@@ -67,6 +100,7 @@ struct Parameters
   /// -1 off, else a vtkDeformationVolumeProperty::StripeColorings value.
   int Stripes = -1;
   bool Lighting = false;
+  bool DigitalFolds = false;
 
   void ApplyTo(vtkDeformationVolumeProperty* property) const
   {
@@ -89,6 +123,8 @@ struct Parameters
     property->SetStripes(this->Stripes >= 0);
     property->SetStripeColoring(std::max(0, this->Stripes));
     property->SetLighting(this->Lighting);
+    property->SetFoldCriterion(this->DigitalFolds ? vtkDeformationVolumeProperty::FOLD_DIGITAL
+                                                  : vtkDeformationVolumeProperty::FOLD_CENTRAL);
   }
 
   /// Applies one key; false for a key that changes nothing.
@@ -149,6 +185,9 @@ struct Parameters
       case 'p':
         this->Lighting = !this->Lighting;
         return true;
+      case 'f':
+        this->DigitalFolds = !this->DigitalFolds;
+        return true;
       default:
         return false;
     }
@@ -163,7 +202,8 @@ struct Parameters
          << "\nsmear " << (this->Smear ? "on" : "off") << " of length " << this->SmearLength
          << ", focus " << (this->Magnitude ? "magnitude" : "growth") << "\nstripes "
          << (this->Stripes < 0 ? "off" : StripeNames[this->Stripes]) << ", lighting "
-         << (this->Lighting ? "on" : "off");
+         << (this->Lighting ? "on" : "off") << ", folds "
+         << (this->DigitalFolds ? "digital" : "central");
     return text.str();
   }
 };
@@ -181,24 +221,284 @@ const char* StorageName(int storage)
   }
 }
 
+/// The slice beside the volume: which plane, where, and what lies under the
+/// mouse there.
+struct Slice
+{
+  vtkDeformationSliceView* View = nullptr;
+  vtkRenderer* Renderer = nullptr;
+  /// The plane's rectangle in the volume: four corners, one closed line.
+  vtkPoints* Outline = nullptr;
+  vtkTextActor* Readout = nullptr;
+  /// The field with its displacement active, and its measures over the whole
+  /// field, once (the knee's field is 49 x 49 x 40): the readout takes det J,
+  /// g and the fold flag at the nearest voxel from them, as probe does (probe
+  /// computes them on a block around the point, which gives the same values).
+  vtkImageData* Field = nullptr;
+  vtkImageData* Measures = nullptr;
+  /// The voxel plane along each plane's normal (axial, coronal, sagittal).
+  int Index[3] = { 0, 0, 0 };
+  bool Digital = false;
+
+  static bool IsKey(char key) { return key == 'v' || key == '[' || key == ']'; }
+
+  /// Starts each plane at the field's middle voxel plane along the grid
+  /// axis closest to its normal (the one GetIndexPosition steps along).
+  void Initialize()
+  {
+    const int* extent = this->Field->GetExtent();
+    const double* direction = this->Field->GetDirectionMatrix()->GetData();
+    for (int plane = 0; plane < 3; ++plane)
+    {
+      const int normal = vtkDeformationSliceView::GetNormalAxis(plane);
+      int gridAxis = 0;
+      for (int column = 1; column < 3; ++column)
+      {
+        if (std::abs(direction[3 * normal + column]) > std::abs(direction[3 * normal + gridAxis]))
+        {
+          gridAxis = column;
+        }
+      }
+      this->Index[plane] = (extent[2 * gridAxis] + extent[2 * gridAxis + 1]) / 2;
+    }
+  }
+
+  /// A slice key's change; false where it changes nothing.
+  bool Press(char key)
+  {
+    if (key == 'v')
+    {
+      this->View->SetPlane((this->View->GetPlane() + 1) % 3);
+      return true;
+    }
+    return this->Move(key == ']' ? 1 : -1);
+  }
+
+  /// Moves the plane by @a steps voxel planes; false at the field's end.
+  bool Move(int steps)
+  {
+    const int plane = this->View->GetPlane();
+    double position;
+    if (!this->View->GetIndexPosition(this->Index[plane] + steps, &position))
+    {
+      return false;
+    }
+    this->Index[plane] += steps;
+    return true;
+  }
+
+  /// The slice (and the outline) at the current plane; the readout cleared.
+  void Update(bool digitalFolds)
+  {
+    const int plane = this->View->GetPlane();
+    double position = 0.0;
+    this->View->GetIndexPosition(this->Index[plane], &position);
+    this->View->SetPosition(position);
+    this->View->SetFoldCriterion(
+      digitalFolds ? vtkDeformationMeasures::FOLD_DIGITAL : vtkDeformationMeasures::FOLD_CENTRAL);
+    this->Digital = digitalFolds;
+    this->Renderer->RemoveAllViewProps();
+    this->View->Populate(this->Renderer);
+    this->Readout->SetInput("");
+    this->Renderer->AddActor2D(this->Readout);
+
+    // The plane's rectangle across the field's bounds.
+    double bounds[6];
+    this->Field->GetBounds(bounds);
+    const int normal = vtkDeformationSliceView::GetNormalAxis(plane);
+    const int first = (normal + 1) % 3;
+    const int second = (normal + 2) % 3;
+    for (int corner = 0; corner < 4; ++corner)
+    {
+      // Around the rectangle: (low, low), (high, low), (high, high), (low, high).
+      double point[3];
+      point[normal] = position;
+      point[first] = bounds[2 * first + (corner == 1 || corner == 2 ? 1 : 0)];
+      point[second] = bounds[2 * second + (corner >= 2 ? 1 : 0)];
+      this->Outline->SetPoint(corner, point);
+    }
+    this->Outline->Modified();
+  }
+
+  std::string Describe() const
+  {
+    std::ostringstream text;
+    text << "slice " << vtkDeformationSliceView::GetPlaneName(this->View->GetPlane()) << " at "
+         << this->View->GetPosition() << " mm (voxel " << this->Index[this->View->GetPlane()]
+         << ")";
+    return text.str();
+  }
+
+  /// The physical point under display pixel @a x, @a y (VTK's, from the
+  /// bottom); false off the slice's viewport. The camera looks along the
+  /// plane's normal in parallel projection: the pixel's world point at any
+  /// depth, moved onto the plane along the normal.
+  bool PointAt(int x, int y, double point[3]) const
+  {
+    if (!this->Renderer->IsInViewport(x, y))
+    {
+      return false;
+    }
+    this->Renderer->SetDisplayPoint(x, y, 0.5);
+    this->Renderer->DisplayToWorld();
+    double world[4];
+    this->Renderer->GetWorldPoint(world);
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      point[axis] = world[axis] / world[3];
+    }
+    point[vtkDeformationSliceView::GetNormalAxis(this->View->GetPlane())] =
+      this->View->GetPosition();
+    return true;
+  }
+
+  /// What probe prints at @a point, in its words; empty outside the field.
+  std::string ReadoutAt(const double point[3]) const
+  {
+    vtkImageData* field = this->Field;
+    vtkDataArray* displacement = field->GetPointData()->GetVectors();
+    double continuous[3];
+    field->TransformPhysicalPointToContinuousIndex(point, continuous);
+    const int* extent = field->GetExtent();
+    int nearest[3];
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      if (!(continuous[axis] >= extent[2 * axis] - 0.5 &&
+            continuous[axis] <= extent[2 * axis + 1] + 0.5))
+      {
+        return std::string();
+      }
+      nearest[axis] = std::clamp(
+        static_cast<int>(std::lround(continuous[axis])), extent[2 * axis], extent[2 * axis + 1]);
+    }
+    const vtkIdType id = field->ComputePointId(nearest);
+    double voxel[3];
+    field->TransformIndexToPhysicalPoint(nearest[0], nearest[1], nearest[2], voxel);
+    double u[3];
+    displacement->GetTuple(id, u);
+
+    // u at the point itself: trilinear within its cell, as probe has it.
+    double interpolated[3] = { 0.0, 0.0, 0.0 };
+    int base[3];
+    double weights[3];
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      const int last = extent[2 * axis + 1];
+      base[axis] =
+        std::min(std::max(static_cast<int>(std::floor(continuous[axis])), extent[2 * axis]),
+          std::max(extent[2 * axis], last - 1));
+      weights[axis] = std::clamp(continuous[axis] - base[axis], 0.0, 1.0);
+    }
+    for (int corner = 0; corner < 8; ++corner)
+    {
+      int index[3];
+      double weight = 1.0;
+      for (int axis = 0; axis < 3; ++axis)
+      {
+        const int step = (corner >> axis) & 1;
+        index[axis] = std::min(base[axis] + step, extent[2 * axis + 1]);
+        weight *= step ? weights[axis] : 1.0 - weights[axis];
+      }
+      double values[3];
+      displacement->GetTuple(field->ComputePointId(index), values);
+      for (int row = 0; row < 3; ++row)
+      {
+        interpolated[row] += weight * values[row];
+      }
+    }
+
+    double stencils[10];
+    vtkDeformationMeasures::ComputeDigitalDeterminants(field, displacement, nearest[0] - extent[0],
+      nearest[1] - extent[2], nearest[2] - extent[4], stencils);
+    bool digitallyFolded = false;
+    for (const double stencil : stencils)
+    {
+      digitallyFolded = digitallyFolded || !(stencil > 0.0);
+    }
+
+    vtkPointData* measured = this->Measures->GetPointData();
+    const auto join = [](const double* values)
+    {
+      std::ostringstream text;
+      text << std::setprecision(9) << values[0] << " " << values[1] << " " << values[2];
+      return text.str();
+    };
+    std::ostringstream text;
+    text << std::setprecision(9) << "point: " << join(point) << "\n"
+         << "voxel: " << nearest[0] << " " << nearest[1] << " " << nearest[2] << " (at "
+         << join(voxel) << ")\n"
+         << "u_at_point: " << join(interpolated) << "\n"
+         << "u: " << join(u) << "\n"
+         << "det_J: "
+         << measured->GetArray(vtkDeformationMeasures::DeterminantArrayName())->GetTuple1(id)
+         << "\n"
+         << "growth: "
+         << measured->GetArray(vtkDeformationMeasures::GrowthArrayName())->GetTuple1(id) << "\n"
+         << "fold: "
+         << measured->GetArray(vtkDeformationMeasures::FoldMaskArrayName())->GetTuple1(id) << "\n"
+         << "digital_fold: " << (digitallyFolded ? 1 : 0) << (this->Digital ? " (drawn)" : "");
+    return text.str();
+  }
+
+  /// The readout for the mouse at display pixel @a x, @a y; true where the
+  /// text changed.
+  bool Hover(int x, int y)
+  {
+    double point[3];
+    std::string text;
+    if (this->PointAt(x, y, point))
+    {
+      text = this->ReadoutAt(point);
+      if (text.empty())
+      {
+        text = "outside the field";
+      }
+    }
+    const char* shown = this->Readout->GetInput();
+    if (text == (shown ? shown : ""))
+    {
+      return false;
+    }
+    this->Readout->SetInput(text.c_str());
+    return true;
+  }
+};
+
 struct Scene
 {
   Parameters State;
+  Slice Plane;
   vtkDeformationVolumeMapper* Mapper = nullptr;
   vtkDeformationVolumeProperty* Property = nullptr;
   vtkTextActor* Legend = nullptr;
   vtkRenderWindow* Window = nullptr;
 
+  static bool IsKey(char key) { return Parameters().Press(key) || Slice::IsKey(key); }
+
   void Update()
   {
     this->State.ApplyTo(this->Property);
-    this->Legend->SetInput(
-      (this->State.Describe() + "\nkeys h/H g/G c/C t/T o y/Y s l/L m (capitals raise)").c_str());
+    this->Legend->SetInput((this->Describe() +
+      "\nkeys h/H g/G c/C t/T o y/Y s l/L m x p f (capitals raise)\nslice: v plane, [ ] or the "
+      "wheel move it")
+                             .c_str());
   }
+
+  std::string Describe() const { return this->State.Describe() + "\n" + this->Plane.Describe(); }
 
   /// A key's change; h and H start (or go on) dragging the scale.
   bool Press(char key)
   {
+    if (Slice::IsKey(key))
+    {
+      if (!this->Plane.Press(key))
+      {
+        return false;
+      }
+      this->Plane.Update(this->State.DigitalFolds);
+      this->Update();
+      return true;
+    }
     if (!this->State.Press(key))
     {
       return false;
@@ -206,6 +506,10 @@ struct Scene
     if (key == 'h' || key == 'H')
     {
       this->Property->InteractingOn();
+    }
+    if (key == 'f')
+    {
+      this->Plane.Update(this->State.DigitalFolds);
     }
     this->Update();
     return true;
@@ -231,6 +535,7 @@ struct Window
 {
   Scene* View = nullptr;
   vtkRenderWindowInteractor* Interactor = nullptr;
+  vtkCommand* WheelCommand = nullptr;
   int SettleTimer = 0;
 };
 
@@ -253,6 +558,38 @@ void OnKey(vtkObject*, unsigned long, void* clientData, void*)
   window->View->Window->Render();
 }
 
+/// The wheel over the slice moves its plane (and the volume's camera does
+/// not zoom); elsewhere it is the interactor style's.
+void OnWheel(vtkObject*, unsigned long event, void* clientData, void*)
+{
+  auto* window = static_cast<Window*>(clientData);
+  const int* position = window->Interactor->GetEventPosition();
+  Slice& slice = window->View->Plane;
+  if (!slice.Renderer->IsInViewport(position[0], position[1]))
+  {
+    return;
+  }
+  window->WheelCommand->AbortFlagOn();
+  if (slice.Move(event == vtkCommand::MouseWheelForwardEvent ? 1 : -1))
+  {
+    slice.Update(window->View->State.DigitalFolds);
+    window->View->Update();
+    slice.Hover(position[0], position[1]);
+    window->View->Window->Render();
+  }
+}
+
+/// The readout follows the mouse over the slice.
+void OnMove(vtkObject*, unsigned long, void* clientData, void*)
+{
+  auto* window = static_cast<Window*>(clientData);
+  const int* position = window->Interactor->GetEventPosition();
+  if (window->View->Plane.Hover(position[0], position[1]))
+  {
+    window->View->Window->Render();
+  }
+}
+
 void OnTimer(vtkObject*, unsigned long, void* clientData, void* callData)
 {
   auto* window = static_cast<Window*>(clientData);
@@ -271,6 +608,10 @@ int main(int argc, char* argv[])
   std::string output;
   std::string keys;
   std::string drag;
+  int hover[2] = { -1, -1 };
+  bool hovering = false;
+  const char* const usage =
+    "usage: Explore [--offscreen -o OUT.png] [--keys KEYS] [--drag KEYS] [--hover X,Y]\n";
   for (int i = 1; i < argc; ++i)
   {
     const std::string argument = argv[i];
@@ -282,9 +623,21 @@ int main(int argc, char* argv[])
     {
       (argument == "-o" ? output : argument == "--keys" ? keys : drag) = argv[++i];
     }
+    else if (argument == "--hover" && i + 1 < argc)
+    {
+      std::istringstream text(argv[++i]);
+      char comma = 0;
+      if (!(text >> hover[0] >> comma >> hover[1]) || comma != ',' || !text.eof() || hover[0] < 0 ||
+        hover[1] < 0)
+      {
+        std::cerr << "Explore: --hover needs X,Y, a pixel of OUT.png, not '" << argv[i] << "'\n";
+        return 2;
+      }
+      hovering = true;
+    }
     else
     {
-      std::cerr << "usage: Explore [--offscreen -o OUT.png] [--keys KEYS] [--drag KEYS]\n";
+      std::cerr << usage;
       return 2;
     }
   }
@@ -296,6 +649,11 @@ int main(int argc, char* argv[])
   if (!drag.empty() && !offscreen)
   {
     std::cerr << "Explore: --drag needs --offscreen\n";
+    return 2;
+  }
+  if (hovering && !offscreen)
+  {
+    std::cerr << "Explore: --hover needs --offscreen (in the window, move the mouse)\n";
     return 2;
   }
 
@@ -322,19 +680,76 @@ int main(int argc, char* argv[])
   legend->SetDisplayPosition(8, 8);
   renderer->AddActor2D(legend);
 
+  // The slice's plane as a rectangle across the field, in the volume.
+  vtkNew<vtkPoints> outline;
+  outline->SetNumberOfPoints(4);
+  vtkNew<vtkCellArray> outlineLine;
+  const vtkIdType corners[5] = { 0, 1, 2, 3, 0 };
+  outlineLine->InsertNextCell(5, corners);
+  vtkNew<vtkPolyData> outlinePlane;
+  outlinePlane->SetPoints(outline);
+  outlinePlane->SetLines(outlineLine);
+  vtkNew<vtkPolyDataMapper> outlineMapper;
+  outlineMapper->SetInputData(outlinePlane);
+  vtkNew<vtkActor> outlineActor;
+  outlineActor->SetMapper(outlineMapper);
+  outlineActor->GetProperty()->SetColor(0.0, 0.6, 0.2);
+  outlineActor->GetProperty()->SetLineWidth(2.0);
+  outlineActor->GetProperty()->LightingOff();
+  renderer->AddActor(outlineActor);
+
+  // The slice: the knee's scalar and field as the volume has them, growth
+  // over the scalar (scale h = 1: the slice's measures, not the volume's h).
+  knee->Update();
+  field->Update();
+  vtkNew<vtkImageData> displacement;
+  displacement->ShallowCopy(field->GetOutput());
+  displacement->GetPointData()->SetVectors(
+    displacement->GetPointData()->GetArray(vtkSyntheticDeformationSource::DisplacementArrayName()));
+  vtkNew<vtkDeformationMeasures> measures;
+  measures->SetInputData(displacement);
+  measures->SetOutputPrecision(vtkDeformationMeasures::DOUBLE_PRECISION);
+  measures->ComputeDeterminantOn();
+  measures->ComputeGrowthOn();
+  measures->ComputeFoldMaskOn();
+  measures->Update();
+  vtkNew<vtkDeformationSliceView> sliceView;
+  sliceView->SetFieldData(displacement);
+  sliceView->SetScalarData(knee->GetOutput());
+  vtkNew<vtkRenderer> sliceRenderer;
+  sliceRenderer->SetBackground(0.0, 0.0, 0.0);
+  // The interactor style's camera moves stay with the volume.
+  sliceRenderer->InteractiveOff();
+  vtkNew<vtkTextActor> readout;
+  readout->GetTextProperty()->SetColor(1.0, 1.0, 1.0);
+  readout->GetTextProperty()->SetFontSize(11);
+  readout->GetTextProperty()->SetBackgroundColor(0.0, 0.0, 0.0);
+  readout->GetTextProperty()->SetBackgroundOpacity(0.6);
+  readout->SetPosition(6, 6);
+
   vtkNew<vtkRenderWindow> window;
-  window->SetSize(offscreen ? 300 : 700, offscreen ? 300 : 700);
+  window->SetSize(offscreen ? 600 : 1200, offscreen ? 300 : 600);
   window->SetOffScreenRendering(offscreen ? 1 : 0);
+  renderer->SetViewport(0.0, 0.0, 0.5, 1.0);
+  sliceRenderer->SetViewport(0.5, 0.0, 1.0, 1.0);
   window->AddRenderer(renderer);
+  window->AddRenderer(sliceRenderer);
 
   Scene scene;
   scene.Mapper = mapper;
   scene.Property = mapper->GetDeformationProperty();
   scene.Legend = legend;
   scene.Window = window;
+  scene.Plane.View = sliceView;
+  scene.Plane.Renderer = sliceRenderer;
+  scene.Plane.Outline = outline;
+  scene.Plane.Readout = readout;
+  scene.Plane.Field = displacement;
+  scene.Plane.Measures = measures->GetOutput();
+  scene.Plane.Initialize();
   for (const char key : keys + drag)
   {
-    if (!Parameters().Press(key))
+    if (!Scene::IsKey(key))
     {
       std::cerr << "Explore: '" << key << "' is not a key of this example\n";
       return 2;
@@ -342,8 +757,16 @@ int main(int argc, char* argv[])
   }
   for (const char key : keys)
   {
-    scene.State.Press(key);
+    if (Slice::IsKey(key))
+    {
+      scene.Plane.Press(key);
+    }
+    else
+    {
+      scene.State.Press(key);
+    }
   }
+  scene.Plane.Update(scene.State.DigitalFolds);
   scene.Update();
 
   // From the side (-y), the leg upright, turned 30 degrees.
@@ -375,13 +798,27 @@ int main(int argc, char* argv[])
       window->Render();
       std::cout << "settled: " << scene.DescribeFrame() << "\n";
     }
+    std::string readoutText;
+    if (hovering)
+    {
+      // OUT.png's pixel, from its top; VTK's display from the bottom.
+      const int* size = window->GetSize();
+      scene.Plane.Hover(hover[0], size[1] - 1 - hover[1]);
+      const char* shown = readout->GetInput();
+      readoutText = shown && *shown ? shown : "not over the slice";
+      window->Render();
+    }
     vtkNew<vtkWindowToImageFilter> capture;
     capture->SetInput(window);
     vtkNew<vtkPNGWriter> writer;
     writer->SetFileName(output.c_str());
     writer->SetInputConnection(capture->GetOutputPort());
     writer->Write();
-    std::cout << scene.State.Describe() << "\n";
+    std::cout << scene.Describe() << "\n";
+    if (hovering)
+    {
+      std::cout << "hover " << hover[0] << "," << hover[1] << ":\n" << readoutText << "\n";
+    }
     return writer->GetErrorCode() == 0 ? 0 : 1;
   }
   vtkNew<vtkRenderWindowInteractor> interactor;
@@ -395,6 +832,17 @@ int main(int argc, char* argv[])
   onTimer->SetCallback(OnTimer);
   onTimer->SetClientData(&events);
   interactor->AddObserver(vtkCommand::TimerEvent, onTimer);
+  // Before the interactor style (priority 0), which zooms on the wheel.
+  vtkNew<vtkCallbackCommand> onWheel;
+  onWheel->SetCallback(OnWheel);
+  onWheel->SetClientData(&events);
+  events.WheelCommand = onWheel;
+  interactor->AddObserver(vtkCommand::MouseWheelForwardEvent, onWheel, 1.0f);
+  interactor->AddObserver(vtkCommand::MouseWheelBackwardEvent, onWheel, 1.0f);
+  vtkNew<vtkCallbackCommand> onMove;
+  onMove->SetCallback(OnMove);
+  onMove->SetClientData(&events);
+  interactor->AddObserver(vtkCommand::MouseMoveEvent, onMove, 1.0f);
   window->Render();
   interactor->Start();
   return 0;

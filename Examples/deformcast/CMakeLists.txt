@@ -8,6 +8,9 @@ add_executable(deformcast
   ProbeCommand.cxx
   ProgressBar.cxx
   RenderCommand.cxx
+  SceneInputs.cxx
+  SliceCommand.cxx
+  StatsCommand.cxx
   SynthCommand.cxx
   TissueMask.cxx)
 find_package(Threads REQUIRED)

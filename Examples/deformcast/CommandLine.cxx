@@ -178,6 +178,29 @@ OptionSpec VectorFrameSpec()
     "code: 1006 RAS, 1007 LPS, others LPS with a warning)" };
 }
 
+OptionSpec FoldCriterionSpec()
+{
+  return { "--fold-criterion", "central|digital",
+    "what is a fold: det J <= 0 by central differences (default), or by any of the ten "
+    "stencils of Liu et al. (IJCV 2024), which also see a voxel that moves against both "
+    "its neighbours" };
+}
+
+int ParseFoldCriterion(const ParsedOptions& options, const std::string& command)
+{
+  const std::string word = options.Get("--fold-criterion", "central");
+  for (int criterion :
+    { vtkDeformationMeasures::FOLD_CENTRAL, vtkDeformationMeasures::FOLD_DIGITAL })
+  {
+    if (word == vtkDeformationMeasures::GetFoldCriterionName(criterion))
+    {
+      return criterion;
+    }
+  }
+  throw UsageError(
+    command + ": option --fold-criterion needs central or digital, not '" + word + "'");
+}
+
 vtkSmartPointer<vtkImageData> ReadInput(
   const ParsedOptions& options, const std::string& path, const std::string& command)
 {

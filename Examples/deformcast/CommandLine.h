@@ -83,6 +83,12 @@ struct DerivativeOptions
 /// --vector-frame ras|lps, for every command that reads a field.
 OptionSpec VectorFrameSpec();
 
+/// --fold-criterion central|digital, for every command that shows folds.
+OptionSpec FoldCriterionSpec();
+/// Its value as vtkDeformationMeasures::FOLD_CENTRAL or FOLD_DIGITAL
+/// (central without the option); UsageError for another.
+int ParseFoldCriterion(const ParsedOptions& options, const std::string& command);
+
 /**
  * The image in @a path, its vectors in the frame --vector-frame names (the
  * file's own by default). The reader's warnings go to stderr as
@@ -106,6 +112,8 @@ int RunRender(const std::vector<std::string>& arguments);
 int RunSynth(const std::vector<std::string>& arguments);
 int RunMeasures(const std::vector<std::string>& arguments);
 int RunProbe(const std::vector<std::string>& arguments);
+int RunSlice(const std::vector<std::string>& arguments);
+int RunStats(const std::vector<std::string>& arguments);
 }
 
 #endif

@@ -26,7 +26,8 @@ namespace
 // LogDeterminant is optional: computed only when --array names it.
 const std::vector<std::string> MeasureNames = { vtkDeformationMeasures::GrowthArrayName(),
   vtkDeformationMeasures::DeterminantArrayName(), vtkDeformationMeasures::MagnitudeArrayName(),
-  vtkDeformationMeasures::FoldMaskArrayName(), vtkDeformationMeasures::LogDeterminantArrayName() };
+  vtkDeformationMeasures::FoldMaskArrayName(), vtkDeformationMeasures::LogDeterminantArrayName(),
+  vtkDeformationMeasures::NonDiffeomorphicVolumeArrayName() };
 
 std::vector<OptionSpec> MakeMeasuresOptions()
 {
@@ -40,11 +41,13 @@ std::vector<OptionSpec> MakeMeasuresOptions()
   }
   specs.insert(specs.end(),
     {
+      FoldCriterionSpec(),
       { "--timing", "", "print compute_seconds=<value> (compute only, no I/O) to stderr" },
       { "--array", "NAME[,NAME...]",
         "compute and write only these: Growth, Determinant, Magnitude, FoldMask, "
-        "LogDeterminant; one for .mhd, .mha, .nii, .nii.gz, a comma list for .vti "
-        "(default: .vti holds the first four)" },
+        "LogDeterminant, NonDiffeomorphicVolume (digital only); one for .mhd, .mha, .nii, "
+        ".nii.gz, a comma list for .vti (default: .vti holds the first four, and "
+        "NonDiffeomorphicVolume under --fold-criterion digital)" },
       { "-o", "OUT", "where to write (required)" },
       { "--help", "", "show this help" },
     });
@@ -59,16 +62,24 @@ void Configure(const ParsedOptions& options, const std::vector<std::string>& arr
   vtkDeformationMeasures* measures)
 {
   DerivativeOptions::Parse(options, "measures").ApplyTo(measures);
+  const int criterion = ParseFoldCriterion(options, "measures");
+  measures->SetFoldCriterion(criterion);
+  const auto asked = [&arrays](const char* name)
+  { return std::find(arrays.begin(), arrays.end(), name) != arrays.end(); };
+  if (asked(vtkDeformationMeasures::NonDiffeomorphicVolumeArrayName()) &&
+    criterion != vtkDeformationMeasures::FOLD_DIGITAL)
+  {
+    throw UsageError("measures: --array NonDiffeomorphicVolume needs --fold-criterion digital");
+  }
   if (arrays.empty())
   {
     return;
   }
-  const auto asked = [&arrays](const char* name)
-  { return std::find(arrays.begin(), arrays.end(), name) != arrays.end(); };
   measures->SetComputeGrowth(asked(vtkDeformationMeasures::GrowthArrayName()));
   measures->SetComputeDeterminant(asked(vtkDeformationMeasures::DeterminantArrayName()));
   measures->SetComputeMagnitude(asked(vtkDeformationMeasures::MagnitudeArrayName()));
-  measures->SetComputeFoldMask(asked(vtkDeformationMeasures::FoldMaskArrayName()));
+  measures->SetComputeFoldMask(asked(vtkDeformationMeasures::FoldMaskArrayName()) ||
+    asked(vtkDeformationMeasures::NonDiffeomorphicVolumeArrayName()));
   measures->SetComputeLogDeterminant(asked(vtkDeformationMeasures::LogDeterminantArrayName()));
 }
 
@@ -89,8 +100,8 @@ std::vector<std::string> OutputArrays(const ParsedOptions& options, const std::s
     {
       if (std::find(MeasureNames.begin(), MeasureNames.end(), name) == MeasureNames.end())
       {
-        throw UsageError("measures: option --array needs Growth, Determinant, Magnitude, FoldMask "
-                         "or LogDeterminant, not '" +
+        throw UsageError("measures: option --array needs Growth, Determinant, Magnitude, FoldMask, "
+                         "LogDeterminant or NonDiffeomorphicVolume, not '" +
           name + "'");
       }
       arrays.push_back(name);
@@ -100,7 +111,7 @@ std::vector<std::string> OutputArrays(const ParsedOptions& options, const std::s
   {
     throw UsageError("measures: '" + output +
       "' holds one array: choose it with --array "
-      "Growth|Determinant|Magnitude|FoldMask|LogDeterminant");
+      "Growth|Determinant|Magnitude|FoldMask|LogDeterminant|NonDiffeomorphicVolume");
   }
   return arrays;
 }

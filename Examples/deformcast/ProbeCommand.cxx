@@ -72,7 +72,9 @@ int RunProbe(const std::vector<std::string>& arguments)
     std::cout << "usage: deformcast probe --field FILE --point X,Y,Z [options]\n\n"
               << "Prints u, J (row by row), det J, growth g and the fold flag at the grid point\n"
               << "nearest to X,Y,Z, as vtkDeformationMeasures computes them over the whole\n"
-              << "field, and u interpolated trilinearly at the point itself.\n\n"
+              << "field, and u interpolated trilinearly at the point itself; then the det J of\n"
+              << "Liu et al.'s ten digital stencils there (index units: 1, and 2 for J1* and J2*,\n"
+              << "for the identity) and the digital fold flag (any of them <= 0).\n\n"
               << DescribeOptions(ProbeOptions);
     return 0;
   }
@@ -176,6 +178,19 @@ int RunProbe(const std::vector<std::string>& arguments)
     }
   }
 
+  double stencils[10];
+  vtkDeformationMeasures::ComputeDigitalDeterminants(field, displacement, nearest[0] - extent[0],
+    nearest[1] - extent[2], nearest[2] - extent[4], stencils);
+  std::ostringstream digital;
+  digital << std::setprecision(9);
+  bool digitallyFolded = false;
+  for (int stencil = 0; stencil < 10; ++stencil)
+  {
+    digital << (stencil ? ", " : "") << vtkDeformationMeasures::GetDigitalStencilName(stencil)
+            << " " << stencils[stencil];
+    digitallyFolded = digitallyFolded || !(stencils[stencil] > 0.0);
+  }
+
   std::cout << std::setprecision(9) << "point: " << Join(point, 3) << "\n"
             << "voxel: " << nearest[0] << " " << nearest[1] << " " << nearest[2] << " (at "
             << Join(voxel, 3) << ", " << distance << " away)\n"
@@ -189,7 +204,9 @@ int RunProbe(const std::vector<std::string>& arguments)
             << "growth: "
             << values->GetArray(vtkDeformationMeasures::GrowthArrayName())->GetTuple1(id) << "\n"
             << "fold: "
-            << values->GetArray(vtkDeformationMeasures::FoldMaskArrayName())->GetTuple1(id) << "\n";
+            << values->GetArray(vtkDeformationMeasures::FoldMaskArrayName())->GetTuple1(id) << "\n"
+            << "digital_det_J: " << digital.str() << "\n"
+            << "digital_fold: " << (digitallyFolded ? 1 : 0) << "\n";
   return 0;
 }
 }

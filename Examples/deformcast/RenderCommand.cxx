@@ -5,6 +5,7 @@
 #include "ColourLegend.h"
 #include "OutputSequence.h"
 #include "ProgressBar.h"
+#include "SceneInputs.h"
 #include "TissueMask.h"
 
 #include "vtkDeformationHeadlessRendering.h"
@@ -62,6 +63,7 @@ std::vector<OptionSpec> MakeRenderOptions()
         "close to it, features read as surfaces, which suits --stripes)" },
       { "--limb-darkening", "L", "rim darkening in [0, 1] (default 0.6; 0 off)" },
       { "--no-folds", "", "do not flag folding (det J <= 0) in its own colour" },
+      FoldCriterionSpec(),
       { "--shrink-color", "R,G,B", "shrinkage colour (default yellow)" },
       { "--grow-color", "R,G,B", "growth colour (default blue)" },
       { "--magnitude-color", "R,G,B", "magnitude colour (default orange)" },
@@ -89,10 +91,12 @@ std::vector<OptionSpec> MakeRenderOptions()
       { "--stripe-color", "angle|magnitude|R,G,B",
         "stripe colour: by the angle between u and the surface, by |u| (blue low, orange "
         "high), or fixed (default dark grey)" },
-      { "--stripe-magnitude-max", "M", "|u| at the orange end of the magnitude colours "
+      { "--stripe-magnitude-max", "M",
+        "|u| at the orange end of the magnitude colours "
         "(default: the field's largest)" },
       { "--lighting", "", "Phong lighting of the focus and the contours" },
-      { "--light-azimuth", "DEG", "light direction's azimuth from the camera's (default 0: a "
+      { "--light-azimuth", "DEG",
+        "light direction's azimuth from the camera's (default 0: a "
         "headlight)" },
       { "--light-elevation", "DEG", "light direction's elevation from the camera's (default 0)" },
       { "--ambient", "A", "ambient lighting coefficient in [0, 1] (default 0.3)" },
@@ -150,41 +154,7 @@ vtkSmartPointer<vtkImageData> LoadField(const ParsedOptions& options)
   {
     return nullptr;
   }
-  const std::string preset = options.Get("--preset", "fig2");
-  vtkNew<vtkSyntheticDeformationSource> source;
-  if (!source->ApplyPreset(preset))
-  {
-    std::string names;
-    for (const std::string& name : vtkSyntheticDeformationSource::GetPresetNames())
-    {
-      names += (names.empty() ? "" : ", ") + name;
-    }
-    throw UsageError("render: unknown preset '" + preset + "' (presets: " + names + ")");
-  }
-  source->Update();
-  return source->GetOutput();
-}
-
-vtkSmartPointer<vtkImageData> LoadScalar(const ParsedOptions& options)
-{
-  if (!options.Has("--scalar"))
-  {
-    if (options.Get("--preset", "") != "knee")
-    {
-      return nullptr;
-    }
-    vtkNew<vtkSyntheticKneeSource> knee;
-    knee->Update();
-    return knee->GetOutput();
-  }
-  const std::string path = options.Get("--scalar");
-  vtkSmartPointer<vtkImageData> scalar = ReadInput(options, path, "render");
-  vtkDataArray* values = scalar->GetPointData()->GetScalars();
-  if (!values || values->GetNumberOfComponents() != 1)
-  {
-    throw UsageError("render: '" + path + "': no 1-component point scalars (the anatomy)");
-  }
-  return scalar;
+  return LoadPresetField(options.Get("--preset", "fig2"), "render");
 }
 
 // The anatomy as VTK draws it: a faint grey ramp over its range.
@@ -386,6 +356,7 @@ void Configure(const ParsedOptions& options, vtkDeformationVolumeProperty* prope
                                               : vtkDeformationVolumeProperty::MAGNITUDE);
   DerivativeOptions::Parse(options, "render").ApplyTo(property);
   property->SetShowFolds(!options.Has("--no-folds"));
+  property->SetFoldCriterion(ParseFoldCriterion(options, "render"));
   const double limb = options.GetNumber("--limb-darkening", property->GetLimbDarkening());
   if (limb < 0.0 || limb > 1.0)
   {
@@ -444,27 +415,6 @@ void Configure(const ParsedOptions& options, vtkDeformationVolumeProperty* prope
     }
   }
 }
-
-void ParseSize(const ParsedOptions& options, int size[2])
-{
-  size[0] = size[1] = 300;
-  if (!options.Has("--size"))
-  {
-    return;
-  }
-  const std::string text = options.Get("--size");
-  const size_t comma = text.find(',');
-  char* end = nullptr;
-  const long width = std::strtol(text.c_str(), &end, 10);
-  const bool widthOk = comma != std::string::npos && end == text.c_str() + comma;
-  const long height = widthOk ? std::strtol(text.c_str() + comma + 1, &end, 10) : 0;
-  if (!widthOk || *end != '\0' || width < 16 || height < 16 || width > 8192 || height > 8192)
-  {
-    throw UsageError("render: option --size needs W,H between 16 and 8192, not '" + text + "'");
-  }
-  size[0] = static_cast<int>(width);
-  size[1] = static_cast<int>(height);
-}
 }
 
 /**
@@ -500,10 +450,10 @@ int RunRender(const std::vector<std::string>& arguments)
     throw UsageError("render: missing -o OUT.png");
   }
   int size[2];
-  ParseSize(options, size);
+  ParseImageSize(options, "render", 300, size);
   vtkNew<vtkDeformationVolumeMapper> mapper;
   Configure(options, mapper->GetDeformationProperty());
-  vtkSmartPointer<vtkImageData> scalar = LoadScalar(options);
+  vtkSmartPointer<vtkImageData> scalar = LoadAnatomy(options, "render");
   vtkSmartPointer<vtkImageData> field = LoadField(options);
   const OutputSequence sequence = OutputSequence::Parse(options, scalar != nullptr);
   ApplyMask(options, scalar, field, mapper);

@@ -13,12 +13,17 @@ const char* const Usage =
   "  render     render a deformation field (and its anatomy) to a PNG\n"
   "  measures   compute growth, determinant, magnitude and fold mask\n"
   "  probe      print u, J, det J, growth and the fold flag at a physical point\n"
+  "  slice      draw planes through the anatomy with the field's measure, grid and arrows\n"
+  "  stats      print the numbers registration evaluations report (folds, NDV, SDlogJ)\n"
   "  synth      write a synthetic deformation field with its analytic measures\n"
   "\n"
   "  deformcast render [--scalar FILE] [--field FILE | --preset NAME] [options] -o OUT.png\n"
   "  deformcast measures --field FILE [--vector-frame ras|lps] [--method central|gaussian]\n"
   "                      [--scale H] [--sigma S] [--reverse] [--timing] [--array NAME] -o OUT\n"
   "  deformcast probe --field FILE --point X,Y,Z [derivative options as for measures]\n"
+  "  deformcast slice --field FILE [--scalar FILE] [--plane axial|coronal|sagittal|all]\n"
+  "                   [--position MM | --index I] [--overlay NAME] [options] -o OUT.png\n"
+  "  deformcast stats --field FILE [--mask FILE] [--labels FILE] [--format json|csv] [-o OUT]\n"
   "  deformcast synth --preset NAME -o OUT.vti\n"
   "\n"
   "Files: .vti, .mhd/.mha (MetaImage, incl. transformix deformationField.mhd), .nii/.nii.gz.\n"
@@ -54,6 +59,14 @@ int main(int argc, char* argv[])
     if (command == "probe")
     {
       return deformcast::RunProbe(arguments);
+    }
+    if (command == "slice")
+    {
+      return deformcast::RunSlice(arguments);
+    }
+    if (command == "stats")
+    {
+      return deformcast::RunStats(arguments);
     }
     if (command == "synth")
     {

@@ -24,12 +24,22 @@ render --preset knee --overlay 3 --legend -o fig4-knee.png
 render --preset fig6 --stripes --stripe-width 4 --threshold-full 0.15 --opacity 1 -o fig6-stripes.png
 render --preset fig6 --stripes --stripe-width 4 --stripe-color angle --threshold-full 0.15 --opacity 1 \
   --lighting --light-azimuth 20 --light-elevation 20 -o fig6-angle-lit.png
+# Folds central differences cannot see: fig. 2's field with a checkerboard.
+scratch=$(mktemp -d)
+"$bin/deformcast" synth --preset fig2 -o "$scratch/fig2.vti" >/dev/null
+/usr/bin/python3 checkerboard_field.py "$scratch/fig2.vti" "$scratch/checkerboard.vti"
+render --field "$scratch/checkerboard.vti" --fold-criterion central -o checkerboard-central.png
+render --field "$scratch/checkerboard.vti" --fold-criterion digital -o checkerboard-digital.png
+rm -rf "$scratch"
 if [ -f "$brain/transformix/deformationField.mhd" ]; then
   style=(--scalar "$brain/fixed.mha" --field "$brain/transformix/deformationField.mhd"
     --method gaussian --sigma 1 --threshold 0.14 --contour-opacity 0.5 --overlay 1.5
     --dynamic-interest 1.8,2.5 --view sagittal --azimuth -30 --elevation 15 --legend)
   render "${style[@]}" -o brain.png
   render "${style[@]}" --mask "$brain/brain-mask.mha" --zoom 1.6 -o brain-masked.png
+  "$bin/deformcast" slice --scalar "$brain/fixed.mha" --field "$brain/transformix/deformationField.mhd" \
+    --plane all --overlay growth --threshold 0.03 --grid 10 --fold-criterion digital --legend \
+    --size 240,240 -o brain-slices.png
 else
   echo "make-gallery.sh: no $brain/transformix/deformationField.mhd: run Examples/brain/brain.sh first" >&2
 fi

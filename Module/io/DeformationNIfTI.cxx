@@ -3,6 +3,8 @@
 #include "DeformationVectorConventions.h"
 
 #include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkMatrix3x3.h"
 #include "vtkMatrix4x4.h"
@@ -11,6 +13,7 @@
 #include "vtkNIFTIImageWriter.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
+#include "vtkSMPTools.h"
 #include "vtk_zlib.h"
 
 #include <vtksys/SystemTools.hxx>
@@ -21,6 +24,7 @@
 #include <cstdint>
 #include <cstring>
 #include <sstream>
+#include <vector>
 
 namespace
 {
@@ -167,6 +171,83 @@ std::string HeaderProblem(const std::string& path, HeaderSummary& summary)
   return "";
 }
 
+/**
+ * The header's scl_slope and scl_inter: the real value of a stored value y
+ * is Slope * y + Intercept (NIfTI-1 standard), for every voxel and
+ * component; a slope of 0 means the values are stored as they are.
+ */
+struct ValueScaling
+{
+  double Slope = 1.0;
+  double Intercept = 0.0;
+
+  bool IsIdentity() const
+  {
+    return this->Slope == 0.0 || (this->Slope == 1.0 && this->Intercept == 0.0);
+  }
+};
+
+/// Why the header's scaling cannot be applied; empty when it can.
+std::string ScalingProblem(const ValueScaling& scaling)
+{
+  for (const auto& field :
+    { std::make_pair("scl_slope", scaling.Slope), std::make_pair("scl_inter", scaling.Intercept) })
+  {
+    if (!std::isfinite(field.second))
+    {
+      std::ostringstream text;
+      text << field.first << " is " << field.second
+           << ": the stored values have no real ones (x = scl_slope * y + scl_inter)";
+      return text.str();
+    }
+  }
+  return "";
+}
+
+template <typename Output>
+vtkSmartPointer<vtkDataArray> Scaled(vtkDataArray* stored, const ValueScaling& scaling)
+{
+  auto output = vtkSmartPointer<Output>::New();
+  output->SetName(stored->GetName());
+  const int components = stored->GetNumberOfComponents();
+  output->SetNumberOfComponents(components);
+  output->SetNumberOfTuples(stored->GetNumberOfTuples());
+  vtkSMPTools::For(0, stored->GetNumberOfTuples(),
+    [&](vtkIdType begin, vtkIdType end)
+    {
+      std::vector<double> tuple(components);
+      for (vtkIdType id = begin; id < end; ++id)
+      {
+        stored->GetTuple(id, tuple.data());
+        for (int component = 0; component < components; ++component)
+        {
+          output->SetTypedComponent(id, component,
+            static_cast<typename Output::ValueType>(
+              scaling.Slope * tuple[component] + scaling.Intercept));
+        }
+      }
+    });
+  return output;
+}
+
+/**
+ * The real values of @a stored: @a stored itself where the scaling changes
+ * nothing, else float where float holds every stored value exactly (up to
+ * 16-bit integers, float), double for the wider types, so that scaled
+ * integers get their fractions.
+ */
+vtkSmartPointer<vtkDataArray> RealValues(vtkDataArray* stored, const ValueScaling& scaling)
+{
+  if (!stored || scaling.IsIdentity())
+  {
+    return stored;
+  }
+  const bool floatHolds = stored->GetDataType() == VTK_FLOAT ||
+    (stored->GetDataType() != VTK_DOUBLE && stored->GetDataTypeSize() <= 2);
+  return floatHolds ? Scaled<vtkFloatArray>(stored, scaling)
+                    : Scaled<vtkDoubleArray>(stored, scaling);
+}
+
 deformcast::NIfTIVectorHeader VectorHeader(vtkNIFTIImageReader* reader)
 {
   vtkNIFTIImageHeader* header = reader->GetNIFTIHeader();
@@ -231,6 +312,15 @@ vtkSmartPointer<vtkImageData> ReadNIfTI(const std::string& path,
   {
     return nullptr;
   }
+  // VTK's reader leaves the scaling to its caller (Analyze files have none).
+  ValueScaling scaling;
+  scaling.Slope = reader->GetRescaleSlope();
+  scaling.Intercept = reader->GetRescaleIntercept();
+  problem = ScalingProblem(scaling);
+  if (!problem.empty())
+  {
+    return nullptr;
+  }
   vtkMatrix4x4* world =
     reader->GetSFormMatrix() ? reader->GetSFormMatrix() : reader->GetQFormMatrix();
   for (int axis = 0; axis < 3 && !reader->GetSFormMatrix(); ++axis)
@@ -267,6 +357,8 @@ vtkSmartPointer<vtkImageData> ReadNIfTI(const std::string& path,
   image->SetSpacing(spacing);
   image->SetOrigin(origin);
   image->SetDirectionMatrix(direction);
+  // Before the vectors' frame: the frame applies to the real values.
+  image->GetPointData()->SetScalars(RealValues(image->GetPointData()->GetScalars(), scaling));
   if (image->GetNumberOfScalarComponents() != 3)
   {
     return image;

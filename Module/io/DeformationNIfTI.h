@@ -12,6 +12,13 @@
  * (unit columns) and origin. Writing stores the sform and, where the
  * direction is a rotation, the qform.
  *
+ * Values: vtkNIFTIImageReader leaves scl_slope and scl_inter to its
+ * caller; they are applied here, as the NIfTI-1 standard says (x =
+ * scl_slope * y + scl_inter for every stored value y where scl_slope is not
+ * 0), to every component and before the vectors' frame, into float (float
+ * and up to 16-bit integers) or double (the rest). A NaN or infinite slope
+ * or intercept is refused.
+ *
  * Vectors (three components, as X x Y x Z x 1 x 3 or, with a warning,
  * X x Y x Z x 3) follow the header's intent code, or the frame the caller
  * names (DeformationVectorConventions.h has the table). Writing stores a

@@ -12,6 +12,8 @@
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkXMLDataElement.h"
+#include "vtkXMLDataParser.h"
 #include "vtkXMLImageDataReader.h"
 #include "vtkXMLImageDataWriter.h"
 
@@ -21,7 +23,9 @@
 #include <cctype>
 #include <cmath>
 #include <fstream>
+#include <locale>
 #include <sstream>
+#include <utility>
 
 namespace
 {
@@ -125,6 +129,57 @@ vtkSmartPointer<vtkImageData> NameSingleArray(vtkSmartPointer<vtkImageData> imag
   return image;
 }
 
+/**
+ * Whether @a text is @a count finite numbers and nothing else, read as VTK
+ * writes them whatever the process's locale: C++ streams refuse "inf",
+ * "nan" (what VTK writes for non-finite values) and out-of-range values.
+ */
+bool HoldsFiniteNumbers(const char* text, int count)
+{
+  std::istringstream stream(text);
+  stream.imbue(std::locale::classic());
+  int read = 0;
+  double value;
+  while (stream >> value)
+  {
+    if (!std::isfinite(value))
+    {
+      return false;
+    }
+    ++read;
+  }
+  return stream.eof() && read == count;
+}
+
+/**
+ * Why the geometry of a .vti's ImageData element cannot be used; empty when
+ * it can. VTK's reader takes its default (spacing 1, origin 0, identity
+ * direction) wherever it cannot parse a value, so a field whose spacing is
+ * "inf" would otherwise be read, silently, on a grid of its own making.
+ */
+std::string GeometryAttributeProblem(vtkXMLImageDataReader* reader)
+{
+  vtkXMLDataParser* parser = reader->GetXMLParser();
+  vtkXMLDataElement* root = parser ? parser->GetRootElement() : nullptr;
+  vtkXMLDataElement* image = root ? root->FindNestedElementWithName("ImageData") : nullptr;
+  if (!image)
+  {
+    return "";
+  }
+  const std::pair<const char*, int> attributes[] = { { "Spacing", 3 }, { "Origin", 3 },
+    { "Direction", 9 } };
+  for (const auto& attribute : attributes)
+  {
+    const char* text = image->GetAttribute(attribute.first);
+    if (text && !HoldsFiniteNumbers(text, attribute.second))
+    {
+      return std::string(attribute.first) + " must be " + std::to_string(attribute.second) +
+        " finite numbers, not '" + text + "'";
+    }
+  }
+  return "";
+}
+
 vtkSmartPointer<vtkImageData> ReadXMLImage(const std::string& path, std::string& problem)
 {
   vtkNew<vtkXMLImageDataReader> reader;
@@ -138,6 +193,11 @@ vtkSmartPointer<vtkImageData> ReadXMLImage(const std::string& path, std::string&
     (extent[1] < extent[0] || extent[3] < extent[2] || extent[5] < extent[4]))
   {
     problem = "the image has no points";
+    return nullptr;
+  }
+  problem = reader->GetErrorCode() == 0 ? GeometryAttributeProblem(reader) : "";
+  if (!problem.empty())
+  {
     return nullptr;
   }
   reader->Update();

@@ -6,7 +6,9 @@
  *
  * Formats, chosen by the (case-insensitive) extension:
  * - .vti: VTK XML image data (vtkXMLImageDataReader / Writer): every point
- *   array, the extent, spacing, origin and direction matrix.
+ *   array, the extent, spacing, origin and direction matrix. A Spacing,
+ *   Origin or Direction that is not all finite numbers is refused, where
+ *   VTK's reader would take its default in its place.
  * - .mhd (header + .raw beside it) and .mha (one file): MetaImage as ITK,
  *   elastix and transformix write it (deformationField.mhd): 3-component
  *   vector fields and scalars of any type; TransformMatrix and Offset are
@@ -21,7 +23,9 @@
  *   absolute fields and FSL FNIRT's scaled-voxel fields are converted, any
  *   other code is read as LPS with a warning, and a X x Y x Z x 3 (4-D)
  *   file is read as a field with a warning (DeformationVectorConventions.h
- *   has the table). Writing stores the sform, and also the qform where the
+ *   has the table). The stored values are scaled by scl_slope and
+ *   scl_inter where the slope is not 0 (a non-finite one is refused), into
+ *   float or double. Writing stores the sform, and also the qform where the
  *   direction is a rotation; a field is written as ITK writes one: intent
  *   1007, LPS components.
  *

@@ -54,13 +54,15 @@ bool MeasureOutputs::Allocate(int precision, const MeasureSelection& selection, 
   output(this->FoldMask, selection.FoldMask, VTK_UNSIGNED_CHAR,
     vtkDeformationMeasures::FoldMaskArrayName(), 1);
   output(this->Jacobian, selection.Jacobian, real, vtkDeformationMeasures::JacobianArrayName(), 9);
+  output(this->NonDiffeomorphicVolume, selection.NonDiffeomorphicVolume, real,
+    vtkDeformationMeasures::NonDiffeomorphicVolumeArrayName(), 1);
   return allocated;
 }
 
 void MeasureOutputs::AddTo(vtkPointData* pointData) const
 {
   for (vtkDataArray* array : { this->Magnitude, this->Determinant, this->Growth,
-         this->LogDeterminant, this->FoldMask, this->Jacobian })
+         this->LogDeterminant, this->FoldMask, this->Jacobian, this->NonDiffeomorphicVolume })
   {
     if (array)
     {

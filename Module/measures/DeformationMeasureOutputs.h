@@ -24,6 +24,7 @@ struct MeasureSelection
   bool LogDeterminant = false;
   bool FoldMask = true;
   bool Jacobian = false;
+  bool NonDiffeomorphicVolume = false;
 };
 
 /// One execution's output arrays: null where that output is off.
@@ -53,6 +54,7 @@ struct MeasureOutputs
   vtkSmartPointer<vtkDataArray> LogDeterminant;
   vtkSmartPointer<vtkDataArray> FoldMask;
   vtkSmartPointer<vtkDataArray> Jacobian;
+  vtkSmartPointer<vtkDataArray> NonDiffeomorphicVolume;
 };
 }
 

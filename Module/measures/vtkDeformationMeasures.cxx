@@ -7,6 +7,7 @@
 #include "vtkDeformationMeasures.h"
 
 #include "DeformationCentralDifferences.h"
+#include "DeformationDigitalJacobians.h"
 #include "DeformationFieldValues.h"
 #include "DeformationGaussianDerivatives.h"
 #include "DeformationGaussianKernels.h"
@@ -195,6 +196,7 @@ void vtkDeformationMeasures::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ComputeDeterminant: " << onOff(this->ComputeDeterminant) << "\n";
   os << indent << "ComputeGrowth: " << onOff(this->ComputeGrowth) << "\n";
   os << indent << "ComputeFoldMask: " << onOff(this->ComputeFoldMask) << "\n";
+  os << indent << "FoldCriterion: " << GetFoldCriterionName(this->FoldCriterion) << "\n";
   os << indent << "ComputeLogDeterminant: " << onOff(this->ComputeLogDeterminant) << "\n";
   os << indent << "ComputeJacobian: " << onOff(this->ComputeJacobian) << "\n";
   os << indent
@@ -232,6 +234,48 @@ int vtkDeformationMeasures::RequestUpdateExtent(
 }
 
 //------------------------------------------------------------------------------
+const char* vtkDeformationMeasures::GetFoldCriterionName(int criterion)
+{
+  return criterion == FOLD_DIGITAL ? "digital" : "central";
+}
+
+//------------------------------------------------------------------------------
+const char* vtkDeformationMeasures::GetDigitalStencilName(int stencil)
+{
+  return stencil >= 0 && stencil < deformcast::DigitalStencilCount
+    ? deformcast::DigitalStencilNames[stencil]
+    : nullptr;
+}
+
+//------------------------------------------------------------------------------
+bool vtkDeformationMeasures::ComputeDigitalDeterminants(
+  vtkImageData* field, vtkDataArray* displacement, int i, int j, int k, double determinants[10])
+{
+  const int* dimensions = field->GetDimensions();
+  if (i < 0 || j < 0 || k < 0 || i >= dimensions[0] || j >= dimensions[1] || k >= dimensions[2])
+  {
+    return false;
+  }
+  const deformcast::DigitalDeterminants values =
+    deformcast::ComputeDigitalDeterminants(field, displacement, i, j, k);
+  std::copy(values.begin(), values.end(), determinants);
+  return true;
+}
+
+namespace
+{
+/// ceil(@a voxels), at most the largest kernel radius; 1 where it is not
+/// finite (such a parameter is refused by RequestData, but the pipeline
+/// asks for the extent first).
+int ReachOf(double voxels)
+{
+  return std::isfinite(voxels)
+    ? static_cast<int>(std::ceil(std::min(voxels, double(deformcast::MaximumKernelRadius))))
+    : 1;
+}
+}
+
+//------------------------------------------------------------------------------
 void vtkDeformationMeasures::GetStencilReach(int reach[3]) const
 {
   const bool derivatives = this->ComputeDeterminant || this->ComputeGrowth ||
@@ -245,13 +289,15 @@ void vtkDeformationMeasures::GetStencilReach(int reach[3]) const
     else if (this->DerivativeMethod == GAUSSIAN && this->Sigma[axis] > 0.0)
     {
       // As MakeAxisKernels truncates; sigma 0 is central differences at h = 1.
-      reach[axis] = static_cast<int>(std::min(
-        std::ceil(this->KernelRadiusFactor * this->Sigma[axis]), deformcast::MaximumKernelRadius));
+      reach[axis] = ReachOf(this->KernelRadiusFactor * this->Sigma[axis]);
     }
     else
     {
-      reach[axis] =
-        this->DerivativeMethod == GAUSSIAN ? 1 : static_cast<int>(std::ceil(this->Scale));
+      reach[axis] = this->DerivativeMethod == GAUSSIAN ? 1 : ReachOf(this->Scale);
+    }
+    if (this->FoldCriterion == FOLD_DIGITAL && this->ComputeFoldMask)
+    {
+      reach[axis] = std::max(reach[axis], 1);
     }
   }
 }
@@ -259,6 +305,17 @@ void vtkDeformationMeasures::GetStencilReach(int reach[3]) const
 //------------------------------------------------------------------------------
 std::string vtkDeformationMeasures::DescribeParameterProblem() const
 {
+  // The clamps of SetScale and SetKernelRadiusFactor let NaN through.
+  for (const auto& [name, value] : { std::make_pair("Scale", this->Scale),
+         std::make_pair("KernelRadiusFactor", this->KernelRadiusFactor) })
+  {
+    if (!std::isfinite(value))
+    {
+      std::ostringstream problem;
+      problem << name << " is " << value << "; it must be a finite number";
+      return problem.str();
+    }
+  }
   if (this->DerivativeMethod != GAUSSIAN)
   {
     return std::string();
@@ -362,6 +419,8 @@ int vtkDeformationMeasures::RequestData(
   selection.LogDeterminant = this->ComputeLogDeterminant;
   selection.FoldMask = this->ComputeFoldMask;
   selection.Jacobian = this->ComputeJacobian;
+  const bool digital = this->FoldCriterion == FOLD_DIGITAL && this->ComputeFoldMask;
+  selection.NonDiffeomorphicVolume = digital;
   const vtkIdType points = input->GetNumberOfPoints();
   deformcast::MeasureOutputs& outputs = *this->LastOutputs;
   if (!outputs.Allocate(this->OutputPrecision, selection, points) ||
@@ -372,6 +431,19 @@ int vtkDeformationMeasures::RequestData(
     return 0;
   }
 
+  if (digital)
+  {
+    auto* folded = static_cast<unsigned char*>(outputs.FoldMask->GetVoidPointer(0));
+    void* volume = outputs.NonDiffeomorphicVolume->GetVoidPointer(0);
+    if (this->OutputPrecision == DOUBLE_PRECISION)
+    {
+      deformcast::ComputeDigitalFolds(input, displacement, folded, static_cast<double*>(volume));
+    }
+    else
+    {
+      deformcast::ComputeDigitalFolds(input, displacement, folded, static_cast<float*>(volume));
+    }
+  }
   output->ShallowCopy(input);
   outputs.AddTo(output->GetPointData());
   CropUnreachedLayers(this, inputVector[0]->GetInformationObject(0), output);

@@ -7,9 +7,8 @@
  * type, in physical units, x + u(x) being the point in the moving image
  * (elastix / ITK). The array is the one named with SetInputArrayToProcess(0,
  * ...) if any (an explicit choice wins; an empty name is none), else the
- * active point vectors, else the first 3-component point array. Spacing, origin and direction matrix
- * are honoured: the Jacobian J = I + grad u is taken in physical
- * coordinates.
+ * active point vectors, else the first 3-component point array. Spacing, origin and direction
+ * matrix are honoured: the Jacobian J = I + grad u is taken in physical coordinates.
  *
  * Output: the input's geometry and point data, plus point arrays
  *   Magnitude       |u|
@@ -18,6 +17,10 @@
  *   FoldMask        1 where det J <= 0 or not finite, else 0 (unsigned char)
  *   LogDeterminant  ln det J, NaN where det J <= 0 or not finite
  *   Jacobian        J, 9 components, row-major
+ *   NonDiffeomorphicVolume
+ *                   under the DIGITAL fold criterion only (with FoldMask):
+ *                   Liu et al.'s non-diffeomorphic volume of the voxel, in
+ *                   voxels (DeformationDigitalJacobians.h)
  * each with its switch (ComputeMagnitude, ComputeDeterminant, ...; the first
  * four on by default, LogDeterminant and Jacobian off), in float or double
  * (OutputPrecision). An output that is off is neither computed nor
@@ -169,6 +172,24 @@ public:
   vtkBooleanMacro(ComputeFoldMask, vtkTypeBool);
   ///@}
 
+  /**
+   * What FoldMask calls a fold. CENTRAL (default): det J <= 0 (or not
+   * finite) by the derivatives above. DIGITAL: any of the ten
+   * finite-difference stencils of Liu, Chen, Wei, Carass & Prince (IJCV
+   * 2024) has det <= 0, which finds folds that central differences, blind
+   * to a voxel moving against both its neighbours, cannot see; the
+   * stencils take one voxel on each side whatever the derivative method,
+   * and replicate the displacement beyond the faces. DIGITAL also outputs
+   * NonDiffeomorphicVolume.
+   */
+  enum FoldCriteria
+  {
+    FOLD_CENTRAL = 0,
+    FOLD_DIGITAL = 1
+  };
+  vtkSetClampMacro(FoldCriterion, int, FOLD_CENTRAL, FOLD_DIGITAL);
+  vtkGetMacro(FoldCriterion, int);
+
   ///@{
   /// Output ln det J as LogDeterminant (default off).
   vtkSetMacro(ComputeLogDeterminant, vtkTypeBool);
@@ -204,6 +225,22 @@ public:
   static const char* FoldMaskArrayName() { return "FoldMask"; }
   static const char* LogDeterminantArrayName() { return "LogDeterminant"; }
   static const char* JacobianArrayName() { return "Jacobian"; }
+  static const char* NonDiffeomorphicVolumeArrayName() { return "NonDiffeomorphicVolume"; }
+
+  /// "central" or "digital", as the command line names the criteria.
+  static const char* GetFoldCriterionName(int criterion);
+
+  /// Liu et al.'s ten stencils, in the order ComputeDigitalDeterminants
+  /// gives them: "+++", "++-", ..., "---", "J1*", "J2*".
+  static const char* GetDigitalStencilName(int stencil);
+
+  /**
+   * The ten stencils' det J at voxel (i, j, k) of @a field's @a displacement
+   * (point indices from 0, in index units: 1 for the identity, 2 for J1*
+   * and J2*). False, and nothing written, for an index off the grid.
+   */
+  static bool ComputeDigitalDeterminants(
+    vtkImageData* field, vtkDataArray* displacement, int i, int j, int k, double determinants[10]);
 
 protected:
   vtkDeformationMeasures();
@@ -224,6 +261,7 @@ protected:
   vtkTypeBool ComputeLogDeterminant = false;
   vtkTypeBool ComputeJacobian = false;
   int OutputPrecision = SINGLE_PRECISION;
+  int FoldCriterion = FOLD_CENTRAL;
 
 private:
   /// The displacement array (see the class comment), or null with @a problem set.

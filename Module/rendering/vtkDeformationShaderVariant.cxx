@@ -33,6 +33,8 @@ vtkDeformationShaderVariant vtkDeformationShaderVariant::FromProperty(
   }
   variant.LimbDarkening = property->GetLimbDarkening() > 0.0;
   variant.FoldFlag = property->GetShowFolds() != 0;
+  variant.DigitalFolds =
+    variant.FoldFlag && property->GetFoldCriterion() == vtkDeformationVolumeProperty::FOLD_DIGITAL;
   variant.ScalarContext = scalarConnected && property->GetScalarTransferFunction();
   variant.StaticContext = scalarConnected && property->GetStaticContext();
   variant.Overlay = variant.StaticContext && property->GetOverlay();
@@ -83,6 +85,17 @@ std::vector<vtkDeformationShaderVariant> vtkDeformationShaderVariant::Enumerate(
       }
     }
   }
+  // The digital criterion changes what the focus calls a fold, nothing
+  // else: every variant that flags folds, again with it.
+  const size_t central = variants.size();
+  for (size_t index = 0; index < central; ++index)
+  {
+    if (variants[index].FoldFlag)
+    {
+      variants.push_back(variants[index]);
+      variants.back().DigitalFolds = true;
+    }
+  }
   return variants;
 }
 
@@ -102,7 +115,7 @@ std::string vtkDeformationShaderVariant::GetName() const
       break;
   }
   name += this->LimbDarkening ? "+limb" : "";
-  name += this->FoldFlag ? "+folds" : "";
+  name += this->FoldFlag ? (this->DigitalFolds ? "+digital-folds" : "+folds") : "";
   name += this->Stripes ? "+stripes" : "";
   name += this->Lighting ? "+lit" : "";
   name += this->StaticContext ? "+contours" : "";
@@ -130,6 +143,8 @@ std::vector<std::string> vtkDeformationShaderVariant::GetShaderFiles() const
   }
   files.push_back(this->LimbDarkening ? "limb_darkening.glsl" : "limb_darkening_off.glsl");
   files.push_back(this->FoldFlag ? "fold_flag.glsl" : "fold_flag_off.glsl");
+  files.push_back(
+    this->DigitalFolds ? "fold_criterion_digital.glsl" : "fold_criterion_central.glsl");
   if (this->Stripes || this->Lighting)
   {
     files.push_back("focus_gradient.glsl");
@@ -223,5 +238,6 @@ bool vtkDeformationShaderVariant::operator==(const vtkDeformationShaderVariant& 
     this->FoldFlag == other.FoldFlag && this->ScalarContext == other.ScalarContext &&
     this->StaticContext == other.StaticContext && this->Overlay == other.Overlay &&
     this->Smear == other.Smear && this->Stripes == other.Stripes &&
-    this->Lighting == other.Lighting && this->Skipping == other.Skipping;
+    this->Lighting == other.Lighting && this->Skipping == other.Skipping &&
+    this->DigitalFolds == other.DigitalFolds;
 }

@@ -56,6 +56,10 @@ public:
   bool Lighting = false;
   /// Rays jump over empty blocks (vtkDeformationSkipGrid): the focus alone.
   bool Skipping = false;
+  /// With the fold flag, folds by the digital criterion (a mask of the
+  /// voxels any of Liu et al.'s ten stencils folds) instead of the focus's
+  /// own det J.
+  bool DigitalFolds = false;
 
   /// The variant a property selects; without a scalar, no context at all.
   static vtkDeformationShaderVariant FromProperty(

@@ -243,6 +243,10 @@ void vtkDeformationSkipGrid::Classify(
   const size_t count = size_t(this->Blocks[0]) * this->Blocks[1] * this->Blocks[2];
   this->Visible.assign(count, 0);
   this->MayFold.assign(count, 0);
+  const unsigned char* digitalFolds =
+    this->DigitalFoldBlocks && this->DigitalFoldBlocks->size() == count
+    ? this->DigitalFoldBlocks->data()
+    : nullptr;
   vtkSMPTools::For(0, this->Blocks[2],
     [&](int firstBz, int endBz)
     {
@@ -325,6 +329,7 @@ void vtkDeformationSkipGrid::Classify(
               // Every voxel was flagged (or none read): nothing to bound.
               flagged = flagged || block.Measure.Low > block.Measure.High;
             }
+            flagged = flagged || (digitalFolds && digitalFolds[index]);
             this->MayFold[index] = flagged ? 1 : 0;
             this->Visible[index] = flagged || canShow(low, high) ? 1 : 0;
           }
@@ -391,6 +396,13 @@ std::vector<float> vtkDeformationSkipGrid::EmptyRadii(
   return radii;
 }
 
+void vtkDeformationSkipGrid::SetDigitalFoldBlocks(
+  const std::vector<unsigned char>* blocks, int version)
+{
+  this->DigitalFoldBlocks = blocks;
+  this->DigitalFoldVersion = blocks ? version : -1;
+}
+
 bool vtkDeformationSkipGrid::Prepare(vtkOpenGLRenderWindow* window,
   const vtkDeformationShaderVariant& variant, vtkImageData* field, vtkDataArray* displacement,
   const vtkDeformationGrowthMeasure& measures, int measureVersion, const float physicalToIndex[9],
@@ -431,11 +443,13 @@ bool vtkDeformationSkipGrid::Prepare(vtkOpenGLRenderWindow* window,
     this->VoxelPassTime.Modified();
     this->BuiltOpacityVersion = -1;
   }
-  if (!fieldCurrent || scale != this->BuiltScale || opacityVersion != this->BuiltOpacityVersion)
+  if (!fieldCurrent || scale != this->BuiltScale || opacityVersion != this->BuiltOpacityVersion ||
+    this->DigitalFoldVersion != this->BuiltDigitalFoldVersion)
   {
     this->Classify(physicalToIndex, scale, canShow);
     this->BuiltScale = scale;
     this->BuiltOpacityVersion = opacityVersion;
+    this->BuiltDigitalFoldVersion = this->DigitalFoldVersion;
     this->Uploaded = false;
   }
   if (!this->Uploaded || !this->Texture.IsCurrent(window))

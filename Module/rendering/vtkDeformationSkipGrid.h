@@ -96,6 +96,13 @@ public:
   ///@}
 
   /**
+   * Blocks that must count as folded whatever the focus's own bounds say:
+   * where the digital criterion (vtkDeformationDigitalFolds) marks them,
+   * per block, x fastest; null for none. @a version changes with them.
+   */
+  void SetDigitalFoldBlocks(const std::vector<unsigned char>* blocks, int version);
+
+  /**
    * Rebuild what the frame's state makes stale and upload it, when the
    * variant skips or flags folds (held rays skip by the fold radius in
    * every variant, contours included). @a measures: the measure texture
@@ -160,6 +167,9 @@ private:
   int BuiltMeasureVersion = -1;
   double BuiltScale = -1.0;
   int BuiltOpacityVersion = -1;
+  const std::vector<unsigned char>* DigitalFoldBlocks = nullptr;
+  int DigitalFoldVersion = -1;
+  int BuiltDigitalFoldVersion = -1;
   bool Uploaded = false;
 
   int VoxelPasses = 0;

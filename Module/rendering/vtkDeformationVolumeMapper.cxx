@@ -5,6 +5,7 @@
 #include "vtkCamera.h"
 #include "vtkDataArray.h"
 #include "vtkDeformationContextMode.h"
+#include "vtkDeformationDigitalFolds.h"
 #include "vtkDeformationFieldTexture.h"
 #include "vtkDeformationFocusMode.h"
 #include "vtkDeformationGPUMemory.h"
@@ -22,6 +23,7 @@
 #include "vtkInformation.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLRenderWindow.h"
+#include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
 #include "vtkRenderer.h"
 #include "vtkShaderProgram.h"
@@ -31,8 +33,121 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 
 vtkStandardNewMacro(vtkDeformationVolumeMapper);
+
+namespace
+{
+/**
+ * Names the first parameter handed to Check that is NaN or infinite.
+ * vtkSetClampMacro lets NaN through (every comparison with it is false) and
+ * the vector setters check nothing, while one non-finite uniform can blank
+ * or flood a whole frame, or keep a ray from ever ending.
+ */
+class NonFiniteParameterSearch
+{
+public:
+  /// Whose parameters follow, for the message: "the mapper's ".
+  void SetOwner(const std::string& owner) { this->Owner = owner; }
+
+  void Check(const char* name, double value) { this->Check(name, &value, 1); }
+
+  void Check(const char* name, const double* values, int count)
+  {
+    for (int i = 0; i < count && this->Found.empty(); ++i)
+    {
+      if (!std::isfinite(values[i]))
+      {
+        this->Found = this->Owner + name + (count > 1 ? "[" + std::to_string(i) + "]" : "") +
+          " is " + (std::isnan(values[i]) ? "NaN" : "infinite");
+      }
+    }
+  }
+
+  /// Each node's x, y, midpoint and sharpness (a null function: the default).
+  void Check(const char* name, vtkPiecewiseFunction* function)
+  {
+    for (int node = 0; function && node < function->GetSize() && this->Found.empty(); ++node)
+    {
+      double values[4];
+      function->GetNodeValue(node, values);
+      if (!std::all_of(values, values + 4, [](double value) { return std::isfinite(value); }))
+      {
+        this->Found = this->Owner + name + "'s node " + std::to_string(node) + " is not finite";
+      }
+    }
+  }
+
+  /// Empty when every parameter checked is finite.
+  const std::string& GetFound() const { return this->Found; }
+
+private:
+  std::string Owner;
+  std::string Found;
+};
+
+/**
+ * The one list of the double-valued parameters of the mapper and of its
+ * deformation property, by the names of their setters: a parameter added
+ * to either goes here. The first one that is not finite, or empty.
+ */
+std::string DescribeNonFiniteParameter(
+  vtkDeformationVolumeMapper* mapper, vtkDeformationVolumeProperty* property)
+{
+  NonFiniteParameterSearch search;
+  search.SetOwner("the deformation property's ");
+  search.Check("Scale", property->GetScale());
+  search.Check("Sigma", property->GetSigma(), 3);
+  search.Check("GrowthOpacity", property->GetGrowthOpacity());
+  search.Check("MagnitudeOpacity", property->GetMagnitudeOpacity());
+  search.Check("ShrinkageColor", property->GetShrinkageColor(), 3);
+  search.Check("GrowthColor", property->GetGrowthColor(), 3);
+  search.Check("MagnitudeColor", property->GetMagnitudeColor(), 3);
+  search.Check("LimbDarkening", property->GetLimbDarkening());
+  search.Check("FoldColor", property->GetFoldColor(), 3);
+  search.Check("FoldOpacity", property->GetFoldOpacity());
+  search.Check("ContourSharpness", property->GetContourSharpness());
+  search.Check("ContourColor", property->GetContourColor(), 3);
+  search.Check("ContourOpacity", property->GetContourOpacity());
+  search.Check("Morph", property->GetMorph());
+  search.Check("OverlayMorph", property->GetOverlayMorph());
+  search.Check("OverlayColor", property->GetOverlayColor(), 3);
+  search.Check("SmearLength", property->GetSmearLength());
+  search.Check("SmearDensity", property->GetSmearDensity());
+  search.Check("SmearColor", property->GetSmearColor(), 3);
+  search.Check("SmearOpacity", property->GetSmearOpacity());
+  search.Check("FocusInterest", property->GetFocusInterest(), 2);
+  search.Check("StaticContextInterest", property->GetStaticContextInterest(), 2);
+  search.Check("DynamicContextInterest", property->GetDynamicContextInterest(), 2);
+  search.Check("DynamicContextWeight", property->GetDynamicContextWeight());
+  search.Check("FocusWeight", property->GetFocusWeight());
+  search.Check("StaticContextWeight", property->GetStaticContextWeight());
+  search.Check("StripeWidth", property->GetStripeWidth());
+  search.Check("StripeColor", property->GetStripeColor(), 3);
+  search.Check("StripeMagnitudeMaximum", property->GetStripeMagnitudeMaximum());
+  search.Check("Ambient", property->GetAmbient());
+  search.Check("Diffuse", property->GetDiffuse());
+  search.Check("Specular", property->GetSpecular());
+  search.Check("SpecularPower", property->GetSpecularPower());
+  search.Check("OpacityUnitDistance", property->GetOpacityUnitDistance());
+  // The mapper's own, and those it inherits from VTK's ray caster, which
+  // clamps them as the property does: NaN passes.
+  search.SetOwner("the mapper's ");
+  search.Check("ScalarContextRange", mapper->GetScalarContextRange(), 2);
+  search.Check("SampleDistance", mapper->GetSampleDistance());
+  search.Check("ImageSampleDistance", mapper->GetImageSampleDistance());
+  search.Check("MinimumImageSampleDistance", mapper->GetMinimumImageSampleDistance());
+  search.Check("MaximumImageSampleDistance", mapper->GetMaximumImageSampleDistance());
+  search.Check("FinalColorWindow", mapper->GetFinalColorWindow());
+  search.Check("FinalColorLevel", mapper->GetFinalColorLevel());
+  search.Check("MaxMemoryFraction", mapper->GetMaxMemoryFraction());
+  search.Check("MaskBlendFactor", mapper->GetMaskBlendFactor());
+  search.Check("AverageIPScalarRange", mapper->GetAverageIPScalarRange(), 2);
+  search.Check("CroppingRegionPlanes", mapper->GetCroppingRegionPlanes(), 6);
+  return search.GetFound();
+}
+}
 
 struct vtkDeformationVolumeMapper::Resources
 {
@@ -48,6 +163,7 @@ struct vtkDeformationVolumeMapper::Resources
   bool ScalarConnected = false;
   vtkDeformationFieldTexture Field;
   vtkDeformationGrowthMeasure Growth;
+  vtkDeformationDigitalFolds DigitalFolds;
   vtkDeformationFocusMode Focus;
   vtkDeformationContextMode Context;
   vtkDeformationSmearMode Smear;
@@ -72,6 +188,7 @@ struct vtkDeformationVolumeMapper::Resources
     const vtkDeformationShaderVariant& variant = this->Pass->GetVariant();
     this->Field.Bind(program);
     this->Growth.Bind(program, variant, this->Property);
+    this->DigitalFolds.Bind(program, variant);
     this->Focus.Bind(program, variant, this->Property);
     this->Context.Bind(program, variant, this->Property);
     this->Smear.Bind(program, variant, this->Property);
@@ -86,6 +203,7 @@ struct vtkDeformationVolumeMapper::Resources
   {
     this->Field.Unbind();
     this->Growth.Unbind();
+    this->DigitalFolds.Unbind();
     this->Focus.Unbind();
     this->Context.Unbind();
     this->Smear.Unbind();
@@ -258,6 +376,16 @@ void vtkDeformationVolumeMapper::Render(vtkRenderer* renderer, vtkVolume* volume
                   "(port 1), or both.");
     return;
   }
+  vtkDeformationVolumeProperty* property = this->Internals->Property;
+  const std::string nonFinite = DescribeNonFiniteParameter(this, property);
+  if (!nonFinite.empty())
+  {
+    // Not even the scalar alone, as for a bad field: the parameter may be
+    // one of VTK's ray caster, which draws the scalar too.
+    this->ReportOnce(
+      nonFinite + ", so the volume is not drawn", std::max(this->GetMTime(), property->GetMTime()));
+    return;
+  }
   this->Internals->FrameField = this->ValidatedField();
   if (!this->Internals->FrameField && !this->Internals->ScalarConnected)
   {
@@ -280,6 +408,14 @@ bool vtkDeformationVolumeMapper::PrepareResources(vtkRenderer* renderer, vtkImag
     this->ReportOnce(error, field->GetMTime());
     return false;
   }
+  if (!internals.DigitalFolds.Prepare(window, variant, field, internals.FrameDisplacement))
+  {
+    this->ReportOnce("the GPU refused the digital fold mask", field->GetMTime());
+    return false;
+  }
+  internals.Skip.SetDigitalFoldBlocks(
+    variant.DigitalFolds ? &internals.DigitalFolds.GetFoldedBlocks() : nullptr,
+    internals.DigitalFolds.GetNumberOfComputations());
   internals.Focus.Prepare(
     window, variant, internals.Property, internals.Field.GetMaximumMagnitude());
   double renormalisation[2];
@@ -349,6 +485,7 @@ vtkImageData* vtkDeformationVolumeMapper::FieldWithin(
     field->GetMTime());
   internals.Field.ReleaseGraphicsResources();
   internals.Growth.ReleaseGraphicsResources();
+  internals.DigitalFolds.ReleaseGraphicsResources();
   return nullptr;
 }
 
@@ -410,11 +547,10 @@ void vtkDeformationVolumeMapper::GPURender(vtkRenderer* renderer, vtkVolume* vol
     field = nullptr;
   }
   // What this mapper holds counts as free: a new upload replaces it.
-  const vtkIdType budget =
-    vtkDeformationGPUMemory::Budget(vtkOpenGLRenderWindow::SafeDownCast(renderer->GetRenderWindow()),
-      this->GPUMemoryLimit,
-      internals.Field.GetTextureBytes() + internals.Growth.GetTextureBytes() +
-        internals.ScalarBlockBytes);
+  const vtkIdType budget = vtkDeformationGPUMemory::Budget(
+    vtkOpenGLRenderWindow::SafeDownCast(renderer->GetRenderWindow()), this->GPUMemoryLimit,
+    internals.Field.GetTextureBytes() + internals.Growth.GetTextureBytes() +
+      internals.DigitalFolds.GetTextureBytes() + internals.ScalarBlockBytes);
   vtkIdType fieldBytes = 0;
   if (field)
   {
@@ -422,7 +558,8 @@ void vtkDeformationVolumeMapper::GPURender(vtkRenderer* renderer, vtkVolume* vol
       vtkDeformationShaderVariant::FromProperty(internals.Property, internals.ScalarConnected));
     fieldBytes = vtkDeformationFieldTexture::TextureBytes(field) +
       vtkDeformationGrowthMeasure::TextureBytes(
-        internals.Pass->GetVariant(), field, internals.Property);
+        internals.Pass->GetVariant(), field, internals.Property) +
+      vtkDeformationDigitalFolds::TextureBytes(internals.Pass->GetVariant(), field);
     field = this->FieldWithin(field, fieldBytes, budget);
     fieldBytes = field ? fieldBytes : 0;
   }
@@ -471,6 +608,7 @@ void vtkDeformationVolumeMapper::ReleaseGraphicsResources(vtkWindow* window)
 {
   this->Internals->Field.ReleaseGraphicsResources();
   this->Internals->Growth.ReleaseGraphicsResources();
+  this->Internals->DigitalFolds.ReleaseGraphicsResources();
   this->Internals->Focus.ReleaseGraphicsResources();
   this->Internals->Context.ReleaseGraphicsResources();
   this->Internals->Smear.ReleaseGraphicsResources();

@@ -26,6 +26,12 @@
  * The focus alone skips empty space (vtkDeformationSkipGrid), and a fold
  * behind a shell that saturates a ray still shows (fold_evidence.glsl).
  *
+ * A parameter that is NaN or infinite, of the deformation property or of
+ * the mapper (its own and those it inherits from VTK's ray caster), never
+ * reaches the GPU: the frame draws nothing of the volume and reports an
+ * error naming the parameter ("the deformation property's FoldOpacity is
+ * NaN"), once per state, as for bad input.
+ *
  * How the GLSL gets in: see vtkDeformationShaderPass (the hook) and
  * vtkDeformationShaderVariant (what is composed).
  */

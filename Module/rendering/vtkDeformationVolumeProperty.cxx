@@ -24,6 +24,13 @@ vtkSmartPointer<vtkPiecewiseFunction> DefaultContourOpacity()
 {
   return vtkDeformationVolumeProperty::OpacityRamp(0.01, 0.05, 0.3, 1.0);
 }
+
+// Negative becomes 0, NaN stays NaN for the mapper to refuse by name
+// (std::max(0.0, NaN) would make it 0 without a word).
+double ClampBelowToZero(double value)
+{
+  return value < 0.0 ? 0.0 : value;
+}
 }
 
 vtkSmartPointer<vtkPiecewiseFunction> vtkDeformationVolumeProperty::OpacityRamp(
@@ -47,7 +54,7 @@ vtkDeformationVolumeProperty::~vtkDeformationVolumeProperty() = default;
 
 void vtkDeformationVolumeProperty::SetSigma(double x, double y, double z)
 {
-  const double sigma[3] = { std::max(0.0, x), std::max(0.0, y), std::max(0.0, z) };
+  const double sigma[3] = { ClampBelowToZero(x), ClampBelowToZero(y), ClampBelowToZero(z) };
   if (std::equal(sigma, sigma + 3, this->Sigma))
   {
     return;
@@ -161,6 +168,9 @@ void vtkDeformationVolumeProperty::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "FoldColor: ";
   printTriple(this->FoldColor);
   os << indent << "FoldOpacity: " << this->FoldOpacity << "\n";
+  os << indent
+     << "FoldCriterion: " << vtkDeformationMeasures::GetFoldCriterionName(this->FoldCriterion)
+     << "\n";
   os << indent << "OpacityUnitDistance: " << this->OpacityUnitDistance << "\n";
   os << indent << "StaticContext: " << (this->StaticContext ? "On" : "Off") << "\n";
   os << indent << "ContourSharpness: " << this->ContourSharpness << "\n";

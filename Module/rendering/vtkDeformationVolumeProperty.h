@@ -77,12 +77,17 @@
  * with skipping, a change of Scale or of the focus opacity also re-classifies
  * and re-uploads the skip grid, tens of milliseconds at 181 x 217 x 181);
  * changing SmearSeed or SmearDensity re-makes and re-uploads the noise once;
- * changing FocusMeasure, DerivativeMethod, ShowFolds, StaticContext, Overlay, Smear,
+ * changing FocusMeasure, DerivativeMethod, ShowFolds, FoldCriterion, StaticContext, Overlay, Smear,
  * ScalarTransferFunction, Stripes, Lighting, EmptySpaceSkipping or whether
  * LimbDarkening is zero selects another shader variant (stripe and lighting
  * parameters are uniforms), and so does the growth storage in use
  * (GrowthStorage, Interacting); with a texture in use, changing Sigma, or
  * Scale with central differences, recomputes it.
+ *
+ * A NaN or infinite value (the clamping setters let NaN through) makes
+ * vtkDeformationVolumeMapper refuse the frame with an error naming the
+ * parameter; its list of them is DescribeNonFiniteParameter, in
+ * vtkDeformationVolumeMapper.cxx, where a new double-valued one goes too.
  */
 #ifndef vtkDeformationVolumeProperty_h
 #define vtkDeformationVolumeProperty_h
@@ -234,6 +239,24 @@ public:
   vtkGetVector3Macro(FoldColor, double);
   vtkSetClampMacro(FoldOpacity, double, 0.0, 1.0);
   vtkGetMacro(FoldOpacity, double);
+
+  /**
+   * What the fold flag calls a fold (vtkDeformationMeasures' criteria).
+   * FOLD_CENTRAL (default): det J <= 0 by the focus's own derivatives.
+   * FOLD_DIGITAL: a voxel that any of the ten finite-difference stencils of
+   * Liu et al. (IJCV 2024) folds, from a mask computed on the CPU once per
+   * field (one half-float texture more); it also sees a voxel that moves
+   * against both its neighbours, which central differences cannot. Either
+   * way the skip grid and the early-termination hold keep every fold
+   * visible.
+   */
+  enum FoldCriteria
+  {
+    FOLD_CENTRAL = vtkDeformationMeasures::FOLD_CENTRAL,
+    FOLD_DIGITAL = vtkDeformationMeasures::FOLD_DIGITAL
+  };
+  vtkSetClampMacro(FoldCriterion, int, FOLD_CENTRAL, FOLD_DIGITAL);
+  vtkGetMacro(FoldCriterion, int);
   ///@}
 
   ///@{
@@ -415,6 +438,7 @@ protected:
   vtkTypeBool ShowFolds = true;
   double FoldColor[3] = { 1.0, 0.0, 1.0 };
   double FoldOpacity = 0.8;
+  int FoldCriterion = FOLD_CENTRAL;
   double OpacityUnitDistance = 1.0;
   vtkTypeBool EmptySpaceSkipping = true;
   vtkTypeBool StaticContext = true;

@@ -1,6 +1,7 @@
 <ServerManagerConfiguration>
-  <!-- DeformCast's ParaView plugin: the synthetic source, the measures and
-       contourness filters, and the "Deformation Volume" representation.
+  <!-- DeformCast's ParaView plugin: the synthetic source, the measures,
+       contourness and statistics filters, and the "Deformation Volume"
+       representation.
        Property names are new to ParaView: an existing name would replace
        ParaView's own property. -->
   <ProxyGroup name="sources">
@@ -127,6 +128,14 @@
         <BooleanDomain name="bool" />
         <Documentation>Output the point array FoldMask.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="MeasuresFoldCriterion" command="SetFoldCriterion" number_of_elements="1"
+                         default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Central" />
+          <Entry value="1" text="Digital" />
+        </EnumerationDomain>
+        <Documentation>What FoldMask calls a fold: det J &lt;= 0 by the derivatives above (Central), or any of Liu et al.'s ten stencils &lt;= 0 (Digital, which also outputs NonDiffeomorphicVolume).</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="ComputeLogDeterminantArray" command="SetComputeLogDeterminant" number_of_elements="1"
                          default_values="0" panel_visibility="advanced">
         <BooleanDomain name="bool" />
@@ -199,6 +208,85 @@
         <ShowInMenu category="DeformCast" />
       </Hints>
     </SourceProxy>
+
+    <!-- Three input ports: the field (0) and the optional Mask (1) and
+         Labels (2). port_index makes the command SetInputConnection(port,
+         ...); null_on_empty disconnects the port when the property is
+         emptied; the Optional hint (ParaView 5.11 to 6.1, as their
+         statistics filters' ModelInput) spares the input dialog. -->
+    <SourceProxy name="DeformationStatistics" class="vtkDeformationStatistics"
+                 label="Deformation Statistics">
+      <Documentation short_help="The evaluation numbers of a displacement field, whole and per label, as a table.">
+        The numbers registration evaluations report (det J, folds, non-diffeomorphic
+        volume, SDlogJ, volume change), each defined as its reference computes it: the
+        README's section "Evaluation numbers". The displacement is the field's active point
+        vectors, else its first 3-component point array, in physical units. Rows: the whole
+        field, or the Mask where there is one (region "whole" or "mask", label -1), then
+        one per nonzero value N of Labels, in increasing order (region "label N", label N,
+        within the mask). Columns: voxels and volume_mm3, the region's voxels and their
+        volume (the grid's physical unit cubed); det_min, det_max, det_mean, det_std,
+        det_p01, det_p50, det_p99, det J by Deformation Measures' central differences (h =
+        1) over its finite values (std with divisor n, percentiles as numpy's default);
+        folds_central(_percent), the voxels with det J &lt;= 0 or not finite;
+        folds_digital(_percent), those where any of the ten digital stencils of Liu et al.
+        (IJCV 2024) is &lt;= 0; ndv, ndv_mm3, ndv_percent, their non-diffeomorphic volume
+        in voxels, in volume and in percent; sdlogj, the standard deviation of ln det J
+        over the finite det J &gt; 0, and sdlogj_excluded, the voxels left out; sdlogj_l2r,
+        Learn2Reg's SDlogJ, the standard deviation of log(clip(det J + 3, 1e-9, 1e9)) with
+        det J from zero-padded central differences in voxel units, over the voxels at
+        least 2 from every face; volume_change_mm3 and volume_change_percent, the sum of
+        (det J - 1) times the voxel volume and 100 times the mean of det J - 1 (+ grew, -
+        shrank); nonfinite, the voxels whose det J is not finite (left out of det_* and
+        volume_change_*). Percentages are of the region's voxels; a region without voxels
+        has 0 counts and NaN elsewhere. Distributed, every rank is given the whole field,
+        mask and label map, and the first rank's table holds the rows, the others' only
+        the columns: the numbers are the whole field's, each row once.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection" port_index="0">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkImageData" />
+        </DataTypeDomain>
+        <InputArrayDomain name="input_vectors" attribute_type="point" number_of_components="3" />
+        <Documentation>The displacement field: an image with a 3-component point array u(x), x + u(x) in the moving image.</Documentation>
+      </InputProperty>
+      <InputProperty name="Mask" command="SetInputConnection" port_index="1" null_on_empty="1">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkImageData" />
+        </DataTypeDomain>
+        <InputArrayDomain name="input_scalars" attribute_type="point" number_of_components="1" />
+        <Hints>
+          <Optional />
+        </Hints>
+        <Documentation>Optional: an image whose active point scalars (one component, whole numbers) are nonzero where the statistics are taken. On another grid it is resampled nearest-neighbour onto the field's (0 outside it).</Documentation>
+      </InputProperty>
+      <InputProperty name="Labels" command="SetInputConnection" port_index="2" null_on_empty="1">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkImageData" />
+        </DataTypeDomain>
+        <InputArrayDomain name="input_scalars" attribute_type="point" number_of_components="1" />
+        <Hints>
+          <Optional />
+        </Hints>
+        <Documentation>Optional: a label map, an image whose active point scalars (one component, whole numbers) name a structure by each nonzero value, one row per value. On another grid it is resampled nearest-neighbour onto the field's (0 outside it).</Documentation>
+      </InputProperty>
+      <Hints>
+        <ShowInMenu category="DeformCast" />
+        <Visibility replace_input="0" />
+        <View type="SpreadSheetView" />
+      </Hints>
+    </SourceProxy>
   </ProxyGroup>
 
   <ProxyGroup name="deformcast_properties">
@@ -253,6 +341,13 @@
       <IntVectorProperty name="ShowFolds" command="SetShowFolds" number_of_elements="1" default_values="1">
         <BooleanDomain name="bool" />
         <Documentation>Draw folding (det J &lt;= 0) and non-finite input in FoldColor.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="FoldCriterion" command="SetFoldCriterion" number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Central" />
+          <Entry value="1" text="Digital" />
+        </EnumerationDomain>
+        <Documentation>What a fold is: det J &lt;= 0 by the focus's derivatives (Central), or a voxel that any of the ten finite-difference stencils of Liu et al. (IJCV 2024) folds (Digital), which also sees a voxel moving against both its neighbours; central differences cannot. README: Evaluation numbers.</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="FoldColor" panel_widget="color_selector" command="SetFoldColor" number_of_elements="3" default_values="1.0 0.0 1.0">
         <DoubleRangeDomain name="range" min="0 0 0" max="1 1 1" />
@@ -468,6 +563,7 @@
         <Property name="MagnitudeColor" />
         <Property name="LimbDarkening" />
         <Property name="ShowFolds" />
+        <Property name="FoldCriterion" />
         <Property name="FoldColor" />
         <Property name="FoldOpacity" />
         <Property name="GrowthOpacityFunction" />
@@ -541,6 +637,7 @@
               <Property name="MagnitudeColor" />
               <Property name="LimbDarkening" panel_visibility="advanced" />
               <Property name="ShowFolds" />
+              <Property name="FoldCriterion" />
               <Property name="FoldColor" panel_visibility="advanced" />
               <Property name="FoldOpacity" panel_visibility="advanced" />
               <Property name="GrowthOpacityFunction" panel_visibility="never" />

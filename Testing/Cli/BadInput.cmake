@@ -81,8 +81,8 @@ deformcast_cli_test(BadInputNiftiDataBeyondFile EXIT 2 REQUIRES lying_headers
   STDERR "'${lying}DataBeyondFile.nii': "
   ARGS render --scalar "${lying}DataBeyondFile.nii" --preset fig2 -o "${cli_dir}/none.png")
 
-# .vti: fewer values than points; a 3-component array stored as the
-# scalars (probe crashed on it) is a field all the same.
+# .vti: fewer values than points, an infinite spacing; a 3-component array
+# stored as the scalars (probe crashed on it) is a field all the same.
 string(REPEAT "0.5 " 81 vti_values)
 set(vti_begin "<?xml version=\"1.0\"?>\n<VTKFile type=\"ImageData\" version=\"0.1\">\n<ImageData WholeExtent=\"0 2 0 2 0 2\" Origin=\"0 0 0\" Spacing=\"1 1 1\">\n<Piece Extent=\"0 2 0 2 0 2\"><PointData Scalars=\"u\"><DataArray type=\"Float32\" Name=\"u\" NumberOfComponents=\"3\" format=\"ascii\">")
 set(vti_end "</DataArray></PointData><CellData></CellData></Piece></ImageData></VTKFile>\n")
@@ -90,6 +90,12 @@ deformcast_cli_test(BadInputVtiFewValues EXIT 2
   STDERR "'${cli_dir}/few-values.vti': Error reading extent 0 2 0 2 0 2"
   MAKE_FILE "${cli_dir}/few-values.vti" MAKE_CONTENT "${vti_begin}0.5 0.5 0.5${vti_end}"
   ARGS measures --field "${cli_dir}/few-values.vti" -o "${cli_dir}/none.vti")
+# VTK's reader would take spacing 1 for "inf": refused, naming the attribute.
+string(REPLACE "Spacing=\"1 1 1\"" "Spacing=\"1 inf 1\"" vti_infinite_begin "${vti_begin}")
+deformcast_cli_test(BadInputVtiInfiniteSpacing EXIT 2
+  STDERR "'${cli_dir}/infinite-spacing.vti': Spacing must be 3 finite numbers, not '1 inf 1'"
+  MAKE_FILE "${cli_dir}/infinite-spacing.vti" MAKE_CONTENT "${vti_infinite_begin}${vti_values}${vti_end}"
+  ARGS probe --field "${cli_dir}/infinite-spacing.vti" --point 1,1,1)
 deformcast_cli_test(ProbeFieldStoredAsScalars EXIT 0
   STDOUT "u: 0.5 0.5 0.5\n"
   MAKE_FILE "${cli_dir}/field-as-scalars.vti" MAKE_CONTENT "${vti_begin}${vti_values}${vti_end}"

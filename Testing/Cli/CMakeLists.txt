@@ -148,7 +148,7 @@ deformcast_cli_test(MeasuresArrayListVti EXIT 0 REQUIRES fig2_vti
   OUTPUT "${cli_dir}/growth-logdet.vti"
   CONTAINS "Name=\"Displacement\"" "Name=\"Growth\"" "Name=\"LogDeterminant\"")
 deformcast_cli_test(MeasuresUnknownArray EXIT 2
-  STDERR "--array needs Growth, Determinant, Magnitude, FoldMask or LogDeterminant, not 'logdet'"
+  STDERR "--array needs Growth, Determinant, Magnitude, FoldMask, LogDeterminant or NonDiffeomorphicVolume, not 'logdet'"
   ARGS measures --field "${cli_dir}/fig2.vti" --array Growth,logdet -o "${cli_dir}/none.vti")
 deformcast_cli_test(MeasuresEmptyArrayName EXIT 2 STDERR "--array needs .*, not ''"
   ARGS measures --field "${cli_dir}/fig2.vti" --array Growth, -o "${cli_dir}/none.vti")
@@ -281,6 +281,65 @@ deformcast_cli_test(MeasuresBadVectorFrame EXIT 2
 deformcast_render_test(RenderNiftiNamedFrame EXIT 0 REQUIRES nifti_conventions
   ARGS render --field "${conventions}-dispvect.nii" --vector-frame ras -o "${cli_dir}/dispvect.png"
   OUTPUT "${cli_dir}/dispvect.png")
+# scl_slope 2, scl_inter 0.5 over int16 vectors 1, -2, -5 at voxel 0: the
+# real values; a NaN slope is refused.
+set(scaled "${deformcast_test_output_dir}/scaled")
+deformcast_cli_test(ProbeNiftiScaled EXIT 0 REQUIRES nifti_conventions
+  STDOUT "voxel: 0 0 0 .*\nu: 2\\.5 -3\\.5 -9\\.5\n"
+  ARGS probe --field "${scaled}-int16.nii" --point 0,0,0)
+deformcast_cli_test(MeasuresNiftiNaNSlope EXIT 2 REQUIRES nifti_conventions
+  STDERR "'${scaled}-refused-0.nii': scl_slope is nan: the stored values have no real ones"
+  ARGS measures --field "${scaled}-refused-0.nii" -o "${cli_dir}/none.vti")
+
+# ---- stats: the evaluation numbers (their values: Python/TestStatsCommand.py)
+function (deformcast_ascii_vti path type values)
+  set(${path} "<VTKFile type=\"ImageData\" version=\"0.1\"><ImageData WholeExtent=\"0 1 0 1 0 1\" Origin=\"0 0 0\" Spacing=\"63 63 63\"><Piece Extent=\"0 1 0 1 0 1\"><PointData Scalars=\"m\"><DataArray type=\"${type}\" Name=\"m\" format=\"ascii\">${values}</DataArray></PointData></Piece></ImageData></VTKFile>\n" PARENT_SCOPE)
+endfunction ()
+deformcast_ascii_vti(empty_mask UInt8 "0 0 0 0 0 0 0 0")
+deformcast_ascii_vti(fractional_labels Float32 "0 1 2 0.5 0 0 0 0")
+deformcast_cli_test(StatsJson EXIT 0 REQUIRES fig2_vti
+  STDOUT "^{\n  \"whole\": {\n    \"region\": \"whole\",\n    \"voxels\": 262144,.*\"folds_central\": 0,.*\"folds_digital\": 0,.*\"ndv\": 0,.*\"nonfinite\": 0\n  },\n  \"labels\": {}\n}\n$"
+  ARGS stats --field "${cli_dir}/fig2.vti")
+deformcast_cli_test(StatsCsv EXIT 0 REQUIRES fig2_vti
+  STDOUT "^region,label,voxels,volume_mm3,det_min,.*,nonfinite\nwhole,-1,262144,262144,0\.4238[0-9]*,1\.9477[0-9]*,"
+  ARGS stats --field "${cli_dir}/fig2.vti" --format csv)
+deformcast_cli_test(StatsHelp EXIT 0 STDOUT "sdlogj_l2r.*--labels FILE" ARGS stats --help)
+deformcast_cli_test(StatsMissingField EXIT 2 STDERR "stats: missing --field FILE" ARGS stats)
+deformcast_cli_test(StatsBadFormat EXIT 2 REQUIRES fig2_vti
+  STDERR "stats: option --format needs json or csv, not 'xml'"
+  ARGS stats --field "${cli_dir}/fig2.vti" --format xml)
+deformcast_cli_test(StatsMissingMask EXIT 2 REQUIRES fig2_vti
+  STDERR "stats: '${cli_dir}/nothing.vti': no such file"
+  ARGS stats --field "${cli_dir}/fig2.vti" --mask "${cli_dir}/nothing.vti")
+deformcast_cli_test(StatsVectorMask EXIT 2 REQUIRES fig2_vti
+  STDERR "stats: '${cli_dir}/fig2.vti': a mask needs one component per voxel"
+  ARGS stats --field "${cli_dir}/fig2.vti" --mask "${cli_dir}/fig2.vti")
+deformcast_cli_test(StatsEmptyMask EXIT 2 REQUIRES fig2_vti
+  STDERR "stats: '${cli_dir}/fig2.vti' with the mask '${cli_dir}/empty-mask.vti': .*the mask selects no voxel of the field"
+  MAKE_FILE "${cli_dir}/empty-mask.vti" MAKE_CONTENT "${empty_mask}"
+  ARGS stats --field "${cli_dir}/fig2.vti" --mask "${cli_dir}/empty-mask.vti" -o "${cli_dir}/empty.json")
+deformcast_cli_test(StatsFractionalLabels EXIT 2 REQUIRES fig2_vti
+  STDERR "stats: '${cli_dir}/fig2.vti' with the label map '${cli_dir}/fractional-labels.vti': .*the label map holds 0\.5(0*), not a whole number"
+  MAKE_FILE "${cli_dir}/fractional-labels.vti" MAKE_CONTENT "${fractional_labels}"
+  ARGS stats --field "${cli_dir}/fig2.vti" --labels "${cli_dir}/fractional-labels.vti")
+deformcast_cli_test(StatsUnwritable EXIT 2 REQUIRES fig2_vti
+  STDERR "stats: cannot write '${cli_dir}/no/such/directory/stats.json'"
+  ARGS stats --field "${cli_dir}/fig2.vti" -o "${cli_dir}/no/such/directory/stats.json")
+add_test(NAME Cli.StatsProgressOnTerminal
+  COMMAND "${CMAKE_COMMAND}" "-DTOOL=$<TARGET_FILE:deformcast>"
+    "-DARGS=stats|--field|${cli_dir}/fig2.vti|-o|${cli_dir}/progress.json"
+    "-DSHOWS=statistics \\[#+\\] 100% +[0-9.]+ s"
+    -P "${CMAKE_CURRENT_SOURCE_DIR}/RunInTerminal.cmake")
+set_tests_properties(Cli.StatsProgressOnTerminal PROPERTIES LABELS "unit"
+  FIXTURES_REQUIRED fig2_vti
+  ENVIRONMENT "DEFORMCAST_PROGRESS_AFTER=0"
+  SKIP_REGULAR_EXPRESSION "skipped: no pseudo-terminal on this machine")
+deformcast_cli_test(MeasuresUnknownFoldCriterion EXIT 2 REQUIRES fig2_vti
+  STDERR "measures: option --fold-criterion needs central or digital, not 'smooth'"
+  ARGS measures --field "${cli_dir}/fig2.vti" --fold-criterion smooth -o "${cli_dir}/none.vti")
+deformcast_cli_test(MeasuresVolumeWithoutDigital EXIT 2 REQUIRES fig2_vti
+  STDERR "measures: --array NonDiffeomorphicVolume needs --fold-criterion digital"
+  ARGS measures --field "${cli_dir}/fig2.vti" --array NonDiffeomorphicVolume -o "${cli_dir}/ndv.mha")
 
 # ---- probe: the reference filter's values at the grid point nearest to a
 # physical point. The expected values are those `measures` writes for the
@@ -306,6 +365,7 @@ deformcast_cli_test(ProbeHelp EXIT 0 STDOUT "--point X,Y,Z" ARGS probe --help)
 # ---- bad input of every kind
 include(BadInput.cmake)
 include(RenderOutputsTests.cmake)
+include(SliceTests.cmake)
 include(BrainExampleTest.cmake)
 
 # ---- Examples/Explore: its offscreen path replays keys and renders a frame
@@ -325,8 +385,8 @@ function (deformcast_explore_test name)
   set_tests_properties(Examples.${name} PROPERTIES LABELS "${explore_LABEL}")
 endfunction ()
 deformcast_explore_test(ExploreKeys LABEL render EXIT 0
-  ARGS --offscreen --keys HGCTToYsLmxxp -o "${cli_dir}/explore.png"
-  STDOUT "^h 1.5, growth threshold 0.12, contour threshold 0.02\nmorph t 0.5, overlay on at t1 3.5\nsmear on of length 2.5, focus magnitude\nstripes by angle, lighting on\n$"
+  ARGS --offscreen --keys HGCTToYsLmxxpf -o "${cli_dir}/explore.png"
+  STDOUT "^h 1.5, growth threshold 0.12, contour threshold 0.02\nmorph t 0.5, overlay on at t1 3.5\nsmear on of length 2.5, focus magnitude\nstripes by angle, lighting on, folds digital\nslice axial at 78 mm \\(voxel 19\\)\n$"
   OUTPUT "${cli_dir}/explore.png")
 # Dragging h: each frame live, no measure recomputed, until it settles on
 # the texture of the last h.
@@ -334,6 +394,69 @@ deformcast_explore_test(ExploreDrag LABEL render EXIT 0
   ARGS --offscreen --drag HH -o "${cli_dir}/explore-drag.png"
   STDOUT "^first frame: h 1, growth half texture, measures computed 1\ndrag H: h 1.5, growth live, measures computed 1\ndrag H: h 2, growth live, measures computed 1\nsettled: h 2, growth half texture, measures computed 2\n"
   OUTPUT "${cli_dir}/explore-drag.png")
+# The slice beside the volume: v cycles axial, coronal, sagittal (each plane
+# keeps its voxel plane; all start at the field's middle one: 19 of 40
+# along z, 24 of 49 along y and x), [ and ] move it a voxel plane (4 mm
+# along z, 3.175 mm along y and x), and it stops at the field's ends. The
+# keys hold as many [ as ] and each [ before the ] it balances: CMake's
+# lists do not split at a ; inside brackets.
+deformcast_explore_test(ExploreSliceKeys LABEL render EXIT 0
+  ARGS --offscreen --keys "[[[[[v]]v]]]v" -o "${cli_dir}/explore-slice-keys.png"
+  STDOUT "\nslice axial at 58 mm \\(voxel 14\\)\n$"
+  OUTPUT "${cli_dir}/explore-slice-keys.png")
+deformcast_explore_test(ExploreSliceSagittal LABEL render EXIT 0
+  ARGS --offscreen --keys "[[[[[v]]v]]]" -o "${cli_dir}/explore-slice-sagittal.png"
+  STDOUT "\nslice sagittal at 86.325 mm \\(voxel 27\\)\n$"
+  OUTPUT "${cli_dir}/explore-slice-sagittal.png")
+deformcast_explore_test(ExploreSliceEnds LABEL render EXIT 0
+  ARGS --offscreen --keys "[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[v]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]v"
+    -o "${cli_dir}/explore-slice-ends.png"
+  STDOUT "\nslice sagittal at 76.8 mm \\(voxel 24\\)\n$"
+  OUTPUT "${cli_dir}/explore-slice-ends.png")
+deformcast_explore_test(ExploreSliceEndsAxial LABEL render EXIT 0
+  ARGS --offscreen --keys "[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[v]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]vv"
+    -o "${cli_dir}/explore-slice-ends-axial.png"
+  STDOUT "\nslice axial at 2 mm \\(voxel 0\\)\n$"
+  OUTPUT "${cli_dir}/explore-slice-ends-axial.png")
+deformcast_explore_test(ExploreSliceEndsCoronal LABEL render EXIT 0
+  ARGS --offscreen --keys "[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[v]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]"
+    -o "${cli_dir}/explore-slice-ends-coronal.png"
+  STDOUT "\nslice coronal at 153 mm \\(voxel 48\\)\n$"
+  OUTPUT "${cli_dir}/explore-slice-ends-coronal.png")
+# The hover readout over the growth blob (118, 76.8, 76 mm; det J 1.3^3 at
+# its centre) in the coronal plane through it: the readout's values are
+# probe's at its point (CheckExploreHover.cmake), and it is growth.
+deformcast_cli_test(SynthKnee EXIT 0 SETUP knee_vti
+  ARGS synth --preset knee -o "${cli_dir}/knee.vti"
+  OUTPUT "${cli_dir}/knee.vti")
+set(explore_hover_args --offscreen --keys v --hover 520,150 -o "${cli_dir}/explore-hover.png")
+deformcast_explore_test(ExploreHover LABEL render EXIT 0 ARGS ${explore_hover_args}
+  STDOUT "\nslice coronal at 76.8 mm \\(voxel 24\\)\nhover 520,150:\npoint: [^\n]*\nvoxel: [^\n]*\nu_at_point: [^\n]*\nu: [^\n]*\ndet_J: (1\\.[3-9]|2\\.)[^\n]*\ngrowth: 0\\.[^\n]*\nfold: 0\ndigital_fold: 0\n$"
+  OUTPUT "${cli_dir}/explore-hover.png")
+set_tests_properties(Examples.ExploreHover PROPERTIES FIXTURES_SETUP explore_hover_png)
+# Its own -o: ctest -j may run it beside ExploreHover, whose image is checked.
+list(TRANSFORM explore_hover_args REPLACE "explore-hover.png$" "explore-hover-probe.png")
+string(REPLACE ";" "|" joined_hover_args "${explore_hover_args}")
+add_test(NAME Examples.ExploreHoverMatchesProbe
+  COMMAND "${CMAKE_COMMAND}" "-DEXPLORE=$<TARGET_FILE:Explore>" "-DARGS=${joined_hover_args}"
+    "-DPROBE=$<TARGET_FILE:deformcast>" "-DFIELD=${cli_dir}/knee.vti"
+    -P "${CMAKE_CURRENT_SOURCE_DIR}/CheckExploreHover.cmake")
+set_tests_properties(Examples.ExploreHoverMatchesProbe PROPERTIES LABELS "render"
+  FIXTURES_REQUIRED knee_vti)
+# The window with the slice view (600 x 300: volume left, slice right): the
+# plane's green outline in the volume half, growth's blue in the slice half
+# (the blob), and the readout's text, white, at the slice's bottom left.
+deformcast_image_check(ExploreHoverOutline FIXTURES explore_hover_png
+  CHECK count "${cli_dir}/explore-hover.png" outline 0.002 0.2 0,0,299,299)
+deformcast_image_check(ExploreHoverNoOutlineInSlice FIXTURES explore_hover_png
+  CHECK count "${cli_dir}/explore-hover.png" outline 0 0 300,0,599,299)
+deformcast_image_check(ExploreHoverSliceGrowth FIXTURES explore_hover_png
+  CHECK count "${cli_dir}/explore-hover.png" growth 0.003 0.05 300,0,599,299)
+deformcast_explore_test(ExploreHoverWithoutOffscreen LABEL unit EXIT 2 ARGS --hover 1,2
+  STDERR "Explore: --hover needs --offscreen")
+deformcast_explore_test(ExploreBadHover LABEL unit EXIT 2
+  ARGS --offscreen --hover 12 -o "${cli_dir}/explore-bad.png"
+  STDERR "Explore: --hover needs X,Y, a pixel of OUT.png, not '12'")
 deformcast_explore_test(ExploreBadKey LABEL unit EXIT 2
   ARGS --offscreen --keys q -o "${cli_dir}/explore-bad.png"
   STDERR "Explore: 'q' is not a key of this example")

@@ -4,8 +4,11 @@
 //   CheckImages offset IMAGE COL ROW  the drawn pixels' centroid lies right
 //                                     (+1) or left (-1) of the centre, below
 //                                     (+1) or above (-1) it; 0 skips an axis
-//   CheckImages count IMAGE CLASS MIN MAX  pixels of CLASS (growth, shrinkage,
-//                                     drawn) are in [MIN, MAX] of the image
+//   CheckImages count IMAGE CLASS MIN MAX [X0,Y0,X1,Y1]  pixels of CLASS
+//                                     (growth, shrinkage, drawn, outline) are
+//                                     in [MIN, MAX] of the image, or of its
+//                                     columns X0..X1 and rows Y0..Y1 (from the
+//                                     top, inclusive) where given
 //   CheckImages overlap TRUTH IMAGE CLASS MIN  of TRUTH's CLASS pixels at
 //                                     least MIN are CLASS in IMAGE too
 // Fractions are of the image's pixels. Exit 0 when the check holds, 1 with a
@@ -17,6 +20,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <functional>
 #include <iostream>
@@ -64,7 +68,8 @@ int Difference(const unsigned char* a, const unsigned char* b)
 }
 
 // The classes by hue, composited over any light or dark background: growth
-// is blue (default 0.2, 0.4, 1), shrinkage yellow (1, 0.85, 0.1).
+// is blue (default 0.2, 0.4, 1), shrinkage yellow (1, 0.85, 0.1); outline
+// is Explore's green slice outline (0, 0.6, 0.2).
 using Classifier = std::function<bool(const unsigned char*)>;
 
 bool ClassOf(const std::string& name, const Image& image, Classifier& classifier)
@@ -77,6 +82,10 @@ bool ClassOf(const std::string& name, const Image& image, Classifier& classifier
   {
     classifier = [](const unsigned char* p) { return p[0] > p[2] + 40 && p[1] > p[2] + 30; };
   }
+  else if (name == "outline")
+  {
+    classifier = [](const unsigned char* p) { return p[1] > p[0] + 60 && p[1] > p[2] + 40; };
+  }
   else if (name == "drawn")
   {
     // Anything unlike the background, which the top-left corner shows.
@@ -86,7 +95,8 @@ bool ClassOf(const std::string& name, const Image& image, Classifier& classifier
   }
   else
   {
-    std::cerr << "CheckImages: unknown class '" << name << "' (growth, shrinkage, drawn)\n";
+    std::cerr << "CheckImages: unknown class '" << name
+              << "' (growth, shrinkage, drawn, outline)\n";
     return false;
   }
   return true;
@@ -169,21 +179,36 @@ int main(int argc, char* argv[])
     }
     return 0;
   }
-  if (check == "count" && argc == 6)
+  if (check == "count" && (argc == 6 || argc == 7))
   {
     if (!Read(argv[2], a) || !ClassOf(argv[3], a, classify))
     {
       return 2;
     }
-    long count = 0;
-    for (int row = 0; row < a.Height; ++row)
+    int region[4] = { 0, 0, a.Width - 1, a.Height - 1 };
+    if (argc == 7)
     {
-      for (int column = 0; column < a.Width; ++column)
+      char commas[3] = { 0, 0, 0 };
+      if (std::sscanf(argv[6], "%d%c%d%c%d%c%d", &region[0], &commas[0], &region[1], &commas[1],
+            &region[2], &commas[2], &region[3]) != 7 ||
+        commas[0] != ',' || commas[1] != ',' || commas[2] != ',' || region[0] < 0 ||
+        region[1] < 0 || region[2] >= a.Width || region[3] >= a.Height || region[0] > region[2] ||
+        region[1] > region[3])
+      {
+        std::cerr << "CheckImages: '" << argv[6] << "' is not a region X0,Y0,X1,Y1 of the image\n";
+        return 2;
+      }
+    }
+    long count = 0;
+    for (int row = region[1]; row <= region[3]; ++row)
+    {
+      for (int column = region[0]; column <= region[2]; ++column)
       {
         count += classify(a.Pixel(column, row));
       }
     }
-    const double fraction = static_cast<double>(count) / (a.Width * a.Height);
+    const double fraction =
+      static_cast<double>(count) / ((region[2] - region[0] + 1.0) * (region[3] - region[1] + 1.0));
     std::cout << argv[3] << " fraction " << fraction << "\n";
     return fraction >= std::atof(argv[4]) && fraction <= std::atof(argv[5]) ? 0 : 1;
   }
@@ -215,6 +240,6 @@ int main(int argc, char* argv[])
     return truth > 0 && fraction >= std::atof(argv[5]) ? 0 : 1;
   }
   std::cerr << "usage: CheckImages differ A B MIN | same A B | offset IMAGE COL ROW | count "
-               "IMAGE CLASS MIN MAX | overlap TRUTH IMAGE CLASS MIN\n";
+               "IMAGE CLASS MIN MAX [X0,Y0,X1,Y1] | overlap TRUTH IMAGE CLASS MIN\n";
   return 2;
 }

@@ -187,13 +187,13 @@ deformcast_render_test(ProgressQuietInPipe EXIT 0 STDERR "^$"
 set_tests_properties(Cli.ProgressQuietInPipe PROPERTIES ENVIRONMENT "DEFORMCAST_PROGRESS_AFTER=0")
 
 # ---- every subcommand's --help gives every option's default; exit status.
-foreach (command render measures probe synth)
+foreach (command render measures probe slice stats synth)
   add_test(NAME Cli.HelpDefaults_${command}
     COMMAND "${CMAKE_COMMAND}" "-DTOOL=$<TARGET_FILE:deformcast>" "-DCOMMAND=${command}"
       -P "${CMAKE_CURRENT_SOURCE_DIR}/CheckHelp.cmake")
   set_tests_properties(Cli.HelpDefaults_${command} PROPERTIES LABELS "unit")
 endforeach ()
-deformcast_cli_test(TopLevelHelp EXIT 0 STDOUT "commands:.*render.*measures.*probe.*synth"
+deformcast_cli_test(TopLevelHelp EXIT 0 STDOUT "commands:.*render.*measures.*probe.*slice.*stats.*synth"
   ARGS --help)
 deformcast_cli_test(NoCommand EXIT 2 STDERR "no command given")
 deformcast_cli_test(UnknownCommand EXIT 2 STDERR "unknown command 'draw'" ARGS draw)

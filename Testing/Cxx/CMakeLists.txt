@@ -22,6 +22,7 @@ set(unit_tests
   TestDeformationMeasuresThinVolumes.cxx
   TestDeformationMessageCapture.cxx
   TestDeformationNIfTIConventions.cxx
+  TestDeformationStatistics.cxx
   TestHalfFloat.cxx
   TestShaderLibrary.cxx
   TestShaderVariants.cxx
@@ -45,6 +46,7 @@ set(render_tests
   TestContextOverlay.cxx
   TestContextSmear.cxx
   TestFocusWithGeometry.cxx
+  TestFoldCriterionCheckerboard.cxx
   TestFoldBehindShell.cxx
   TestGrowthStorage.cxx
   TestSkippingAgreement.cxx
@@ -56,10 +58,15 @@ set(render_tests
   TestStripesOrientation.cxx
   TestLightingFollowsLight.cxx
   TestPerspectiveEyePosition.cxx
-  TestRaycasterInterface.cxx)
+  TestRaycasterInterface.cxx
+  TestSliceViewFig2.cxx
+  TestSliceViewFolds.cxx
+  TestSliceViewKnee.cxx
+  TestSliceViewLines.cxx)
 
 # Tests with arguments of their own.
 set(harness_tests
+  TestSliceViewGeometry.cxx
   TestDeformationNIfTIThroughITK.cxx
   TestGLSLAgreement.cxx
   TestGLSLContourness.cxx
@@ -75,9 +82,10 @@ target_link_libraries(DeformCastCxxTests PRIVATE
   VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::CommonMath
   VTK::FiltersGeneral VTK::FiltersSources VTK::IOCore VTK::IOImage VTK::IOXML VTK::ImagingCore
   VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingVolume
-  VTK::RenderingVolumeOpenGL2 VTK::TestingRendering VTK::InteractionStyle VTK::zlib)
+  VTK::RenderingVolumeOpenGL2 VTK::TestingRendering VTK::InteractionStyle VTK::zlib
+  VTK::RenderingFreeType)
 vtk_module_autoinit(TARGETS DeformCastCxxTests MODULES
-  VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::InteractionStyle)
+  VTK::RenderingFreeType VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::InteractionStyle)
 
 foreach (test_file IN LISTS unit_tests)
   get_filename_component(test_name "${test_file}" NAME_WE)
@@ -111,6 +119,12 @@ add_test(NAME TestDeformationNIfTIThroughITK
   COMMAND DeformCastCxxTests TestDeformationNIfTIThroughITK
     "${DEFORMCAST_TRANSFORMIX}" "${deformcast_test_output_dir}")
 set_tests_properties(TestDeformationNIfTIThroughITK PROPERTIES LABELS "unit")
+
+# The warped grid against deformcast probe: the tool, and a folder for its field.
+add_test(NAME TestSliceViewGeometry
+  COMMAND DeformCastCxxTests TestSliceViewGeometry
+    "$<TARGET_FILE:deformcast>" "${deformcast_test_output_dir}")
+set_tests_properties(TestSliceViewGeometry PROPERTIES LABELS "render")
 
 add_test(NAME TestGLSLAgreement
   COMMAND DeformCastCxxTests TestGLSLAgreement

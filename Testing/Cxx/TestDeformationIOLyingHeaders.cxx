@@ -4,13 +4,15 @@
 // strings, DimSize beyond int), compressed data claiming more than zlib can
 // inflate it to, or inflating short, sizes beyond the data, slices that are
 // missing; NIfTI files with a corrupt gzip body, data beyond the file or a
-// wrong header size; .vti files with fewer values than points or an
-// extent that lies.
+// wrong header size; .vti files with fewer values than points, an
+// extent that lies, or a Spacing, Origin or Direction that is not finite
+// numbers (which VTK's reader would replace by its defaults).
 #include "DeformCastTesting.h"
 #include "vtkDeformationIO.h"
 
 #include <vtkDataArray.h>
 #include <vtkImageData.h>
+#include <vtkMatrix3x3.h>
 #include <vtkNIFTIImageWriter.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
@@ -203,12 +205,16 @@ void TestNIfTI()
   CheckRejected(Write("HeaderSize.nii", header), "");
 }
 
-/// A 3 x 3 x 3 .vti of ASCII values, its extent and values as given.
-std::string Vti(const std::string& extent, int values)
+/**
+ * A .vti of ASCII values 0.5, its extent, number of values and geometry
+ * attributes (Origin, Spacing and, where given, Direction) as given.
+ */
+std::string Vti(const std::string& extent, int values,
+  const std::string& geometry = "Origin=\"0 0 0\" Spacing=\"1 1 1\"")
 {
   return "<?xml version=\"1.0\"?>\n<VTKFile type=\"ImageData\" version=\"0.1\">\n"
          "<ImageData WholeExtent=\"" +
-    extent + "\" Origin=\"0 0 0\" Spacing=\"1 1 1\">\n<Piece Extent=\"" + extent +
+    extent + "\" " + geometry + ">\n<Piece Extent=\"" + extent +
     "\"><PointData Vectors=\"u\"><DataArray type=\"Float32\" Name=\"u\" "
     "NumberOfComponents=\"3\" format=\"ascii\">" +
     Repeat("0.5", values) +
@@ -222,6 +228,41 @@ void TestVti()
   CheckRejected(Write("FewValues.vti", Vti("0 2 0 2 0 2", 10)), "Error reading extent");
   CheckRejected(Write("HugeExtent.vti", Vti("0 2 0 2 0 2000000", 81)), "Error reading extent");
   CheckRejected(Write("InvertedExtent.vti", Vti("0 2 0 2 5 2", 81)), "no points");
+
+  // Geometry VTK's reader cannot parse it replaces by its default (spacing
+  // 1, origin 0, identity): refused instead, naming the attribute.
+  const std::string extent = "0 2 0 2 0 2";
+  const std::string rotated = "Direction=\"0 -1 0 1 0 0 0 0 1\"";
+  vtkSmartPointer<vtkImageData> image = vtkDeformationIO::Read(
+    Write("Geometry.vti", Vti(extent, 81, "Origin=\"1 -2 3.5\" Spacing=\"0.5 2 1.25\" " + rotated)),
+    error);
+  DC_CHECK(image != nullptr);
+  if (image)
+  {
+    const double* spacing = image->GetSpacing();
+    const double* origin = image->GetOrigin();
+    DC_CHECK(spacing[0] == 0.5 && spacing[1] == 2.0 && spacing[2] == 1.25);
+    DC_CHECK(origin[0] == 1.0 && origin[1] == -2.0 && origin[2] == 3.5);
+    DC_CHECK(image->GetDirectionMatrix()->GetElement(0, 1) == -1.0);
+    DC_CHECK(image->GetDirectionMatrix()->GetElement(1, 0) == 1.0);
+  }
+  CheckRejected(
+    Write("InfiniteSpacing.vti", Vti(extent, 81, "Origin=\"0 0 0\" Spacing=\"1 inf 1\"")),
+    "Spacing must be 3 finite numbers, not '1 inf 1'");
+  CheckRejected(Write("NaNSpacing.vti", Vti(extent, 81, "Origin=\"0 0 0\" Spacing=\"nan 1 1\"")),
+    "Spacing must be 3 finite numbers, not 'nan 1 1'");
+  CheckRejected(
+    Write("OverflowingSpacing.vti", Vti(extent, 81, "Origin=\"0 0 0\" Spacing=\"1 1 1e999\"")),
+    "Spacing must be 3 finite numbers");
+  CheckRejected(Write("ShortSpacing.vti", Vti(extent, 81, "Origin=\"0 0 0\" Spacing=\"1 1\"")),
+    "Spacing must be 3 finite numbers, not '1 1'");
+  CheckRejected(
+    Write("InfiniteOrigin.vti", Vti(extent, 81, "Origin=\"0 -inf 0\" Spacing=\"1 1 1\"")),
+    "Origin must be 3 finite numbers, not '0 -inf 0'");
+  CheckRejected(
+    Write("NaNDirection.vti",
+      Vti(extent, 81, "Origin=\"0 0 0\" Spacing=\"1 1 1\" Direction=\"1 0 0 0 nan 0 0 0 1\"")),
+    "Direction must be 9 finite numbers, not '1 0 0 0 nan 0 0 0 1'");
 }
 }
 

@@ -1,13 +1,20 @@
 // Bad input gets a clear error, never a crash: no inputs, a field without a
 // 3-component array, zero spacing, an empty field, a field one voxel thick,
 // NaN displacements and a folding registration (both drawn in the fold
-// colour), a blend mode other than composite.
+// colour), a blend mode other than composite, NaN or infinite parameters
+// (nothing drawn, the parameter named).
 #include "DeformCastTestScene.h"
 #include "DeformCastTesting.h"
 
 #include <vtkFloatArray.h>
+#include <vtkPiecewiseFunction.h>
 #include <vtkPointData.h>
 #include <vtkTestErrorObserver.h>
+#include <vtkUnsignedCharArray.h>
+
+#include <functional>
+#include <string>
+#include <vector>
 
 namespace
 {
@@ -38,6 +45,92 @@ bool RenderReports(DeformCastTestScene& scene, vtkImageData* field, const std::s
     return false;
   }
   return true;
+}
+
+/// Whether every pixel of @a pixels is the scene's white background.
+bool AllBackground(vtkUnsignedCharArray* pixels)
+{
+  for (vtkIdType i = 0; i < pixels->GetNumberOfValues(); ++i)
+  {
+    if (pixels->GetValue(i) != 255)
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+/**
+ * A NaN or infinite parameter, of the property or of the mapper, through
+ * its setter (clamping ones included: NaN passes vtkSetClampMacro): the
+ * frame draws nothing and the error names it; the finite value back, the
+ * frame is the one before, without an error.
+ */
+void TestNonFiniteParameters()
+{
+  DeformCastTestScene scene("fig2", 64);
+  scene.ResetCamera();
+  vtkDeformationVolumeProperty* property = scene.Property();
+  DC_CHECK(scene.RenderErrors().empty());
+  vtkSmartPointer<vtkUnsignedCharArray> drawn = scene.Pixels();
+  DC_CHECK(!AllBackground(drawn));
+
+  const double nan = std::nan("");
+  const double infinity = HUGE_VAL;
+  vtkNew<vtkPiecewiseFunction> brokenRamp;
+  brokenRamp->AddPoint(0.0, 0.0);
+  brokenRamp->AddPoint(0.3, nan);
+  struct Case
+  {
+    std::string Message;
+    std::function<void()> Break;
+    std::function<void()> Restore;
+  };
+  const std::vector<Case> cases = {
+    { "the deformation property's FoldOpacity is NaN", [&] { property->SetFoldOpacity(nan); },
+      [&] { property->SetFoldOpacity(0.8); } },
+    { "the deformation property's Scale is NaN", [&] { property->SetScale(nan); },
+      [&] { property->SetScale(1.0); } },
+    { "the deformation property's Morph is NaN", [&] { property->SetMorph(nan); },
+      [&] { property->SetMorph(0.0); } },
+    { "the deformation property's Sigma[0] is NaN", [&] { property->SetSigma(nan, 1.0, 1.0); },
+      [&] { property->SetSigma(1.0, 1.0, 1.0); } },
+    { "the deformation property's Sigma[2] is infinite",
+      [&] { property->SetSigma(1.0, 1.0, infinity); }, [&] { property->SetSigma(1.0, 1.0, 1.0); } },
+    { "the deformation property's GrowthColor[1] is infinite",
+      [&] { property->SetGrowthColor(0.2, infinity, 1.0); },
+      [&] { property->SetGrowthColor(0.2, 0.4, 1.0); } },
+    { "the deformation property's FocusInterest[0] is NaN",
+      [&] { property->SetFocusInterest(nan, 0.3); },
+      [&] { property->SetFocusInterest(0.1, 0.3); } },
+    { "the deformation property's FoldColor[2] is infinite",
+      [&] { property->SetFoldColor(1.0, 0.0, -infinity); },
+      [&] { property->SetFoldColor(1.0, 0.0, 1.0); } },
+    { "the deformation property's GrowthOpacity's node 1 is not finite",
+      [&] { property->SetGrowthOpacity(brokenRamp); },
+      [&] { property->SetGrowthOpacity(nullptr); } },
+    { "the mapper's ScalarContextRange[1] is infinite",
+      [&] { scene.Mapper->SetScalarContextRange(0.0, infinity); },
+      [&] { scene.Mapper->SetScalarContextRange(0.0, 1.0); } },
+    { "the mapper's SampleDistance is NaN",
+      [&] { scene.Mapper->SetSampleDistance(static_cast<float>(nan)); },
+      [&] { scene.Mapper->SetSampleDistance(1.0f); } },
+  };
+  for (const Case& parameter : cases)
+  {
+    parameter.Break();
+    const std::string errors = scene.RenderErrors();
+    const bool named = errors.find(parameter.Message) != std::string::npos;
+    DC_CHECK(named);
+    if (!named)
+    {
+      std::cerr << "  expected '" << parameter.Message << "' in '" << errors << "'\n";
+    }
+    DC_CHECK(AllBackground(scene.Pixels()));
+    parameter.Restore();
+    DC_CHECK(scene.RenderErrors().empty());
+    DC_CHECK_NEAR(FractionDiffering(scene.Pixels(), drawn, 0), 0.0, 0.0);
+  }
 }
 }
 
@@ -99,5 +192,7 @@ int TestDeformationMapperBadInput(int, char*[])
 
   scene.Mapper->SetBlendModeToMaximumIntensity();
   DC_CHECK(RenderReports(scene, broken, "COMPOSITE_BLEND"));
+
+  TestNonFiniteParameters();
   return deformcast_testing::Result();
 }

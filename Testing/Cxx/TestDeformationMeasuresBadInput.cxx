@@ -152,6 +152,16 @@ void TestParameters()
         measures->SetSigma(1.0, 1.0, sigma);
       });
   }
+  // NaN passes the setters' clamps; a NaN Scale crashed the central differences.
+  CheckFailsOn(Good(), "Scale is nan",
+    [](vtkDeformationMeasures* measures)
+    { measures->SetScale(std::numeric_limits<double>::quiet_NaN()); });
+  CheckFailsOn(Good(), "KernelRadiusFactor is nan",
+    [](vtkDeformationMeasures* measures)
+    {
+      measures->SetDerivativeMethodToGaussian();
+      measures->SetKernelRadiusFactor(std::numeric_limits<double>::quiet_NaN());
+    });
 }
 
 // A failure leaves nothing behind: the same filter works on good input.

@@ -73,8 +73,13 @@ void CheckPieces(vtkDeformationMeasures* measures, const char* label)
         vtkImageData* part = measures->GetOutput();
         const int* extent = part->GetExtent();
         DC_CHECK(part->GetNumberOfPoints() < whole->GetNumberOfPoints());
-        for (const char* name : { "Magnitude", "Determinant", "Growth", "FoldMask", "Jacobian" })
+        for (const char* name : { "Magnitude", "Determinant", "Growth", "FoldMask", "Jacobian",
+               "NonDiffeomorphicVolume" })
         {
+          if (!whole->GetPointData()->GetArray(name))
+          {
+            continue;
+          }
           const double difference = LargestDifference(part, whole, name);
           if (!(difference == 0.0))
           {
@@ -134,6 +139,21 @@ int TestDeformationMeasuresPieces(int, char*[])
   gaussian->GetStencilReach(reach);
   DC_CHECK(reach[0] == 5 && reach[1] == 1 && reach[2] == 2);
   CheckPieces(gaussian, "Gaussian, sigma = (1.5, 0, 0.5)");
+
+  // The digital criterion's stencils reach one voxel, beyond the faces of
+  // the piece too: a sink strong enough to fold, at h = 1.
+  vtkNew<vtkSyntheticDeformationSource> folding;
+  folding->ApplyPreset("fig2");
+  const double centre[3] = { 20.0, 44.0, 32.0 };
+  folding->AddPrimitive(vtkSyntheticDeformationSource::SINK, centre, 1.6, 5.0, nullptr);
+  vtkNew<vtkDeformationMeasures> digital;
+  digital->SetInputConnection(folding->GetOutputPort());
+  digital->SetFoldCriterion(vtkDeformationMeasures::FOLD_DIGITAL);
+  digital->ComputeJacobianOn();
+  digital->UpdateWholeExtent();
+  vtkDataArray* volume = digital->GetOutput()->GetPointData()->GetArray("NonDiffeomorphicVolume");
+  DC_CHECK(volume && volume->GetRange()[1] > 0.0);
+  CheckPieces(digital, "digital folds, h = 1");
 
   // Magnitude alone takes no derivatives: no ghost levels.
   vtkNew<vtkDeformationMeasures> magnitude;

@@ -5,7 +5,8 @@
 // and SPM's absolute positions, named frames), on a rotated, anisotropic,
 // shifted grid of either handedness, gives the same determinant; the files
 // that hold no displacements get their messages; what DeformCast writes is
-// ITK's layout and reads back unchanged.
+// ITK's layout and reads back unchanged; scl_slope and scl_inter give the
+// real values (float and int16 data alike), a NaN one is refused.
 #include "DeformCastTesting.h"
 #include "vtkDeformationFieldReader.h"
 #include "vtkDeformationIO.h"
@@ -25,6 +26,7 @@
 #include <cstring>
 #include <fstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace
@@ -552,6 +554,140 @@ void TestReader(const std::string& directory)
     capture.GetFirstMessage().find("FSL_DCT_COEFFICIENTS") != std::string::npos);
 }
 
+/// What a stored value y of voxel @a id, component @a component is.
+double StoredValue(vtkIdType id, int component)
+{
+  return static_cast<double>(id) - 3.0 * component + 1.0;
+}
+
+/**
+ * A 4 x 3 x 2 NIfTI-1 .nii of @a components (1, or 3 as X x Y x Z x 1 x 3)
+ * StoredValue()s as @a T (NIfTI datatype @a datatype), with the pixdim grid
+ * and the given intent code, scl_slope and scl_inter.
+ */
+template <typename T>
+void WriteScaled(const std::string& path, int components, std::int16_t datatype, int intent,
+  float slope, float intercept)
+{
+  constexpr int voxels = 4 * 3 * 2;
+  std::vector<char> header(352, 0);
+  Put<std::int32_t>(header, 0, 348);
+  const std::int16_t dim[8] = { static_cast<std::int16_t>(components == 3 ? 5 : 3), 4, 3, 2, 1,
+    static_cast<std::int16_t>(components), 1, 1 };
+  for (int i = 0; i < 8; ++i)
+  {
+    Put<std::int16_t>(header, 40 + 2 * i, dim[i]);
+  }
+  Put<std::int16_t>(header, 68, static_cast<std::int16_t>(intent));
+  Put<std::int16_t>(header, 70, datatype);
+  Put<std::int16_t>(header, 72, static_cast<std::int16_t>(8 * sizeof(T)));
+  for (int i = 0; i < 8; ++i)
+  {
+    Put<float>(header, 76 + 4 * i, 1.0f);
+  }
+  Put<float>(header, 108, 352.0f);
+  Put<float>(header, 112, slope);
+  Put<float>(header, 116, intercept);
+  std::memcpy(header.data() + 344, "n+1", 4);
+  std::vector<T> data;
+  for (int component = 0; component < components; ++component)
+  {
+    for (vtkIdType id = 0; id < voxels; ++id)
+    {
+      data.push_back(static_cast<T>(StoredValue(id, component)));
+    }
+  }
+  std::ofstream file(path, std::ios::binary);
+  file.write(header.data(), static_cast<std::streamsize>(header.size()));
+  file.write(reinterpret_cast<const char*>(data.data()),
+    static_cast<std::streamsize>(data.size() * sizeof(T)));
+}
+
+/**
+ * Reads @a path and checks that its array is of @a type and holds
+ * sign[c] * (slope * y + intercept) for every stored value y.
+ */
+void CheckScaled(const std::string& path, int type, double slope, double intercept,
+  const Vector& sign = { 1.0, 1.0, 1.0 })
+{
+  std::string error;
+  vtkSmartPointer<vtkImageData> image = vtkDeformationIO::Read(path, error);
+  vtkDataArray* values = image ? image->GetPointData()->GetArray(0) : nullptr;
+  DC_CHECK(values != nullptr);
+  if (!values)
+  {
+    std::cerr << "  " << error << "\n";
+    return;
+  }
+  DC_CHECK(values->GetDataType() == type);
+  double largestError = 0.0;
+  for (vtkIdType id = 0; id < values->GetNumberOfTuples(); ++id)
+  {
+    for (int component = 0; component < values->GetNumberOfComponents(); ++component)
+    {
+      const double expected = sign[component] * (slope * StoredValue(id, component) + intercept);
+      largestError =
+        std::max(largestError, std::abs(values->GetComponent(id, component) - expected));
+    }
+  }
+  DC_CHECK_NEAR(largestError, 0.0, 0.0);
+}
+
+/**
+ * scl_slope and scl_inter (NIfTI-1: x = scl_slope * y + scl_inter, none
+ * where scl_slope is 0) give the real values, before the vectors' frame,
+ * as float for float and 16-bit data and double for wider; non-finite ones
+ * are refused.
+ */
+void TestScaling(const std::string& directory)
+{
+  constexpr std::int16_t int16 = 4, float32 = 16, float64 = 64, int32 = 8;
+  const std::string scaled = directory + "/scaled";
+  WriteScaled<float>(scaled + "-float.nii", 3, float32, 1007, 2.0f, 0.5f);
+  CheckScaled(scaled + "-float.nii", VTK_FLOAT, 2.0, 0.5);
+  WriteScaled<std::int16_t>(scaled + "-int16.nii", 3, int16, 1007, 2.0f, 0.5f);
+  CheckScaled(scaled + "-int16.nii", VTK_FLOAT, 2.0, 0.5);
+  WriteScaled<std::int32_t>(scaled + "-int32.nii", 3, int32, 1007, 2.0f, 0.5f);
+  CheckScaled(scaled + "-int32.nii", VTK_DOUBLE, 2.0, 0.5);
+  WriteScaled<double>(scaled + "-double.nii", 3, float64, 1007, 2.0f, 0.5f);
+  CheckScaled(scaled + "-double.nii", VTK_DOUBLE, 2.0, 0.5);
+  // RAS vectors: the intercept is a real value too, so it changes sign with x and y.
+  WriteScaled<std::int16_t>(scaled + "-int16-dispvect.nii", 3, int16, 1006, 2.0f, 0.5f);
+  CheckScaled(scaled + "-int16-dispvect.nii", VTK_FLOAT, 2.0, 0.5, { -1.0, -1.0, 1.0 });
+  // A scalar volume's voxels are scaled the same way.
+  WriteScaled<std::int16_t>(scaled + "-int16-scalar.nii", 1, int16, 0, 2.0f, 0.5f);
+  CheckScaled(scaled + "-int16-scalar.nii", VTK_FLOAT, 2.0, 0.5);
+
+  // A slope of 0 means no scaling, whatever the intercept; (1, 0) changes nothing.
+  WriteScaled<std::int16_t>(scaled + "-slope0.nii", 3, int16, 1007, 0.0f, 0.5f);
+  CheckScaled(scaled + "-slope0.nii", VTK_SHORT, 1.0, 0.0);
+  WriteScaled<float>(scaled + "-unit.nii", 3, float32, 1007, 1.0f, 0.0f);
+  CheckScaled(scaled + "-unit.nii", VTK_FLOAT, 1.0, 0.0);
+
+  const float nan = std::nanf("");
+  const float infinity = HUGE_VALF;
+  const std::vector<std::pair<std::string, std::array<float, 2>>> refusals = {
+    { "scl_slope is nan", { nan, 0.5f } },
+    { "scl_slope is -inf", { -infinity, 0.0f } },
+    { "scl_inter is inf", { 2.0f, infinity } },
+  };
+  for (size_t i = 0; i < refusals.size(); ++i)
+  {
+    const std::string path = scaled + "-refused-" + std::to_string(i) + ".nii";
+    const std::array<float, 2>& scaling = refusals[i].second;
+    WriteScaled<std::int16_t>(path, 3, int16, 1007, scaling[0], scaling[1]);
+    std::string error;
+    vtkSmartPointer<vtkImageData> image = vtkDeformationIO::Read(path, error);
+    const bool refused = !image && error.rfind("'" + path + "': " + refusals[i].first, 0) == 0 &&
+      error.find('\n') == std::string::npos;
+    DC_CHECK(refused);
+    if (!refused)
+    {
+      std::cerr << "  '" << error << "'\n";
+    }
+  }
+}
+
 std::string OutputDirectory(int argc, char* argv[])
 {
   for (int i = 1; i + 1 < argc; ++i)
@@ -574,5 +710,6 @@ int TestDeformationNIfTIConventions(int argc, char* argv[])
   TestWritten(directory);
   TestNamedFrameOtherFormats(directory);
   TestReader(directory);
+  TestScaling(directory);
   return deformcast_testing::Result();
 }

@@ -73,8 +73,9 @@ int TestGLSLSurfaces(int argc, char* argv[])
   // (the eye at the origin), completed as the mapper completes VTK's shader.
   std::string shader = "uniform vec3 in_eyePosObjs[1];\n"
                        "vec3 computeRayDirection() { return vec3(0.0, 0.0, -1.0); }\n" +
-    vtkDeformationShaderLibrary::Compose({ "fold_flag_off.glsl", "focus_magnitude.glsl",
-                                           "focus_gradient.glsl", "stripes.glsl", "lighting.glsl" },
+    vtkDeformationShaderLibrary::Compose(
+      { "fold_flag_off.glsl", "fold_criterion_central.glsl", "focus_magnitude.glsl",
+        "focus_gradient.glsl", "stripes.glsl", "lighting.glsl" },
       &error);
   DC_CHECK(error.empty() && vtkDeformationRaycasterInterface::Complete(shader, &error));
   std::ofstream(shaderPath) << shader;

@@ -106,9 +106,25 @@ int TestShaderVariants(int, char*[])
   }
   std::cout << names.size() << " variants\n";
   DC_CHECK(names.size() == vtkDeformationShaderVariant::Enumerate().size());
-  // Skipping only without context: focus, limb, folds, stripes, lighting,
-  // then 2 x 5 context choices and the skipping one.
-  DC_CHECK(names.size() == 3 * 2 * 2 * 2 * 2 * (2 * 5 + 1));
+  // Skipping only without context: focus, limb, folds (none, central,
+  // digital), stripes, lighting, then 2 x 5 context choices and the
+  // skipping one.
+  DC_CHECK(names.size() == 3 * 2 * 3 * 2 * 2 * (2 * 5 + 1));
+
+  // The digital criterion: its mask in the variant that asks for it alone.
+  plain->SetStripes(false);
+  plain->SetLighting(false);
+  plain->SetFoldCriterion(vtkDeformationVolumeProperty::FOLD_DIGITAL);
+  const vtkDeformationShaderVariant digital =
+    vtkDeformationShaderVariant::FromProperty(plain, false);
+  DC_CHECK(digital.DigitalFolds && Has(Composed(digital), "dc_digitalFolds"));
+  plain->SetShowFolds(false);
+  DC_CHECK(!vtkDeformationShaderVariant::FromProperty(plain, false).DigitalFolds);
+  plain->SetShowFolds(true);
+  plain->SetFoldCriterion(vtkDeformationVolumeProperty::FOLD_CENTRAL);
+  const vtkDeformationShaderVariant central =
+    vtkDeformationShaderVariant::FromProperty(plain, false);
+  DC_CHECK(!central.DigitalFolds && !Has(Composed(central), "dc_digitalFolds"));
 
   const std::string tags = "//VTK::DepthPeeling::Dec\n//VTK::Shading::Init\n"
                            "//VTK::Shading::Impl\n//VTK::Terminate::Impl\n"

@@ -77,6 +77,10 @@ deformcast_add_pvbatch_test(PluginProperties "${DEFORMCAST_PVBATCH}"
 # pvpython (from python3-paraview, unpacked beside pvbatch's modules).
 deformcast_add_pvbatch_test(PluginPvpython
   "${deformcast_paraview_python_root}/usr/bin/pvpython" "${CMAKE_CURRENT_SOURCE_DIR}/PluginPvpython.py")
+# The README's slice view from ParaView's own filters (Examples/ParaView).
+deformcast_add_pvbatch_test(PluginSliceView
+  "${deformcast_paraview_python_root}/usr/bin/pvpython" "${CMAKE_CURRENT_SOURCE_DIR}/PluginSliceView.py"
+  "${deformcast_test_output_dir}/PluginSliceView.png" "${deformcast_baseline_dir}/PluginSliceView.png" 10)
 
 # The plugin's measures, one rank and two, against the module's filter
 # through the deformcast Python package.
@@ -92,6 +96,16 @@ foreach (ranks IN ITEMS 1 2)
   set_tests_properties(${name} PROPERTIES ENVIRONMENT
     "PYTHONPATH=${deformcast_python_path};PVBATCH_PYTHONPATH=${deformcast_pvbatch_pythonpath};DEFORMCAST_PLUGIN=${deformcast_plugin}")
 endforeach ()
+
+# The plugin's Deformation Statistics, one rank and two, against the numpy
+# implementation of the definitions (Testing/Python): the numbers are the
+# whole field's on every rank count, the table reaches the client once, and
+# a spreadsheet view shows its rows once.
+set(statistics "${CMAKE_CURRENT_SOURCE_DIR}/PluginStatistics.py")
+deformcast_add_pvbatch_test(PluginStatistics "${DEFORMCAST_PVBATCH}" "${statistics}"
+  "${deformcast_test_output_dir}/PluginStatistics")
+deformcast_add_pvbatch_test(PluginStatisticsMPI ${deformcast_mpiexec} "${DEFORMCAST_PVBATCH}"
+  "${statistics}" "${deformcast_test_output_dir}/PluginStatisticsMPI")
 
 # The GUI: the plugin's panels are built from its XML.
 find_program(DEFORMCAST_PARAVIEW paraview)

@@ -1,6 +1,7 @@
 """The GUI (paraview --script, RunGui.cmake): the plugin loads, its source,
-filters and representation get their panels built from the XML, and one
-frame of the Deformation Volume renders; ParaView reports bad panel XML and
+filters and representation get their panels built from the XML, one
+frame of the Deformation Volume renders and the statistics' table shows in
+a spreadsheet view; ParaView reports bad panel XML and
 failed filters on stderr, which fails the test. (Debian's paraview plays no
 Python through --test-script.)
 """
@@ -20,6 +21,12 @@ display = Show(measures)
 display.SetRepresentationType("Deformation Volume")
 ColorBy(display, ("POINTS", "Magnitude"))
 Render()
+# Deformation Statistics: its panel (the field and two optional inputs) and
+# its table in a spreadsheet view.
+statistics = DeformationStatistics(Input=SyntheticDeformation(Preset="fig2"))
+spreadsheet = CreateView("SpreadSheetView")
+Show(statistics, spreadsheet)
+Render(spreadsheet)
 # The GUI keeps the script's output in its own window: the end is marked in
 # a file the test checks.
 with open(os.environ["DEFORMCAST_GUI_MARK"], "w") as mark:

@@ -45,8 +45,10 @@ measures.ComputeFoldMaskArray = 1
 measures.ComputeLogDeterminantArray = 1
 measures.ComputeJacobianArray = 1
 measures.MeasuresOutputPrecision = "Double"
+measures.MeasuresFoldCriterion = "Digital"
 measures.UpdatePipeline()
-for array in ("Magnitude", "Determinant", "Growth", "FoldMask", "LogDeterminant", "Jacobian"):
+for array in ("Magnitude", "Determinant", "Growth", "FoldMask", "LogDeterminant", "Jacobian",
+              "NonDiffeomorphicVolume"):
     assert array in measures.PointData.keys(), (array, measures.PointData.keys())
 
 # The contourness filter, on the growth.
@@ -77,6 +79,7 @@ display.LimbDarkening = 0.25
 display.ShowFolds = 0
 display.FoldColor = [0.5, 0.25, 0.125]
 display.FoldOpacity = 0.375
+display.FoldCriterion = "Digital"
 display.GrowthOpacityFunction = CreatePiecewiseFunction(Points=[0, 0, 0.5, 0, 0.2, 0.4, 0.5, 0, 1, 0.4, 0.5, 0])
 display.MagnitudeOpacityFunction = CreatePiecewiseFunction(Points=[0, 0, 0.5, 0, 1, 0.3, 0.5, 0, 3, 0.3, 0.5, 0])
 display.DeformationOpacityUnitDistance = 1.5
@@ -126,7 +129,7 @@ expected = {
     "Sigma": "1.25 1.5 1.75", "ReverseSemantics": "On", "GrowthColor": "0.25 0.5 0.75",
     "ShrinkageColor": "0.75 0.5 0.25", "MagnitudeColor": "0.125 0.25 0.375",
     "LimbDarkening": "0.25", "ShowFolds": "Off", "FoldColor": "0.5 0.25 0.125",
-    "FoldOpacity": "0.375", "OpacityUnitDistance": "1.5", "StaticContext": "Off",
+    "FoldOpacity": "0.375", "FoldCriterion": "digital", "OpacityUnitDistance": "1.5", "StaticContext": "Off",
     "ContourSharpness": "5.5", "ContourColor": "0.375 0.125 0.25",
     "ScalarTransferFunction": "On", "Morph": "0.75", "Overlay": "On", "OverlayMorph": "2.5",
     "OverlayColor": "0.625 0.75 0.875", "Smear": "On", "SmearLength": "2.25",

@@ -7,14 +7,24 @@ add_test(NAME PythonImport
 add_test(NAME PythonNumpyMeasures
   COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestNumpyMeasures.py"
     "$<TARGET_FILE:deformcast>" "${deformcast_test_output_dir}/PythonNumpyMeasures")
-set_tests_properties(PythonImport PythonNumpyMeasures PROPERTIES
+add_test(NAME PythonStatisticsAgainstNumpy
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestStatisticsAgainstNumpy.py")
+add_test(NAME PythonStatsCommand
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestStatsCommand.py"
+    "$<TARGET_FILE:deformcast>" "${deformcast_test_output_dir}/PythonStatsCommand")
+set_tests_properties(PythonImport PythonNumpyMeasures PythonStatisticsAgainstNumpy
+  PythonStatsCommand PROPERTIES
   LABELS "unit" ENVIRONMENT "${deformcast_python_environment}")
 
 add_test(NAME PythonExample
   COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestPythonExample.py"
     "${PROJECT_SOURCE_DIR}/Examples/Python/synthetic_scene.py"
     "${deformcast_test_output_dir}/PythonExample.png" "${deformcast_baseline_dir}/PythonExample.png")
-set_tests_properties(PythonExample PROPERTIES
+add_test(NAME PythonSliceFigure
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestPythonExample.py"
+    "${PROJECT_SOURCE_DIR}/Examples/Python/slice_figure.py"
+    "${deformcast_test_output_dir}/PythonSliceFigure.png" "${deformcast_baseline_dir}/PythonSliceFigure.png")
+set_tests_properties(PythonExample PythonSliceFigure PROPERTIES
   LABELS "render" ENVIRONMENT "${deformcast_python_environment}")
 
 # The install tree alone: InstallConsumer's prefix, nothing of the build.

@@ -1,5 +1,5 @@
-"""Examples/Python/synthetic_scene.py runs and draws the knee scene: its PNG
-against a baseline (VTK's image difference).
+"""An example of Examples/Python (synthetic_scene.py, slice_figure.py) runs
+and draws its picture: its PNG against a baseline (VTK's image difference).
 
     python3 TestPythonExample.py EXAMPLE OUT.png BASELINE.png
 """

@@ -16,7 +16,7 @@ if len(sys.argv) > 1 and not deformcast.__file__.startswith(sys.argv[1]):
 
 expected = {"vtkDeformationMeasures", "vtkDeformationContourness", "vtkDeformationFieldReader",
             "vtkDeformationVolumeMapper", "vtkDeformationVolumeProperty",
-            "vtkSyntheticDeformationSource", "vtkSyntheticKneeSource"}
+            "vtkDeformationStatistics", "vtkSyntheticDeformationSource", "vtkSyntheticKneeSource"}
 missing = sorted(name for name in expected if not hasattr(deformcast, name))
 if missing:
     sys.exit("ERROR: deformcast lacks " + ", ".join(missing))

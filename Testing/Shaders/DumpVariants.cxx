@@ -61,6 +61,8 @@ void Select(vtkDeformationVolumeProperty* property, const vtkDeformationShaderVa
       : vtkDeformationVolumeProperty::GROWTH_AUTOMATIC);
   property->SetLimbDarkening(variant.LimbDarkening ? 0.5 : 0.0);
   property->SetShowFolds(variant.FoldFlag);
+  property->SetFoldCriterion(variant.DigitalFolds ? vtkDeformationVolumeProperty::FOLD_DIGITAL
+                                                  : vtkDeformationVolumeProperty::FOLD_CENTRAL);
   property->SetStaticContext(variant.StaticContext);
   property->SetOverlay(variant.Overlay);
   property->SetSmear(variant.Smear);

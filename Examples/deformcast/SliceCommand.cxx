@@ -1,0 +1,366 @@
+// deformcast slice: planes through the anatomy with a measure of the field
+// over them, as registration users read them (vtkDeformationSliceView), to a
+// PNG.
+#include "CommandLine.h"
+
+#include "ProgressBar.h"
+#include "SceneInputs.h"
+
+#include "vtkDeformationHeadlessRendering.h"
+#include "vtkDeformationMessageCapture.h"
+#include "vtkDeformationSliceView.h"
+#include "vtkSyntheticDeformationSource.h"
+#include "vtkSyntheticKneeSource.h"
+
+#include <vtkDataArray.h>
+#include <vtkImageData.h>
+#include <vtkNew.h>
+#include <vtkPNGWriter.h>
+#include <vtkPointData.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
+#include <vtkWindowToImageFilter.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <iostream>
+#include <sstream>
+
+namespace deformcast
+{
+namespace
+{
+const std::vector<OptionSpec> SliceOptions = {
+  { "--field", "FILE", "the displacement field: .vti, .mhd, .mha, .nii, .nii.gz (required)" },
+  VectorFrameSpec(),
+  { "--preset", "NAME",
+    "a synthetic field instead of --field: fig2, fig6, knee (knee with its anatomy unless "
+    "--scalar is given; default none)" },
+  { "--scalar", "FILE", "the anatomy drawn in grey under the overlay (default none)" },
+  { "--plane", "axial|coronal|sagittal|all",
+    "the plane in the patient's LPS frame; all: the three side by side (default axial)" },
+  { "--position", "MM", "where the plane lies along its normal, mm (default the field's centre)" },
+  { "--index", "I",
+    "the plane through the field's voxel plane I along the grid axis closest to the normal "
+    "(default the field's centre)" },
+  { "--overlay", "growth|logdet|det|magnitude|folds|none",
+    "the measure drawn over the anatomy (default growth)" },
+  { "--overlay-opacity", "A", "the overlay's opacity over the anatomy, in [0, 1] (default 0.7)" },
+  { "--threshold", "T",
+    "draw nothing of the overlay where |g|, |ln det J|, |det J - 1| or |u| is below T "
+    "(default 0; folds are always drawn)" },
+  FoldCriterionSpec(),
+  { "--grid", "MM", "the lines of a grid every MM mm, moved by u in the plane (default off)" },
+  { "--glyphs", "MM", "arrows of the in-plane u every MM mm (default off)" },
+  { "--glyph-scale", "S",
+    "arrow length per mm of u (default automatic: the longest arrow MM long)" },
+  { "--isolines", "L1,L2,...", "isolines of |u| at these levels, mm (default none)" },
+  { "--legend", "", "a colour legend with units, and notes on the lines (default off)" },
+  { "--convention", "radiological|neurological",
+    "radiological: the patient's right on the image's left (default radiological)" },
+  { "--window", "W", "the anatomy's grey window (default: its 1st to 99th percentile)" },
+  { "--level", "L", "the anatomy's grey level (default: the middle of those percentiles)" },
+  { "--size", "W,H", "the size of each plane's image in pixels (default 400,400)" },
+  { "-o", "OUT.png", "where to write the image (required)" },
+  { "--help", "", "show this help" },
+};
+
+const char* const Help =
+  "Writes one plane (or three) through the anatomy with the field's measure over it:\n"
+  "growth, ln det J and det J on a diverging map from the shrinkage colour (yellow) to\n"
+  "the growth colour (blue), |u| on ColorBrewer's sequential yellow-orange-brown, folds\n"
+  "(det J <= 0 under --fold-criterion) in the fold colour, magenta. Orientation letters\n"
+  "mark the image's edges. Planes are axis-aligned in the patient's LPS frame whatever\n"
+  "the field's direction matrix; the measures are the central differences of\n"
+  "'deformcast measures' over the whole field.\n\n";
+
+int ParsePlane(const std::string& name)
+{
+  if (name == "axial")
+  {
+    return vtkDeformationSliceView::AXIAL;
+  }
+  if (name == "coronal")
+  {
+    return vtkDeformationSliceView::CORONAL;
+  }
+  if (name == "sagittal")
+  {
+    return vtkDeformationSliceView::SAGITTAL;
+  }
+  if (name == "all")
+  {
+    return -1;
+  }
+  throw UsageError(
+    "slice: option --plane needs axial, coronal, sagittal or all, not '" + name + "'");
+}
+
+int ParseOverlay(const std::string& name)
+{
+  for (int overlay = vtkDeformationSliceView::OVERLAY_NONE;
+       overlay <= vtkDeformationSliceView::OVERLAY_FOLDS; ++overlay)
+  {
+    if (name == vtkDeformationSliceView::GetOverlayName(overlay))
+    {
+      return overlay;
+    }
+  }
+  throw UsageError("slice: option --overlay needs growth, logdet, det, magnitude, folds or "
+                   "none, not '" +
+    name + "'");
+}
+
+/// A length in mm > 0, for --grid and --glyphs.
+double PositiveLength(const ParsedOptions& options, const std::string& name)
+{
+  const double value = options.GetNumber(name, 0.0);
+  if (!(value > 0.0))
+  {
+    throw UsageError("slice: option " + name + " needs MM > 0, not '" + options.Get(name) + "'");
+  }
+  return value;
+}
+
+std::vector<double> ParseLevels(const ParsedOptions& options)
+{
+  const std::string text = options.Get("--isolines");
+  std::vector<double> levels;
+  std::stringstream items(text);
+  std::string item;
+  while (std::getline(items, item, ','))
+  {
+    char* end = nullptr;
+    const double level = std::strtod(item.c_str(), &end);
+    if (item.empty() || *end != '\0' || !std::isfinite(level) || level <= 0.0)
+    {
+      throw UsageError(
+        "slice: option --isolines needs levels > 0 in mm, comma-separated, not '" + text + "'");
+    }
+    levels.push_back(level);
+  }
+  if (levels.empty() || text.back() == ',')
+  {
+    throw UsageError(
+      "slice: option --isolines needs levels > 0 in mm, comma-separated, not '" + text + "'");
+  }
+  return levels;
+}
+
+vtkSmartPointer<vtkImageData> LoadSliceField(const ParsedOptions& options, std::string& name)
+{
+  if (options.Has("--field") == options.Has("--preset"))
+  {
+    throw UsageError(options.Has("--field") ? "slice: give --field FILE or --preset NAME, not both"
+                                            : "slice: missing --field FILE");
+  }
+  if (options.Has("--field"))
+  {
+    name = options.Get("--field");
+    vtkSmartPointer<vtkImageData> field = ReadInput(options, name, "slice");
+    field->GetPointData()->SetVectors(FindDisplacement(field, name, "slice"));
+    return field;
+  }
+  name = "preset " + options.Get("--preset");
+  return LoadPresetField(options.Get("--preset"), "slice");
+}
+
+void WriteSlicePng(vtkRenderWindow* window, const std::string& path)
+{
+  vtkNew<vtkWindowToImageFilter> capture;
+  capture->SetInput(window);
+  vtkNew<vtkPNGWriter> writer;
+  writer->SetFileName(path.c_str());
+  writer->SetInputConnection(capture->GetOutputPort());
+  vtkDeformationMessageCapture quiet;
+  writer->Write();
+  if (writer->GetErrorCode() != 0)
+  {
+    throw UsageError("slice: '" + path + "': cannot write the image");
+  }
+}
+}
+
+int RunSlice(const std::vector<std::string>& arguments)
+{
+  const ParsedOptions options("slice", SliceOptions, arguments);
+  if (options.Has("--help"))
+  {
+    std::cout << "usage: deformcast slice --field FILE [--scalar FILE] "
+                 "[--plane axial|coronal|sagittal|all] [--position MM | --index I] "
+                 "[--overlay NAME] [options] -o OUT.png\n\n"
+              << Help << DescribeOptions(SliceOptions);
+    return 0;
+  }
+  // Options first, so that bad usage costs no reading.
+  const int plane = ParsePlane(options.Get("--plane", "axial"));
+  if (options.Has("--position") && options.Has("--index"))
+  {
+    throw UsageError("slice: give --position MM or --index I, not both");
+  }
+  if (plane < 0 && (options.Has("--position") || options.Has("--index")))
+  {
+    throw UsageError("slice: --plane all puts each plane through the field's centre: "
+                     "--position and --index need one plane");
+  }
+  const int overlay = ParseOverlay(options.Get("--overlay", "growth"));
+  const double opacity = options.GetNumber("--overlay-opacity", 0.7);
+  if (!(opacity >= 0.0 && opacity <= 1.0))
+  {
+    throw UsageError("slice: option --overlay-opacity needs A in [0, 1], not '" +
+      options.Get("--overlay-opacity") + "'");
+  }
+  const double threshold = options.GetNumber("--threshold", 0.0);
+  if (!(threshold >= 0.0))
+  {
+    throw UsageError(
+      "slice: option --threshold needs T >= 0, not '" + options.Get("--threshold") + "'");
+  }
+  const int criterion = ParseFoldCriterion(options, "slice");
+  const double grid = options.Has("--grid") ? PositiveLength(options, "--grid") : 0.0;
+  const double glyphs = options.Has("--glyphs") ? PositiveLength(options, "--glyphs") : 0.0;
+  const double glyphScale =
+    options.Has("--glyph-scale") ? PositiveLength(options, "--glyph-scale") : 0.0;
+  const std::vector<double> levels =
+    options.Has("--isolines") ? ParseLevels(options) : std::vector<double>();
+  const std::string convention = options.Get("--convention", "radiological");
+  if (convention != "radiological" && convention != "neurological")
+  {
+    throw UsageError(
+      "slice: option --convention needs radiological or neurological, not '" + convention + "'");
+  }
+  if (options.Has("--window") != options.Has("--level"))
+  {
+    throw UsageError("slice: give --window W and --level L together");
+  }
+  const double window = options.GetNumber("--window", 1.0);
+  const double level = options.GetNumber("--level", 0.0);
+  if (options.Has("--window") && !(window > 0.0))
+  {
+    throw UsageError("slice: option --window needs W > 0, not '" + options.Get("--window") + "'");
+  }
+  int size[2];
+  ParseImageSize(options, "slice", 400, size);
+  if (!options.Has("-o"))
+  {
+    throw UsageError("slice: missing -o OUT.png");
+  }
+  const std::string output = options.Get("-o");
+  if (output.size() < 4 || output.compare(output.size() - 4, 4, ".png") != 0)
+  {
+    throw UsageError("slice: '" + output + "': unknown extension (the image is a .png)");
+  }
+
+  std::string fieldName;
+  vtkSmartPointer<vtkImageData> field = LoadSliceField(options, fieldName);
+  vtkSmartPointer<vtkImageData> scalar = LoadAnatomy(options, "slice");
+  std::string noDisplay;
+  if (!vtkDeformationHeadlessRendering::Prepare(&noDisplay))
+  {
+    throw UsageError("slice: " + noDisplay);
+  }
+
+  std::vector<int> planes;
+  if (plane < 0)
+  {
+    planes = { vtkDeformationSliceView::AXIAL, vtkDeformationSliceView::CORONAL,
+      vtkDeformationSliceView::SAGITTAL };
+  }
+  else
+  {
+    planes = { plane };
+  }
+  vtkNew<vtkRenderWindow> renderWindow;
+  renderWindow->SetOffScreenRendering(1);
+  renderWindow->SetSize(size[0] * static_cast<int>(planes.size()), size[1]);
+  std::vector<vtkSmartPointer<vtkDeformationSliceView>> views;
+  for (size_t i = 0; i < planes.size(); ++i)
+  {
+    auto view = vtkSmartPointer<vtkDeformationSliceView>::New();
+    view->SetFieldData(field);
+    view->SetScalarData(scalar);
+    view->SetPlane(planes[i]);
+    view->SetPosition(view->GetCentre());
+    if (options.Has("--position"))
+    {
+      view->SetPosition(options.GetNumber("--position", 0.0));
+    }
+    if (options.Has("--index"))
+    {
+      const std::string text = options.Get("--index");
+      char* end = nullptr;
+      const long index = std::strtol(text.c_str(), &end, 10);
+      double position = 0.0;
+      if (text.empty() || *end != '\0' ||
+        !view->GetIndexPosition(static_cast<int>(index), &position))
+      {
+        throw UsageError("slice: '" + fieldName + "': --index " + text + " is not a voxel plane " +
+          "of the field along the " + vtkDeformationSliceView::GetPlaneName(planes[i]) +
+          " plane's normal");
+      }
+      view->SetPosition(position);
+    }
+    double range[2];
+    view->GetPositionRange(range);
+    if (!(view->GetPosition() >= range[0] && view->GetPosition() <= range[1]))
+    {
+      std::ostringstream text;
+      text << "slice: '" << fieldName << "': the "
+           << vtkDeformationSliceView::GetPlaneName(planes[i]) << " plane at "
+           << view->GetPosition() << " mm lies outside the field (" << range[0] << " to "
+           << range[1] << " mm along "
+           << "xyz"[vtkDeformationSliceView::GetNormalAxis(planes[i])] << ")";
+      throw UsageError(text.str());
+    }
+    view->SetOverlay(overlay);
+    view->SetOverlayOpacity(opacity);
+    view->SetThreshold(threshold);
+    view->SetFoldCriterion(criterion);
+    view->SetGridSpacing(grid);
+    view->SetGlyphSpacing(glyphs);
+    view->SetGlyphScale(glyphScale);
+    for (double isoline : levels)
+    {
+      view->AddIsolineLevel(isoline);
+    }
+    // One legend for the three planes: at the right of the last.
+    view->SetLegend(options.Has("--legend") && i + 1 == planes.size());
+    view->SetConvention(convention == "radiological" ? vtkDeformationSliceView::RADIOLOGICAL
+                                                     : vtkDeformationSliceView::NEUROLOGICAL);
+    if (options.Has("--window"))
+    {
+      view->AutomaticWindowLevelOff();
+      view->SetWindow(window);
+      view->SetLevel(level);
+    }
+    vtkNew<vtkRenderer> renderer;
+    renderer->SetViewport(
+      static_cast<double>(i) / planes.size(), 0.0, static_cast<double>(i + 1) / planes.size(), 1.0);
+    renderer->SetBackground(0.0, 0.0, 0.0);
+    renderWindow->AddRenderer(renderer);
+    vtkDeformationMessageCapture capture;
+    {
+      ProgressBar progress(
+        std::string("slicing (") + vtkDeformationSliceView::GetPlaneName(planes[i]) + ")");
+      view->Populate(renderer);
+    }
+    if (capture.HasError())
+    {
+      throw UsageError("slice: '" + fieldName + "': " + capture.GetFirstMessage());
+    }
+    views.push_back(view);
+  }
+  {
+    vtkDeformationMessageCapture capture;
+    ProgressBar progress("rendering");
+    renderWindow->Render();
+    if (capture.HasError())
+    {
+      throw UsageError("slice: " + capture.GetFirstMessage());
+    }
+  }
+  WriteSlicePng(renderWindow, output);
+  std::cout << "wrote " << output << "\n";
+  return 0;
+}
+}
