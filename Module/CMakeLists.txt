@@ -31,6 +31,7 @@ set(private_classes
   rendering/vtkDeformationLighting
   rendering/vtkDeformationProxyVolume
   rendering/vtkDeformationRayCoverage
+  rendering/vtkDeformationScalarGradient
   rendering/vtkDeformationShaderPass
   rendering/vtkDeformationSkipGrid
   rendering/vtkDeformationSmearMode

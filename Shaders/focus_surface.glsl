@@ -1,6 +1,7 @@
 //! DeformCast: the focus's surfaces textured and lit (paper 3.4, 3.5): the
 //! normal is the gradient of the focus's domain value, computed only where
-//! the focus shows, since it costs six more samples of the measure.
+//! the focus shows, since live it costs six more samples of the measure
+//! (one fetch shared with the growth's from a measure texture).
 //! requires: field_texture.glsl
 
 vec3 focusMeasureGradient(vec3 fieldTexture);

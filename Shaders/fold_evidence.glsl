@@ -5,15 +5,13 @@
 //! empty ray and goes on, and each further step only gathers fold opacity
 //! (the colour's remaining share, below VTK's own 1/255, is dropped as VTK
 //! drops it). The ray ends as VTK's would once the folds' own opacity
-//! saturates, after which they cannot change the pixel. No ray is held
-//! where no block of the field may fold (vtkDeformationSkipGrid): there
-//! VTK's early termination stands, and with it its savings.
+//! saturates, after which they cannot change the pixel. Where no block of
+//! the field may fold (vtkDeformationSkipGrid) the mapper compiles none of
+//! this (vtkDeformationShaderVariant::WithoutFoldFlag): VTK's early
+//! termination stands there, and with it its savings.
 //! requires: fold_flag.glsl ray_to_field.glsl field_texture.glsl
 
 vec4 focusColor(vec3 fieldTexture, out float measure);
-
-// 0 where no block of the field may fold.
-uniform int dc_foldsPossible;
 
 bool g_dvHolding;
 vec4 g_dvHeldColor;
@@ -37,7 +35,7 @@ void holdSaturatedRay()
     g_fragColor = g_dvHeldColor;
     g_dvHolding = false;
   }
-  else if (dc_foldsPossible != 0 && !g_dvHolding && g_fragColor.a > g_opacityThreshold &&
+  else if (!g_dvHolding && g_fragColor.a > g_opacityThreshold &&
     !(g_dvFoldOpacity > g_opacityThreshold))
   {
     g_dvHeldColor = g_fragColor;

@@ -6,7 +6,8 @@
 
 // R: det J - 1. One channel holds both measures: growth and the fold flag
 // follow from it as on the live path, only interpolated after the
-// derivatives instead of before.
+// derivatives instead of before. GBA, where the focus's surfaces are lit
+// or striped: the gradient of |g| (focus_gradient_texture.glsl).
 uniform sampler3D dc_measures;
 
 float sampleGrowth(vec3 fieldTexture, out bool folded)

@@ -30,3 +30,10 @@ vec3 scalarGradient(vec3 scalarTexture)
   mat3 gradientRows = physicalGradient(indexGradient, physicalToIndex);
   return vec3(gradientRows[0][0], gradientRows[1][0], gradientRows[2][0]);
 }
+
+// s and grad s at one position (scalar_gradient_texture.glsl reads both
+// with one fetch).
+vec4 scalarAndGradient(vec3 scalarTexture)
+{
+  return vec4(sampleScalar(scalarTexture), scalarGradient(scalarTexture));
+}

@@ -120,6 +120,34 @@ inline Mat3<T> physicalGradient(const Mat3<T>& indexGradient, const Mat3<T>& phy
   return indexGradient * physicalToIndex;
 }
 
+// ------------------------------------------------------- scalar_gradient.glsl
+
+/**
+ * scalarGradient at grid point @a index (flat @a id, @a strides per axis) of
+ * a scalar on a grid of @a dimensions whose normalised value at a point is
+ * @a normalised(id): one voxel either way, clamped into the grid and divided
+ * by the distance spanned (one-sided at the boundary, zero along an axis
+ * one voxel thick), mapped to physical coordinates. The scalar in every
+ * component lets the displacement's rule serve unchanged: row 0 of the
+ * physical gradient is grad s.
+ */
+template <typename T, typename Normalised>
+inline Vec3<T> scalarGradient(const Normalised& normalised, long long id, const int index[3],
+  const int dimensions[3], const long long strides[3], const Mat3<T>& physicalToIndex)
+{
+  Mat3<T> indexGradient;
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    const int plus = index[axis] + 1 < dimensions[axis] ? index[axis] + 1 : index[axis];
+    const int minus = index[axis] > 0 ? index[axis] - 1 : index[axis];
+    indexGradient[axis] =
+      centralDifference(Vec3<T>(normalised(id + (plus - index[axis]) * strides[axis])),
+        Vec3<T>(normalised(id + (minus - index[axis]) * strides[axis])), T(plus - minus));
+  }
+  const Mat3<T> rows = physicalGradient(indexGradient, physicalToIndex);
+  return Vec3<T>(rows[0][0], rows[1][0], rows[2][0]);
+}
+
 // -------------------------------------------------------- view_direction.glsl
 
 /**

@@ -50,9 +50,9 @@ struct ContournessWorker
     const int* extent = settings.Extent;
     const int dimensions[3] = { extent[1] - extent[0] + 1, extent[3] - extent[2] + 1,
       extent[5] - extent[4] + 1 };
-    const vtkIdType strides[3] = { 1, dimensions[0],
-      static_cast<vtkIdType>(dimensions[0]) * dimensions[1] };
-    auto normalised = [&](vtkIdType id)
+    const long long strides[3] = { 1, dimensions[0],
+      static_cast<long long>(dimensions[0]) * dimensions[1] };
+    auto normalised = [&](long long id)
     { return (static_cast<double>(values[id]) - settings.Minimum) * settings.InverseRange; };
 
     vtkSMPTools::For(0, static_cast<vtkIdType>(values.size()),
@@ -63,22 +63,8 @@ struct ContournessWorker
           const int index[3] = { static_cast<int>(id % dimensions[0]),
             static_cast<int>((id / dimensions[0]) % dimensions[1]),
             static_cast<int>(id / strides[2]) };
-          // The scalar in every component of a vector lets the measures'
-          // derivative rule (DeformationMath.h) serve unchanged: row 0 of the
-          // resulting gradient matrix is grad s.
-          dmat3 indexGradient;
-          for (int axis = 0; axis < 3; ++axis)
-          {
-            const int plus = std::min(index[axis] + 1, dimensions[axis] - 1);
-            const int minus = std::max(index[axis] - 1, 0);
-            indexGradient[axis] = deformcast::centralDifference(
-              dvec3(normalised(id + (plus - index[axis]) * strides[axis])),
-              dvec3(normalised(id + (minus - index[axis]) * strides[axis])),
-              static_cast<double>(plus - minus));
-          }
-          const dmat3 gradientRows =
-            deformcast::physicalGradient(indexGradient, settings.PhysicalToIndex);
-          const dvec3 gradient(gradientRows[0][0], gradientRows[1][0], gradientRows[2][0]);
+          const dvec3 gradient = deformcast::scalarGradient(
+            normalised, id, index, dimensions, strides, settings.PhysicalToIndex);
           const dvec3 position = settings.IndexToPhysical(
             dvec3(index[0] + extent[0], index[1] + extent[2], index[2] + extent[4]));
           const dvec3 towardsCamera = settings.Parallel

@@ -98,7 +98,7 @@ bool vtkDeformationDigitalFolds::Prepare(vtkOpenGLRenderWindow* window,
   {
     int size[3];
     field->GetDimensions(size);
-    this->Uploaded = this->Texture.CreateHalf(window, size, this->Mask.data());
+    this->Uploaded = this->Texture.CreateHalf(window, size, 1, this->Mask.data());
   }
   return this->Uploaded;
 }

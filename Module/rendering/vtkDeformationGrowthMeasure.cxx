@@ -1,5 +1,6 @@
 #include "vtkDeformationGrowthMeasure.h"
 
+#include "DeformationGrid.h"
 #include "DeformationHalfFloat.h"
 #include "DeformationOpenGL.h"
 
@@ -39,20 +40,57 @@ float DeterminantMinusOne(float g, bool folded)
   const float absolute = g < 0.0f ? 1.0f + g : 1.0f / (1.0f - g);
   return -absolute - 1.0f;
 }
+
+/**
+ * focus_gradient.glsl's focusMeasureGradient at voxel @a i: |g| one voxel
+ * either way along each index axis, clamped to the grid as the texture's
+ * edge clamps, as a row vector times @a physicalToIndex (column major:
+ * di_k/dx_j at 3 j + k). focus_gradient_texture.glsl reads it back.
+ */
+template <typename Growth>
+std::array<float, 3> FocusMeasureGradient(
+  const Growth& g, const int dimensions[3], const float physicalToIndex[9], int x, int y, int z)
+{
+  const int position[3] = { x, y, z };
+  const vtkIdType strides[3] = { 1, dimensions[0], vtkIdType(dimensions[0]) * dimensions[1] };
+  const vtkIdType here = x * strides[0] + y * strides[1] + z * strides[2];
+  float indexGradient[3];
+  for (int k = 0; k < 3; ++k)
+  {
+    const vtkIdType plus = here + (position[k] + 1 < dimensions[k] ? strides[k] : 0);
+    const vtkIdType minus = here - (position[k] > 0 ? strides[k] : 0);
+    indexGradient[k] =
+      0.5f * (std::abs(static_cast<float>(g[plus])) - std::abs(static_cast<float>(g[minus])));
+  }
+  std::array<float, 3> gradient;
+  for (int j = 0; j < 3; ++j)
+  {
+    gradient[j] = indexGradient[0] * physicalToIndex[3 * j] +
+      indexGradient[1] * physicalToIndex[3 * j + 1] + indexGradient[2] * physicalToIndex[3 * j + 2];
+  }
+  return gradient;
+}
+
+// A float texture's values as the float texture keeps them.
+float FloatTexel(float value)
+{
+  return std::max(-LargestFloatDeterminant, std::min(LargestFloatDeterminant, value));
+}
 }
 
 vtkDeformationGrowthMeasure::vtkDeformationGrowthMeasure() = default;
 vtkDeformationGrowthMeasure::~vtkDeformationGrowthMeasure() = default;
 
 vtkDeformationGrowthMeasure::Parameters vtkDeformationGrowthMeasure::Describe(
-  vtkDeformationVolumeProperty* property)
+  vtkDeformationVolumeProperty* property, bool withGradient)
 {
   const bool gaussian = property->GetDerivativeMethod() == vtkDeformationMeasures::GAUSSIAN;
   const double* sigma = property->GetSigma();
   return { gaussian ? 1.0 : 0.0, gaussian ? 0.0 : property->GetScale(), gaussian ? sigma[0] : 0.0,
     gaussian ? sigma[1] : 0.0, gaussian ? sigma[2] : 0.0,
     property->GetGrowthStorageInUse() == vtkDeformationVolumeProperty::GROWTH_HALF_TEXTURE ? 1.0
-                                                                                           : 0.0 };
+                                                                                           : 0.0,
+    withGradient ? 1.0 : 0.0 };
 }
 
 bool vtkDeformationGrowthMeasure::Prepare(vtkOpenGLRenderWindow* window,
@@ -63,7 +101,7 @@ bool vtkDeformationGrowthMeasure::Prepare(vtkOpenGLRenderWindow* window,
   {
     return true;
   }
-  const Parameters parameters = Describe(property);
+  const Parameters parameters = Describe(property, variant.MeasureTextureHoldsGradient());
   const bool computed = field == this->ComputedField && field->GetMTime() <= this->ComputeTime &&
     parameters == this->ComputedParameters;
   if (computed && this->Uploaded && this->Texture.IsCurrent(window))
@@ -72,7 +110,7 @@ bool vtkDeformationGrowthMeasure::Prepare(vtkOpenGLRenderWindow* window,
   }
   if (!computed)
   {
-    if (!this->Compute(field, property, parameters[5] != 0.0))
+    if (!this->Compute(field, property, parameters[5] != 0.0, parameters[6] != 0.0))
     {
       error = "the measure texture could not be computed";
       return false;
@@ -94,11 +132,12 @@ vtkIdType vtkDeformationGrowthMeasure::TextureBytes(const vtkDeformationShaderVa
   }
   const bool half =
     property->GetGrowthStorageInUse() == vtkDeformationVolumeProperty::GROWTH_HALF_TEXTURE;
-  return field->GetNumberOfPoints() * (half ? 2 : 4);
+  return field->GetNumberOfPoints() * (half ? 2 : 4) *
+    (variant.MeasureTextureHoldsGradient() ? 4 : 1);
 }
 
 bool vtkDeformationGrowthMeasure::Compute(
-  vtkImageData* field, vtkDeformationVolumeProperty* property, bool half)
+  vtkImageData* field, vtkDeformationVolumeProperty* property, bool half, bool withGradient)
 {
   vtkNew<vtkTimerLog> timer;
   timer->StartTimer();
@@ -128,8 +167,31 @@ bool vtkDeformationGrowthMeasure::Compute(
   const auto g = vtk::DataArrayValueRange<1>(growth);
   const auto folded = vtk::DataArrayValueRange<1>(folds);
   const vtkIdType count = growth->GetNumberOfTuples();
-  this->Values.assign(half ? 0 : count, 0.0f);
-  this->HalfValues.assign(half ? count : 0, 0);
+  this->Components = withGradient ? 4 : 1;
+  this->Values.assign(half ? 0 : count * this->Components, 0.0f);
+  this->HalfValues.assign(half ? count * this->Components : 0, 0);
+  float physicalToIndex[9];
+  const glm::dmat3 inverse = glm::inverse(deformcast::IndexToPhysical(field));
+  for (int column = 0; column < 3; ++column)
+  {
+    for (int row = 0; row < 3; ++row)
+    {
+      physicalToIndex[3 * column + row] = static_cast<float>(inverse[column][row]);
+    }
+  }
+  const int* dimensions = this->Dimensions;
+  const vtkIdType slice = vtkIdType(dimensions[0]) * dimensions[1];
+  auto store = [&](vtkIdType texel, float value)
+  {
+    if (half)
+    {
+      this->HalfValues[texel] = deformcast::HalfFromFloat(value);
+    }
+    else
+    {
+      this->Values[texel] = FloatTexel(value);
+    }
+  };
   vtkSMPTools::For(0, count,
     [&](vtkIdType begin, vtkIdType end)
     {
@@ -137,14 +199,26 @@ bool vtkDeformationGrowthMeasure::Compute(
       {
         const float d =
           DeterminantMinusOne(static_cast<float>(g[i]), static_cast<double>(folded[i]) != 0.0);
+        const vtkIdType texel = i * this->Components;
         if (half)
         {
-          this->HalfValues[i] = deformcast::HalfDeterminantMinusOne(d);
+          this->HalfValues[texel] = deformcast::HalfDeterminantMinusOne(d);
         }
         else
         {
-          this->Values[i] =
-            std::max(-LargestFloatDeterminant, std::min(LargestFloatDeterminant, d));
+          this->Values[texel] = FloatTexel(d);
+        }
+        if (withGradient)
+        {
+          const int z = static_cast<int>(i / slice);
+          const int y = static_cast<int>((i - z * slice) / dimensions[0]);
+          const int x = static_cast<int>(i - z * slice - vtkIdType(y) * dimensions[0]);
+          const std::array<float, 3> gradient =
+            FocusMeasureGradient(g, dimensions, physicalToIndex, x, y, z);
+          for (int c = 0; c < 3; ++c)
+          {
+            store(texel + 1 + c, gradient[c]);
+          }
         }
       }
     });
@@ -161,9 +235,11 @@ bool vtkDeformationGrowthMeasure::Upload(vtkOpenGLRenderWindow* window, std::str
   vtkNew<vtkTimerLog> timer;
   timer->StartTimer();
   const bool half = !this->HalfValues.empty();
+  const bool gradient = this->Components == 4;
   const bool created = half
-    ? this->Texture.CreateHalf(window, this->Dimensions, this->HalfValues.data())
-    : this->Texture.Create(window, GL_R32F, this->Dimensions, 1, this->Values.data());
+    ? this->Texture.CreateHalf(window, this->Dimensions, this->Components, this->HalfValues.data())
+    : this->Texture.Create(window, gradient ? GL_RGBA32F : GL_R32F, this->Dimensions,
+        this->Components, this->Values.data());
   if (!created)
   {
     error = "the GPU refused the measure texture (out of memory?)";
@@ -192,7 +268,9 @@ void vtkDeformationGrowthMeasure::Bind(vtkShaderProgram* program,
 
 float vtkDeformationGrowthMeasure::GetDeterminantMinusOne(vtkIdType i) const
 {
-  return this->HalfValues.empty() ? this->Values[i] : deformcast::FloatFromHalf(this->HalfValues[i]);
+  const vtkIdType texel = i * this->Components;
+  return this->HalfValues.empty() ? this->Values[texel]
+                                  : deformcast::FloatFromHalf(this->HalfValues[texel]);
 }
 
 void vtkDeformationGrowthMeasure::Unbind()

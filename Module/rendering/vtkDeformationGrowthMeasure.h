@@ -2,10 +2,15 @@
  * @class vtkDeformationGrowthMeasure
  * @brief Where the focus gets its growth (vtkDeformationVolumeProperty's
  * GrowthStorage): live central differences (growth_central_differences.glsl:
- * a scale uniform, nothing uploaded) or a one-channel measure texture of
- * det J - 1 in float or half (growth_measure_texture.glsl), computed by
+ * a scale uniform, nothing uploaded) or a measure texture of det J - 1 in
+ * float or half (growth_measure_texture.glsl), computed by
  * vtkDeformationMeasures with central differences or Gaussian derivatives
- * whenever the field, the method or its parameter changes.
+ * whenever the field, the method or its parameter changes. Where the
+ * focus's surfaces are lit or striped, the texture is RGBA and also holds
+ * the gradient of |g| in physical coordinates (focus_gradient_texture.glsl),
+ * computed in the same pass at the voxels as the shader's differences
+ * would find it there, so that a sample reads its normal with its growth
+ * in one fetch instead of six more.
  */
 #ifndef vtkDeformationGrowthMeasure_h
 #define vtkDeformationGrowthMeasure_h
@@ -53,10 +58,11 @@ public:
   float GetDeterminantMinusOne(vtkIdType i) const;
 
 private:
-  /// What a texture was computed from: method, h or sigma, precision.
-  using Parameters = std::array<double, 6>;
-  static Parameters Describe(vtkDeformationVolumeProperty* property);
-  bool Compute(vtkImageData* field, vtkDeformationVolumeProperty* property, bool half);
+  /// What a texture was computed from: method, h or sigma, precision, gradient.
+  using Parameters = std::array<double, 7>;
+  static Parameters Describe(vtkDeformationVolumeProperty* property, bool withGradient);
+  bool Compute(
+    vtkImageData* field, vtkDeformationVolumeProperty* property, bool half, bool withGradient);
   bool Upload(vtkOpenGLRenderWindow* window, std::string& error);
 
   vtkNew<vtkDeformationMeasures> Filter;
@@ -65,6 +71,8 @@ private:
   std::vector<float> Values;
   std::vector<std::uint16_t> HalfValues;
   int Dimensions[3] = { 0, 0, 0 };
+  /// 1 (d) or 4 (d and the gradient of |g|) per voxel.
+  int Components = 1;
   vtkImageData* ComputedField = nullptr;
   vtkTimeStamp ComputeTime;
   Parameters ComputedParameters = {};

@@ -39,12 +39,23 @@ vtkDeformationShaderVariant vtkDeformationShaderVariant::FromProperty(
   variant.StaticContext = scalarConnected && property->GetStaticContext();
   variant.Overlay = variant.StaticContext && property->GetOverlay();
   variant.Smear = variant.StaticContext && property->GetSmear();
+  // A request: the mapper draws live where the texture cannot serve.
+  variant.ScalarGradientTexture = variant.StaticContext &&
+    property->GetScalarGradientStorage() != vtkDeformationVolumeProperty::SCALAR_GRADIENT_LIVE;
   variant.Stripes = property->GetStripes() != 0;
   variant.Lighting = property->GetLighting() != 0;
   // Contours and VTK's transfer functions read the scalar, which the skip
   // grid does not bound.
   variant.Skipping =
     property->GetEmptySpaceSkipping() && !variant.StaticContext && !variant.ScalarContext;
+  return variant;
+}
+
+vtkDeformationShaderVariant vtkDeformationShaderVariant::WithoutFoldFlag() const
+{
+  vtkDeformationShaderVariant variant = *this;
+  variant.FoldFlag = false;
+  variant.DigitalFolds = false;
   return variant;
 }
 
@@ -96,6 +107,17 @@ std::vector<vtkDeformationShaderVariant> vtkDeformationShaderVariant::Enumerate(
       variants.back().DigitalFolds = true;
     }
   }
+  // Where the contours read the scalar changes nothing else: every variant
+  // with contours, again with the scalar gradient's texture.
+  const size_t live = variants.size();
+  for (size_t index = 0; index < live; ++index)
+  {
+    if (variants[index].StaticContext)
+    {
+      variants.push_back(variants[index]);
+      variants.back().ScalarGradientTexture = true;
+    }
+  }
   return variants;
 }
 
@@ -121,6 +143,7 @@ std::string vtkDeformationShaderVariant::GetName() const
   name += this->StaticContext ? "+contours" : "";
   name += this->Overlay ? "+overlay" : "";
   name += this->Smear ? "+smear" : "";
+  name += this->ScalarGradientTexture ? "+scalar-gradient-texture" : "";
   name += this->ScalarContext ? "+scalar" : "";
   name += this->Skipping ? "+skip" : "";
   return name;
@@ -145,9 +168,10 @@ std::vector<std::string> vtkDeformationShaderVariant::GetShaderFiles() const
   files.push_back(this->FoldFlag ? "fold_flag.glsl" : "fold_flag_off.glsl");
   files.push_back(
     this->DigitalFolds ? "fold_criterion_digital.glsl" : "fold_criterion_central.glsl");
-  if (this->Stripes || this->Lighting)
+  if (this->ReadsFocusGradient())
   {
-    files.push_back("focus_gradient.glsl");
+    files.push_back(
+      this->MeasureTextureHoldsGradient() ? "focus_gradient_texture.glsl" : "focus_gradient.glsl");
     files.push_back(this->Stripes ? "stripes.glsl" : "stripes_off.glsl");
     files.push_back("focus_surface.glsl");
   }
@@ -173,6 +197,8 @@ std::vector<std::string> vtkDeformationShaderVariant::GetShaderFiles() const
     {
       files.push_back("dynamic_context_off.glsl");
     }
+    files.push_back(
+      this->ScalarGradientTexture ? "scalar_gradient_texture.glsl" : "scalar_gradient.glsl");
     files.push_back("deformation_sample_context.glsl");
   }
   else
@@ -239,5 +265,6 @@ bool vtkDeformationShaderVariant::operator==(const vtkDeformationShaderVariant& 
     this->StaticContext == other.StaticContext && this->Overlay == other.Overlay &&
     this->Smear == other.Smear && this->Stripes == other.Stripes &&
     this->Lighting == other.Lighting && this->Skipping == other.Skipping &&
-    this->DigitalFolds == other.DigitalFolds;
+    this->DigitalFolds == other.DigitalFolds &&
+    this->ScalarGradientTexture == other.ScalarGradientTexture;
 }

@@ -60,10 +60,29 @@ public:
   /// voxels any of Liu et al.'s ten stencils folds) instead of the focus's
   /// own det J.
   bool DigitalFolds = false;
+  /// With the contours, s and grad s from one texture
+  /// (vtkDeformationScalarGradient) instead of seven fetches of VTK's scalar.
+  bool ScalarGradientTexture = false;
+
+  /// The focus's surfaces need the gradient of its measure (their normal).
+  bool ReadsFocusGradient() const { return this->Stripes || this->Lighting; }
+  /// The measure texture holds that gradient beside det J - 1 (RGBA).
+  bool MeasureTextureHoldsGradient() const
+  {
+    return this->Focus == FocusKind::GrowthMeasureTexture && this->ReadsFocusGradient();
+  }
 
   /// The variant a property selects; without a scalar, no context at all.
   static vtkDeformationShaderVariant FromProperty(
     vtkDeformationVolumeProperty* property, bool scalarConnected);
+
+  /**
+   * This variant without the fold flag, its criterion and its evidence past
+   * early termination: what the mapper draws where the skip grid proves
+   * that no block of the field may fold (nor hold a non-finite value), so
+   * that no sample would be flagged and the image is the same.
+   */
+  vtkDeformationShaderVariant WithoutFoldFlag() const;
 
   /// Every distinct variant the mapper can produce.
   static std::vector<vtkDeformationShaderVariant> Enumerate();

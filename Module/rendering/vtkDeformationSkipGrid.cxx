@@ -469,10 +469,6 @@ void vtkDeformationSkipGrid::Bind(
   }
   this->Texture.Bind(program, "dc_skipGrid");
   program->SetUniformf("dc_skipBlockSize", static_cast<float>(BlockSize));
-  if (variant.FoldFlag)
-  {
-    program->SetUniformi("dc_foldsPossible", this->FoldsPossible ? 1 : 0);
-  }
 }
 
 void vtkDeformationSkipGrid::Unbind()

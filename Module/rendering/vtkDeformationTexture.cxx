@@ -27,9 +27,11 @@ bool vtkDeformationTexture::Create(vtkOpenGLRenderWindow* window, unsigned int i
 }
 
 bool vtkDeformationTexture::CreateHalf(
-  vtkOpenGLRenderWindow* window, const int size[3], const std::uint16_t* data)
+  vtkOpenGLRenderWindow* window, const int size[3], int components, const std::uint16_t* data)
 {
-  return this->CreateTyped(window, GL_R16F, GL_HALF_FLOAT, size, 1, data, false);
+  const unsigned int formats[] = { GL_R16F, GL_RG16F, GL_RGB16F, GL_RGBA16F };
+  return this->CreateTyped(
+    window, formats[components - 1], GL_HALF_FLOAT, size, components, data, false);
 }
 
 bool vtkDeformationTexture::CreateTyped(vtkOpenGLRenderWindow* window, unsigned int internalFormat,

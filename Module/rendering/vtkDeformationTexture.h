@@ -27,7 +27,7 @@ public:
 
   /**
    * Replace the texture with @a data: @a components floats per texel,
-   * stored as @a internalFormat (GL_R32F, GL_RG32F, GL_RGB32F); a depth of
+   * stored as @a internalFormat (GL_R32F to GL_RGBA32F); a depth of
    * 0 makes a 2D texture; @a repeat tiles it (for noise) instead of
    * clamping to its edge. False when the GPU refuses it, out of memory
    * (GL_OUT_OF_MEMORY) included.
@@ -35,9 +35,11 @@ public:
   bool Create(vtkOpenGLRenderWindow* window, unsigned int internalFormat, const int size[3],
     int components, const float* data, bool repeat = false);
 
-  /// A one-channel 3D texture of half floats (GL_R16F), rounded by the
-  /// caller (DeformationHalfFloat.h): half the bytes of GL_R32F to upload.
-  bool CreateHalf(vtkOpenGLRenderWindow* window, const int size[3], const std::uint16_t* data);
+  /// A 3D texture of @a components (1 to 4) half floats per texel
+  /// (GL_R16F to GL_RGBA16F), rounded by the caller (DeformationHalfFloat.h):
+  /// half the bytes of float to upload.
+  bool CreateHalf(
+    vtkOpenGLRenderWindow* window, const int size[3], int components, const std::uint16_t* data);
 
   /// Bytes the texture holds on the GPU (0 when there is none).
   vtkIdType GetBytes() const;

@@ -13,6 +13,7 @@
 #include "vtkDeformationLighting.h"
 #include "vtkDeformationProxyVolume.h"
 #include "vtkDeformationRayCoverage.h"
+#include "vtkDeformationScalarGradient.h"
 #include "vtkDeformationShaderPass.h"
 #include "vtkDeformationSkipGrid.h"
 #include "vtkDeformationSmearMode.h"
@@ -169,6 +170,12 @@ struct vtkDeformationVolumeMapper::Resources
   vtkDeformationSmearMode Smear;
   vtkDeformationLighting Lighting;
   vtkDeformationSkipGrid Skip;
+  vtkDeformationScalarGradient ScalarGradient;
+  /// Why the scalar gradient's texture last could not serve (warned once).
+  std::string ScalarGradientWarning;
+  /// What the property asks for this frame; the pass draws it, less the
+  /// fold code where the skip grid proves that no block may fold.
+  vtkDeformationShaderVariant Requested;
   /// The camera's projection this frame: the view direction follows it.
   bool ParallelProjection = false;
   /// Checked in Render(), drawn in GPURender().
@@ -197,6 +204,7 @@ struct vtkDeformationVolumeMapper::Resources
     this->Lighting.Bind(program, variant, this->Property);
     program->SetUniformi("dc_parallelProjection", this->ParallelProjection ? 1 : 0);
     this->Skip.Bind(program, variant);
+    this->ScalarGradient.Bind(program, variant);
   }
 
   void Unbind()
@@ -208,6 +216,7 @@ struct vtkDeformationVolumeMapper::Resources
     this->Context.Unbind();
     this->Smear.Unbind();
     this->Skip.Unbind();
+    this->ScalarGradient.Unbind();
   }
 };
 
@@ -398,7 +407,7 @@ bool vtkDeformationVolumeMapper::PrepareResources(vtkRenderer* renderer, vtkImag
 {
   auto window = vtkOpenGLRenderWindow::SafeDownCast(renderer->GetRenderWindow());
   Resources& internals = *this->Internals;
-  const vtkDeformationShaderVariant& variant = internals.Pass->GetVariant();
+  const vtkDeformationShaderVariant& variant = internals.Requested;
   std::string error;
   const bool prepared =
     internals.Field.Prepare(window, field, internals.FrameDisplacement, error) &&
@@ -421,6 +430,18 @@ bool vtkDeformationVolumeMapper::PrepareResources(vtkRenderer* renderer, vtkImag
   double renormalisation[2];
   this->GetScalarContextRenormalisation(renormalisation);
   internals.Context.Prepare(window, variant, internals.Property, renormalisation);
+  if (variant.ScalarGradientTexture)
+  {
+    int cellFlag = 0;
+    vtkImageData* scalar = vtkImageData::SafeDownCast(this->GetInput());
+    vtkDataArray* scalars = vtkAbstractMapper::GetScalars(
+      scalar, this->ScalarMode, this->ArrayAccessMode, this->ArrayId, this->ArrayName, cellFlag);
+    if (!internals.ScalarGradient.Prepare(window, variant, scalar, scalars, renormalisation, error))
+    {
+      this->ReportOnce(error, field->GetMTime());
+      return false;
+    }
+  }
   vtkDeformationTransferTable& opacity = internals.Focus.ActiveTable(variant);
   if (!internals.Skip.Prepare(
         window, variant, field, internals.FrameDisplacement, internals.Growth,
@@ -432,6 +453,8 @@ bool vtkDeformationVolumeMapper::PrepareResources(vtkRenderer* renderer, vtkImag
     this->ReportOnce("the GPU refused the skip grid", field->GetMTime());
     return false;
   }
+  internals.Pass->SetVariant(
+    internals.Skip.GetFoldsPossible() ? variant : variant.WithoutFoldFlag());
   if (!internals.Smear.Prepare(window, variant, internals.Property, field))
   {
     this->ReportOnce("the GPU refused the smear's noise texture", field->GetMTime());
@@ -532,6 +555,65 @@ bool vtkDeformationVolumeMapper::SplitScalarVolume(vtkRenderer* renderer, vtkIdT
   return true;
 }
 
+vtkIdType vtkDeformationVolumeMapper::ChooseScalarGradientStorage(
+  vtkRenderer* renderer, vtkIdType budget, vtkIdType fieldBytes)
+{
+  Resources& internals = *this->Internals;
+  if (!internals.Requested.ScalarGradientTexture)
+  {
+    return 0;
+  }
+  vtkImageData* scalar = vtkImageData::SafeDownCast(this->GetInput());
+  int cellFlag = 0;
+  vtkDataArray* scalars = scalar
+    ? vtkAbstractMapper::GetScalars(
+        scalar, this->ScalarMode, this->ArrayAccessMode, this->ArrayId, this->ArrayName, cellFlag)
+    : nullptr;
+  std::string unservable =
+    vtkDeformationScalarGradient::DescribeUnservable(scalar, scalars, cellFlag != 0);
+  const vtkIdType bytes = vtkDeformationScalarGradient::TextureBytes(internals.Requested, scalar);
+  int dimensions[3] = { 0, 0, 0 };
+  if (scalar)
+  {
+    scalar->GetDimensions(dimensions);
+  }
+  const int largest = vtkTextureObject::GetMaximumTextureSize3D(
+    vtkOpenGLRenderWindow::SafeDownCast(renderer->GetRenderWindow()));
+  if (unservable.empty() && largest > 0 && *std::max_element(dimensions, dimensions + 3) > largest)
+  {
+    unservable = "VTK splits the scalar into blocks";
+  }
+  const bool automatic = internals.Property->GetScalarGradientStorage() ==
+    vtkDeformationVolumeProperty::SCALAR_GRADIENT_AUTOMATIC;
+  // Within the budget, VTK's scalar stays one block, whose texture
+  // coordinates are the gradient texture's.
+  if (unservable.empty() && budget != vtkDeformationGPUMemory::Unknown)
+  {
+    const vtkIdType scalarBytes =
+      scalar->GetNumberOfPoints() * vtkDeformationGPUMemory::TexelBytes(scalars);
+    if (fieldBytes + bytes + scalarBytes > budget)
+    {
+      unservable = "it does not fit the GPU memory";
+    }
+  }
+  if (unservable.empty())
+  {
+    internals.ScalarGradientWarning.clear();
+    return bytes;
+  }
+  if (!automatic && unservable != internals.ScalarGradientWarning)
+  {
+    vtkWarningMacro("ScalarGradientStorage TEXTURE cannot serve: "
+      << unservable << "; the contours read the scalar live.");
+  }
+  // Remembered only once said, so that switching from AUTOMATIC to TEXTURE
+  // still tells the user why.
+  internals.ScalarGradientWarning = automatic ? std::string() : unservable;
+  internals.Requested.ScalarGradientTexture = false;
+  internals.ScalarGradient.ReleaseGraphicsResources();
+  return 0;
+}
+
 void vtkDeformationVolumeMapper::GetScalarBlocks(int blocks[3]) const
 {
   std::copy(this->Internals->Partitions.begin(), this->Internals->Partitions.end(), blocks);
@@ -550,22 +632,26 @@ void vtkDeformationVolumeMapper::GPURender(vtkRenderer* renderer, vtkVolume* vol
   const vtkIdType budget = vtkDeformationGPUMemory::Budget(
     vtkOpenGLRenderWindow::SafeDownCast(renderer->GetRenderWindow()), this->GPUMemoryLimit,
     internals.Field.GetTextureBytes() + internals.Growth.GetTextureBytes() +
-      internals.DigitalFolds.GetTextureBytes() + internals.ScalarBlockBytes);
+      internals.DigitalFolds.GetTextureBytes() + internals.ScalarBlockBytes +
+      internals.ScalarGradient.GetTextureBytes());
   vtkIdType fieldBytes = 0;
   if (field)
   {
-    internals.Pass->SetVariant(
-      vtkDeformationShaderVariant::FromProperty(internals.Property, internals.ScalarConnected));
+    internals.Requested =
+      vtkDeformationShaderVariant::FromProperty(internals.Property, internals.ScalarConnected);
     fieldBytes = vtkDeformationFieldTexture::TextureBytes(field) +
-      vtkDeformationGrowthMeasure::TextureBytes(
-        internals.Pass->GetVariant(), field, internals.Property) +
-      vtkDeformationDigitalFolds::TextureBytes(internals.Pass->GetVariant(), field);
+      vtkDeformationGrowthMeasure::TextureBytes(internals.Requested, field, internals.Property) +
+      vtkDeformationDigitalFolds::TextureBytes(internals.Requested, field);
     field = this->FieldWithin(field, fieldBytes, budget);
     fieldBytes = field ? fieldBytes : 0;
   }
   if (!field && !internals.ScalarConnected)
   {
     return;
+  }
+  if (field)
+  {
+    fieldBytes += this->ChooseScalarGradientStorage(renderer, budget, fieldBytes);
   }
   if (!this->SplitScalarVolume(renderer,
         budget == vtkDeformationGPUMemory::Unknown ? budget : budget - fieldBytes))
@@ -613,6 +699,7 @@ void vtkDeformationVolumeMapper::ReleaseGraphicsResources(vtkWindow* window)
   this->Internals->Context.ReleaseGraphicsResources();
   this->Internals->Smear.ReleaseGraphicsResources();
   this->Internals->Skip.ReleaseGraphicsResources();
+  this->Internals->ScalarGradient.ReleaseGraphicsResources();
   this->Superclass::ReleaseGraphicsResources(window);
 }
 
@@ -629,6 +716,26 @@ int vtkDeformationVolumeMapper::GetNumberOfFieldUploads() const
 int vtkDeformationVolumeMapper::GetNumberOfMeasureComputations() const
 {
   return this->Internals->Growth.GetNumberOfComputations();
+}
+
+int vtkDeformationVolumeMapper::GetNumberOfScalarGradientComputations() const
+{
+  return this->Internals->ScalarGradient.GetNumberOfComputations();
+}
+
+double vtkDeformationVolumeMapper::GetScalarGradientComputeSeconds() const
+{
+  return this->Internals->ScalarGradient.GetComputeSeconds();
+}
+
+double vtkDeformationVolumeMapper::GetScalarGradientUploadSeconds() const
+{
+  return this->Internals->ScalarGradient.GetUploadSeconds();
+}
+
+vtkIdType vtkDeformationVolumeMapper::GetScalarGradientTextureBytes() const
+{
+  return this->Internals->ScalarGradient.GetTextureBytes();
 }
 
 double vtkDeformationVolumeMapper::GetMeasureComputeSeconds() const

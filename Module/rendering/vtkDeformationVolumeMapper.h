@@ -120,11 +120,12 @@ public:
   /**
    * What the mapper has done so far, for tests and tuning: shader builds
    * with the deformation code, field uploads, Gaussian measure computations,
-   * opacity table uploads, smear noise uploads.
+   * scalar gradient computations, opacity table uploads, smear noise uploads.
    */
   int GetNumberOfShaderBuilds() const;
   int GetNumberOfFieldUploads() const;
   int GetNumberOfMeasureComputations() const;
+  int GetNumberOfScalarGradientComputations() const;
   int GetNumberOfTableUploads() const;
   int GetNumberOfNoiseUploads() const;
   ///@}
@@ -141,6 +142,14 @@ public:
   /// Seconds the last measure texture took to compute (CPU) and to upload.
   double GetMeasureComputeSeconds() const;
   double GetMeasureUploadSeconds() const;
+  ///@}
+
+  ///@{
+  /// Seconds the last scalar gradient texture took to compute and upload,
+  /// and the bytes it holds on the GPU (0 while the contours read live).
+  double GetScalarGradientComputeSeconds() const;
+  double GetScalarGradientUploadSeconds() const;
+  vtkIdType GetScalarGradientTextureBytes() const;
   ///@}
 
   ///@{
@@ -194,6 +203,15 @@ private:
    * fits @a budget.
    */
   bool SplitScalarVolume(vtkRenderer* renderer, vtkIdType budget);
+  /**
+   * Whether the requested variant's scalar gradient texture is drawn: it
+   * must serve the scalar (point data, one block) and fit @a budget beside
+   * @a fieldBytes and VTK's whole scalar; the variant draws live otherwise
+   * (TEXTURE storage with a warning). The texture's
+   * bytes when it is drawn, else 0.
+   */
+  vtkIdType ChooseScalarGradientStorage(
+    vtkRenderer* renderer, vtkIdType budget, vtkIdType fieldBytes);
 
   vtkIdType GPUMemoryLimit = 0;
 

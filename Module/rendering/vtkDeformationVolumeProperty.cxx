@@ -173,6 +173,9 @@ void vtkDeformationVolumeProperty::PrintSelf(ostream& os, vtkIndent indent)
      << "\n";
   os << indent << "OpacityUnitDistance: " << this->OpacityUnitDistance << "\n";
   os << indent << "StaticContext: " << (this->StaticContext ? "On" : "Off") << "\n";
+  const char* const scalarGradientStorages[] = { "AUTOMATIC", "LIVE", "TEXTURE" };
+  os << indent << "ScalarGradientStorage: " << scalarGradientStorages[this->ScalarGradientStorage]
+     << "\n";
   os << indent << "ContourSharpness: " << this->ContourSharpness << "\n";
   os << indent << "ContourColor: ";
   printTriple(this->ContourColor);

@@ -266,6 +266,27 @@ public:
   vtkBooleanMacro(StaticContext, vtkTypeBool);
   ///@}
 
+  /**
+   * Where the contours (and the overlay's, and their lighting) read the
+   * normalised scalar s and its gradient. LIVE: six more fetches of VTK's
+   * scalar texture at each position. TEXTURE: s and grad s computed on the
+   * CPU once per scalar and context range (vtkDeformationScalarGradient,
+   * the rule of scalar_gradient.glsl at the voxels), stored as RGBA half
+   * floats, 8 bytes a voxel, and read with one fetch. AUTOMATIC (default):
+   * the texture where it fits the GPU memory left beside the field's
+   * textures and VTK's scalar (vtkDeformationGPUMemory) and the scalar is
+   * point data in one block, live otherwise. TEXTURE: the same, with a
+   * warning where the texture cannot serve.
+   */
+  enum ScalarGradientStorages
+  {
+    SCALAR_GRADIENT_AUTOMATIC = 0,
+    SCALAR_GRADIENT_LIVE,
+    SCALAR_GRADIENT_TEXTURE
+  };
+  vtkSetClampMacro(ScalarGradientStorage, int, SCALAR_GRADIENT_AUTOMATIC, SCALAR_GRADIENT_TEXTURE);
+  vtkGetMacro(ScalarGradientStorage, int);
+
   ///@{
   /// Contourness exponent kappa, higher is thinner (default 8).
   vtkSetClampMacro(ContourSharpness, double, 1.0, 1.0e3);
@@ -428,6 +449,7 @@ protected:
   double Sigma[3] = { 1.0, 1.0, 1.0 };
   vtkTypeBool ReverseSemantics = false;
   int GrowthStorage = GROWTH_AUTOMATIC;
+  int ScalarGradientStorage = SCALAR_GRADIENT_AUTOMATIC;
   vtkTypeBool Interacting = false;
   vtkSmartPointer<vtkPiecewiseFunction> GrowthOpacity;
   vtkSmartPointer<vtkPiecewiseFunction> MagnitudeOpacity;

@@ -11,11 +11,19 @@
 //    each image against a render at 1/8 of it (the fine-step reference) of
 //    the same method and of live central differences: run time against
 //    error, per derivative method; plotted as PNG (VTK's charts).
-// 3. Item 4's targets, judged from the tables, with what the pieces cost.
+// 3. Issue 21's targets, judged from the tables, with what the pieces cost.
 //
-//   BenchmarkRendering [--frames N] [--size PIXELS] [--scenes fig2,knee,brain]
-//     [--brain PATH] [--plot OUT.png] [--errors-only 1 | --frames-only 1]
+//   BenchmarkRendering [--full 1] [--frames N] [--size PIXELS]
+//     [--scenes fig2,knee,brain] [--brain PATH] [--plot OUT.png]
+//     [--errors-only 1 | --frames-only 1]
 //     [--modes TEXT,...]   (part 1's rows whose names contain one; no verdicts)
+//
+// The default run (a few minutes on llvmpipe) draws the brain: part 1's
+// headline rows over 8 orbit frames, part 2 at three distances against a
+// reference at 1/4 of the step. --full 1 draws every scene, every row over
+// 24 frames and five distances against 1/8 (about an hour on llvmpipe,
+// the knee most of it). Either way each row is one run with its own plain
+// frames beside it.
 #include "BenchmarkRenderingScenes.h"
 #include "vtkDeformationVolumeMapper.h"
 #include "vtkDeformationVolumeProperty.h"
@@ -55,15 +63,17 @@ namespace
 {
 struct Options
 {
-  int Frames = 24;
+  bool Full = false;
+  int Frames = 8;
   int Size = 300;
-  std::vector<std::string> Scenes = { "fig2", "knee", "brain" };
+  std::vector<std::string> Scenes = { "brain" };
   std::string Brain = "/usr/share/mricron/templates/ch2.nii.gz";
   std::string Plot = "benchmark-rendering.png";
   /// Part 2 (run time against error) alone, or parts 1 and 3 alone.
   bool ErrorsOnly = false;
   bool FramesOnly = false;
-  /// Part 1's rows whose names contain one of these; empty: every row.
+  /// Part 1's rows whose names contain one of these; empty: every row
+  /// (the full run's) or the headline rows (the default run's).
   std::vector<std::string> Modes;
 };
 
@@ -191,6 +201,8 @@ using Configure = std::function<void(vtkDeformationVolumeProperty*)>;
 struct Mode
 {
   std::string Name;
+  /// In the default run's table (the targets' rows), not only the full one.
+  bool Headline;
   /// With the scalar volume on port 0 (context), or the field alone.
   bool Scalar;
   Configure Setup;
@@ -246,6 +258,18 @@ void AllContexts(vtkDeformationVolumeProperty* p)
   p->SetSmear(true);
 }
 
+/// The morph, as the issue's "all modes" row has it.
+void Morphed(vtkDeformationVolumeProperty* p)
+{
+  p->SetMorph(0.5);
+}
+
+void LitAndStriped(vtkDeformationVolumeProperty* p)
+{
+  p->SetLighting(true);
+  p->SetStripes(true);
+}
+
 std::vector<Mode> Modes()
 {
   auto nothing = [](vtkDeformationVolumeProperty*) {};
@@ -253,33 +277,39 @@ std::vector<Mode> Modes()
   auto overlay = [](vtkDeformationVolumeProperty* p) { p->SetOverlay(true); };
   auto smear = [](vtkDeformationVolumeProperty* p) { p->SetSmear(true); };
   auto scalar = [](vtkDeformationVolumeProperty* p) { p->SetScalarTransferFunction(true); };
+  auto automatic = [](vtkDeformationVolumeProperty*) {};
   return {
-    { "growth central live h=1", false, Live },
-    { "growth central half texture", false, HalfTexture },
-    { "growth central float texture", false, FloatTexture },
-    { "growth central live, no limb/folds", false, And(Live, WithoutLimbOrFolds) },
-    { "growth gaussian s=1 (half texture)", false, Gaussian },
-    { "magnitude", false, magnitude },
-    { "growth live + scalar", true, And(Live, ScalarOnly) },
-    { "growth half texture + scalar", true, And(HalfTexture, ScalarOnly) },
-    { "growth gaussian + scalar", true, And(Gaussian, ScalarOnly) },
-    { "growth live + scalar, no limb/folds", true, And(Live, And(ScalarOnly, WithoutLimbOrFolds)) },
-    { "magnitude + scalar", true, And(magnitude, ScalarOnly) },
-    { "growth live + contours", true, Live },
-    { "growth live + contours + overlay", true, And(Live, overlay) },
-    { "growth live + contours + smear", true, And(Live, smear) },
-    { "all live: contours+overlay+smear", true, And(Live, AllContexts) },
-    { "all, half texture", true, And(HalfTexture, AllContexts) },
-    { "all live + scalar", true, And(Live, And(AllContexts, scalar)) },
-    { "contours, overlay on then off", true, And(Live, overlay),
+    { "growth central live h=1", false, false, Live },
+    { "growth central half texture", true, false, HalfTexture },
+    { "growth central float texture", false, false, FloatTexture },
+    { "growth central live, no limb/folds", false, false, And(Live, WithoutLimbOrFolds) },
+    { "growth gaussian s=1 (half texture)", false, false, Gaussian },
+    { "magnitude", false, false, magnitude },
+    { "growth auto, lit + stripes", true, false, LitAndStriped },
+    { "growth live, lit + stripes", true, false, And(Live, LitAndStriped) },
+    { "growth live + scalar", true, true, And(Live, ScalarOnly) },
+    { "growth half texture + scalar", true, true, And(HalfTexture, ScalarOnly) },
+    { "growth gaussian + scalar", false, true, And(Gaussian, ScalarOnly) },
+    { "growth live + scalar, no limb/folds", false, true,
+      And(Live, And(ScalarOnly, WithoutLimbOrFolds)) },
+    { "magnitude + scalar", false, true, And(magnitude, ScalarOnly) },
+    { "growth auto + contours", true, true, automatic },
+    { "growth live + contours", false, true, Live },
+    { "growth live + contours + overlay", false, true, And(Live, overlay) },
+    { "growth live + contours + smear", false, true, And(Live, smear) },
+    { "all live: contours+overlay+smear", false, true, And(Live, AllContexts) },
+    { "all auto: contours+morph+overlay+smear", true, true, And(Morphed, AllContexts) },
+    { "all, half texture", false, true, And(HalfTexture, AllContexts) },
+    { "all live + scalar", false, true, And(Live, And(AllContexts, scalar)) },
+    { "contours, overlay on then off", false, true, And(Live, overlay),
       [](vtkDeformationVolumeProperty* p) { p->SetOverlay(false); } },
-    { "contours, smear on then off", true, And(Live, smear),
+    { "contours, smear on then off", false, true, And(Live, smear),
       [](vtkDeformationVolumeProperty* p) { p->SetSmear(false); } },
-    { "live + scalar, contours on then off", true, And(Live, scalar),
+    { "live + scalar, contours on then off", false, true, And(Live, scalar),
       [](vtkDeformationVolumeProperty* p) { p->SetStaticContext(false); } },
-    { "live + scalar, folds on then off", true, And(Live, ScalarOnly),
+    { "live + scalar, folds on then off", false, true, And(Live, ScalarOnly),
       [](vtkDeformationVolumeProperty* p) { p->SetShowFolds(false); } },
-    { "live + scalar, no folds", true,
+    { "live + scalar, no folds", false, true,
       And(Live, And(ScalarOnly, [](vtkDeformationVolumeProperty* p) { p->SetShowFolds(false); })) },
   };
 }
@@ -331,9 +361,11 @@ std::map<std::string, Ratios> FrameTimes(const BenchmarkScene& scene, const Opti
   std::map<std::string, Ratios> results;
   for (const Mode& mode : Modes())
   {
-    if (!options.Modes.empty() &&
-      std::none_of(options.Modes.begin(), options.Modes.end(),
-        [&mode](const std::string& part) { return mode.Name.find(part) != std::string::npos; }))
+    const bool chosen = options.Modes.empty()
+      ? options.Full || mode.Headline
+      : std::any_of(options.Modes.begin(), options.Modes.end(),
+          [&mode](const std::string& part) { return mode.Name.find(part) != std::string::npos; });
+    if (!chosen)
     {
       continue;
     }
@@ -405,8 +437,9 @@ std::vector<ErrorSeries> RunTimeAgainstError(const BenchmarkScene& scene, const 
   vtkNew<vtkCamera> start;
   StartCamera(scene, start);
   vtkNew<vtkVolumeProperty> property;
-  const std::vector<double> factors = { 0.25, 0.5, 1.0, 2.0, 4.0 };
-  constexpr double ReferenceFactor = 0.125;
+  const std::vector<double> factors = options.Full ? std::vector<double>{ 0.25, 0.5, 1.0, 2.0, 4.0 }
+                                                   : std::vector<double>{ 0.5, 1.0, 2.0 };
+  const double ReferenceFactor = options.Full ? 0.125 : 0.25;
   std::printf("\n-- %s, focus alone: error against the fine-step reference (distance %.3f mm); "
               "RMS and max over RGB in [0, 1]\n",
     scene.Name.c_str(), ReferenceFactor * scene.SampleDistance);
@@ -511,22 +544,40 @@ bool WritePlot(const std::vector<ErrorSeries>& series, const std::string& path)
 void Judge(const std::string& scene, const std::map<std::string, Ratios>& r)
 {
   auto verdict = [](bool met) { return met ? "met" : "MISSED"; };
+  auto has = [&r](const char* name) { return r.count(name) > 0; };
+  std::printf("\n-- %s: issue 21's targets (ratios of one interleaved run)\n", scene.c_str());
+  const struct
+  {
+    const char* Row;
+    const char* Against;
+    double Bound;
+  } targets[] = {
+    { "growth half texture + scalar", "plain unshaded", 1.5 },
+    { "growth live + scalar", "plain unshaded", 3.0 },
+    { "growth auto + contours", "plain shaded", 1.2 },
+    { "all auto: contours+morph+overlay+smear", "plain shaded", 2.0 },
+  };
+  for (const auto& target : targets)
+  {
+    if (has(target.Row))
+    {
+      const Ratios& ratios = r.at(target.Row);
+      const double ratio =
+        std::string(target.Against) == "plain shaded" ? ratios.Shaded : ratios.Unshaded;
+      std::printf("%-40s %6.2fx %s (<= %.1f): %s\n", target.Row, ratio, target.Against,
+        target.Bound, verdict(ratio <= target.Bound));
+    }
+  }
+  if (!has("growth live + scalar"))
+  {
+    return;
+  }
   // Rows measured minutes apart are compared through their ratios to the
   // plain frames drawn beside them, in plain milliseconds: a shared
   // machine's load changes between rows, not within one.
   const double plain =
     r.at("growth live + scalar").Milliseconds / r.at("growth live + scalar").Unshaded;
   auto ms = [&r, plain](const char* name) { return r.at(name).Unshaded * plain; };
-  std::printf("\n-- %s: item 4's targets (ratios of one interleaved run)\n", scene.c_str());
-  for (const char* name :
-    { "growth live + scalar", "growth half texture + scalar", "growth gaussian + scalar" })
-  {
-    std::printf("%-40s %6.2fx plain unshaded (<= 1.3): %s\n", name, r.at(name).Unshaded,
-      verdict(r.at(name).Unshaded <= 1.3));
-  }
-  const Ratios all = r.at("all live: contours+overlay+smear");
-  std::printf("%-40s %6.2fx plain shaded (<= 2): %s\n", "all modes, no texture", all.Shaded,
-    verdict(all.Shaded <= 2.0));
   const std::pair<const char*, const char*> offPairs[] = {
     { "contours, overlay on then off", "growth live + contours" },
     { "contours, smear on then off", "growth live + contours" },
@@ -535,9 +586,12 @@ void Judge(const std::string& scene, const std::map<std::string, Ratios>& r)
   };
   for (const auto& pair : offPairs)
   {
-    const double change = ms(pair.first) / ms(pair.second) - 1.0;
-    std::printf("%-40s %+6.1f%% of '%s' (within 3%%): %s\n", pair.first, 1e2 * change, pair.second,
-      verdict(std::abs(change) <= 0.03));
+    if (has(pair.first) && has(pair.second))
+    {
+      const double change = ms(pair.first) / ms(pair.second) - 1.0;
+      std::printf("%-40s %+6.1f%% of '%s' (within 3%%): %s\n", pair.first, 1e2 * change,
+        pair.second, verdict(std::abs(change) <= 0.03));
+    }
   }
   // What the pieces cost: each the difference of two measured rows.
   std::printf("cost of the pieces, in ms of the plain frame of one row (%.1f):\n", plain);
@@ -555,23 +609,34 @@ void Judge(const std::string& scene, const std::map<std::string, Ratios>& r)
     { "contours instead of VTK's scalar", "growth live + contours", "growth live + scalar" },
     { "overlay", "growth live + contours + overlay", "growth live + contours" },
     { "smear", "growth live + contours + smear", "growth live + contours" },
+    { "live gradient instead of the texture's", "growth live, lit + stripes",
+      "growth auto, lit + stripes" },
   };
   for (const auto& piece : pieces)
   {
-    const double without = piece.Without ? ms(piece.Without) : plain;
-    std::printf("  %-40s %+8.1f  ('%s' - '%s')\n", piece.Piece, ms(piece.With) - without,
-      piece.With, piece.Without ? piece.Without : "plain unshaded");
+    if (has(piece.With) && (!piece.Without || has(piece.Without)))
+    {
+      const double without = piece.Without ? ms(piece.Without) : plain;
+      std::printf("  %-40s %+8.1f  ('%s' - '%s')\n", piece.Piece, ms(piece.With) - without,
+        piece.With, piece.Without ? piece.Without : "plain unshaded");
+    }
   }
 }
 
 Options Parse(int argc, char* argv[])
 {
   Options options;
+  bool framesGiven = false, scenesGiven = false;
   for (int i = 1; i + 1 < argc; i += 2)
   {
     const std::string name = argv[i], value = argv[i + 1];
-    if (name == "--frames")
+    if (name == "--full")
     {
+      options.Full = value == "1";
+    }
+    else if (name == "--frames")
+    {
+      framesGiven = true;
       options.Frames = std::max(3, std::atoi(value.c_str()));
     }
     else if (name == "--size")
@@ -596,6 +661,7 @@ Options Parse(int argc, char* argv[])
     }
     else if (name == "--scenes" || name == "--modes")
     {
+      scenesGiven = scenesGiven || name == "--scenes";
       std::vector<std::string>& list = name == "--scenes" ? options.Scenes : options.Modes;
       list.clear();
       std::istringstream words(value);
@@ -608,6 +674,14 @@ Options Parse(int argc, char* argv[])
     {
       std::fprintf(stderr, "unknown option %s\n", name.c_str());
       std::exit(2);
+    }
+  }
+  if (options.Full)
+  {
+    options.Frames = framesGiven ? options.Frames : 24;
+    if (!scenesGiven)
+    {
+      options.Scenes = { "fig2", "knee", "brain" };
     }
   }
   return options;

@@ -49,6 +49,7 @@ set(render_tests
   TestFoldCriterionCheckerboard.cxx
   TestFoldBehindShell.cxx
   TestGrowthStorage.cxx
+  TestScalarGradientStorage.cxx
   TestSkippingAgreement.cxx
   TestStaticContextFig3b.cxx
   TestStripesFig6Angle.cxx

@@ -102,6 +102,9 @@ int TestDeformationMapperUpdates(int, char*[])
   Counts last = Snapshot(mapper);
   DC_CHECK(last.Builds == 1 && last.Fields == 1 && last.Tables == 1 && last.Measures == 0);
   DC_CHECK(Bluish(scene.ColorAt(source)));
+  // No block of fig2 may fold: its shader carries no fold code although
+  // ShowFolds is on (TestFoldBehindShell: a field that folds keeps it).
+  DC_CHECK(property->GetShowFolds() && !mapper->GetShaderVariant().FoldFlag);
 
   // A mapper that has lived through the changes so far draws what a fresh
   // one with the same settings (the same property) draws in its place.
@@ -167,8 +170,9 @@ int TestDeformationMapperUpdates(int, char*[])
   expect("limb strength", 0, 0, 0, 0);
   property->SetLimbDarkening(0.0);
   expect("limb off", 1, 0, 0, 0);
+  // Already without fold code (above): nothing to rebuild.
   property->SetShowFolds(false);
-  expect("folds off", 1, 0, 0, 0);
+  expect("folds off", 0, 0, 0, 0);
 
   property->SetFocusMeasureToMagnitude();
   expect("magnitude", 1, 0, 0, 1);

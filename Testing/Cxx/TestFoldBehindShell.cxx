@@ -126,6 +126,8 @@ int TestFoldBehindShell(int, char*[])
     scene.Window->Render();
     DC_CHECK(scene.Mapper->GetShaderVariant().Skipping == skipping);
     DC_CHECK(scene.Mapper->GetShaderVariant().StaticContext == (setting == 2));
+    // This field folds: the fold flag and its evidence are compiled in.
+    DC_CHECK(scene.Mapper->GetShaderVariant().FoldFlag);
 
     const double behindFold[3] = { 16.0, 16.0, 60.0 };
     const double beside[3] = { 4.0, 4.0, 60.0 };

@@ -100,8 +100,8 @@ bool RunHarness(char* argv[], vtkImageData* scalar, const Camera& camera, double
   std::ostringstream standIn;
   standIn << std::ifstream(argv[2]).rdbuf();
   std::string error;
-  std::string shader =
-    standIn.str() + vtkDeformationShaderLibrary::Compose({ "static_context.glsl" }, &error);
+  std::string shader = standIn.str() +
+    vtkDeformationShaderLibrary::Compose({ "static_context.glsl", "scalar_gradient.glsl" }, &error);
   if (!error.empty() || !vtkDeformationRaycasterInterface::Complete(shader, &error))
   {
     std::cerr << argv[2] << ": " << error << "\n";

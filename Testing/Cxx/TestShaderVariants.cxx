@@ -107,9 +107,33 @@ int TestShaderVariants(int, char*[])
   std::cout << names.size() << " variants\n";
   DC_CHECK(names.size() == vtkDeformationShaderVariant::Enumerate().size());
   // Skipping only without context: focus, limb, folds (none, central,
-  // digital), stripes, lighting, then 2 x 5 context choices and the
+  // digital), stripes, lighting, then 2 x 9 context choices (none, or four
+  // of contours, each live or from the scalar gradient's texture) and the
   // skipping one.
-  DC_CHECK(names.size() == 3 * 2 * 3 * 2 * 2 * (2 * 5 + 1));
+  DC_CHECK(names.size() == 3 * 2 * 3 * 2 * 2 * (2 * 9 + 1));
+
+  // The lit focus from a measure texture reads its normal from it; live,
+  // from six more samples of the measure.
+  DC_CHECK(Has(litCode, "texture(dc_measures, fieldTexture).gba"));
+  plain->SetGrowthStorage(vtkDeformationVolumeProperty::GROWTH_LIVE);
+  const std::string liveLitCode = Composed(vtkDeformationShaderVariant::FromProperty(plain, false));
+  DC_CHECK(!Has(liveLitCode, ".gba") && Has(liveLitCode, "focusMeasure(fieldTexture + dx)"));
+  plain->SetGrowthStorage(vtkDeformationVolumeProperty::GROWTH_AUTOMATIC);
+
+  // Contours read s and grad s from the scalar gradient's texture unless
+  // told to read live.
+  plain->SetStaticContext(true);
+  const vtkDeformationShaderVariant contours =
+    vtkDeformationShaderVariant::FromProperty(plain, true);
+  DC_CHECK(contours.ScalarGradientTexture && Has(Composed(contours), "dc_scalarGradient") &&
+    !Has(Composed(contours), "scalarIndexDerivative"));
+  plain->SetScalarGradientStorage(vtkDeformationVolumeProperty::SCALAR_GRADIENT_LIVE);
+  const vtkDeformationShaderVariant liveContours =
+    vtkDeformationShaderVariant::FromProperty(plain, true);
+  DC_CHECK(!liveContours.ScalarGradientTexture &&
+    !Has(Composed(liveContours), "dc_scalarGradient") &&
+    Has(Composed(liveContours), "scalarIndexDerivative"));
+  plain->SetScalarGradientStorage(vtkDeformationVolumeProperty::SCALAR_GRADIENT_AUTOMATIC);
 
   // The digital criterion: its mask in the variant that asks for it alone.
   plain->SetStripes(false);

@@ -21,6 +21,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
+#include <limits>
 #include <vector>
 
 namespace
@@ -35,6 +36,17 @@ vtkSmartPointer<vtkImageData> MakeImage(int components)
   for (vtkIdType i = 0; i < values->GetNumberOfValues(); ++i)
   {
     values->SetValue(i, 0.01f * static_cast<float>(i % 17));
+  }
+  // u_x = -2 x folds everywhere (det J = -1), by any derivatives, and a NaN
+  // is flagged by |u| too: the mapper keeps the fold variants' code, which
+  // it drops where no block may fold.
+  for (vtkIdType point = 0; components == 3 && point < image->GetNumberOfPoints(); ++point)
+  {
+    values->SetComponent(point, 0, -2.0f * static_cast<float>(point % 8));
+  }
+  if (components == 3)
+  {
+    values->SetComponent(0, 1, std::numeric_limits<float>::quiet_NaN());
   }
   if (components == 3)
   {
@@ -70,6 +82,9 @@ void Select(vtkDeformationVolumeProperty* property, const vtkDeformationShaderVa
   property->SetStripes(variant.Stripes);
   property->SetLighting(variant.Lighting);
   property->SetEmptySpaceSkipping(variant.Skipping);
+  property->SetScalarGradientStorage(variant.ScalarGradientTexture
+      ? vtkDeformationVolumeProperty::SCALAR_GRADIENT_TEXTURE
+      : vtkDeformationVolumeProperty::SCALAR_GRADIENT_LIVE);
 }
 }
 
