@@ -32,6 +32,7 @@ set(private_classes
   rendering/vtkDeformationProxyVolume
   rendering/vtkDeformationRayCoverage
   rendering/vtkDeformationScalarGradient
+  rendering/vtkDeformationScalarVisibility
   rendering/vtkDeformationShaderPass
   rendering/vtkDeformationSkipGrid
   rendering/vtkDeformationSmearMode

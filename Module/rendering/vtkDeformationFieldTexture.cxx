@@ -84,7 +84,10 @@ bool vtkDeformationFieldTexture::Upload(vtkOpenGLRenderWindow* window, vtkImageD
   }
 
   this->ReleaseGraphicsResources();
-  if (!this->Texture.Create(window, GL_RGB32F, dimensions, 3, values->GetPointer(0)))
+  // Stored with a fourth channel (alpha 1, unread), as GPUs store RGB32F
+  // anyway: llvmpipe filters four-float texels faster than three, which
+  // cost live central differences a fifth of their frame (BenchmarkRendering).
+  if (!this->Texture.Create(window, GL_RGBA32F, dimensions, 3, values->GetPointer(0)))
   {
     error = "the GPU refused the field texture (out of memory?)";
     return false;
@@ -98,7 +101,7 @@ bool vtkDeformationFieldTexture::Upload(vtkOpenGLRenderWindow* window, vtkImageD
 
 vtkIdType vtkDeformationFieldTexture::TextureBytes(vtkImageData* field)
 {
-  return field->GetNumberOfPoints() * 3 * vtkIdType(sizeof(float));
+  return field->GetNumberOfPoints() * 4 * vtkIdType(sizeof(float));
 }
 
 void vtkDeformationFieldTexture::Bind(vtkShaderProgram* program)

@@ -44,10 +44,9 @@ vtkDeformationShaderVariant vtkDeformationShaderVariant::FromProperty(
     property->GetScalarGradientStorage() != vtkDeformationVolumeProperty::SCALAR_GRADIENT_LIVE;
   variant.Stripes = property->GetStripes() != 0;
   variant.Lighting = property->GetLighting() != 0;
-  // Contours and VTK's transfer functions read the scalar, which the skip
-  // grid does not bound.
-  variant.Skipping =
-    property->GetEmptySpaceSkipping() && !variant.StaticContext && !variant.ScalarContext;
+  // The skip grid bounds VTK's rendering of the scalar
+  // (vtkDeformationScalarVisibility), not the contours' contourness.
+  variant.Skipping = property->GetEmptySpaceSkipping() && !variant.StaticContext;
   return variant;
 }
 
@@ -77,11 +76,8 @@ std::vector<vtkDeformationShaderVariant> vtkDeformationShaderVariant::Enumerate(
             {
               variants.push_back({ focus, limbDarkening, foldFlag, scalarContext, false, false,
                 false, stripes, lighting, false });
-              if (!scalarContext)
-              {
-                variants.push_back({ focus, limbDarkening, foldFlag, scalarContext, false, false,
-                  false, stripes, lighting, true });
-              }
+              variants.push_back({ focus, limbDarkening, foldFlag, scalarContext, false, false,
+                false, stripes, lighting, true });
               for (bool overlay : { false, true })
               {
                 for (bool smear : { false, true })

@@ -78,12 +78,22 @@ double Seconds(std::chrono::steady_clock::time_point start)
 vtkDeformationSkipGrid::vtkDeformationSkipGrid() = default;
 vtkDeformationSkipGrid::~vtkDeformationSkipGrid() = default;
 
+std::array<int, 3> vtkDeformationSkipGrid::BlockCounts(const int dimensions[3])
+{
+  std::array<int, 3> blocks;
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    blocks[axis] = (std::max(dimensions[axis], 1) + BlockSize - 1) / BlockSize;
+  }
+  return blocks;
+}
+
 void vtkDeformationSkipGrid::StartVoxelPass(FocusKind kind, const int dimensions[3])
 {
   this->Kind = kind;
+  this->Blocks = BlockCounts(dimensions);
   for (int axis = 0; axis < 3; ++axis)
   {
-    this->Blocks[axis] = (std::max(dimensions[axis], 1) + BlockSize - 1) / BlockSize;
     this->SubBlocks[axis] = (std::max(dimensions[axis], 1) + SubBlockSize - 1) / SubBlockSize;
   }
   this->Ranges.assign(
@@ -247,6 +257,11 @@ void vtkDeformationSkipGrid::Classify(
     this->DigitalFoldBlocks && this->DigitalFoldBlocks->size() == count
     ? this->DigitalFoldBlocks->data()
     : nullptr;
+  // A mask of another size (a grid changed under it) hides nothing.
+  const bool scalarShown = this->ScalarVisibleBlocks != nullptr;
+  const unsigned char* scalarVisible = scalarShown && this->ScalarVisibleBlocks->size() == count
+    ? this->ScalarVisibleBlocks->data()
+    : nullptr;
   vtkSMPTools::For(0, this->Blocks[2],
     [&](int firstBz, int endBz)
     {
@@ -331,7 +346,8 @@ void vtkDeformationSkipGrid::Classify(
             }
             flagged = flagged || (digitalFolds && digitalFolds[index]);
             this->MayFold[index] = flagged ? 1 : 0;
-            this->Visible[index] = flagged || canShow(low, high) ? 1 : 0;
+            const bool scalar = scalarShown && (!scalarVisible || scalarVisible[index]);
+            this->Visible[index] = flagged || scalar || canShow(low, high) ? 1 : 0;
           }
         }
       }
@@ -403,6 +419,13 @@ void vtkDeformationSkipGrid::SetDigitalFoldBlocks(
   this->DigitalFoldVersion = blocks ? version : -1;
 }
 
+void vtkDeformationSkipGrid::SetScalarVisibleBlocks(
+  const std::vector<unsigned char>* blocks, int version)
+{
+  this->ScalarVisibleBlocks = blocks;
+  this->ScalarVisibleVersion = blocks ? version : -1;
+}
+
 bool vtkDeformationSkipGrid::Prepare(vtkOpenGLRenderWindow* window,
   const vtkDeformationShaderVariant& variant, vtkImageData* field, vtkDataArray* displacement,
   const vtkDeformationGrowthMeasure& measures, int measureVersion, const float physicalToIndex[9],
@@ -444,12 +467,14 @@ bool vtkDeformationSkipGrid::Prepare(vtkOpenGLRenderWindow* window,
     this->BuiltOpacityVersion = -1;
   }
   if (!fieldCurrent || scale != this->BuiltScale || opacityVersion != this->BuiltOpacityVersion ||
-    this->DigitalFoldVersion != this->BuiltDigitalFoldVersion)
+    this->DigitalFoldVersion != this->BuiltDigitalFoldVersion ||
+    this->ScalarVisibleVersion != this->BuiltScalarVisibleVersion)
   {
     this->Classify(physicalToIndex, scale, canShow);
     this->BuiltScale = scale;
     this->BuiltOpacityVersion = opacityVersion;
     this->BuiltDigitalFoldVersion = this->DigitalFoldVersion;
+    this->BuiltScalarVisibleVersion = this->ScalarVisibleVersion;
     this->Uploaded = false;
   }
   if (!this->Uploaded || !this->Texture.IsCurrent(window))

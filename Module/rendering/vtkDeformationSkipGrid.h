@@ -24,7 +24,8 @@
  * alone (what a saturated ray still gathers, fold_evidence.glsl): every
  * block within chessboard distance R - 1 is empty, 0 where the block itself
  * may show something. The grid covers the field; outside it the focus has
- * nothing to show.
+ * nothing to show. Where VTK also draws the scalar, a block is visible too
+ * where the scalar may show (SetScalarVisibleBlocks).
  *
  * The voxel pass (ranges per block) runs when the field or the measure
  * texture changes; a change of h, of the opacity function or of the fold
@@ -103,6 +104,15 @@ public:
   void SetDigitalFoldBlocks(const std::vector<unsigned char>* blocks, int version);
 
   /**
+   * Blocks where VTK's own rendering of the scalar may show
+   * (vtkDeformationScalarVisibility), which rays must not skip; null where
+   * the scalar is not drawn. @a version changes with them.
+   */
+  void SetScalarVisibleBlocks(const std::vector<unsigned char>* blocks, int version);
+  /// The grid's blocks over a field of @a dimensions.
+  static std::array<int, 3> BlockCounts(const int dimensions[3]);
+
+  /**
    * Rebuild what the frame's state makes stale and upload it, when the
    * variant skips or flags folds (held rays skip by the fold radius in
    * every variant, contours included). @a measures: the measure texture
@@ -170,6 +180,9 @@ private:
   const std::vector<unsigned char>* DigitalFoldBlocks = nullptr;
   int DigitalFoldVersion = -1;
   int BuiltDigitalFoldVersion = -1;
+  const std::vector<unsigned char>* ScalarVisibleBlocks = nullptr;
+  int ScalarVisibleVersion = -1;
+  int BuiltScalarVisibleVersion = -1;
   bool Uploaded = false;
 
   int VoxelPasses = 0;

@@ -34,6 +34,23 @@ bool vtkDeformationTexture::CreateHalf(
     window, formats[components - 1], GL_HALF_FLOAT, size, components, data, false);
 }
 
+namespace
+{
+/// The channels a texel of @a internalFormat holds: more than the data's
+/// @a components where the format pads them.
+int StoredChannels(unsigned int internalFormat, int components)
+{
+  switch (internalFormat)
+  {
+    case GL_RGBA32F:
+    case GL_RGBA16F:
+      return 4;
+    default:
+      return components;
+  }
+}
+}
+
 bool vtkDeformationTexture::CreateTyped(vtkOpenGLRenderWindow* window, unsigned int internalFormat,
   unsigned int dataType, const int size[3], int components, const void* data, bool repeat)
 {
@@ -67,8 +84,8 @@ bool vtkDeformationTexture::CreateTyped(vtkOpenGLRenderWindow* window, unsigned 
     this->ReleaseGraphicsResources();
     return false;
   }
-  this->Bytes = vtkIdType(size[0]) * size[1] * std::max(size[2], 1) * components *
-    (dataType == GL_HALF_FLOAT ? 2 : 4);
+  this->Bytes = vtkIdType(size[0]) * size[1] * std::max(size[2], 1) *
+    StoredChannels(internalFormat, components) * (dataType == GL_HALF_FLOAT ? 2 : 4);
   return true;
 }
 

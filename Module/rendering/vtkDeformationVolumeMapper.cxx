@@ -14,6 +14,7 @@
 #include "vtkDeformationProxyVolume.h"
 #include "vtkDeformationRayCoverage.h"
 #include "vtkDeformationScalarGradient.h"
+#include "vtkDeformationScalarVisibility.h"
 #include "vtkDeformationShaderPass.h"
 #include "vtkDeformationSkipGrid.h"
 #include "vtkDeformationSmearMode.h"
@@ -170,6 +171,7 @@ struct vtkDeformationVolumeMapper::Resources
   vtkDeformationSmearMode Smear;
   vtkDeformationLighting Lighting;
   vtkDeformationSkipGrid Skip;
+  vtkDeformationScalarVisibility ScalarVisibility;
   vtkDeformationScalarGradient ScalarGradient;
   /// Why the scalar gradient's texture last could not serve (warned once).
   std::string ScalarGradientWarning;
@@ -403,7 +405,8 @@ void vtkDeformationVolumeMapper::Render(vtkRenderer* renderer, vtkVolume* volume
   this->Superclass::Render(renderer, volume);
 }
 
-bool vtkDeformationVolumeMapper::PrepareResources(vtkRenderer* renderer, vtkImageData* field)
+bool vtkDeformationVolumeMapper::PrepareResources(
+  vtkRenderer* renderer, vtkVolume* volume, vtkImageData* field)
 {
   auto window = vtkOpenGLRenderWindow::SafeDownCast(renderer->GetRenderWindow());
   Resources& internals = *this->Internals;
@@ -441,6 +444,22 @@ bool vtkDeformationVolumeMapper::PrepareResources(vtkRenderer* renderer, vtkImag
       this->ReportOnce(error, field->GetMTime());
       return false;
     }
+  }
+  if (variant.Skipping && variant.ScalarContext)
+  {
+    int cellFlag = 0;
+    vtkImageData* scalar = vtkImageData::SafeDownCast(this->GetInput());
+    vtkDataArray* scalars = vtkAbstractMapper::GetScalars(
+      scalar, this->ScalarMode, this->ArrayAccessMode, this->ArrayId, this->ArrayName, cellFlag);
+    internals.ScalarVisibility.Prepare(field,
+      vtkDeformationSkipGrid::BlockCounts(field->GetDimensions()), scalar, scalars, cellFlag != 0,
+      volume->GetProperty(), this->MaskInput == nullptr);
+    internals.Skip.SetScalarVisibleBlocks(&internals.ScalarVisibility.GetVisibleBlocks(),
+      internals.ScalarVisibility.GetNumberOfComputations());
+  }
+  else
+  {
+    internals.Skip.SetScalarVisibleBlocks(nullptr, 0);
   }
   vtkDeformationTransferTable& opacity = internals.Focus.ActiveTable(variant);
   if (!internals.Skip.Prepare(
@@ -675,7 +694,7 @@ void vtkDeformationVolumeMapper::GPURender(vtkRenderer* renderer, vtkVolume* vol
   internals.LastWindow = window;
   window->MakeCurrent();
 
-  if (!this->PrepareResources(renderer, field))
+  if (!this->PrepareResources(renderer, volume, field))
   {
     if (internals.ScalarConnected)
     {

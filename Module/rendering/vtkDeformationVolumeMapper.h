@@ -186,7 +186,7 @@ private:
   /// The field, or nullptr with an error reported when it cannot be used.
   vtkImageData* ValidatedField();
   void ConnectProxyVolume();
-  bool PrepareResources(vtkRenderer* renderer, vtkImageData* field);
+  bool PrepareResources(vtkRenderer* renderer, vtkVolume* volume, vtkImageData* field);
   void ReportOnce(const std::string& error, vtkMTimeType fieldTime);
   /**
    * The field, or nullptr with an error reported when its textures'

@@ -42,10 +42,10 @@ int TestDeformationMapperGPUMemory(int, char*[])
     DC_CHECK(reportedFree == vtkDeformationGPUMemory::Unknown);
   }
 
-  // The knee's field (float xyz) and its half-float measure texture; the
+  // The knee's field (float xyz, stored as RGBA) and its half-float measure texture; the
   // knee scalar as VTK uploads it.
   vtkImageData* field = scene.Mapper->GetFieldInput();
-  const vtkIdType fieldBytes = field->GetNumberOfPoints() * (12 + 2);
+  const vtkIdType fieldBytes = field->GetNumberOfPoints() * (16 + 2);
   vtkImageData* scalar = scene.Knee->GetOutput();
   const vtkIdType scalarBytes = scalar->GetNumberOfPoints() *
     vtkDeformationGPUMemory::TexelBytes(scalar->GetPointData()->GetScalars());

@@ -153,8 +153,8 @@ int TestScalarGradientStorage(int, char*[])
   // One byte short of the three: AUTOMATIC draws live, as LIVE does;
   // TEXTURE too, and says why.
   vtkImageData* field = mapper->GetFieldInput();
-  // Float xyz, and the lit focus's RGBA half measure texture.
-  const vtkIdType fieldBytes = field->GetNumberOfPoints() * (12 + 8);
+  // Float xyz (stored as RGBA), and the lit focus's RGBA half measure texture.
+  const vtkIdType fieldBytes = field->GetNumberOfPoints() * (16 + 8);
   const vtkIdType scalarBytes = voxels *
     vtkDeformationGPUMemory::TexelBytes(scene.Knee->GetOutput()->GetPointData()->GetScalars());
   mapper->SetGPUMemoryLimit(fieldBytes + scalarBytes + 8 * voxels - 1);

@@ -106,11 +106,10 @@ int TestShaderVariants(int, char*[])
   }
   std::cout << names.size() << " variants\n";
   DC_CHECK(names.size() == vtkDeformationShaderVariant::Enumerate().size());
-  // Skipping only without context: focus, limb, folds (none, central,
-  // digital), stripes, lighting, then 2 x 9 context choices (none, or four
-  // of contours, each live or from the scalar gradient's texture) and the
-  // skipping one.
-  DC_CHECK(names.size() == 3 * 2 * 3 * 2 * 2 * (2 * 9 + 1));
+  // Focus, limb, folds (none, central, digital), stripes, lighting, then
+  // with VTK's scalar or without it: none, skipping, or four of contours
+  // (which do not skip), each live or from the scalar gradient's texture.
+  DC_CHECK(names.size() == 3 * 2 * 3 * 2 * 2 * 2 * (2 + 2 * 4));
 
   // The lit focus from a measure texture reads its normal from it; live,
   // from six more samples of the measure.
@@ -171,11 +170,18 @@ int TestShaderVariants(int, char*[])
   std::cout << error << "\n";
   DC_CHECK(Has(error, "has no //VTK::Shading::Exit, where DeformCast puts the folds"));
 
-  // Skipping: on by default for the focus alone, never with the scalar.
+  // Skipping: on by default for the focus alone and beside VTK's scalar
+  // (whose opacity the skip grid bounds), never with contours.
   const vtkDeformationShaderVariant focusAlone =
     vtkDeformationShaderVariant::FromProperty(property, false);
   DC_CHECK(focusAlone.Skipping && Has(Composed(focusAlone), "dc_skipGrid"));
   DC_CHECK(!context.Skipping && !both.Skipping);
+  property->StaticContextOff();
+  property->ScalarTransferFunctionOn();
+  const vtkDeformationShaderVariant scalarAlone =
+    vtkDeformationShaderVariant::FromProperty(property, true);
+  DC_CHECK(scalarAlone.ScalarContext && scalarAlone.Skipping);
+  DC_CHECK(Has(scalarAlone.GetName(), "+scalar+skip"));
   property->EmptySpaceSkippingOff();
   DC_CHECK(!vtkDeformationShaderVariant::FromProperty(property, false).Skipping);
   return deformcast_testing::Result();

@@ -4,13 +4,18 @@
 // of the advanced ray position can move),
 // on fig. 2's growth at h = 1 and, jittered, at h = 2.5, its Gaussian growth
 // and its |u|, the knee's growth, fig. 2 among opaque geometry, with a
-// clipping plane, and in the coverage of a scalar volume on another grid
-// with contours off (the rays then cross both grids). Every image shows
+// clipping plane, in the coverage of a scalar volume on another grid
+// with contours off (the rays then cross both grids), and beside VTK's own
+// rendering of a scalar on a rotated grid, whose background its opacity
+// hides (the skip grid bounds it, vtkDeformationScalarVisibility). Every image shows
 // features, and the mapper compiled what each render asked for.
 #include "DeformCastTestScene.h"
 #include "DeformCastTesting.h"
 
 #include <vtkActor.h>
+#include <vtkColorTransferFunction.h>
+#include <vtkMath.h>
+#include <vtkPiecewiseFunction.h>
 #include <vtkPlane.h>
 #include <vtkPlaneCollection.h>
 #include <vtkPlaneSource.h>
@@ -121,5 +126,45 @@ int TestSkippingAgreement(int, char*[])
       scene.Mapper->SetInputData(ball);
       scene.Property()->StaticContextOff();
     });
+  // Beside VTK's own rendering of a scalar on a rotated, shifted grid,
+  // which hides its background: the rays skip where neither may show.
+  auto besideScalar = [](DeformCastTestScene& scene, double hiddenBelow)
+  {
+    vtkSmartPointer<vtkImageData> ball = DeformCastBall(20.0, 2.0);
+    ball->SetSpacing(1.1, 1.1, 1.1);
+    ball->SetOrigin(-3.0, -2.0, -4.0);
+    const double angle = vtkMath::RadiansFromDegrees(20.0);
+    ball->SetDirectionMatrix(
+      std::cos(angle), -std::sin(angle), 0.0, std::sin(angle), std::cos(angle), 0.0, 0.0, 0.0, 1.0);
+    scene.Mapper->SetInputData(ball);
+    scene.Property()->StaticContextOff();
+    scene.Property()->ScalarTransferFunctionOn();
+    vtkNew<vtkPiecewiseFunction> opacity;
+    opacity->AddPoint(0.0, 0.0);
+    opacity->AddPoint(hiddenBelow, 0.0);
+    opacity->AddPoint(1.0, 0.05);
+    vtkNew<vtkColorTransferFunction> color;
+    color->AddRGBPoint(0.0, 0.2, 0.2, 0.2);
+    color->AddRGBPoint(1.0, 0.6, 0.6, 0.6);
+    scene.Volume->GetProperty()->SetScalarOpacity(opacity);
+    scene.Volume->GetProperty()->SetColor(color);
+  };
+  Compare("fig2 beside VTK's scalar on a rotated grid", "fig2",
+    [&](DeformCastTestScene& scene) { besideScalar(scene, 0.5); });
+  int counts[2][3];
+  for (int hidden = 0; hidden < 2; ++hidden)
+  {
+    DeformCastTestScene scene("fig2", 64);
+    besideScalar(scene, hidden ? 0.5 : 0.0);
+    scene.ResetCamera();
+    DC_CHECK(scene.RenderErrors().empty());
+    DC_CHECK(scene.Mapper->GetShaderVariant().Skipping);
+    scene.Mapper->GetSkipGridCounts(counts[hidden][0], counts[hidden][1], counts[hidden][2]);
+  }
+  std::cout << "blocks beside the scalar: " << counts[0][1] << " of " << counts[0][0]
+            << " may show with its background shown, " << counts[1][1] << " with it hidden\n";
+  // Opacity above zero from 0 up shows every block the ball's grid reaches;
+  // hidden below 0.5, the blocks outside the ball stay skipped.
+  DC_CHECK(counts[1][1] < counts[0][1] && counts[1][1] > 0);
   return deformcast_testing::Result();
 }
