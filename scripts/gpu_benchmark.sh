@@ -1,8 +1,13 @@
 #!/usr/bin/env bash
-# DeformCast on a real GPU (issue 11, item 7): frames per second at
-# 1024 x 1024 for the brain scene (Colin27 and its synthetic registration
-# field), every mode beside plain VTK volume rendering of the same volume,
-# and the time from a change of h or sigma to the next frame.
+# DeformCast on a real GPU (issue 11, item 7; issue 21, item 6): frames per
+# second at 1024 x 1024 for the brain scene (Colin27 and its synthetic
+# registration field), BenchmarkRendering's default rows beside plain VTK
+# volume rendering of the same volume (the growth storages: half texture,
+# the lit focus's RGBA texture with its gradient, live central differences;
+# the contours through the scalar gradient texture; all modes) with issue
+# 21's targets, and the time from a change of h, sigma or the context range
+# to the next frame (BenchmarkScaleChange, the scalar gradient's rebuild
+# included). Both together take a few minutes of device time.
 #
 # Two steps, because the GPU machine may have nothing installed:
 #   scripts/gpu_benchmark.sh pack [DIR]   here, after scripts/build.sh: copies

@@ -158,10 +158,12 @@ int main(int argc, char* argv[])
     int Storage;
     bool Gaussian;
     double BytesPerVoxel;
+    bool Lit = false;
   } rows[] = {
     { "h, live (six fetches)", Property::GROWTH_LIVE, false, 0.0 },
     { "h, float texture", Property::GROWTH_FLOAT_TEXTURE, false, 4.0 },
     { "h, half texture", Property::GROWTH_HALF_TEXTURE, false, 2.0 },
+    { "h, half texture + grad |g|, lit", Property::GROWTH_HALF_TEXTURE, false, 8.0, true },
     { "sigma, float texture", Property::GROWTH_FLOAT_TEXTURE, true, 4.0 },
     { "sigma, half texture", Property::GROWTH_HALF_TEXTURE, true, 2.0 },
   };
@@ -173,6 +175,7 @@ int main(int argc, char* argv[])
     {
       scene.Property()->SetDerivativeMethod(vtkDeformationMeasures::GAUSSIAN);
     }
+    scene.Property()->SetLighting(row.Lit);
     scene.Frame();
     std::vector<double> frames;
     for (int i = 0; i < 3; ++i)
@@ -202,5 +205,22 @@ int main(int argc, char* argv[])
   PrintRow("drag ends (automatic: half texture)", settle, 2.0 * voxels);
   std::printf("frame = total - compute - upload; 'at 10 GB/s' = total with the upload at "
               "10 GB/s instead.\n");
+
+  // The contours' scalar gradient texture: built with the first frame, again
+  // for a new context range, and for nothing else.
+  vtkDeformationVolumeMapper* mapper = scene.Mapper;
+  std::printf("scalar gradient texture (s, grad s; RGBA half, %.0f MB): first frame %.0f ms "
+              "compute, %.0f ms upload\n",
+    mapper->GetScalarGradientTextureBytes() / 1e6, 1e3 * mapper->GetScalarGradientComputeSeconds(),
+    1e3 * mapper->GetScalarGradientUploadSeconds());
+  const int built = mapper->GetNumberOfScalarGradientComputations();
+  mapper->AutomaticScalarContextRangeOff();
+  mapper->SetScalarContextRange(0.0, 200.0);
+  const double rangeFrame = scene.Frame();
+  std::printf("new context range -> next frame: %.0f ms total, %.0f ms compute, %.0f ms upload "
+              "(%d rebuild)\n",
+    1e3 * rangeFrame, 1e3 * mapper->GetScalarGradientComputeSeconds(),
+    1e3 * mapper->GetScalarGradientUploadSeconds(),
+    mapper->GetNumberOfScalarGradientComputations() - built);
   return 0;
 }
