@@ -45,16 +45,20 @@ void compositeDeformationSample()
   vec4 dynamic;
   float dynamicInterest = dynamicContext(physical, displacement, dynamic);
   int mode = strongestMode(staticInterest, focusInterest, dynamicInterest);
+  // One composite of the chosen colour: a software rasteriser runs every
+  // branch, and each composite's opacity correction costs a pow.
+  vec4 chosen = vec4(0.0);
   if (mode == FocusMode)
   {
-    compositeFrontToBack(focusSurfaceColor(focus, fieldTexture, physical));
+    chosen = focusSurfaceColor(focus, fieldTexture, physical);
   }
   else if (mode == StaticContextMode)
   {
-    compositeFrontToBack(lit(contourColor(c, dc_contourColor), contextGradient, physical));
+    chosen = lit(contourColor(c, dc_contourColor), contextGradient, physical);
   }
   else if (mode == DynamicContextMode)
   {
-    compositeFrontToBack(dynamic);
+    chosen = dynamic;
   }
+  compositeFrontToBack(chosen);
 }
