@@ -433,26 +433,19 @@ bool vtkDeformationVolumeMapper::PrepareResources(
   double renormalisation[2];
   this->GetScalarContextRenormalisation(renormalisation);
   internals.Context.Prepare(window, variant, internals.Property, renormalisation);
-  if (variant.ScalarGradientTexture)
+  vtkImageData* scalar = vtkImageData::SafeDownCast(this->GetInput());
+  bool cellScalars = false;
+  vtkDataArray* scalars = this->DrawnScalars(scalar, cellScalars);
+  if (variant.ScalarGradientTexture &&
+    !internals.ScalarGradient.Prepare(window, variant, scalar, scalars, renormalisation, error))
   {
-    int cellFlag = 0;
-    vtkImageData* scalar = vtkImageData::SafeDownCast(this->GetInput());
-    vtkDataArray* scalars = vtkAbstractMapper::GetScalars(
-      scalar, this->ScalarMode, this->ArrayAccessMode, this->ArrayId, this->ArrayName, cellFlag);
-    if (!internals.ScalarGradient.Prepare(window, variant, scalar, scalars, renormalisation, error))
-    {
-      this->ReportOnce(error, field->GetMTime());
-      return false;
-    }
+    this->ReportOnce(error, field->GetMTime());
+    return false;
   }
   if (variant.Skipping && variant.ScalarContext)
   {
-    int cellFlag = 0;
-    vtkImageData* scalar = vtkImageData::SafeDownCast(this->GetInput());
-    vtkDataArray* scalars = vtkAbstractMapper::GetScalars(
-      scalar, this->ScalarMode, this->ArrayAccessMode, this->ArrayId, this->ArrayName, cellFlag);
     internals.ScalarVisibility.Prepare(field,
-      vtkDeformationSkipGrid::BlockCounts(field->GetDimensions()), scalar, scalars, cellFlag != 0,
+      vtkDeformationSkipGrid::BlockCounts(field->GetDimensions()), scalar, scalars, cellScalars,
       volume->GetProperty(), this->MaskInput == nullptr);
     internals.Skip.SetScalarVisibleBlocks(&internals.ScalarVisibility.GetVisibleBlocks(),
       internals.ScalarVisibility.GetNumberOfComputations());
@@ -483,6 +476,16 @@ bool vtkDeformationVolumeMapper::PrepareResources(
   return true;
 }
 
+vtkDataArray* vtkDeformationVolumeMapper::DrawnScalars(vtkImageData* scalar, bool& cellScalars)
+{
+  int cellFlag = 0;
+  vtkDataArray* scalars = scalar ? vtkAbstractMapper::GetScalars(scalar, this->ScalarMode,
+                                     this->ArrayAccessMode, this->ArrayId, this->ArrayName, cellFlag)
+                                 : nullptr;
+  cellScalars = cellFlag != 0;
+  return scalars;
+}
+
 void vtkDeformationVolumeMapper::GetScalarContextRenormalisation(double renormalisation[2])
 {
   renormalisation[0] = 1.0;
@@ -493,9 +496,8 @@ void vtkDeformationVolumeMapper::GetScalarContextRenormalisation(double renormal
   {
     return;
   }
-  int cellFlag = 0;
-  vtkDataArray* scalars = vtkAbstractMapper::GetScalars(
-    scalar, this->ScalarMode, this->ArrayAccessMode, this->ArrayId, this->ArrayName, cellFlag);
+  bool cellScalars = false;
+  vtkDataArray* scalars = this->DrawnScalars(scalar, cellScalars);
   if (!scalars)
   {
     return;
@@ -583,13 +585,10 @@ vtkIdType vtkDeformationVolumeMapper::ChooseScalarGradientStorage(
     return 0;
   }
   vtkImageData* scalar = vtkImageData::SafeDownCast(this->GetInput());
-  int cellFlag = 0;
-  vtkDataArray* scalars = scalar
-    ? vtkAbstractMapper::GetScalars(
-        scalar, this->ScalarMode, this->ArrayAccessMode, this->ArrayId, this->ArrayName, cellFlag)
-    : nullptr;
+  bool cellScalars = false;
+  vtkDataArray* scalars = this->DrawnScalars(scalar, cellScalars);
   std::string unservable =
-    vtkDeformationScalarGradient::DescribeUnservable(scalar, scalars, cellFlag != 0);
+    vtkDeformationScalarGradient::DescribeUnservable(scalar, scalars, cellScalars);
   const vtkIdType bytes = vtkDeformationScalarGradient::TextureBytes(internals.Requested, scalar);
   int dimensions[3] = { 0, 0, 0 };
   if (scalar)

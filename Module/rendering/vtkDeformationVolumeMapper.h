@@ -212,6 +212,9 @@ private:
    */
   vtkIdType ChooseScalarGradientStorage(
     vtkRenderer* renderer, vtkIdType budget, vtkIdType fieldBytes);
+  /// The array of @a scalar (null: none) that VTK's scalar mode selects,
+  /// and whether it is cell data.
+  vtkDataArray* DrawnScalars(vtkImageData* scalar, bool& cellScalars);
 
   vtkIdType GPUMemoryLimit = 0;
 
