@@ -13,17 +13,30 @@
 uniform sampler3D dc_skipGrid;
 uniform float dc_skipBlockSize;
 
+// Per ray, what each step would otherwise recompute (a software rasteriser
+// hoists nothing out of the loop): the ray's map to blocks, its step in
+// blocks and that step's reciprocal (0 where it is 0), the grid's size.
+mat4 g_dvRayToBlock;
 vec3 g_dvBlockStep;
+vec3 g_dvInverseBlockStep;
+ivec3 g_dvSkipGridSize;
 
 // Field voxel index over the block size: blocks are unit cubes.
 vec3 blockPosition(vec3 rayPosition)
 {
-  return (fieldTextureCoordinate(rayPosition) * dc_fieldDimensions - 0.5) / dc_skipBlockSize;
+  return (g_dvRayToBlock * vec4(rayPosition, 1.0)).xyz;
 }
 
 void initializeSkipping()
 {
-  g_dvBlockStep = mat3(g_dvRayToField) * g_dirStep * dc_fieldDimensions / dc_skipBlockSize;
+  vec3 scale = dc_fieldDimensions / dc_skipBlockSize;
+  mat4 textureToBlock = mat4(vec4(scale.x, 0.0, 0.0, 0.0), vec4(0.0, scale.y, 0.0, 0.0),
+    vec4(0.0, 0.0, scale.z, 0.0), vec4(vec3(-0.5 / dc_skipBlockSize), 1.0));
+  g_dvRayToBlock = textureToBlock * g_dvRayToField;
+  g_dvBlockStep = mat3(g_dvRayToBlock) * g_dirStep;
+  bvec3 moving = notEqual(g_dvBlockStep, vec3(0.0));
+  g_dvInverseBlockStep = mix(vec3(0.0), 1.0 / g_dvBlockStep, moving);
+  g_dvSkipGridSize = textureSize(dc_skipGrid, 0);
 }
 
 // True where this step is skipped (g_skip set, the ray advanced to the last
@@ -32,7 +45,7 @@ bool skipEmptySpace(bool foldsOnly)
 {
   vec3 block = blockPosition(g_dataPos);
   ivec3 cell = ivec3(floor(block));
-  if (any(lessThan(cell, ivec3(0))) || any(greaterThanEqual(cell, textureSize(dc_skipGrid, 0))))
+  if (any(lessThan(cell, ivec3(0))) || any(greaterThanEqual(cell, g_dvSkipGridSize)))
   {
     return false;
   }
@@ -45,15 +58,9 @@ bool skipEmptySpace(bool foldsOnly)
   // The empty region is the cube of blocks [cell - (R - 1), cell + R).
   vec3 low = vec3(cell) - (radius - 1.0);
   vec3 high = vec3(cell) + radius;
-  vec3 toExit = vec3(1.0e30);
-  for (int axis = 0; axis < 3; ++axis)
-  {
-    float step = g_dvBlockStep[axis];
-    if (step != 0.0)
-    {
-      toExit[axis] = ((step > 0.0 ? high[axis] : low[axis]) - block[axis]) / step;
-    }
-  }
+  vec3 exitFace = mix(low, high, greaterThan(g_dvBlockStep, vec3(0.0)));
+  vec3 toExit =
+    mix(vec3(1.0e30), (exitFace - block) * g_dvInverseBlockStep, notEqual(g_dvBlockStep, vec3(0.0)));
   float exitSteps = min(toExit.x, min(toExit.y, toExit.z));
   // Whole steps strictly inside the region; the blocks' one-voxel margin
   // (vtkDeformationSkipGrid) absorbs the round-off of this estimate.

@@ -7,7 +7,7 @@ float focusMeasure(vec3 fieldTexture);
 
 vec3 focusMeasureGradient(vec3 fieldTexture)
 {
-  vec3 texel = 1.0 / dc_fieldDimensions;
+  vec3 texel = dc_fieldTexelSize;
   vec3 dx = vec3(texel.x, 0.0, 0.0);
   vec3 dy = vec3(0.0, texel.y, 0.0);
   vec3 dz = vec3(0.0, 0.0, texel.z);

@@ -11,11 +11,12 @@ uniform float dc_scale;
 vec3 indexDerivative(vec3 fieldTexture, vec3 axis)
 {
   float voxels = dot(dc_fieldDimensions, axis);
+  float texel = dot(dc_fieldTexelSize, axis);
   float position = dot(fieldTexture, axis) * voxels - 0.5;
   float forward = clamp(voxels - 1.0 - position, 0.0, dc_scale);
   float backward = clamp(position, 0.0, dc_scale);
-  vec3 plus = sampleDisplacement(fieldTexture + axis * (forward / voxels));
-  vec3 minus = sampleDisplacement(fieldTexture - axis * (backward / voxels));
+  vec3 plus = sampleDisplacement(fieldTexture + axis * (forward * texel));
+  vec3 minus = sampleDisplacement(fieldTexture - axis * (backward * texel));
   return centralDifference(plus, minus, forward + backward);
 }
 

@@ -4,11 +4,12 @@
 
 // 0: none, 1: black at the rim.
 uniform float dc_limbDarkening;
-// The transfer function's largest opacity: the rim ends where it is reached.
-uniform float dc_limbFullOpacity;
+// One over the transfer function's largest opacity: the rim ends where it
+// is reached.
+uniform float dc_limbInverseFullOpacity;
 
 vec3 limbDarkened(vec3 color, float opacity)
 {
-  float inside = smoothstep(0.0, 1.0, opacity / dc_limbFullOpacity);
+  float inside = smoothstep(0.0, 1.0, opacity * dc_limbInverseFullOpacity);
   return color * mix(1.0 - dc_limbDarkening, 1.0, inside);
 }

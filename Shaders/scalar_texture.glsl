@@ -15,10 +15,11 @@ vec3 scalarTextureCoordinate(vec3 physical)
 bool insideScalar(vec3 scalarTexture)
 {
   // A thousandth of a texel of round-off is let in: reads there clamp to
-  // the outermost texel anyway.
-  vec3 halfTexel = 0.499 / vec3(textureSize(in_volume[0], 0));
-  return all(greaterThanEqual(scalarTexture, halfTexel)) &&
-    all(lessThanEqual(scalarTexture, 1.0 - halfTexel));
+  // the outermost texel anyway. In texels, multiplied, not divided: a
+  // software rasteriser would divide at every step.
+  vec3 size = vec3(textureSize(in_volume[0], 0));
+  vec3 texel = scalarTexture * size;
+  return all(greaterThanEqual(texel, vec3(0.499))) && all(lessThanEqual(texel, size - 0.499));
 }
 
 // VTK's scale and bias normalise the texel to the range of the volume VTK

@@ -125,6 +125,23 @@ void ParsedOptions::GetColor(const std::string& name, double rgb[3]) const
   }
 }
 
+int ParsedOptions::GetChoice(
+  const std::string& name, const std::vector<std::pair<std::string, int>>& choices) const
+{
+  const std::string word = this->Get(name, choices.front().first);
+  std::string words;
+  for (size_t index = 0; index < choices.size(); ++index)
+  {
+    if (choices[index].first == word)
+    {
+      return choices[index].second;
+    }
+    words +=
+      (index == 0 ? "" : (index + 1 == choices.size() ? " or " : ", ")) + choices[index].first;
+  }
+  throw UsageError(this->Command + ": option " + name + " needs " + words + ", not '" + word + "'");
+}
+
 std::vector<OptionSpec> DerivativeOptions::Specs()
 {
   return {

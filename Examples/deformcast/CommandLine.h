@@ -8,6 +8,7 @@
 #include <map>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 class vtkDataArray;
@@ -48,6 +49,10 @@ public:
   void GetTriple(const std::string& name, double value[3]) const;
   /// The value as "r,g,b" in [0, 1].
   void GetColor(const std::string& name, double rgb[3]) const;
+  /// The value of the word given, of @a choices (the first without the
+  /// option); UsageError lists the words otherwise.
+  int GetChoice(
+    const std::string& name, const std::vector<std::pair<std::string, int>>& choices) const;
 
 private:
   std::string Command;

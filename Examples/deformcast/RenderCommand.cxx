@@ -119,6 +119,12 @@ std::vector<OptionSpec> MakeRenderOptions()
         "largest opacity of the anatomy's transfer function (default 0.05)" },
       { "--jitter", "", "jitter ray starts against wood-grain artefacts" },
       { "--sample-distance", "D", "ray step in physical units (default: VTK's, from the spacing)" },
+      { "--growth-storage", "auto|live|half|float",
+        "where growth comes from: a half- or float-texture of det J - 1 computed once, or "
+        "central differences at every sample (default auto: the half texture)" },
+      { "--scalar-gradient", "auto|live|texture",
+        "where the contours read the anatomy's gradient: a texture built once, or seven fetches "
+        "at every sample (default auto: the texture where it fits the GPU memory)" },
       { "--background", "R,G,B", "background colour (default white)" },
       { "--size", "W,H", "image size in pixels (default 300,300)" },
       { "-o", "OUT.png", "where to write the image (required)" },
@@ -357,6 +363,15 @@ void Configure(const ParsedOptions& options, vtkDeformationVolumeProperty* prope
   DerivativeOptions::Parse(options, "render").ApplyTo(property);
   property->SetShowFolds(!options.Has("--no-folds"));
   property->SetFoldCriterion(ParseFoldCriterion(options, "render"));
+  property->SetGrowthStorage(options.GetChoice("--growth-storage",
+    { { "auto", vtkDeformationVolumeProperty::GROWTH_AUTOMATIC },
+      { "live", vtkDeformationVolumeProperty::GROWTH_LIVE },
+      { "half", vtkDeformationVolumeProperty::GROWTH_HALF_TEXTURE },
+      { "float", vtkDeformationVolumeProperty::GROWTH_FLOAT_TEXTURE } }));
+  property->SetScalarGradientStorage(options.GetChoice("--scalar-gradient",
+    { { "auto", vtkDeformationVolumeProperty::SCALAR_GRADIENT_AUTOMATIC },
+      { "live", vtkDeformationVolumeProperty::SCALAR_GRADIENT_LIVE },
+      { "texture", vtkDeformationVolumeProperty::SCALAR_GRADIENT_TEXTURE } }));
   const double limb = options.GetNumber("--limb-darkening", property->GetLimbDarkening());
   if (limb < 0.0 || limb > 1.0)
   {

@@ -16,6 +16,7 @@
 
 #include <glm/glm.hpp>
 
+#include <array>
 #include <string>
 
 class vtkDataArray;
@@ -65,6 +66,14 @@ struct Grid
 };
 
 Grid MakeGrid(vtkImageData* image);
+
+/// The (i, j, k) of point @a id of a grid of @a dimensions (x fastest).
+inline std::array<int, 3> PointIndex(long long id, const int dimensions[3])
+{
+  return { static_cast<int>(id % dimensions[0]),
+    static_cast<int>((id / dimensions[0]) % dimensions[1]),
+    static_cast<int>(id / (static_cast<long long>(dimensions[0]) * dimensions[1])) };
+}
 
 /// d x / d index of @a image: column k is the physical step along index axis k.
 glm::dmat3 IndexToPhysical(vtkImageData* image);

@@ -60,11 +60,9 @@ struct ContournessWorker
       {
         for (vtkIdType id = begin; id < end; ++id)
         {
-          const int index[3] = { static_cast<int>(id % dimensions[0]),
-            static_cast<int>((id / dimensions[0]) % dimensions[1]),
-            static_cast<int>(id / strides[2]) };
+          const std::array<int, 3> index = deformcast::PointIndex(id, dimensions);
           const dvec3 gradient = deformcast::scalarGradient(
-            normalised, id, index, dimensions, strides, settings.PhysicalToIndex);
+            normalised, id, index.data(), dimensions, strides, settings.PhysicalToIndex);
           const dvec3 position = settings.IndexToPhysical(
             dvec3(index[0] + extent[0], index[1] + extent[2], index[2] + extent[4]));
           const dvec3 towardsCamera = settings.Parallel

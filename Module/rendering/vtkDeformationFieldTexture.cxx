@@ -108,6 +108,9 @@ void vtkDeformationFieldTexture::Bind(vtkShaderProgram* program)
 {
   this->Texture.Bind(program, "dc_field");
   program->SetUniform3f("dc_fieldDimensions", this->Dimensions);
+  const float texelSize[3] = { 1.0f / this->Dimensions[0], 1.0f / this->Dimensions[1],
+    1.0f / this->Dimensions[2] };
+  program->SetUniform3f("dc_fieldTexelSize", texelSize);
   program->SetUniformMatrix4x4("dc_physicalToFieldTexture", this->PhysicalToFieldTexture);
   program->SetUniformMatrix3x3("dc_physicalToIndex", this->PhysicalToIndex);
 }

@@ -71,7 +71,7 @@ void vtkDeformationFocusMode::Bind(vtkShaderProgram* program,
   {
     program->SetUniformf("dc_limbDarkening", static_cast<float>(property->GetLimbDarkening()));
     program->SetUniformf(
-      "dc_limbFullOpacity", static_cast<float>(std::max(table.GetMaximum(), 1e-6)));
+      "dc_limbInverseFullOpacity", static_cast<float>(1.0 / std::max(table.GetMaximum(), 1e-6)));
   }
   if (variant.FoldFlag)
   {
@@ -81,7 +81,7 @@ void vtkDeformationFocusMode::Bind(vtkShaderProgram* program,
     program->SetUniform4f("dc_foldColor", fold);
   }
   program->SetUniformf(
-    "dc_opacityUnitDistance", static_cast<float>(property->GetOpacityUnitDistance()));
+    "dc_inverseOpacityUnitDistance", static_cast<float>(1.0 / property->GetOpacityUnitDistance()));
 }
 
 void vtkDeformationFocusMode::Unbind()

@@ -232,23 +232,21 @@ bool vtkDeformationGrowthMeasure::Compute(
 
 bool vtkDeformationGrowthMeasure::Upload(vtkOpenGLRenderWindow* window, std::string& error)
 {
-  vtkNew<vtkTimerLog> timer;
-  timer->StartTimer();
   const bool half = !this->HalfValues.empty();
   const bool gradient = this->Components == 4;
-  const bool created = half
-    ? this->Texture.CreateHalf(window, this->Dimensions, this->Components, this->HalfValues.data())
-    : this->Texture.Create(window, gradient ? GL_RGBA32F : GL_R32F, this->Dimensions,
-        this->Components, this->Values.data());
-  if (!created)
+  auto create = [&]
+  {
+    return half ? this->Texture.CreateHalf(
+                    window, this->Dimensions, this->Components, this->HalfValues.data())
+                : this->Texture.Create(window, gradient ? GL_RGBA32F : GL_R32F, this->Dimensions,
+                    this->Components, this->Values.data());
+  };
+  // The upload's time is what a parameter change costs.
+  if (!vtkDeformationTexture::CreateFinished(create, this->UploadSeconds))
   {
     error = "the GPU refused the measure texture (out of memory?)";
     return false;
   }
-  // Finished, not queued: the upload's time is what a parameter change costs.
-  glFinish();
-  timer->StopTimer();
-  this->UploadSeconds = timer->GetElapsedTime();
   this->Uploaded = true;
   return true;
 }

@@ -38,11 +38,9 @@ struct ScalarGradientWorker
       {
         for (vtkIdType id = begin; id < end; ++id)
         {
-          const int index[3] = { static_cast<int>(id % dimensions[0]),
-            static_cast<int>((id / dimensions[0]) % dimensions[1]),
-            static_cast<int>(id / strides[2]) };
-          const glm::vec3 gradient =
-            deformcast::scalarGradient(normalised, id, index, dimensions, strides, physicalToIndex);
+          const std::array<int, 3> index = deformcast::PointIndex(id, dimensions);
+          const glm::vec3 gradient = deformcast::scalarGradient(
+            normalised, id, index.data(), dimensions, strides, physicalToIndex);
           std::uint16_t* texel = texels.data() + 4 * id;
           texel[0] = deformcast::HalfFromFloat(normalised(id));
           for (int c = 0; c < 3; ++c)
@@ -107,17 +105,14 @@ bool vtkDeformationScalarGradient::Prepare(vtkOpenGLRenderWindow* window,
     this->ComputeTime.Modified();
     this->Uploaded = false;
   }
-  vtkNew<vtkTimerLog> timer;
-  timer->StartTimer();
-  if (!this->Texture.CreateHalf(window, this->Dimensions, 4, this->Texels.data()))
+  // The upload's time is what a new scalar costs.
+  if (!vtkDeformationTexture::CreateFinished([&]
+        { return this->Texture.CreateHalf(window, this->Dimensions, 4, this->Texels.data()); },
+        this->UploadSeconds))
   {
     error = "the GPU refused the scalar gradient's texture (out of memory?)";
     return false;
   }
-  // Finished, not queued: the upload's time is what a new scalar costs.
-  glFinish();
-  timer->StopTimer();
-  this->UploadSeconds = timer->GetElapsedTime();
   this->Uploaded = true;
   return true;
 }

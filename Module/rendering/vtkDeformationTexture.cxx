@@ -2,9 +2,11 @@
 
 #include "DeformationOpenGL.h"
 
+#include "vtkNew.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkShaderProgram.h"
 #include "vtkTextureObject.h"
+#include "vtkTimerLog.h"
 
 #include <algorithm>
 
@@ -13,6 +15,20 @@ vtkDeformationTexture::vtkDeformationTexture() = default;
 vtkDeformationTexture::~vtkDeformationTexture()
 {
   this->ReleaseGraphicsResources();
+}
+
+bool vtkDeformationTexture::CreateFinished(const std::function<bool()>& create, double& seconds)
+{
+  vtkNew<vtkTimerLog> timer;
+  timer->StartTimer();
+  if (!create())
+  {
+    return false;
+  }
+  glFinish();
+  timer->StopTimer();
+  seconds = timer->GetElapsedTime();
+  return true;
 }
 
 bool vtkDeformationTexture::IsCurrent(vtkOpenGLRenderWindow* window) const

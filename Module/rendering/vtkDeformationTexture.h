@@ -10,7 +10,8 @@
 #include "vtkSmartPointer.h" // For members
 #include "vtkType.h"         // For vtkIdType
 
-#include <cstdint> // For half floats
+#include <cstdint>    // For half floats
+#include <functional> // For API
 
 class vtkOpenGLRenderWindow;
 class vtkShaderProgram;
@@ -40,6 +41,13 @@ public:
   /// half the bytes of float to upload.
   bool CreateHalf(
     vtkOpenGLRenderWindow* window, const int size[3], int components, const std::uint16_t* data);
+
+  /**
+   * Run @a create, one of the Create calls, and wait until the GPU has it:
+   * in @a seconds what the upload costs a frame, not what queueing it does.
+   * What @a create returns.
+   */
+  static bool CreateFinished(const std::function<bool()>& create, double& seconds);
 
   /// Bytes the texture holds on the GPU (0 when there is none).
   vtkIdType GetBytes() const;

@@ -517,6 +517,23 @@
         <BooleanDomain name="bool" />
         <Documentation>Rays jump over blocks where the focus can show nothing (the focus alone; with contours or VTK's transfer functions the scalar may show anywhere).</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="GrowthStorage" command="SetGrowthStorage" number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Automatic" />
+          <Entry value="1" text="Live" />
+          <Entry value="2" text="Float Texture" />
+          <Entry value="3" text="Half Texture" />
+        </EnumerationDomain>
+        <Documentation>Where growth comes from: a texture of det J - 1 computed once per scale (Half Texture, what Automatic takes; Float Texture, twice the memory), or central differences of the field at every sample (Live, what Automatic takes while the scale is dragged). Gaussian derivatives always read a texture. README: What the frame computes.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="ScalarGradientStorage" command="SetScalarGradientStorage" number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Automatic" />
+          <Entry value="1" text="Live" />
+          <Entry value="2" text="Texture" />
+        </EnumerationDomain>
+        <Documentation>Where the contours read the scalar and its gradient: a texture built once per scalar and context range (Texture; Automatic where it fits the GPU memory budget), or seven fetches of VTK's scalar at every sample (Live).</Documentation>
+      </IntVectorProperty>
     </Proxy>
   </ProxyGroup>
 
@@ -602,6 +619,8 @@
         <Property name="DeformationSpecular" />
         <Property name="DeformationSpecularPower" />
         <Property name="EmptySpaceSkipping" />
+        <Property name="GrowthStorage" />
+        <Property name="ScalarGradientStorage" />
         </ExposedProperties>
       </SubProxy>
     </RepresentationProxy>
@@ -695,6 +714,8 @@
             </PropertyGroup>
             <PropertyGroup label="Deformation: Performance">
               <Property name="EmptySpaceSkipping" panel_visibility="advanced" />
+              <Property name="GrowthStorage" panel_visibility="advanced" />
+              <Property name="ScalarGradientStorage" panel_visibility="advanced" />
               <Hints>
                 <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Representation" value="Deformation Volume" />
               </Hints>

@@ -123,3 +123,11 @@ deformcast_render_test(RenderDisjointScalar EXIT 0 REQUIRES growth_mhd
     -o "${cli_dir}/disjoint.png"
   STDERR "^render: warning: The scalar volume and the displacement field do not overlap"
   OUTPUT "${cli_dir}/disjoint.png")
+
+# Where the focus and the contours read their measures: one of the words.
+deformcast_cli_test(RenderBadGrowthStorage EXIT 2
+  STDERR "render: option --growth-storage needs auto, live, half or float, not 'fast'"
+  ARGS render --preset fig2 --growth-storage fast -o "${cli_dir}/none.png")
+deformcast_cli_test(RenderBadScalarGradient EXIT 2
+  STDERR "render: option --scalar-gradient needs auto, live or texture, not 'cached'"
+  ARGS render --preset knee --scalar-gradient cached -o "${cli_dir}/none.png")

@@ -188,6 +188,8 @@ int main(int argc, char* argv[])
   Upload3D(GL_RGB32F, GL_RGB, nx, ny, nz, field.data());
   glUniform1i(glGetUniformLocation(program, "dc_field"), 0);
   glUniform3f(glGetUniformLocation(program, "dc_fieldDimensions"), float(nx), float(ny), float(nz));
+  glUniform3f(glGetUniformLocation(program, "dc_fieldTexelSize"), 1.0f / float(nx),
+    1.0f / float(ny), 1.0f / float(nz));
   glUniform1f(glGetUniformLocation(program, "dc_scale"), scale);
   glUniformMatrix3fv(
     glGetUniformLocation(program, "dc_physicalToIndex"), 1, GL_FALSE, physicalToIndex);

@@ -116,6 +116,8 @@ display.DeformationDiffuse = 0.625
 display.DeformationSpecular = 0.5
 display.DeformationSpecularPower = 12.0
 display.EmptySpaceSkipping = 0
+display.GrowthStorage = "Float Texture"
+display.ScalarGradientStorage = "Live"
 Render(view)
 
 # Read back: the Deformation Volume's VTK object prints its
@@ -140,7 +142,8 @@ expected = {
     "Stripes": "On", "StripeWidth": "3.5", "StripeColoring": "STRIPE_ANGLE",
     "StripeColor": "0.25 0.125 0.5", "StripeMagnitudeMaximum": "4.5", "Lighting": "On",
     "Ambient": "0.125", "Diffuse": "0.625", "Specular": "0.5", "SpecularPower": "12",
-    "EmptySpaceSkipping": "Off",
+    "EmptySpaceSkipping": "Off", "GrowthStorage": "FLOAT_TEXTURE in use FLOAT_TEXTURE",
+    "ScalarGradientStorage": "LIVE",
 }
 if field_array != "Displacement":
     print("ERROR: FieldArray is %s" % field_array)

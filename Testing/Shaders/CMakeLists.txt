@@ -48,8 +48,10 @@ foreach (shard RANGE ${last_shard})
       -DVALIDATOR=${GLSLANG_VALIDATOR} -DSHARD=${shard} -DSHARDS=${variant_shards}
       -DOUTPUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/variants-${shard}
       -P "${CMAKE_CURRENT_SOURCE_DIR}/ValidateVariants.cmake")
+  # Mesa's softpipe compiles each of the tiny frames' shaders in a third
+  # of llvmpipe's time (LLVM); where a Mesa has no softpipe it takes its default.
   set_tests_properties(Glslang.ComposedVariants.${shard}of${variant_shards}
-    PROPERTIES LABELS "shader;render")
+    PROPERTIES LABELS "shader;render" ENVIRONMENT "GALLIUM_DRIVER=softpipe")
 endforeach ()
 
 deformcast_finish_test_folder()
