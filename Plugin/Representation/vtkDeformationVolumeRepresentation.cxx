@@ -407,6 +407,8 @@ void vtkDeformationVolumeRepresentation::PrintSelf(ostream& os, vtkIndent indent
   os << indent << "ScalarContextRange: " << this->ScalarContextRange[0] << ", "
      << this->ScalarContextRange[1] << "\n";
   os << indent << "MaximumDisplacement: " << this->MaximumDisplacement << "\n";
+  os << indent << "ShaderVariant: " << this->GetDeformationMapper()->GetShaderVariant().GetName()
+     << "\n";
   os << indent << "DeformationProperty:\n";
   this->GetDeformationMapper()->GetDeformationProperty()->PrintSelf(os, indent.GetNextIndent());
 }

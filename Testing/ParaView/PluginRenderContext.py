@@ -17,7 +17,9 @@ levels of a two-rank run after its data exists. Each image is written as
 OUT_PREFIX<Mode>.png and compared with BASELINE_DIR/PluginContext<Mode>.png,
 the one-rank image: VTK's thresholded difference up to THRESHOLD, and at
 most SEAM_FRACTION of the pixels differing by more than 8 of 255 after a
-3 x 3 mean (deformcast_paraview_testing.image_matches_baseline).
+3 x 3 mean (deformcast_paraview_testing.image_matches_baseline). Every mode
+reads the scalar and its gradient from the texture each piece builds of
+its ghost-padded scalar (ScalarGradientStorage automatic).
 """
 import os
 import re
@@ -58,6 +60,13 @@ for mode, properties in modes:
     print("%s: ghost levels granted %d, needed %d" % (mode, granted, needed))
     if distributed and granted < needed:
         print("ERROR: %s was rendered with %d ghost levels, %d needed" % (mode, granted, needed))
+        failed = True
+    # Each piece reads s and grad s from the texture it builds of its own
+    # ghost-padded scalar: the seam bounds below hold for that path.
+    variant = re.search(r"ShaderVariant: (\S+)", printed).group(1)
+    print("%s: %s" % (mode, variant))
+    if "+scalar-gradient-texture" not in variant:
+        print("ERROR: %s did not read the scalar gradient's texture (%s)" % (mode, variant))
         failed = True
     baseline = os.path.join(baseline_dir, "PluginContext%s.png" % mode)
     if not image_matches_baseline(image, baseline, float(threshold), float(seam_fraction)):
