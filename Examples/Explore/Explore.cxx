@@ -378,34 +378,8 @@ struct Slice
     displacement->GetTuple(id, u);
 
     // u at the point itself: trilinear within its cell, as probe has it.
-    double interpolated[3] = { 0.0, 0.0, 0.0 };
-    int base[3];
-    double weights[3];
-    for (int axis = 0; axis < 3; ++axis)
-    {
-      const int last = extent[2 * axis + 1];
-      base[axis] =
-        std::min(std::max(static_cast<int>(std::floor(continuous[axis])), extent[2 * axis]),
-          std::max(extent[2 * axis], last - 1));
-      weights[axis] = std::clamp(continuous[axis] - base[axis], 0.0, 1.0);
-    }
-    for (int corner = 0; corner < 8; ++corner)
-    {
-      int index[3];
-      double weight = 1.0;
-      for (int axis = 0; axis < 3; ++axis)
-      {
-        const int step = (corner >> axis) & 1;
-        index[axis] = std::min(base[axis] + step, extent[2 * axis + 1]);
-        weight *= step ? weights[axis] : 1.0 - weights[axis];
-      }
-      double values[3];
-      displacement->GetTuple(field->ComputePointId(index), values);
-      for (int row = 0; row < 3; ++row)
-      {
-        interpolated[row] += weight * values[row];
-      }
-    }
+    double interpolated[3];
+    vtkDeformationMeasures::InterpolateDisplacement(field, displacement, continuous, interpolated);
 
     double stencils[10];
     vtkDeformationMeasures::ComputeDigitalDeterminants(field, displacement, nearest[0] - extent[0],

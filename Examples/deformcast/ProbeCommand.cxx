@@ -149,34 +149,8 @@ int RunProbe(const std::vector<std::string>& arguments)
   const double distance = std::hypot(point[0] - voxel[0], point[1] - voxel[1], point[2] - voxel[2]);
 
   // u at the point itself: trilinear, within the cell that holds it.
-  double interpolated[3] = { 0.0, 0.0, 0.0 };
-  int cornerBase[3];
-  double weights[3];
-  for (int axis = 0; axis < 3; ++axis)
-  {
-    const int last = extent[2 * axis + 1];
-    cornerBase[axis] =
-      std::min(std::max(static_cast<int>(std::floor(continuous[axis])), extent[2 * axis]),
-        std::max(extent[2 * axis], last - 1));
-    weights[axis] = std::clamp(continuous[axis] - cornerBase[axis], 0.0, 1.0);
-  }
-  for (int corner = 0; corner < 8; ++corner)
-  {
-    int index[3];
-    double weight = 1.0;
-    for (int axis = 0; axis < 3; ++axis)
-    {
-      const int step = (corner >> axis) & 1;
-      index[axis] = std::min(cornerBase[axis] + step, extent[2 * axis + 1]);
-      weight *= step ? weights[axis] : 1.0 - weights[axis];
-    }
-    double corners[3];
-    displacement->GetTuple(field->ComputePointId(index), corners);
-    for (int row = 0; row < 3; ++row)
-    {
-      interpolated[row] += weight * corners[row];
-    }
-  }
+  double interpolated[3];
+  vtkDeformationMeasures::InterpolateDisplacement(field, displacement, continuous, interpolated);
 
   double stencils[10];
   vtkDeformationMeasures::ComputeDigitalDeterminants(field, displacement, nearest[0] - extent[0],

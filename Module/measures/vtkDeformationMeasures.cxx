@@ -248,6 +248,40 @@ const char* vtkDeformationMeasures::GetDigitalStencilName(int stencil)
 }
 
 //------------------------------------------------------------------------------
+void vtkDeformationMeasures::InterpolateDisplacement(
+  vtkImageData* field, vtkDataArray* displacement, const double continuousIndex[3], double u[3])
+{
+  const int* extent = field->GetExtent();
+  int base[3];
+  double weights[3];
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    const int first = extent[2 * axis];
+    const int last = extent[2 * axis + 1];
+    base[axis] = std::clamp(
+      static_cast<int>(std::floor(continuousIndex[axis])), first, std::max(first, last - 1));
+    weights[axis] = std::clamp(continuousIndex[axis] - base[axis], 0.0, 1.0);
+  }
+  std::fill(u, u + 3, 0.0);
+  for (int corner = 0; corner < 8; ++corner)
+  {
+    int index[3];
+    double weight = 1.0;
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      const int step = (corner >> axis) & 1;
+      index[axis] = std::min(base[axis] + step, extent[2 * axis + 1]);
+      weight *= step ? weights[axis] : 1.0 - weights[axis];
+    }
+    double values[3];
+    displacement->GetTuple(field->ComputePointId(index), values);
+    for (int row = 0; row < 3; ++row)
+    {
+      u[row] += weight * values[row];
+    }
+  }
+}
+
 bool vtkDeformationMeasures::ComputeDigitalDeterminants(
   vtkImageData* field, vtkDataArray* displacement, int i, int j, int k, double determinants[10])
 {

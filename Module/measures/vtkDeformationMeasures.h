@@ -242,6 +242,15 @@ public:
   static bool ComputeDigitalDeterminants(
     vtkImageData* field, vtkDataArray* displacement, int i, int j, int k, double determinants[10]);
 
+  /**
+   * @a field's @a displacement at a continuous index (as
+   * vtkImageData::TransformPhysicalPointToContinuousIndex gives it),
+   * trilinear within the cell that holds it; clamped to the grid, so half a
+   * voxel beyond its outermost points reads the outermost cell's face.
+   */
+  static void InterpolateDisplacement(
+    vtkImageData* field, vtkDataArray* displacement, const double continuousIndex[3], double u[3]);
+
 protected:
   vtkDeformationMeasures();
   ~vtkDeformationMeasures() override;

@@ -24,6 +24,7 @@ set(unit_tests
   TestDeformationNIfTIConventions.cxx
   TestDeformationStatistics.cxx
   TestHalfFloat.cxx
+  TestInterpolateDisplacement.cxx
   TestShaderLibrary.cxx
   TestShaderVariants.cxx
   TestSkipGrid.cxx
