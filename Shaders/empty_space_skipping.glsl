@@ -15,10 +15,14 @@ uniform float dc_skipBlockSize;
 
 // Per ray, what each step would otherwise recompute (a software rasteriser
 // hoists nothing out of the loop): the ray's map to blocks, its step in
-// blocks and that step's reciprocal (0 where it is 0), the grid's size.
+// blocks, that step's reciprocal (0 where it is 0) and the steps to a face
+// it never reaches (1e30 there, else 0), the axes it moves forward along,
+// the grid's size.
 mat4 g_dvRayToBlock;
 vec3 g_dvBlockStep;
 vec3 g_dvInverseBlockStep;
+vec3 g_dvNeverExits;
+bvec3 g_dvForward;
 ivec3 g_dvSkipGridSize;
 
 // Field voxel index over the block size: blocks are unit cubes.
@@ -36,6 +40,8 @@ void initializeSkipping()
   g_dvBlockStep = mat3(g_dvRayToBlock) * g_dirStep;
   bvec3 moving = notEqual(g_dvBlockStep, vec3(0.0));
   g_dvInverseBlockStep = mix(vec3(0.0), 1.0 / g_dvBlockStep, moving);
+  g_dvNeverExits = mix(vec3(1.0e30), vec3(0.0), moving);
+  g_dvForward = greaterThan(g_dvBlockStep, vec3(0.0));
   g_dvSkipGridSize = textureSize(dc_skipGrid, 0);
 }
 
@@ -58,9 +64,7 @@ bool skipEmptySpace(bool foldsOnly)
   // The empty region is the cube of blocks [cell - (R - 1), cell + R).
   vec3 low = vec3(cell) - (radius - 1.0);
   vec3 high = vec3(cell) + radius;
-  vec3 exitFace = mix(low, high, greaterThan(g_dvBlockStep, vec3(0.0)));
-  vec3 toExit =
-    mix(vec3(1.0e30), (exitFace - block) * g_dvInverseBlockStep, notEqual(g_dvBlockStep, vec3(0.0)));
+  vec3 toExit = (mix(low, high, g_dvForward) - block) * g_dvInverseBlockStep + g_dvNeverExits;
   float exitSteps = min(toExit.x, min(toExit.y, toExit.z));
   // Whole steps strictly inside the region; the blocks' one-voxel margin
   // (vtkDeformationSkipGrid) absorbs the round-off of this estimate.
