@@ -158,16 +158,11 @@ std::vector<OptionSpec> DerivativeOptions::Specs()
 DerivativeOptions DerivativeOptions::Parse(const ParsedOptions& options, const std::string& command)
 {
   DerivativeOptions parsed;
-  const std::string method = options.Get("--method", "central");
-  if (method != "central" && method != "gaussian")
-  {
-    throw UsageError(command + ": option --method needs central or gaussian, not '" + method + "'");
-  }
-  parsed.Gaussian = method == "gaussian";
+  parsed.Gaussian = options.GetChoice("--method", { { "central", 0 }, { "gaussian", 1 } }) == 1;
   if (options.Has(parsed.Gaussian ? "--scale" : "--sigma"))
   {
     throw UsageError(command + ": option " + (parsed.Gaussian ? "--scale" : "--sigma") +
-      " does not apply to --method " + method);
+      " does not apply to --method " + options.Get("--method", "central"));
   }
   parsed.Scale = options.GetNumber("--scale", 1.0);
   if (parsed.Scale < 1.0)
@@ -203,19 +198,15 @@ OptionSpec FoldCriterionSpec()
     "its neighbours" };
 }
 
-int ParseFoldCriterion(const ParsedOptions& options, const std::string& command)
+int ParseFoldCriterion(const ParsedOptions& options)
 {
-  const std::string word = options.Get("--fold-criterion", "central");
+  std::vector<std::pair<std::string, int>> choices;
   for (int criterion :
     { vtkDeformationMeasures::FOLD_CENTRAL, vtkDeformationMeasures::FOLD_DIGITAL })
   {
-    if (word == vtkDeformationMeasures::GetFoldCriterionName(criterion))
-    {
-      return criterion;
-    }
+    choices.emplace_back(vtkDeformationMeasures::GetFoldCriterionName(criterion), criterion);
   }
-  throw UsageError(
-    command + ": option --fold-criterion needs central or digital, not '" + word + "'");
+  return options.GetChoice("--fold-criterion", choices);
 }
 
 vtkSmartPointer<vtkImageData> ReadInput(

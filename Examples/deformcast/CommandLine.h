@@ -92,7 +92,7 @@ OptionSpec VectorFrameSpec();
 OptionSpec FoldCriterionSpec();
 /// Its value as vtkDeformationMeasures::FOLD_CENTRAL or FOLD_DIGITAL
 /// (central without the option); UsageError for another.
-int ParseFoldCriterion(const ParsedOptions& options, const std::string& command);
+int ParseFoldCriterion(const ParsedOptions& options);
 
 /**
  * The image in @a path, its vectors in the frame --vector-frame names (the

@@ -62,7 +62,7 @@ void Configure(const ParsedOptions& options, const std::vector<std::string>& arr
   vtkDeformationMeasures* measures)
 {
   DerivativeOptions::Parse(options, "measures").ApplyTo(measures);
-  const int criterion = ParseFoldCriterion(options, "measures");
+  const int criterion = ParseFoldCriterion(options);
   measures->SetFoldCriterion(criterion);
   const auto asked = [&arrays](const char* name)
   { return std::find(arrays.begin(), arrays.end(), name) != arrays.end(); };

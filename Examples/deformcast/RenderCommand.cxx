@@ -353,16 +353,12 @@ void Configure(const ParsedOptions& options, vtkDeformationVolumeProperty* prope
 {
   ConfigureContext(options, property);
   ConfigureSurfaces(options, property);
-  const std::string focus = options.Get("--focus", "growth");
-  if (focus != "growth" && focus != "magnitude")
-  {
-    throw UsageError("render: option --focus needs growth or magnitude, not '" + focus + "'");
-  }
-  property->SetFocusMeasure(focus == "growth" ? vtkDeformationVolumeProperty::GROWTH
-                                              : vtkDeformationVolumeProperty::MAGNITUDE);
+  property->SetFocusMeasure(options.GetChoice("--focus",
+    { { "growth", vtkDeformationVolumeProperty::GROWTH },
+      { "magnitude", vtkDeformationVolumeProperty::MAGNITUDE } }));
   DerivativeOptions::Parse(options, "render").ApplyTo(property);
   property->SetShowFolds(!options.Has("--no-folds"));
-  property->SetFoldCriterion(ParseFoldCriterion(options, "render"));
+  property->SetFoldCriterion(ParseFoldCriterion(options));
   property->SetGrowthStorage(options.GetChoice("--growth-storage",
     { { "auto", vtkDeformationVolumeProperty::GROWTH_AUTOMATIC },
       { "live", vtkDeformationVolumeProperty::GROWTH_LIVE },
@@ -418,7 +414,7 @@ void Configure(const ParsedOptions& options, vtkDeformationVolumeProperty* prope
       throw UsageError("render: option --threshold-full needs F above the threshold, not '" +
         options.Get("--threshold-full") + "'");
     }
-    if (focus == "growth")
+    if (property->GetFocusMeasure() == vtkDeformationVolumeProperty::GROWTH)
     {
       property->SetGrowthOpacity(
         vtkDeformationVolumeProperty::OpacityRamp(threshold, full, opacity, 1.0));

@@ -216,19 +216,16 @@ int RunSlice(const std::vector<std::string>& arguments)
     throw UsageError(
       "slice: option --threshold needs T >= 0, not '" + options.Get("--threshold") + "'");
   }
-  const int criterion = ParseFoldCriterion(options, "slice");
+  const int criterion = ParseFoldCriterion(options);
   const double grid = options.Has("--grid") ? PositiveLength(options, "--grid") : 0.0;
   const double glyphs = options.Has("--glyphs") ? PositiveLength(options, "--glyphs") : 0.0;
   const double glyphScale =
     options.Has("--glyph-scale") ? PositiveLength(options, "--glyph-scale") : 0.0;
   const std::vector<double> levels =
     options.Has("--isolines") ? ParseLevels(options) : std::vector<double>();
-  const std::string convention = options.Get("--convention", "radiological");
-  if (convention != "radiological" && convention != "neurological")
-  {
-    throw UsageError(
-      "slice: option --convention needs radiological or neurological, not '" + convention + "'");
-  }
+  const int convention = options.GetChoice("--convention",
+    { { "radiological", vtkDeformationSliceView::RADIOLOGICAL },
+      { "neurological", vtkDeformationSliceView::NEUROLOGICAL } });
   if (options.Has("--window") != options.Has("--level"))
   {
     throw UsageError("slice: give --window W and --level L together");
@@ -325,8 +322,7 @@ int RunSlice(const std::vector<std::string>& arguments)
     }
     // One legend for the three planes: at the right of the last.
     view->SetLegend(options.Has("--legend") && i + 1 == planes.size());
-    view->SetConvention(convention == "radiological" ? vtkDeformationSliceView::RADIOLOGICAL
-                                                     : vtkDeformationSliceView::NEUROLOGICAL);
+    view->SetConvention(convention);
     if (options.Has("--window"))
     {
       view->AutomaticWindowLevelOff();

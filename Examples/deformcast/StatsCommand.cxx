@@ -151,11 +151,7 @@ int RunStats(const std::vector<std::string>& arguments)
   {
     throw UsageError("stats: missing --field FILE");
   }
-  const std::string format = options.Get("--format", "json");
-  if (format != "json" && format != "csv")
-  {
-    throw UsageError("stats: option --format needs json or csv, not '" + format + "'");
-  }
+  const bool csv = options.GetChoice("--format", { { "json", 0 }, { "csv", 1 } }) == 1;
   const std::string fieldPath = options.Get("--field");
   vtkSmartPointer<vtkImageData> field = ReadInput(options, fieldPath, "stats");
   field->GetPointData()->SetVectors(FindDisplacement(field, fieldPath, "stats"));
@@ -187,8 +183,7 @@ int RunStats(const std::vector<std::string>& arguments)
   {
     std::cerr << "deformcast: warning: " << warning << "\n";
   }
-  const std::string text =
-    format == "csv" ? Csv(statistics->GetOutput()) : Json(statistics->GetOutput());
+  const std::string text = csv ? Csv(statistics->GetOutput()) : Json(statistics->GetOutput());
   if (!options.Has("-o"))
   {
     std::cout << text;
