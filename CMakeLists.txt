@@ -40,7 +40,7 @@ set(deformcast_vtk_components
   CommonColor CommonCore CommonDataModel CommonExecutionModel CommonMath CommonMisc
   CommonSystem CommonTransforms FiltersCore FiltersGeneral FiltersSources IOImage IOXML
   ImagingCore InteractionStyle RenderingAnnotation RenderingCore RenderingFreeType
-  RenderingOpenGL2 RenderingVolume RenderingVolumeOpenGL2 metaio)
+  RenderingOpenGL2 RenderingVolume RenderingVolumeOpenGL2 hdf5 metaio)
 # The slice view's (Module/CMakeLists.txt): every system VTK has them, the
 # VTKs ParaView bundles do not.
 set(deformcast_optional_vtk_components ImagingStatistics RenderingImage)

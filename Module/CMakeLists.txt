@@ -2,7 +2,8 @@
 # twins of the shader math, shared by all), measures/ (the CPU reference
 # filters), io/ (files), sources/ (synthetic scenes), rendering/ (the mapper
 # and the parts it splices into VTK's ray caster), slices/ (planes through
-# field and anatomy, from VTK's own filters).
+# field and anatomy, from VTK's own filters), transforms/ (the transforms
+# registration tools write: their files, and their exact evaluation).
 set(classes
   measures/vtkDeformationContourness
   measures/vtkDeformationMeasures
@@ -11,7 +12,13 @@ set(classes
   rendering/vtkDeformationVolumeMapper
   rendering/vtkDeformationVolumeProperty
   sources/vtkSyntheticDeformationSource
-  sources/vtkSyntheticKneeSource)
+  sources/vtkSyntheticKneeSource
+  transforms/vtkDeformationBSplineTransform
+  transforms/vtkDeformationDisplacementTransform
+  transforms/vtkDeformationFieldTransform
+  transforms/vtkDeformationSumTransform
+  transforms/vtkDeformationTransformReader
+  transforms/vtkDeformationTransformSampler)
 # The slice view needs two modules that the VTKs ParaView bundles (5.11's
 # 9.2, 5.13's 9.3) leave out; the plugin has ParaView's own slices.
 set(deformcast_slices OFF)
@@ -50,6 +57,7 @@ set(nowrap_classes
   rendering/vtkDeformationShaderLibrary
   rendering/vtkDeformationShaderVariant)
 set(nowrap_headers
+  core/DeformationBSpline.h
   core/DeformationHalfFloat.h
   core/DeformationMath.h)
 # Shared by the implementations, not installed.
@@ -67,9 +75,15 @@ set(private_headers
   measures/DeformationMeasureOutputs.h
   measures/DeformationMeasureWriter.h
   measures/DeformationProgress.h
+  measures/DeformationTransformDerivatives.h
   measures/DeformationUnitScaleDifferences.h
   measures/DeformationVectorisation.h
-  rendering/DeformationOpenGL.h)
+  rendering/DeformationOpenGL.h
+  transforms/DeformationLinearTransforms.h
+  transforms/DeformationTransformEvaluation.h
+  transforms/DeformationTransformFiles.h
+  transforms/DeformationTransformSampling.h
+  transforms/DeformationTransformText.h)
 set(private_sources
   core/DeformationGrid.cxx
   core/DeformationLargeAllocation.cxx
@@ -83,8 +97,18 @@ set(private_sources
   measures/DeformationMeasureOutputs.cxx
   measures/DeformationMeasureWriter.cxx
   measures/DeformationProgress.cxx
-  measures/DeformationUnitScaleDifferences.cxx)
-set(source_folders core io measures rendering slices sources)
+  measures/DeformationTransformDerivatives.cxx
+  measures/DeformationUnitScaleDifferences.cxx
+  transforms/DeformationElastixParameterFile.cxx
+  transforms/DeformationElastixTransforms.cxx
+  transforms/DeformationItkHdf5File.cxx
+  transforms/DeformationItkTextFile.cxx
+  transforms/DeformationItkTransforms.cxx
+  transforms/DeformationLinearTransforms.cxx
+  transforms/DeformationMatlabFile.cxx
+  transforms/DeformationTransformPieces.cxx
+  transforms/DeformationTransformSampling.cxx)
+set(source_folders core io measures rendering slices sources transforms)
 
 # Every file in Shaders/ is compiled into the library as a C string, and a
 # table maps file names to those strings: nothing is read from disk at run

@@ -12,7 +12,8 @@ add_executable(deformcast
   SliceCommand.cxx
   StatsCommand.cxx
   SynthCommand.cxx
-  TissueMask.cxx)
+  TissueMask.cxx
+  TransformInputs.cxx)
 find_package(Threads REQUIRED)
 target_link_libraries(deformcast PRIVATE
   DeformCast::DeformCast

@@ -36,14 +36,14 @@ ParsedOptions::ParsedOptions(const std::string& command, const std::vector<Optio
     }
     if (spec->ValueName.empty())
     {
-      this->Values[name] = "";
+      this->Values[name] = { "" };
       continue;
     }
     if (i + 1 >= arguments.size())
     {
       throw UsageError(command + ": option " + name + " needs a value " + spec->ValueName);
     }
-    this->Values[name] = arguments[++i];
+    this->Values[name].push_back(arguments[++i]);
   }
 }
 
@@ -55,7 +55,13 @@ bool ParsedOptions::Has(const std::string& name) const
 std::string ParsedOptions::Get(const std::string& name, const std::string& fallback) const
 {
   auto found = this->Values.find(name);
-  return found == this->Values.end() ? fallback : found->second;
+  return found == this->Values.end() ? fallback : found->second.back();
+}
+
+std::vector<std::string> ParsedOptions::GetAll(const std::string& name) const
+{
+  auto found = this->Values.find(name);
+  return found == this->Values.end() ? std::vector<std::string>() : found->second;
 }
 
 namespace
@@ -142,11 +148,15 @@ int ParsedOptions::GetChoice(
   throw UsageError(this->Command + ": option " + name + " needs " + words + ", not '" + word + "'");
 }
 
-std::vector<OptionSpec> DerivativeOptions::Specs()
+std::vector<OptionSpec> DerivativeOptions::Specs(bool analytic)
 {
   return {
-    { "--method", "central|gaussian",
-      "derivatives: central differences (default) or Gaussian kernels" },
+    analytic ? OptionSpec{ "--method", "analytic|central|gaussian",
+                 "derivatives: the transform's own, exact (default with --transform), or of "
+                 "the field sampled from it, or the field's central differences (default with "
+                 "--field) or Gaussian kernels" }
+             : OptionSpec{ "--method", "central|gaussian",
+                 "derivatives: central differences (default) or Gaussian kernels" },
     { "--scale", "H", "central differences: sample spacing in voxels, H >= 1 (default 1)" },
     { "--sigma", "S",
       "Gaussian: sigma in voxels, S or SX,SY,SZ (default 1); the paper's kernel "
@@ -155,14 +165,33 @@ std::vector<OptionSpec> DerivativeOptions::Specs()
   };
 }
 
-DerivativeOptions DerivativeOptions::Parse(const ParsedOptions& options, const std::string& command)
+DerivativeOptions DerivativeOptions::Parse(
+  const ParsedOptions& options, const std::string& command, bool transform)
 {
-  DerivativeOptions parsed;
-  parsed.Gaussian = options.GetChoice("--method", { { "central", 0 }, { "gaussian", 1 } }) == 1;
-  if (options.Has(parsed.Gaussian ? "--scale" : "--sigma"))
+  using Measures = vtkDeformationMeasures;
+  std::vector<std::pair<std::string, int>> methods = { { "central", Measures::CENTRAL_DIFFERENCES },
+    { "gaussian", Measures::GAUSSIAN } };
+  if (transform)
   {
-    throw UsageError(command + ": option " + (parsed.Gaussian ? "--scale" : "--sigma") +
-      " does not apply to --method " + options.Get("--method", "central"));
+    methods.insert(methods.begin(), { "analytic", Measures::ANALYTIC });
+  }
+  else if (options.Get("--method") == "analytic")
+  {
+    throw UsageError(command + ": --method analytic needs --transform (a field has no "
+                               "derivatives of its own)");
+  }
+  DerivativeOptions parsed;
+  parsed.Method = options.GetChoice("--method", methods);
+  const std::string method = Measures::GetDerivativeMethodName(parsed.Method);
+  for (const char* option : { "--scale", "--sigma" })
+  {
+    const bool applies = std::string(option) == "--scale" ? parsed.Method == Measures::CENTRAL_DIFFERENCES
+                                                         : parsed.Method == Measures::GAUSSIAN;
+    if (options.Has(option) && !applies)
+    {
+      throw UsageError(
+        command + ": option " + option + " does not apply to --method " + method);
+    }
   }
   parsed.Scale = options.GetNumber("--scale", 1.0);
   if (parsed.Scale < 1.0)

@@ -43,6 +43,8 @@ public:
 
   bool Has(const std::string& name) const;
   std::string Get(const std::string& name, const std::string& fallback = "") const;
+  /// Every value of an option given more than once, in the order given.
+  std::vector<std::string> GetAll(const std::string& name) const;
   /// The value as a finite number; UsageError names the option otherwise.
   double GetNumber(const std::string& name, double fallback) const;
   /// The value as "x,y,z" (or one number for all three).
@@ -56,29 +58,34 @@ public:
 
 private:
   std::string Command;
-  std::map<std::string, std::string> Values;
+  std::map<std::string, std::vector<std::string>> Values;
 };
 
 /// How derivatives are taken: --method, --scale, --sigma, --reverse, as
-/// `measures` and `render` share them.
+/// `measures`, `probe` and `render` share them.
 struct DerivativeOptions
 {
-  bool Gaussian = false;
+  int Method = vtkDeformationMeasures::CENTRAL_DIFFERENCES;
   double Scale = 1.0;
   double Sigma[3] = { 1.0, 1.0, 1.0 };
   bool Reverse = false;
 
-  /// The four options' specs, for a command's option list.
-  static std::vector<OptionSpec> Specs();
-  /// Checked values; UsageError names the option otherwise.
-  static DerivativeOptions Parse(const ParsedOptions& options, const std::string& command);
+  /// The four options' specs, for a command's option list; with
+  /// @a analytic, --method offers the transform's own derivatives too.
+  static std::vector<OptionSpec> Specs(bool analytic);
+  /**
+   * Checked values; UsageError names the option otherwise. With
+   * @a transform (--transform given) the method is analytic unless
+   * --method names another; without, analytic is refused.
+   */
+  static DerivativeOptions Parse(
+    const ParsedOptions& options, const std::string& command, bool transform = false);
 
   /// Onto a vtkDeformationMeasures or a vtkDeformationVolumeProperty.
   template <typename Target>
   void ApplyTo(Target* target) const
   {
-    target->SetDerivativeMethod(this->Gaussian ? vtkDeformationMeasures::GAUSSIAN
-                                               : vtkDeformationMeasures::CENTRAL_DIFFERENCES);
+    target->SetDerivativeMethod(this->Method);
     target->SetScale(this->Scale);
     target->SetSigma(this->Sigma);
     target->SetReverseSemantics(this->Reverse);

@@ -4,6 +4,7 @@
 #include "CommandLine.h"
 
 #include "ProgressBar.h"
+#include "TransformInputs.h"
 
 #include <vtkDataArray.h>
 #include <vtkDeformationIO.h>
@@ -33,11 +34,11 @@ std::vector<OptionSpec> MakeMeasuresOptions()
 {
   std::vector<OptionSpec> specs = { { "--field", "FILE",
                                       "the displacement field: .vti, .mhd, .mha, .nii, .nii.gz "
-                                      "(required)" },
+                                      "(required, unless --transform)" },
     VectorFrameSpec() };
-  for (const OptionSpec& spec : DerivativeOptions::Specs())
+  for (const auto& group : { TransformSpecs(), DerivativeOptions::Specs(true) })
   {
-    specs.push_back(spec);
+    specs.insert(specs.end(), group.begin(), group.end());
   }
   specs.insert(specs.end(),
     {
@@ -56,12 +57,14 @@ std::vector<OptionSpec> MakeMeasuresOptions()
 
 const std::vector<OptionSpec> MeasuresOptions = MakeMeasuresOptions();
 
-/// The filter, configured from the derivative options and, when --array
-/// names some, computing those alone.
+/// The filter, configured from the derivative options (on @a transform's
+/// field where one is given) and, when --array names some, computing those
+/// alone.
 void Configure(const ParsedOptions& options, const std::vector<std::string>& arrays,
-  vtkDeformationMeasures* measures)
+  const TransformInput& transform, vtkDeformationMeasures* measures)
 {
-  DerivativeOptions::Parse(options, "measures").ApplyTo(measures);
+  measures->SetTransform(transform.Transform());
+  DerivativeOptions::Parse(options, "measures", static_cast<bool>(transform)).ApplyTo(measures);
   const int criterion = ParseFoldCriterion(options);
   measures->SetFoldCriterion(criterion);
   const auto asked = [&arrays](const char* name)
@@ -122,31 +125,38 @@ int RunMeasures(const std::vector<std::string>& arguments)
   const ParsedOptions options("measures", MeasuresOptions, arguments);
   if (options.Has("--help"))
   {
-    std::cout << "usage: deformcast measures --field FILE [options] -o OUT\n\n"
+    std::cout << "usage: deformcast measures (--field FILE | --transform FILE...) [options] -o OUT\n\n"
               << DescribeOptions(MeasuresOptions);
     return 0;
   }
-  if (!options.Has("--field"))
+  if (!options.Has("--field") && !options.Has("--transform"))
   {
-    throw UsageError("measures: missing --field FILE");
+    throw UsageError("measures: missing --field FILE (or --transform FILE)");
   }
   if (!options.Has("-o"))
   {
     throw UsageError("measures: missing -o OUT");
   }
-  const std::string fieldPath = options.Get("--field");
   const std::string output = options.Get("-o");
   const std::vector<std::string> arrays = OutputArrays(options, output);
+  const TransformInput transform = ReadTransformInput(options, "measures");
+  const std::string fieldPath = transform ? transform.Files : "'" + options.Get("--field") + "'";
   vtkNew<vtkDeformationMeasures> measures;
-  Configure(options, arrays, measures);
-
-  vtkSmartPointer<vtkImageData> field = ReadInput(options, fieldPath, "measures");
-  vtkDataArray* displacement = FindDisplacement(field, fieldPath, "measures");
-  measures->SetInputData(field);
-  if (displacement->GetName())
+  Configure(options, arrays, transform, measures);
+  if (transform)
   {
-    measures->SetInputArrayToProcess(
-      0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, displacement->GetName());
+    measures->SetInputData(transform.Grid);
+  }
+  else
+  {
+    vtkSmartPointer<vtkImageData> field = ReadInput(options, options.Get("--field"), "measures");
+    vtkDataArray* displacement = FindDisplacement(field, options.Get("--field"), "measures");
+    measures->SetInputData(field);
+    if (displacement->GetName())
+    {
+      measures->SetInputArrayToProcess(
+        0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, displacement->GetName());
+    }
   }
   double seconds = 0.0;
   {
@@ -158,7 +168,7 @@ int RunMeasures(const std::vector<std::string>& arguments)
     seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (capture.HasError())
     {
-      throw UsageError("measures: '" + fieldPath + "': " + capture.GetFirstMessage());
+      throw UsageError("measures: " + fieldPath + ": " + capture.GetFirstMessage());
     }
   }
   if (options.Has("--timing"))

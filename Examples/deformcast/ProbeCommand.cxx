@@ -2,12 +2,18 @@
 // point, the values a researcher quotes, from the CPU reference filter.
 #include "CommandLine.h"
 
+#include "TransformInputs.h"
+
+#include <DeformationMath.h>
+#include <vtkAbstractTransform.h>
 #include <vtkDataArray.h>
+#include <vtkDeformationTransformSampler.h>
 #include <vtkDeformationMeasures.h>
 #include <vtkDeformationMessageCapture.h>
 #include <vtkExtractVOI.h>
 #include <vtkImageData.h>
 #include <vtkNew.h>
+#include <vtkMath.h>
 #include <vtkPointData.h>
 
 #include <algorithm>
@@ -24,13 +30,14 @@ namespace
 std::vector<OptionSpec> MakeProbeOptions()
 {
   std::vector<OptionSpec> specs = {
-    { "--field", "FILE", "the displacement field: .vti, .mhd, .mha, .nii, .nii.gz (required)" },
+    { "--field", "FILE",
+      "the displacement field: .vti, .mhd, .mha, .nii, .nii.gz (required, unless --transform)" },
     VectorFrameSpec(),
     { "--point", "X,Y,Z", "the physical point (the field's frame, LPS; required)" },
   };
-  for (const OptionSpec& spec : DerivativeOptions::Specs())
+  for (const auto& group : { TransformSpecs(), DerivativeOptions::Specs(true) })
   {
-    specs.push_back(spec);
+    specs.insert(specs.end(), group.begin(), group.end());
   }
   specs.push_back({ "--help", "", "show this help" });
   return specs;
@@ -62,45 +69,13 @@ std::string Join(const double* values, int count)
   }
   return text.str();
 }
-}
-
-int RunProbe(const std::vector<std::string>& arguments)
+/// Where the point lies on @a grid: its continuous index and nearest voxel;
+/// UsageError naming @a blame where it lies outside.
+void Locate(vtkImageData* grid, const double point[3], const std::string& blame,
+  const std::string& gridName, double continuous[3], int nearest[3])
 {
-  const ParsedOptions options("probe", ProbeOptions, arguments);
-  if (options.Has("--help"))
-  {
-    std::cout << "usage: deformcast probe --field FILE --point X,Y,Z [options]\n\n"
-              << "Prints u, J (row by row), det J, growth g and the fold flag at the grid point\n"
-              << "nearest to X,Y,Z, as vtkDeformationMeasures computes them over the whole\n"
-              << "field, and u interpolated trilinearly at the point itself; then the det J of\n"
-              << "Liu et al.'s ten digital stencils there (index units: 1, and 2 for J1* and J2*,\n"
-              << "for the identity) and the digital fold flag (any of them <= 0).\n\n"
-              << DescribeOptions(ProbeOptions);
-    return 0;
-  }
-  if (!options.Has("--field"))
-  {
-    throw UsageError("probe: missing --field FILE");
-  }
-  if (!options.Has("--point"))
-  {
-    throw UsageError("probe: missing --point X,Y,Z");
-  }
-  double point[3];
-  options.GetTriple("--point", point);
-  const std::string path = options.Get("--field");
-  vtkNew<vtkDeformationMeasures> measures;
-  DerivativeOptions::Parse(options, "probe").ApplyTo(measures.Get());
-  measures->ComputeJacobianOn();
-  measures->SetOutputPrecision(vtkDeformationMeasures::DOUBLE_PRECISION);
-
-  vtkSmartPointer<vtkImageData> field = ReadInput(options, path, "probe");
-  vtkDataArray* displacement = FindDisplacement(field, path, "probe");
-  field->GetPointData()->SetVectors(displacement);
-  double continuous[3];
-  field->TransformPhysicalPointToContinuousIndex(point, continuous);
-  const int* extent = field->GetExtent();
-  int nearest[3];
+  grid->TransformPhysicalPointToContinuousIndex(point, continuous);
+  const int* extent = grid->GetExtent();
   for (int axis = 0; axis < 3; ++axis)
   {
     nearest[axis] = static_cast<int>(std::lround(continuous[axis]));
@@ -108,16 +83,24 @@ int RunProbe(const std::vector<std::string>& arguments)
           continuous[axis] <= extent[2 * axis + 1] + 0.5))
     {
       std::ostringstream text;
-      text << "probe: '" << path << "': the point (" << Join(point, 3)
-           << ") lies outside the field's grid";
+      text << "probe: " << blame << ": the point (" << Join(point, 3)
+           << ") lies outside the " << gridName;
       throw UsageError(text.str());
     }
   }
+}
 
-  // A voxel's measures depend on its stencil only: a block that holds the
-  // stencil of the voxels around the point (or the grid's real faces) gives
-  // the whole field's values there, at a fraction of the cost.
+/**
+ * A voxel's measures depend on its stencil only: the block of @a field (or
+ * of the transform's reference grid, sampled) that holds the stencil of the
+ * voxels around @a nearest (or the grid's real faces) gives the whole
+ * field's values there, at a fraction of the cost.
+ */
+vtkSmartPointer<vtkImageData> Block(vtkImageData* field, const TransformInput& transform,
+  vtkDeformationMeasures* measures, const int nearest[3])
+{
   const std::array<int, 3> reach = StencilReach(measures);
+  const int* extent = field->GetExtent();
   int block[6];
   for (int axis = 0; axis < 3; ++axis)
   {
@@ -127,13 +110,113 @@ int RunProbe(const std::vector<std::string>& arguments)
   vtkNew<vtkExtractVOI> crop;
   crop->SetInputData(field);
   crop->SetVOI(block);
-  measures->SetInputConnection(crop->GetOutputPort());
+  crop->Update();
+  auto cropped = vtkSmartPointer<vtkImageData>::New();
+  if (!transform)
+  {
+    cropped->ShallowCopy(crop->GetOutput());
+    return cropped;
+  }
+  vtkNew<vtkDeformationTransformSampler> sampler;
+  sampler->SetInputConnection(crop->GetOutputPort());
+  sampler->SetTransform(transform.Transform());
+  sampler->SetOutputPrecision(vtkAlgorithm::DOUBLE_PRECISION);
+  sampler->Update();
+  cropped->ShallowCopy(sampler->GetOutput());
+  return cropped;
+}
+
+/// "J_at_point" and "det_J_at_point": a transform's own Jacobian at the point itself.
+std::string JacobianAtPoint(vtkAbstractTransform* transform, const double point[3])
+{
+  double moved[3], jacobian[3][3];
+  transform->Update();
+  transform->InternalTransformDerivative(point, moved, jacobian);
+  std::ostringstream text;
+  text << std::setprecision(9) << "J_at_point: " << Join(jacobian[0], 3) << "; "
+       << Join(jacobian[1], 3) << "; " << Join(jacobian[2], 3) << "\n"
+       << "det_J_at_point: " << vtkMath::Determinant3x3(jacobian) << "\n";
+  return text.str();
+}
+
+/// The ten stencils at @a index of @a field and the digital fold flag.
+std::string DigitalLines(vtkImageData* field, vtkDataArray* displacement, const int index[3])
+{
+  const int* extent = field->GetExtent();
+  double stencils[10];
+  vtkDeformationMeasures::ComputeDigitalDeterminants(field, displacement, index[0] - extent[0],
+    index[1] - extent[2], index[2] - extent[4], stencils);
+  std::ostringstream digital;
+  digital << std::setprecision(9) << "digital_det_J: ";
+  bool folded = false;
+  for (int stencil = 0; stencil < 10; ++stencil)
+  {
+    digital << (stencil ? ", " : "") << vtkDeformationMeasures::GetDigitalStencilName(stencil)
+            << " " << stencils[stencil];
+    folded = folded || !(stencils[stencil] > 0.0);
+  }
+  digital << "\ndigital_fold: " << (folded ? 1 : 0) << "\n";
+  return digital.str();
+}
+}
+
+int RunProbe(const std::vector<std::string>& arguments)
+{
+  const ParsedOptions options("probe", ProbeOptions, arguments);
+  if (options.Has("--help"))
+  {
+    std::cout << "usage: deformcast probe (--field FILE | --transform FILE...) --point X,Y,Z "
+                 "[options]\n\n"
+              << "Prints u, J (row by row), det J, growth g and the fold flag at the grid point\n"
+              << "nearest to X,Y,Z, as vtkDeformationMeasures computes them over the whole\n"
+              << "field, and u interpolated trilinearly at the point itself; then the det J of\n"
+              << "Liu et al.'s ten digital stencils there (index units: 1, and 2 for J1* and J2*,\n"
+              << "for the identity) and the digital fold flag (any of them <= 0). With\n"
+              << "--transform, the grid is the reference grid, u and J are the transform's own\n"
+              << "(at the point itself too: J_at_point, det_J_at_point), and the stencils read\n"
+              << "u sampled on the grid.\n\n"
+              << DescribeOptions(ProbeOptions);
+    return 0;
+  }
+  if (!options.Has("--field") && !options.Has("--transform"))
+  {
+    throw UsageError("probe: missing --field FILE (or --transform FILE)");
+  }
+  if (!options.Has("--point"))
+  {
+    throw UsageError("probe: missing --point X,Y,Z");
+  }
+  double point[3];
+  options.GetTriple("--point", point);
+  const TransformInput transform = ReadTransformInput(options, "probe");
+  vtkNew<vtkDeformationMeasures> measures;
+  measures->SetTransform(transform.Transform());
+  DerivativeOptions::Parse(options, "probe", static_cast<bool>(transform)).ApplyTo(measures.Get());
+  measures->ComputeJacobianOn();
+  measures->SetOutputPrecision(vtkDeformationMeasures::DOUBLE_PRECISION);
+
+  const std::string blame = transform ? transform.Files : "'" + options.Get("--field") + "'";
+  vtkSmartPointer<vtkImageData> field =
+    transform ? transform.Grid : ReadInput(options, options.Get("--field"), "probe");
+  if (!transform)
+  {
+    field->GetPointData()->SetVectors(FindDisplacement(field, options.Get("--field"), "probe"));
+  }
+  double continuous[3];
+  int nearest[3];
+  Locate(field, point, blame, transform ? "reference grid" : "field's grid", continuous, nearest);
+  if (transform)
+  {
+    field = Block(field, transform, measures, nearest);
+  }
+  vtkDataArray* displacement = field->GetPointData()->GetVectors();
+  measures->SetInputData(transform ? field : Block(field, transform, measures, nearest));
   {
     vtkDeformationMessageCapture capture;
     measures->Update();
     if (capture.HasError())
     {
-      throw UsageError("probe: '" + path + "': " + capture.GetFirstMessage());
+      throw UsageError("probe: " + blame + ": " + capture.GetFirstMessage());
     }
   }
   vtkImageData* result = measures->GetOutput();
@@ -148,27 +231,23 @@ int RunProbe(const std::vector<std::string>& arguments)
   values->GetArray(vtkDeformationMeasures::JacobianArrayName())->GetTuple(id, jacobian);
   const double distance = std::hypot(point[0] - voxel[0], point[1] - voxel[1], point[2] - voxel[2]);
 
-  // u at the point itself: trilinear, within the cell that holds it.
-  double interpolated[3];
-  vtkDeformationMeasures::InterpolateDisplacement(field, displacement, continuous, interpolated);
-
-  double stencils[10];
-  vtkDeformationMeasures::ComputeDigitalDeterminants(field, displacement, nearest[0] - extent[0],
-    nearest[1] - extent[2], nearest[2] - extent[4], stencils);
-  std::ostringstream digital;
-  digital << std::setprecision(9);
-  bool digitallyFolded = false;
-  for (int stencil = 0; stencil < 10; ++stencil)
+  // u at the point itself: the transform's, else trilinear within the cell that holds it.
+  double atPoint[3];
+  if (transform)
   {
-    digital << (stencil ? ", " : "") << vtkDeformationMeasures::GetDigitalStencilName(stencil)
-            << " " << stencils[stencil];
-    digitallyFolded = digitallyFolded || !(stencils[stencil] > 0.0);
+    transform.Transform()->TransformPoint(point, atPoint);
+    vtkMath::Subtract(atPoint, point, atPoint);
+  }
+  else
+  {
+    vtkDeformationMeasures::InterpolateDisplacement(field, displacement, continuous, atPoint);
   }
 
   std::cout << std::setprecision(9) << "point: " << Join(point, 3) << "\n"
             << "voxel: " << nearest[0] << " " << nearest[1] << " " << nearest[2] << " (at "
             << Join(voxel, 3) << ", " << distance << " away)\n"
-            << "u_at_point: " << Join(interpolated, 3) << "\n"
+            << "u_at_point: " << Join(atPoint, 3) << "\n"
+            << (transform ? JacobianAtPoint(transform.Transform(), point) : std::string())
             << "u: " << Join(u, 3) << "\n"
             << "J: " << Join(jacobian, 3) << "; " << Join(jacobian + 3, 3) << "; "
             << Join(jacobian + 6, 3) << "\n"
@@ -179,8 +258,7 @@ int RunProbe(const std::vector<std::string>& arguments)
             << values->GetArray(vtkDeformationMeasures::GrowthArrayName())->GetTuple1(id) << "\n"
             << "fold: "
             << values->GetArray(vtkDeformationMeasures::FoldMaskArrayName())->GetTuple1(id) << "\n"
-            << "digital_det_J: " << digital.str() << "\n"
-            << "digital_fold: " << (digitallyFolded ? 1 : 0) << "\n";
+            << DigitalLines(field, displacement, nearest);
   return 0;
 }
 }

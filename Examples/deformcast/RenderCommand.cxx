@@ -6,6 +6,7 @@
 #include "OutputSequence.h"
 #include "ProgressBar.h"
 #include "SceneInputs.h"
+#include "TransformInputs.h"
 #include "TissueMask.h"
 
 #include "vtkDeformationHeadlessRendering.h"
@@ -45,12 +46,13 @@ std::vector<OptionSpec> MakeRenderOptions()
     VectorFrameSpec(),
     { "--preset", "NAME",
       "synthetic field instead: fig2, fig6, knee (with its anatomy unless --scalar is given; "
-      "with --overlay 3, the default scene; default fig2 unless --field or --scalar is given)" },
+      "with --overlay 3, the default scene; default fig2 unless --field, --transform or "
+      "--scalar is given)" },
     { "--focus", "growth|magnitude", "what the focus shows (default growth)" },
   };
-  for (const OptionSpec& spec : DerivativeOptions::Specs())
+  for (const auto& group : { TransformSpecs(), DerivativeOptions::Specs(false) })
   {
-    specs.push_back(spec);
+    specs.insert(specs.end(), group.begin(), group.end());
   }
   specs.insert(specs.end(),
     {
@@ -144,9 +146,17 @@ const std::vector<OptionSpec> RenderOptions = MakeRenderOptions();
 
 vtkSmartPointer<vtkImageData> LoadField(const ParsedOptions& options)
 {
-  if (options.Has("--field") && options.Has("--preset"))
+  for (const char* source : { "--field", "--transform" })
   {
-    throw UsageError("render: give --field FILE or --preset NAME, not both");
+    if (options.Has(source) && options.Has("--preset"))
+    {
+      throw UsageError(std::string("render: give ") + source + " FILE or --preset NAME, not both");
+    }
+  }
+  if (const TransformInput transform = ReadTransformInput(options, "render", false))
+  {
+    return SampleTransform(transform, "render",
+      "which the ray caster draws as it draws --field (its derivatives by --method)");
   }
   if (options.Has("--field"))
   {
@@ -436,7 +446,8 @@ void Configure(const ParsedOptions& options, vtkDeformationVolumeProperty* prope
 std::vector<std::string> WithDefaultScene(const std::vector<std::string>& arguments)
 {
   const ParsedOptions given("render", RenderOptions, arguments);
-  if (given.Has("--field") || given.Has("--preset") || given.Has("--scalar"))
+  if (given.Has("--field") || given.Has("--transform") || given.Has("--preset") ||
+    given.Has("--scalar"))
   {
     return arguments;
   }
@@ -450,7 +461,8 @@ int RunRender(const std::vector<std::string>& arguments)
   const ParsedOptions options("render", RenderOptions, WithDefaultScene(arguments));
   if (options.Has("--help"))
   {
-    std::cout << "usage: deformcast render [--scalar FILE] [--field FILE | --preset NAME] "
+    std::cout << "usage: deformcast render [--scalar FILE] [--field FILE | --transform FILE... | "
+                 "--preset NAME] "
                  "[options] -o OUT.png\n\nWith no input it renders the default scene, "
                  "--preset knee --overlay 3: focus, contours and deformed contours.\n\n"
               << DescribeOptions(RenderOptions);

@@ -3,6 +3,8 @@
 // PNG.
 #include "CommandLine.h"
 
+#include "TransformInputs.h"
+
 #include "ProgressBar.h"
 #include "SceneInputs.h"
 
@@ -30,8 +32,17 @@ namespace deformcast
 {
 namespace
 {
-const std::vector<OptionSpec> SliceOptions = {
-  { "--field", "FILE", "the displacement field: .vti, .mhd, .mha, .nii, .nii.gz (required)" },
+std::vector<OptionSpec> WithTransformSpecs(std::vector<OptionSpec> specs)
+{
+  const std::vector<OptionSpec> transform = TransformSpecs();
+  specs.insert(specs.begin() + 2, transform.begin(), transform.end());
+  return specs;
+}
+
+const std::vector<OptionSpec> SliceOptions = WithTransformSpecs({
+  { "--field", "FILE",
+    "the displacement field: .vti, .mhd, .mha, .nii, .nii.gz (required, unless --transform "
+    "or --preset)" },
   VectorFrameSpec(),
   { "--preset", "NAME",
     "a synthetic field instead of --field: fig2, fig6, knee (knee with its anatomy unless "
@@ -63,7 +74,7 @@ const std::vector<OptionSpec> SliceOptions = {
   { "--size", "W,H", "the size of each plane's image in pixels (default 400,400)" },
   { "-o", "OUT.png", "where to write the image (required)" },
   { "--help", "", "show this help" },
-};
+});
 
 const char* const Help =
   "Writes one plane (or three) through the anatomy with the field's measure over it:\n"
@@ -147,12 +158,27 @@ std::vector<double> ParseLevels(const ParsedOptions& options)
   return levels;
 }
 
-vtkSmartPointer<vtkImageData> LoadSliceField(const ParsedOptions& options, std::string& name)
+/// The field the options name, and, with --transform, its chain in @a transform.
+vtkSmartPointer<vtkImageData> LoadSliceField(
+  const ParsedOptions& options, std::string& name, TransformInput& transform)
 {
-  if (options.Has("--field") == options.Has("--preset"))
+  for (const char* source : { "--field", "--transform" })
   {
-    throw UsageError(options.Has("--field") ? "slice: give --field FILE or --preset NAME, not both"
-                                            : "slice: missing --field FILE");
+    if (options.Has(source) && options.Has("--preset"))
+    {
+      throw UsageError(std::string("slice: give ") + source + " FILE or --preset NAME, not both");
+    }
+  }
+  if (!options.Has("--field") && !options.Has("--transform") && !options.Has("--preset"))
+  {
+    throw UsageError("slice: missing --field FILE (or --transform FILE)");
+  }
+  transform = ReadTransformInput(options, "slice", false);
+  if (transform)
+  {
+    name = transform.Files;
+    return SampleTransform(transform, "slice",
+      "for the grid and the arrows (the measures are the transform's own)");
   }
   if (options.Has("--field"))
   {
@@ -186,7 +212,7 @@ int RunSlice(const std::vector<std::string>& arguments)
   const ParsedOptions options("slice", SliceOptions, arguments);
   if (options.Has("--help"))
   {
-    std::cout << "usage: deformcast slice --field FILE [--scalar FILE] "
+    std::cout << "usage: deformcast slice (--field FILE | --transform FILE...) [--scalar FILE] "
                  "[--plane axial|coronal|sagittal|all] [--position MM | --index I] "
                  "[--overlay NAME] [options] -o OUT.png\n\n"
               << Help << DescribeOptions(SliceOptions);
@@ -249,7 +275,8 @@ int RunSlice(const std::vector<std::string>& arguments)
   }
 
   std::string fieldName;
-  vtkSmartPointer<vtkImageData> field = LoadSliceField(options, fieldName);
+  TransformInput transform;
+  vtkSmartPointer<vtkImageData> field = LoadSliceField(options, fieldName, transform);
   vtkSmartPointer<vtkImageData> scalar = LoadAnatomy(options, "slice");
   std::string noDisplay;
   if (!vtkDeformationHeadlessRendering::Prepare(&noDisplay))
@@ -275,6 +302,7 @@ int RunSlice(const std::vector<std::string>& arguments)
   {
     auto view = vtkSmartPointer<vtkDeformationSliceView>::New();
     view->SetFieldData(field);
+    view->SetFieldTransform(transform.Transform());
     view->SetScalarData(scalar);
     view->SetPlane(planes[i]);
     view->SetPosition(view->GetCentre());

@@ -4,6 +4,7 @@
 #include "CommandLine.h"
 
 #include "ProgressBar.h"
+#include "TransformInputs.h"
 
 #include <vtkDataArray.h>
 #include <vtkDeformationMessageCapture.h>
@@ -23,15 +24,27 @@ namespace deformcast
 {
 namespace
 {
-const std::vector<OptionSpec> StatsOptions = {
-  { "--field", "FILE", "the displacement field: .vti, .mhd, .mha, .nii, .nii.gz (required)" },
-  VectorFrameSpec(),
-  { "--mask", "FILE", "only the voxels where this image is nonzero (default: every voxel)" },
-  { "--labels", "FILE", "a label map: one row more for each nonzero label (default: none)" },
-  { "--format", "json|csv", "JSON (default) or CSV, one row per line" },
-  { "-o", "OUT", "where to write (default: standard output)" },
-  { "--help", "", "show this help" },
-};
+std::vector<OptionSpec> MakeStatsOptions()
+{
+  std::vector<OptionSpec> specs = {
+    { "--field", "FILE",
+      "the displacement field: .vti, .mhd, .mha, .nii, .nii.gz (required, unless --transform)" },
+    VectorFrameSpec(),
+  };
+  const std::vector<OptionSpec> transform = TransformSpecs();
+  specs.insert(specs.end(), transform.begin(), transform.end());
+  specs.insert(specs.end(),
+    {
+      { "--mask", "FILE", "only the voxels where this image is nonzero (default: every voxel)" },
+      { "--labels", "FILE", "a label map: one row more for each nonzero label (default: none)" },
+      { "--format", "json|csv", "JSON (default) or CSV, one row per line" },
+      { "-o", "OUT", "where to write (default: standard output)" },
+      { "--help", "", "show this help" },
+    });
+  return specs;
+}
+
+const std::vector<OptionSpec> StatsOptions = MakeStatsOptions();
 
 const char* const Help =
   "Prints, for the whole field (or the mask) and for each label of the label map:\n"
@@ -42,7 +55,9 @@ const char* const Help =
   "  ln det J over det J > 0, and the voxels left out); sdlogj_l2r (Learn2Reg's: std of\n"
   "  log(clip(det J + 3)), its zero padding and 2-voxel crop); volume_change_mm3,\n"
   "  volume_change_percent; nonfinite. The README's \"Evaluation numbers\" defines each.\n"
-  "A mask or label map on another grid is resampled nearest-neighbour, with a warning.\n\n";
+  "A mask or label map on another grid is resampled nearest-neighbour, with a warning.\n"
+  "With --transform, det J is the transform's own on the reference grid, and the\n"
+  "stencils' numbers (digital folds, NDV, sdlogj_l2r) read u sampled on it.\n\n";
 
 /// A number as JSON has it: integers without a point, NaN as null.
 std::string JsonNumber(double value)
@@ -142,22 +157,28 @@ int RunStats(const std::vector<std::string>& arguments)
   const ParsedOptions options("stats", StatsOptions, arguments);
   if (options.Has("--help"))
   {
-    std::cout << "usage: deformcast stats --field FILE [--mask FILE] [--labels FILE] "
+    std::cout << "usage: deformcast stats (--field FILE | --transform FILE...) [--mask FILE] [--labels FILE] "
                  "[--format json|csv] [-o OUT]\n\n"
               << Help << DescribeOptions(StatsOptions);
     return 0;
   }
-  if (!options.Has("--field"))
+  if (!options.Has("--field") && !options.Has("--transform"))
   {
-    throw UsageError("stats: missing --field FILE");
+    throw UsageError("stats: missing --field FILE (or --transform FILE)");
   }
   const bool csv = options.GetChoice("--format", { { "json", 0 }, { "csv", 1 } }) == 1;
+  const TransformInput transform = ReadTransformInput(options, "stats");
   const std::string fieldPath = options.Get("--field");
-  vtkSmartPointer<vtkImageData> field = ReadInput(options, fieldPath, "stats");
-  field->GetPointData()->SetVectors(FindDisplacement(field, fieldPath, "stats"));
+  vtkSmartPointer<vtkImageData> field =
+    transform ? transform.Grid : ReadInput(options, fieldPath, "stats");
+  if (!transform)
+  {
+    field->GetPointData()->SetVectors(FindDisplacement(field, fieldPath, "stats"));
+  }
   vtkNew<vtkDeformationStatistics> statistics;
   statistics->SetInputData(field);
-  std::string blame = "'" + fieldPath + "'";
+  statistics->SetTransform(transform.Transform());
+  std::string blame = transform ? transform.Files : "'" + fieldPath + "'";
   std::vector<std::string> warnings;
   if (options.Has("--mask"))
   {

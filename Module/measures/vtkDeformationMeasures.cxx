@@ -15,8 +15,11 @@
 #include "DeformationMeasureOutputs.h"
 #include "DeformationMeasureWriter.h"
 #include "DeformationProgress.h"
+#include "DeformationTransformDerivatives.h"
+#include "DeformationTransformSampling.h"
 #include "DeformationUnitScaleDifferences.h"
 
+#include "vtkAbstractTransform.h"
 #include "vtkDataArray.h"
 #include "vtkDataSetAttributes.h"
 #include "vtkImageData.h"
@@ -117,8 +120,9 @@ void ComputeMagnitudeOnly(vtkDataArray* displacement, const deformcast::Grid& gr
 }
 
 /// Writes the measures into @a outputs with the derivative method the
-/// filter's parameters select (none where no output needs one); false when
-/// scratch memory ran out.
+/// filter's parameters select (none where no output needs one), and with
+/// ANALYTIC the transform's u into @a displacement; false when scratch
+/// memory ran out.
 bool ComputeMeasures(vtkDeformationMeasures* filter, vtkImageData* input,
   vtkDataArray* displacement, const deformcast::MeasureOutputs& outputs)
 {
@@ -140,7 +144,12 @@ bool ComputeMeasures(vtkDeformationMeasures* filter, vtkImageData* input,
   filter->UpdateProgress(0.0);
   try
   {
-    if (!writer.NeedsDerivatives())
+    if (filter->GetDerivativeMethod() == vtkDeformationMeasures::ANALYTIC)
+    {
+      deformcast::ComputeTransformDerivatives(
+        filter->GetTransform(), input, displacement, writer, filter);
+    }
+    else if (!writer.NeedsDerivatives())
     {
       ComputeMagnitudeOnly(displacement, grid, writer, progress);
     }
@@ -184,8 +193,9 @@ vtkDeformationMeasures::~vtkDeformationMeasures() = default;
 void vtkDeformationMeasures::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "DerivativeMethod: "
-     << (this->DerivativeMethod == GAUSSIAN ? "Gaussian" : "CentralDifferences") << "\n";
+  const char* const methods[] = { "CentralDifferences", "Gaussian", "Analytic" };
+  os << indent << "DerivativeMethod: " << methods[this->DerivativeMethod] << "\n";
+  os << indent << "Transform: " << this->Transform.Get() << "\n";
   os << indent << "Scale: " << this->Scale << "\n";
   os << indent << "Sigma: " << this->Sigma[0] << " " << this->Sigma[1] << " " << this->Sigma[2]
      << "\n";
@@ -237,6 +247,38 @@ int vtkDeformationMeasures::RequestUpdateExtent(
 const char* vtkDeformationMeasures::GetFoldCriterionName(int criterion)
 {
   return criterion == FOLD_DIGITAL ? "digital" : "central";
+}
+
+//------------------------------------------------------------------------------
+const char* vtkDeformationMeasures::GetDerivativeMethodName(int method)
+{
+  return method == GAUSSIAN ? "gaussian" : method == ANALYTIC ? "analytic" : "central";
+}
+
+//------------------------------------------------------------------------------
+void vtkDeformationMeasures::SetTransform(vtkAbstractTransform* transform)
+{
+  if (this->Transform != transform)
+  {
+    this->Transform = transform;
+    this->DerivativeMethod = transform ? ANALYTIC
+      : this->DerivativeMethod == ANALYTIC ? CENTRAL_DIFFERENCES
+                                           : this->DerivativeMethod;
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+vtkAbstractTransform* vtkDeformationMeasures::GetTransform()
+{
+  return this->Transform;
+}
+
+//------------------------------------------------------------------------------
+vtkMTimeType vtkDeformationMeasures::GetMTime()
+{
+  const vtkMTimeType time = this->Superclass::GetMTime();
+  return this->Transform ? std::max(time, this->Transform->GetMTime()) : time;
 }
 
 //------------------------------------------------------------------------------
@@ -316,7 +358,7 @@ void vtkDeformationMeasures::GetStencilReach(int reach[3]) const
     this->ComputeFoldMask || this->ComputeLogDeterminant || this->ComputeJacobian;
   for (int axis = 0; axis < 3; ++axis)
   {
-    if (!derivatives)
+    if (!derivatives || this->DerivativeMethod == ANALYTIC)
     {
       reach[axis] = 0;
     }
@@ -349,6 +391,10 @@ std::string vtkDeformationMeasures::DescribeParameterProblem() const
       problem << name << " is " << value << "; it must be a finite number";
       return problem.str();
     }
+  }
+  if (this->DerivativeMethod == ANALYTIC && !this->Transform)
+  {
+    return "the ANALYTIC derivative method needs a transform (SetTransform)";
   }
   if (this->DerivativeMethod != GAUSSIAN)
   {
@@ -423,6 +469,42 @@ vtkDataArray* vtkDeformationMeasures::SelectDisplacement(
 }
 
 //------------------------------------------------------------------------------
+vtkSmartPointer<vtkDataArray> vtkDeformationMeasures::DisplacementToMeasure(
+  vtkInformationVector** inputVector, vtkImageData* input, std::string& problem)
+{
+  if (!this->Transform)
+  {
+    return this->SelectDisplacement(inputVector, input, problem);
+  }
+  const bool asDouble = this->OutputPrecision == DOUBLE_PRECISION;
+  vtkSmartPointer<vtkDataArray> displacement;
+  if (this->DerivativeMethod == ANALYTIC)
+  {
+    // Filled as the derivatives are taken.
+    displacement = vtkSmartPointer<vtkDataArray>::Take(
+      vtkDataArray::CreateDataArray(asDouble ? VTK_DOUBLE : VTK_FLOAT));
+    displacement->SetName("Displacement");
+    displacement->SetNumberOfComponents(3);
+    displacement =
+      displacement->Allocate(3 * input->GetNumberOfPoints()) ? displacement : nullptr;
+    if (displacement)
+    {
+      displacement->SetNumberOfTuples(input->GetNumberOfPoints());
+    }
+  }
+  else
+  {
+    displacement = deformcast::SampleDisplacement(this->Transform, input, asDouble, this);
+  }
+  if (!displacement)
+  {
+    problem = "cannot allocate the displacement of " + std::to_string(input->GetNumberOfPoints()) +
+      " points";
+  }
+  return displacement;
+}
+
+//------------------------------------------------------------------------------
 int vtkDeformationMeasures::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
@@ -438,8 +520,8 @@ int vtkDeformationMeasures::RequestData(
   {
     problem = deformcast::DescribeGridProblem(input);
   }
-  vtkDataArray* displacement =
-    problem.empty() ? this->SelectDisplacement(inputVector, input, problem) : nullptr;
+  vtkSmartPointer<vtkDataArray> displacement =
+    problem.empty() ? this->DisplacementToMeasure(inputVector, input, problem) : nullptr;
   if (!displacement)
   {
     vtkErrorMacro(<< problem);
@@ -480,6 +562,10 @@ int vtkDeformationMeasures::RequestData(
   }
   output->ShallowCopy(input);
   outputs.AddTo(output->GetPointData());
+  if (this->Transform)
+  {
+    output->GetPointData()->SetVectors(displacement);
+  }
   CropUnreachedLayers(this, inputVector[0]->GetInformationObject(0), output);
   if (this->GetReleaseDataFlag())
   {

@@ -31,7 +31,20 @@
  * so can LogDeterminant, log1p(det J - 1): tensor-based morphometry's
  * statistic, as ANTs' CreateJacobianDeterminantImage offers it.
  *
+ * A transform (SetTransform: the chains vtkDeformationTransformReader reads
+ * from registration tools' files) takes the place of the input's array:
+ * the input then gives the grid alone (a reference image), u(x) = T(x) - x
+ * is sampled at its points and output as Displacement (the active vectors;
+ * an input array of that name is replaced), and the derivatives are the
+ * transform's own (ANALYTIC, the default with a transform) or those of the
+ * sampled field (CENTRAL_DIFFERENCES, GAUSSIAN), for comparison with the
+ * dense route.
+ *
  * Derivatives:
+ * - ANALYTIC (with a transform only): the transform's derivative at each
+ *   point, exact for linear and B-spline pieces and by the chain rule for a
+ *   chain of them (a dense field piece's is vtkDeformationFieldTransform's:
+ *   these central differences at h = 1, interpolated).
  * - CENTRAL_DIFFERENCES at scale h (Scale, voxels, h >= 1): samples at
  *   i +- h along each index axis; a fractional h interpolates linearly
  *   between voxels (trilinear interpolation restricted to one axis). Near a
@@ -87,10 +100,12 @@
 
 #include "DeformCastModule.h" // For export macro
 #include "vtkImageAlgorithm.h"
+#include "vtkSmartPointer.h" // For Transform
 
 #include <memory> // For LastOutputs
 #include <string> // For SelectDisplacement
 
+class vtkAbstractTransform;
 class vtkDataArray;
 class vtkImageData;
 namespace deformcast
@@ -108,16 +123,29 @@ public:
   enum DerivativeMethods
   {
     CENTRAL_DIFFERENCES = 0,
-    GAUSSIAN = 1
+    GAUSSIAN = 1,
+    ANALYTIC = 2
   };
 
   ///@{
-  /// How derivatives are estimated (default CENTRAL_DIFFERENCES).
-  vtkSetClampMacro(DerivativeMethod, int, CENTRAL_DIFFERENCES, GAUSSIAN);
+  /// How derivatives are taken (default CENTRAL_DIFFERENCES; SetTransform
+  /// makes it ANALYTIC).
+  vtkSetClampMacro(DerivativeMethod, int, CENTRAL_DIFFERENCES, ANALYTIC);
   vtkGetMacro(DerivativeMethod, int);
   void SetDerivativeMethodToCentralDifferences() { this->SetDerivativeMethod(CENTRAL_DIFFERENCES); }
   void SetDerivativeMethodToGaussian() { this->SetDerivativeMethod(GAUSSIAN); }
+  void SetDerivativeMethodToAnalytic() { this->SetDerivativeMethod(ANALYTIC); }
   ///@}
+
+  ///@{
+  /// The transform whose field is measured on the input's grid (default
+  /// none: the input's own field). Setting one selects ANALYTIC.
+  void SetTransform(vtkAbstractTransform* transform);
+  vtkAbstractTransform* GetTransform();
+  ///@}
+
+  /// "central", "gaussian" or "analytic", as the command line names the methods.
+  static const char* GetDerivativeMethodName(int method);
 
   ///@{
   /// Central-difference sample spacing h in voxels (default 1, at least 1).
@@ -255,6 +283,8 @@ protected:
   vtkDeformationMeasures();
   ~vtkDeformationMeasures() override;
 
+  vtkMTimeType GetMTime() override;
+
   int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
@@ -276,11 +306,16 @@ private:
   /// The displacement array (see the class comment), or null with @a problem set.
   vtkDataArray* SelectDisplacement(
     vtkInformationVector** inputVector, vtkImageData* input, std::string& problem);
+  /// What the measures are of: the selected array, or the transform's u on
+  /// the input's grid; null with @a problem set.
+  vtkSmartPointer<vtkDataArray> DisplacementToMeasure(
+    vtkInformationVector** inputVector, vtkImageData* input, std::string& problem);
   /// Why the parameters cannot be used, or an empty string.
   std::string DescribeParameterProblem() const;
 
   /// The arrays of the last execution, written again where only this holds them.
   std::unique_ptr<deformcast::MeasureOutputs> LastOutputs;
+  vtkSmartPointer<vtkAbstractTransform> Transform;
 
   vtkDeformationMeasures(const vtkDeformationMeasures&) = delete;
   void operator=(const vtkDeformationMeasures&) = delete;

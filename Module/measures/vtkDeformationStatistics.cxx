@@ -5,6 +5,8 @@
 #include "DeformationGrid.h"
 #include "vtkDeformationMeasures.h"
 
+#include "vtkAbstractTransform.h"
+
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkImageData.h"
@@ -341,14 +343,15 @@ int vtkDeformationStatistics::RequestData(
   // det J, and the checks of the field, as the measures make them.
   vtkNew<vtkDeformationMeasures> measures;
   measures->SetInputData(field);
+  measures->SetTransform(this->Transform);
   measures->ComputeMagnitudeOff();
   measures->ComputeGrowthOff();
   measures->ComputeFoldMaskOff();
   measures->Update();
   vtkDataArray* determinant =
     measures->GetOutput()->GetPointData()->GetArray(vtkDeformationMeasures::DeterminantArrayName());
-  vtkDataArray* displacement =
-    field ? deformcast::FindDisplacement(field->GetPointData()) : nullptr;
+  // The field's, or with a transform its sampling on the field's grid.
+  vtkDataArray* displacement = deformcast::FindDisplacement(measures->GetOutput()->GetPointData());
   if (measures->GetErrorCode() != 0 || !determinant || !displacement)
   {
     vtkErrorMacro("Cannot compute the statistics: the field is not one the measures take.");
@@ -511,4 +514,25 @@ int vtkDeformationStatistics::RequestData(
 void vtkDeformationStatistics::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
+  os << indent << "Transform: " << this->Transform.Get() << "\n";
+}
+
+void vtkDeformationStatistics::SetTransform(vtkAbstractTransform* transform)
+{
+  if (this->Transform != transform)
+  {
+    this->Transform = transform;
+    this->Modified();
+  }
+}
+
+vtkAbstractTransform* vtkDeformationStatistics::GetTransform()
+{
+  return this->Transform;
+}
+
+vtkMTimeType vtkDeformationStatistics::GetMTime()
+{
+  const vtkMTimeType time = this->Superclass::GetMTime();
+  return this->Transform ? std::max(time, this->Transform->GetMTime()) : time;
 }

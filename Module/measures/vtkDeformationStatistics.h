@@ -48,6 +48,12 @@
  *                               of the det and volume-change columns)
  * A region without voxels gets 0 for the counts and NaN for the rest.
  *
+ * A transform (SetTransform: a chain vtkDeformationTransformReader read)
+ * takes the place of the field's array: port 0 then gives the grid alone,
+ * det J is the transform's own (vtkDeformationMeasures' ANALYTIC), and the
+ * numbers defined on the discrete field (the digital stencils, NDV,
+ * sdlogj_l2r) take u = T(x) - x sampled on that grid.
+ *
  * Pieces (ParaView's ranks): every input is requested whole, on every
  * piece, and piece 0 alone outputs the rows (the others the columns
  * without rows), so that the ranks' tables, concatenated, hold each row
@@ -62,8 +68,10 @@
 #define vtkDeformationStatistics_h
 
 #include "DeformCastModule.h" // For export macro
+#include "vtkSmartPointer.h" // For Transform
 #include "vtkTableAlgorithm.h"
 
+class vtkAbstractTransform;
 class vtkImageData;
 
 class DEFORMCAST_EXPORT vtkDeformationStatistics : public vtkTableAlgorithm
@@ -78,6 +86,14 @@ public:
   void SetMaskData(vtkDataObject* mask) { this->SetInputData(1, mask); }
   void SetLabelsConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(2, output); }
   void SetLabelsData(vtkDataObject* labels) { this->SetInputData(2, labels); }
+
+  ///@{
+  /// The transform measured on port 0's grid instead of its field (default none).
+  void SetTransform(vtkAbstractTransform* transform);
+  vtkAbstractTransform* GetTransform();
+  ///@}
+
+  vtkMTimeType GetMTime() override;
 
   /// Whether @a image lies on @a field's grid (extent, origin, spacing and
   /// direction), so that it is taken as it is rather than resampled.
@@ -100,6 +116,8 @@ protected:
 private:
   vtkDeformationStatistics(const vtkDeformationStatistics&) = delete;
   void operator=(const vtkDeformationStatistics&) = delete;
+
+  vtkSmartPointer<vtkAbstractTransform> Transform;
 };
 
 #endif

@@ -1,6 +1,8 @@
 #include "vtkDeformationSliceView.h"
 
 #include "vtkDeformationMeasures.h"
+
+#include "vtkAbstractTransform.h"
 #include "vtkDeformationVolumeProperty.h"
 
 #include <vtkActor.h>
@@ -216,6 +218,7 @@ vtkNew<vtkTextActor> MakeText(const std::string& text, int size, const double co
 struct vtkDeformationSliceView::Internals
 {
   vtkSmartPointer<vtkImageData> Field;
+  vtkSmartPointer<vtkAbstractTransform> FieldTransform;
   vtkSmartPointer<vtkImageData> Scalar;
   vtkSmartPointer<vtkImageData> Slice;
   vtkSmartPointer<vtkPolyData> GridLines;
@@ -247,6 +250,17 @@ void vtkDeformationSliceView::SetFieldData(vtkImageData* field)
 vtkImageData* vtkDeformationSliceView::GetFieldData()
 {
   return this->Internal->Field;
+}
+
+void vtkDeformationSliceView::SetFieldTransform(vtkAbstractTransform* transform)
+{
+  this->Internal->FieldTransform = transform;
+  this->Modified();
+}
+
+vtkAbstractTransform* vtkDeformationSliceView::GetFieldTransform()
+{
+  return this->Internal->FieldTransform;
 }
 
 void vtkDeformationSliceView::SetScalarData(vtkImageData* scalar)
@@ -470,6 +484,7 @@ bool vtkDeformationSliceView::Populate(vtkRenderer* renderer)
   // ---- the measures over the whole field.
   vtkNew<vtkDeformationMeasures> measures;
   measures->SetInputData(field);
+  measures->SetTransform(this->Internal->FieldTransform);
   measures->SetFoldCriterion(this->FoldCriterion);
   measures->SetComputeGrowth(this->Overlay == OVERLAY_GROWTH);
   measures->SetComputeDeterminant(this->Overlay == OVERLAY_DETERMINANT);

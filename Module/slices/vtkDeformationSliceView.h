@@ -59,6 +59,7 @@
 
 #include <vector> // For isoline levels
 
+class vtkAbstractTransform;
 class vtkImageData;
 class vtkPolyData;
 class vtkRenderer;
@@ -75,6 +76,15 @@ public:
   /// point array), physical units, LPS. Required.
   void SetFieldData(vtkImageData* field);
   vtkImageData* GetFieldData();
+  ///@}
+
+  ///@{
+  /// The transform the field was sampled from, if any
+  /// (vtkDeformationTransformSampler): the measures are then the
+  /// transform's own on the field's grid (vtkDeformationMeasures' ANALYTIC),
+  /// while the grid and the arrows follow the field.
+  void SetFieldTransform(vtkAbstractTransform* transform);
+  vtkAbstractTransform* GetFieldTransform();
   ///@}
 
   ///@{
