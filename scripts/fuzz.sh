@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Fuzzes the MetaImage and NIfTI readers with libFuzzer (clang, with
+# Fuzzes the MetaImage and NIfTI readers and the transform files' parsers
+# (elastix .txt, ITK .tfm, .h5, MATLAB .mat) with libFuzzer (clang, with
 # AddressSanitizer and UBSan) for a bounded time: SECONDS per format
 # (default 120). Builds in build-fuzz/; starts from the committed corpus in
 # Testing/Fuzz/corpus/FORMAT and grows a working copy in build-fuzz/corpus/
@@ -15,17 +16,21 @@ if ! command -v clang++ >/dev/null || ! ls /usr/lib/llvm-*/lib/clang/*/lib/linux
 fi
 cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DBUILD_TESTING=OFF \
   -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ -DDEFORMCAST_FUZZ=ON >/dev/null
-cmake --build build-fuzz --target deformcast-fuzz-mha deformcast-fuzz-nii
+formats=(mha nii txt tfm h5 mat)
+cmake --build build-fuzz --target "${formats[@]/#/deformcast-fuzz-}"
 mkdir -p build-fuzz/crashes
 # Leaks are not findings here: VTK keeps readers' singletons to the end.
 export ASAN_OPTIONS="detect_leaks=0:abort_on_error=1"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 export DEFORMCAST_FUZZ_DIR="${TMPDIR:-/tmp}"
 status=0
-for format in mha nii; do
+for format in "${formats[@]}"; do
   mkdir -p "build-fuzz/corpus/$format"
   echo "fuzz: $format for $seconds s"
-  if ! build-fuzz/bin/deformcast-fuzz-$format -max_total_time="$seconds" -max_len=4096 \
+  # An HDF5 file's smallest layout takes a few KiB.
+  max_len=4096
+  [ "$format" = h5 ] && max_len=16384
+  if ! build-fuzz/bin/deformcast-fuzz-$format -max_total_time="$seconds" -max_len="$max_len" \
     -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
     -artifact_prefix="build-fuzz/crashes/$format-" \
     "build-fuzz/corpus/$format" "Testing/Fuzz/corpus/$format" >"build-fuzz/$format.log" 2>&1; then

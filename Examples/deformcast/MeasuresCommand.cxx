@@ -181,6 +181,7 @@ int RunMeasures(const std::vector<std::string>& arguments)
   {
     throw UsageError("measures: " + error);
   }
+  transform.NoteGrid("measures");
   std::cout << "wrote " << output << "\n";
   return 0;
 }

@@ -259,6 +259,7 @@ int RunProbe(const std::vector<std::string>& arguments)
             << "fold: "
             << values->GetArray(vtkDeformationMeasures::FoldMaskArrayName())->GetTuple1(id) << "\n"
             << DigitalLines(field, displacement, nearest);
+  transform.NoteGrid("probe");
   return 0;
 }
 }

@@ -153,7 +153,7 @@ vtkSmartPointer<vtkImageData> LoadField(const ParsedOptions& options)
       throw UsageError(std::string("render: give ") + source + " FILE or --preset NAME, not both");
     }
   }
-  if (const TransformInput transform = ReadTransformInput(options, "render", false))
+  if (const TransformInput transform = ReadTransformInput(options, "render"))
   {
     return SampleTransform(transform, "render",
       "which the ray caster draws as it draws --field (its derivatives by --method)");

@@ -173,7 +173,7 @@ vtkSmartPointer<vtkImageData> LoadSliceField(
   {
     throw UsageError("slice: missing --field FILE (or --transform FILE)");
   }
-  transform = ReadTransformInput(options, "slice", false);
+  transform = ReadTransformInput(options, "slice");
   if (transform)
   {
     name = transform.Files;

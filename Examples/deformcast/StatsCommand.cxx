@@ -204,6 +204,7 @@ int RunStats(const std::vector<std::string>& arguments)
   {
     std::cerr << "deformcast: warning: " << warning << "\n";
   }
+  transform.NoteGrid("stats");
   const std::string text = csv ? Csv(statistics->GetOutput()) : Json(statistics->GetOutput());
   if (!options.Has("-o"))
   {

@@ -65,8 +65,16 @@ vtkAbstractTransform* TransformInput::Transform() const
   return this->Reader ? this->Reader->GetTransform() : nullptr;
 }
 
-TransformInput ReadTransformInput(
-  const ParsedOptions& options, const std::string& command, bool noteGrid)
+void TransformInput::NoteGrid(const std::string& command) const
+{
+  if (this->GridFromFiles)
+  {
+    std::cerr << "deformcast: " << command << ": on " << this->GridName
+              << "; --reference IMAGE chooses another grid\n";
+  }
+}
+
+TransformInput ReadTransformInput(const ParsedOptions& options, const std::string& command)
 {
   TransformInput input;
   const std::vector<std::string> values = options.GetAll("--transform");
@@ -118,11 +126,7 @@ TransformInput ReadTransformInput(
       " name no grid to sample on (linear transforms alone): give --reference IMAGE");
   }
   input.GridName = input.Reader->GetReferenceGridDescription();
-  if (noteGrid)
-  {
-    std::cerr << "deformcast: " << command << ": on " << input.GridName
-              << "; --reference IMAGE chooses another grid\n";
-  }
+  input.GridFromFiles = true;
   return input;
 }
 

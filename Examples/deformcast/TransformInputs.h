@@ -26,21 +26,23 @@ struct TransformInput
   vtkSmartPointer<vtkImageData> Grid;                   ///< --reference's, else the files'
   std::string Files;                                    ///< "'a' then 'b'", for messages
   std::string GridName;                                 ///< which grid Grid is
+  bool GridFromFiles = false;                           ///< no --reference
 
   explicit operator bool() const { return this->Reader != nullptr; }
   vtkAbstractTransform* Transform() const;
+  /// A note on stderr of which grid the files named, where --reference
+  /// named none: for a command's end, once all went well.
+  void NoteGrid(const std::string& command) const;
 };
 
 /**
  * The chain the options name (empty without --transform), read, with its
- * grid: --reference's (geometry only), else the one the files name. A note
- * on stderr says which grid it is (with @a noteGrid; SampleTransform says
- * it otherwise). UsageError for bad usage or a file that cannot be read;
- * the files' warnings go to stderr. Refuses --field with --transform, and
- * --reference or --nonlinear-only without it.
+ * grid: --reference's (geometry only), else the one the files name.
+ * UsageError for bad usage or a file that cannot be read; the files'
+ * warnings go to stderr. Refuses --field with --transform, and --reference
+ * or --nonlinear-only without it.
  */
-TransformInput ReadTransformInput(
-  const ParsedOptions& options, const std::string& command, bool noteGrid = true);
+TransformInput ReadTransformInput(const ParsedOptions& options, const std::string& command);
 
 /**
  * The chain sampled onto its grid (u = T(x) - x, float), for the commands

@@ -29,6 +29,8 @@ using deformcast::TransformPiece;
 using deformcast::TransformReadOptions;
 using Parameters = std::vector<double>;
 
+const char* const LoopProblem = "the chain of initial transforms loops:";
+
 /// Bytes a point of a reference grid costs: the sampled displacement and
 /// one measure, in float.
 constexpr double ReferenceBytesPerPoint = 16.0;
@@ -373,7 +375,9 @@ bool ReadInitial(const ElastixFile& file, const TransformReadOptions& options,
   }
   if (!ReadChain(resolved, options, chain, initial, problem))
   {
-    problem = "in its initial transform '" + resolved + "': " + problem;
+    // A loop names every file of it already.
+    const bool loop = problem.rfind(LoopProblem, 0) == 0;
+    problem = loop ? problem : "in its initial transform '" + resolved + "': " + problem;
     return false;
   }
   return true;
@@ -406,7 +410,7 @@ bool ReadChain(const std::string& path, const TransformReadOptions& options,
   chain.push_back(canonical);
   if (std::find(chain.begin(), chain.end() - 1, canonical) != chain.end() - 1)
   {
-    problem = "the chain of initial transforms loops:";
+    problem = LoopProblem;
     for (auto link = std::find(chain.begin(), chain.end(), canonical); link != chain.end(); ++link)
     {
       problem += (link == chain.begin() ? " '" : " -> '") + *link + "'";
@@ -425,6 +429,7 @@ bool ReadChain(const std::string& path, const TransformReadOptions& options,
     return false;
   }
   own.Dropped = own.Linear && options.NonlinearOnly;
+  own.Description += " from '" + path + "'";
   contents.Transform = Combine(file, initial, own);
   contents.Pieces = initial.Pieces;
   contents.Pieces.push_back(own);

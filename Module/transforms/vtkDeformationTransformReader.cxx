@@ -217,7 +217,9 @@ bool vtkDeformationTransformReader::ReadFile(const std::string& path, bool inver
   }
   for (deformcast::TransformPiece& piece : contents.Pieces)
   {
-    piece.Description += " from '" + path + "'" + (invert ? ", inverted" : "");
+    // An elastix chain names the file of each of its pieces itself.
+    piece.Description += (format == TransformFormat::Elastix ? "" : " from '" + path + "'") +
+      (invert ? ", inverted" : "");
     this->Pieces.push_back(piece);
   }
   return true;

@@ -367,6 +367,7 @@ include(BadInput.cmake)
 include(RenderOutputsTests.cmake)
 include(SliceTests.cmake)
 include(BrainExampleTest.cmake)
+include(TransformTests.cmake)
 
 # ---- Examples/Explore: its offscreen path replays keys and renders a frame
 #   deformcast_explore_test(name LABEL label EXIT code ARGS arg...

@@ -5,6 +5,7 @@
 # vtkRegressionTestImage and VTK's default threshold.
 
 set(unit_tests
+  TestBSplineTransform.cxx
   TestDeformationContourness.cxx
   TestDeformationIO.cxx
   TestDeformationIOLyingHeaders.cxx
@@ -23,12 +24,15 @@ set(unit_tests
   TestDeformationMessageCapture.cxx
   TestDeformationNIfTIConventions.cxx
   TestDeformationStatistics.cxx
+  TestFieldTransform.cxx
   TestHalfFloat.cxx
   TestInterpolateDisplacement.cxx
   TestShaderLibrary.cxx
   TestShaderVariants.cxx
   TestSkipGrid.cxx
-  TestSyntheticDeformationSource.cxx)
+  TestSyntheticDeformationSource.cxx
+  TestTransformReaderElastix.cxx
+  TestTransformReaderItk.cxx)
 
 set(render_tests
   TestDeformationMapperBadInput.cxx
@@ -69,6 +73,7 @@ set(render_tests
 # Tests with arguments of their own.
 set(harness_tests
   TestSliceViewGeometry.cxx
+  TestTransformsAgainstElastix.cxx
   TestDeformationNIfTIThroughITK.cxx
   TestGLSLAgreement.cxx
   TestGLSLContourness.cxx
@@ -85,7 +90,7 @@ target_link_libraries(DeformCastCxxTests PRIVATE
   VTK::FiltersGeneral VTK::FiltersSources VTK::IOCore VTK::IOImage VTK::IOXML VTK::ImagingCore
   VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingVolume
   VTK::RenderingVolumeOpenGL2 VTK::TestingRendering VTK::InteractionStyle VTK::zlib
-  VTK::RenderingFreeType)
+  VTK::RenderingFreeType VTK::hdf5)
 vtk_module_autoinit(TARGETS DeformCastCxxTests MODULES
   VTK::RenderingFreeType VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::InteractionStyle)
 
@@ -98,6 +103,9 @@ endforeach ()
 
 # Its NIfTI files serve the command-line tests of the conventions.
 set_tests_properties(TestDeformationNIfTIConventions PROPERTIES FIXTURES_SETUP nifti_conventions)
+# Their transform files serve the command-line tests of transforms.
+set_tests_properties(TestTransformReaderElastix PROPERTIES FIXTURES_SETUP transform_files_elastix)
+set_tests_properties(TestTransformReaderItk PROPERTIES FIXTURES_SETUP transform_files_itk)
 # Its lying files serve the command-line tests of bad input.
 set_tests_properties(TestDeformationIOLyingHeaders PROPERTIES FIXTURES_SETUP lying_headers)
 
@@ -121,6 +129,17 @@ add_test(NAME TestDeformationNIfTIThroughITK
   COMMAND DeformCastCxxTests TestDeformationNIfTIThroughITK
     "${DEFORMCAST_TRANSFORMIX}" "${deformcast_test_output_dir}")
 set_tests_properties(TestDeformationNIfTIThroughITK PROPERTIES LABELS "unit")
+
+# DeformCast's evaluation of elastix's transforms against transformix's.
+find_program(DEFORMCAST_ELASTIX elastix)
+if (NOT DEFORMCAST_ELASTIX)
+  set(DEFORMCAST_ELASTIX "elastix-not-found-run-scripts-setup.sh")
+endif ()
+add_test(NAME TestTransformsAgainstElastix
+  COMMAND DeformCastCxxTests TestTransformsAgainstElastix
+    "${DEFORMCAST_ELASTIX}" "${DEFORMCAST_TRANSFORMIX}" "${deformcast_test_output_dir}")
+set_tests_properties(TestTransformsAgainstElastix PROPERTIES LABELS "unit"
+  FIXTURES_SETUP elastix_registration)
 
 # The warped grid against deformcast probe: the tool, and a folder for its field.
 add_test(NAME TestSliceViewGeometry

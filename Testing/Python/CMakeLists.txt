@@ -12,8 +12,14 @@ add_test(NAME PythonStatisticsAgainstNumpy
 add_test(NAME PythonStatsCommand
   COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestStatsCommand.py"
     "$<TARGET_FILE:deformcast>" "${deformcast_test_output_dir}/PythonStatsCommand")
+add_test(NAME PythonTransformExample
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestTransformExample.py"
+    "${PROJECT_SOURCE_DIR}/Examples/Python/transform_measures.py"
+    "${deformcast_test_output_dir}/elastix/affine/TransformParameters.1.txt"
+    "${deformcast_test_output_dir}/elastix/affine/chain/spatialJacobian.mha")
+set_tests_properties(PythonTransformExample PROPERTIES FIXTURES_REQUIRED elastix_registration)
 set_tests_properties(PythonImport PythonNumpyMeasures PythonStatisticsAgainstNumpy
-  PythonStatsCommand PROPERTIES
+  PythonStatsCommand PythonTransformExample PROPERTIES
   LABELS "unit" ENVIRONMENT "${deformcast_python_environment}")
 
 add_test(NAME PythonExample
