@@ -55,6 +55,8 @@ endfunction ()
 # python3-paraview is unpacked or installed by scripts/setup.sh.
 set(deformcast_paraview_build "${CMAKE_CURRENT_BINARY_DIR}/OutsideBuilds/paraview")
 include("${PROJECT_SOURCE_DIR}/Plugin/DeformCastParaViewLocation.cmake")
+# Where OutsideBuilds/ItkTransforms writes ITK's transform files and points.
+set(deformcast_itk_transforms_dir "${deformcast_test_output_dir}/itk-transforms")
 # Where import deformcast finds the package in the build tree.
 if (DEFORMCAST_WRAP_PYTHON)
   vtk_module_python_default_destination(deformcast_python_destination)

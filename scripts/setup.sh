@@ -18,6 +18,7 @@ packages=(
   xvfb xauth                      # an X server for VTK's render windows
   mricron-data                    # the Colin27 brain (ch2.nii.gz)
   elastix                         # registration; transformix reads fields as ITK does
+  libinsighttoolkit5-dev          # ITK, for the program that writes ITK's own transform files
   imagemagick                     # deformcast render --orbit/--morph-frames: animated GIF
   ffmpeg                          # ... and MP4
 )
@@ -33,7 +34,8 @@ case "$release" in
     unpack_paraview_python=true
     ;;
   forky)
-    packages+=(libegl-dev libopengl-dev python3-paraview)
+    # ANTs 2.6.5 (in /usr/lib/ants): antsApplyTransforms checks the ANTs chain live.
+    packages+=(libegl-dev libopengl-dev python3-paraview ants)
     unpack_paraview_python=false
     ;;
   *)

@@ -75,6 +75,15 @@ bool ReadItkTextTransformFile(
       problem = where + ", " + records.back().Type + "'s " + name + ": " + problem;
       return false;
     }
+    // A float transform's text holds the shortest decimal of each float:
+    // as float it is the value the writer held.
+    if (name == "Parameters" && records.back().Type.find("_float_") != std::string::npos)
+    {
+      for (double& parameter : values)
+      {
+        parameter = static_cast<float>(parameter);
+      }
+    }
   }
   if (records.empty())
   {

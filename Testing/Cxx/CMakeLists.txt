@@ -73,7 +73,9 @@ set(render_tests
 # Tests with arguments of their own.
 set(harness_tests
   TestSliceViewGeometry.cxx
+  TestTransformsAgainstAnts.cxx
   TestTransformsAgainstElastix.cxx
+  TestTransformsAgainstItk.cxx
   TestDeformationNIfTIThroughITK.cxx
   TestGLSLAgreement.cxx
   TestGLSLContourness.cxx
@@ -140,6 +142,22 @@ add_test(NAME TestTransformsAgainstElastix
     "${DEFORMCAST_ELASTIX}" "${DEFORMCAST_TRANSFORMIX}" "${deformcast_test_output_dir}")
 set_tests_properties(TestTransformsAgainstElastix PROPERTIES LABELS "unit"
   FIXTURES_SETUP elastix_registration)
+
+# DeformCast's reading of an ANTs registration against ANTs' own outputs,
+# and against this machine's antsApplyTransforms where ANTs is installed.
+find_program(DEFORMCAST_ANTS_APPLY antsApplyTransforms PATHS /usr/lib/ants)
+add_test(NAME TestTransformsAgainstAnts
+  COMMAND DeformCastCxxTests TestTransformsAgainstAnts
+    "${PROJECT_SOURCE_DIR}/Testing/Data/Transforms/ants" "${deformcast_test_output_dir}"
+    $<$<BOOL:${DEFORMCAST_ANTS_APPLY}>:${DEFORMCAST_ANTS_APPLY}>)
+set_tests_properties(TestTransformsAgainstAnts PROPERTIES LABELS "unit")
+
+# DeformCast's reading of ITK's transform files against ITK's own points,
+# the files written by OutsideBuilds/ItkTransforms with this machine's ITK.
+add_test(NAME TestTransformsAgainstItk
+  COMMAND DeformCastCxxTests TestTransformsAgainstItk "${deformcast_itk_transforms_dir}")
+set_tests_properties(TestTransformsAgainstItk PROPERTIES LABELS "slow"
+  FIXTURES_REQUIRED itk_transform_reference)
 
 # The warped grid against deformcast probe: the tool, and a folder for its field.
 add_test(NAME TestSliceViewGeometry

@@ -27,4 +27,17 @@ add_test(NAME ParaViewPluginBuild
 set_tests_properties(ParaViewPluginBuild PROPERTIES LABELS "slow" TIMEOUT 1800
   FIXTURES_SETUP deformcast_paraview_plugin)
 
+# ITK's transform files with ITK's own points, from a program built against
+# this machine's ITK (libinsighttoolkit5-dev, installed by scripts/setup.sh),
+# for TestTransformsAgainstItk.
+add_test(NAME ItkTransformReference
+  COMMAND "${CMAKE_COMMAND}"
+    -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/ItkTransforms
+    -DBUILD=${CMAKE_CURRENT_BINARY_DIR}/itk-transforms
+    -DOUTPUT=${deformcast_itk_transforms_dir}
+    -DGENERATOR=${CMAKE_GENERATOR}
+    -P "${CMAKE_CURRENT_SOURCE_DIR}/BuildItkTransforms.cmake")
+set_tests_properties(ItkTransformReference PROPERTIES LABELS "slow" TIMEOUT 900
+  FIXTURES_SETUP itk_transform_reference)
+
 deformcast_finish_test_folder()
