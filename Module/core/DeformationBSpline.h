@@ -22,6 +22,7 @@
 
 #include <glm/glm.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
@@ -32,12 +33,14 @@ namespace deformcast
 /// The spline orders ITK and elastix write.
 constexpr int MaximumSplineOrder = 3;
 
-/// The weights of one axis: value and derivative for the n + 1 nodes of the support.
+/// The weights of one axis: value and derivative for the n + 1 nodes of the
+/// support, and the node each reads (Start + k, or clamped to the grid).
 struct AxisWeights
 {
   int Start = 0;
   double Value[MaximumSplineOrder + 1] = {};
   double Derivative[MaximumSplineOrder + 1] = {};
+  int Node[MaximumSplineOrder + 1] = {};
 };
 
 /**
@@ -80,6 +83,28 @@ inline AxisWeights bsplineAxisWeights(double c, int order)
     weights.Value[1] = t;
     weights.Derivative[0] = -1.0;
     weights.Derivative[1] = 1.0;
+  }
+  for (int k = 0; k <= order; ++k)
+  {
+    weights.Node[k] = weights.Start + k;
+  }
+  return weights;
+}
+
+/**
+ * The weights at @a c where nodes beyond a grid of @a size nodes take the
+ * border node's coefficient (NiftyReg's sliding: a displacement carried
+ * outward), defined everywhere. Beyond a node's width outside, every node
+ * of the support is the border's, so c is brought within [-2, size + 1]
+ * first, which changes no result.
+ */
+inline AxisWeights bsplineClampedAxisWeights(double c, int size, int order)
+{
+  AxisWeights weights =
+    bsplineAxisWeights(std::min(std::max(c, -2.0), static_cast<double>(size) + 1.0), order);
+  for (int k = 0; k <= order; ++k)
+  {
+    weights.Node[k] = std::min(std::max(weights.Node[k], 0), size - 1);
   }
   return weights;
 }
@@ -142,8 +167,8 @@ struct BSplineSample
 
 /**
  * u and its derivatives from the interleaved coefficients of a grid of
- * @a size nodes (x fastest), given the three axes' weights: the sum over
- * the support, contracted one axis at a time.
+ * @a size nodes (x fastest), given the three axes' weights and the nodes
+ * they read: the sum over the support, contracted one axis at a time.
  */
 inline BSplineSample bsplineSample(
   const double* coefficients, const int size[3], int order, const AxisWeights weights[3])
@@ -154,14 +179,12 @@ inline BSplineSample bsplineSample(
     glm::dvec3 value(0.0), alongX(0.0), alongY(0.0);
     for (int j = 0; j <= order; ++j)
     {
-      const long long row = (static_cast<long long>(weights[2].Start + k) * size[1] +
-                              weights[1].Start + j) *
-          size[0] +
-        weights[0].Start;
+      const long long row =
+        (static_cast<long long>(weights[2].Node[k]) * size[1] + weights[1].Node[j]) * size[0];
       glm::dvec3 rowValue(0.0), rowAlongX(0.0);
       for (int i = 0; i <= order; ++i)
       {
-        const double* c = coefficients + 3 * (row + i);
+        const double* c = coefficients + 3 * (row + weights[0].Node[i]);
         const glm::dvec3 coefficient(c[0], c[1], c[2]);
         rowValue += weights[0].Value[i] * coefficient;
         rowAlongX += weights[0].Derivative[i] * coefficient;

@@ -73,6 +73,9 @@ struct HeaderSummary
   int Datatype = 0;
   double VoxOffset = 0.0;
   bool Compressed = false;
+  int IntentCode = 0;
+  double IntentP1 = 0.0;
+  std::string IntentName;
 };
 
 std::string Summarize(const std::string& path, HeaderSummary& summary)
@@ -106,6 +109,11 @@ std::string Summarize(const std::string& path, HeaderSummary& summary)
   summary.Datatype = Field<std::int16_t>(header, version1 ? 70 : 12, swapped);
   summary.VoxOffset = version1 ? Field<float>(header, 108, swapped)
                                : static_cast<double>(Field<std::int64_t>(header, 168, swapped));
+  summary.IntentCode = version1 ? Field<std::int16_t>(header, 68, swapped)
+                                : Field<std::int32_t>(header, 504, swapped);
+  summary.IntentP1 = version1 ? Field<float>(header, 56, swapped) : Field<double>(header, 176, swapped);
+  const char* name = reinterpret_cast<const char*>(header + (version1 ? 328 : 508));
+  summary.IntentName.assign(name, std::find(name, name + 16, '\0'));
   return "";
 }
 
@@ -295,7 +303,8 @@ namespace deformcast
  * RAS; its columns times the spacing are the physical steps per index.
  */
 vtkSmartPointer<vtkImageData> ReadNIfTI(const std::string& path,
-  vtkDeformationIO::VectorFrame frame, std::vector<std::string>& warnings, std::string& problem)
+  vtkDeformationIO::VectorFrame frame, std::vector<std::string>& warnings, std::string& problem,
+  bool splineGrid)
 {
   HeaderSummary summary;
   problem = HeaderProblem(path, summary);
@@ -370,13 +379,33 @@ vtkSmartPointer<vtkImageData> ReadNIfTI(const std::string& path,
   }
   deformcast::VectorConvention convention;
   if (!deformcast::ChooseNIfTIVectorConvention(
-        VectorHeader(reader), image, frame, convention, warnings, problem))
+        VectorHeader(reader), image, frame, splineGrid, convention, warnings, problem))
   {
     return nullptr;
   }
   image->GetPointData()->SetScalars(
     deformcast::ConvertVectors(image->GetPointData()->GetScalars(), image, convention));
   return image;
+}
+
+bool IsNiftyRegSplineGrid(const std::string& path)
+{
+  HeaderSummary summary;
+  return Summarize(path, summary).empty() && summary.IntentCode == 1007 &&
+    summary.IntentName == "NREG_TRANS" && summary.IntentP1 == 2.0;
+}
+
+vtkSmartPointer<vtkImageData> ReadNiftyRegSplineGrid(
+  const std::string& path, std::vector<std::string>& warnings, std::string& problem)
+{
+  vtkSmartPointer<vtkImageData> grid =
+    ReadNIfTI(path, vtkDeformationIO::VectorFrame::FromHeader, warnings, problem, true);
+  if (grid && grid->GetNumberOfScalarComponents() != 3)
+  {
+    problem = "a NiftyReg control-point grid needs 3 components per node";
+    return nullptr;
+  }
+  return grid;
 }
 
 bool WriteNIfTI(vtkImageData* image, vtkDataArray* array, const std::string& path)

@@ -52,7 +52,20 @@ namespace deformcast
  * Assumptions the header leaves open are appended to @a warnings.
  */
 vtkSmartPointer<vtkImageData> ReadNIfTI(const std::string& path,
-  vtkDeformationIO::VectorFrame frame, std::vector<std::string>& warnings, std::string& problem);
+  vtkDeformationIO::VectorFrame frame, std::vector<std::string>& warnings, std::string& problem,
+  bool splineGrid = false);
+
+/// Whether @a path's header says it is a NiftyReg cubic B-spline
+/// control-point grid (reg_f3d -cpp: intent 1007, NREG_TRANS, intent_p1 2).
+bool IsNiftyRegSplineGrid(const std::string& path);
+
+/**
+ * Such a grid as ReadNIfTI reads a field: the LPS geometry of its nodes
+ * (sform, else qform) and each node's displacement, the position it holds
+ * (RAS) in LPS less the node's own; null with @a problem set.
+ */
+vtkSmartPointer<vtkImageData> ReadNiftyRegSplineGrid(
+  const std::string& path, std::vector<std::string>& warnings, std::string& problem);
 
 /// Writes @a array with @a image's geometry; failures are reported by VTK.
 bool WriteNIfTI(vtkImageData* image, vtkDataArray* array, const std::string& path);

@@ -58,11 +58,17 @@ std::string FSLCoefficientName(int intent)
 }
 
 /// Why a NiftyReg file of @a kind holds no displacements; empty when it does.
-std::string NiftyRegProblem(double kind)
+std::string NiftyRegProblem(double kind, bool splineGrid)
 {
-  if (kind == NiftyRegDeformationField || kind == NiftyRegDisplacementField)
+  if (kind == NiftyRegDeformationField || kind == NiftyRegDisplacementField ||
+    (kind == NiftyRegSplineGrid && splineGrid))
   {
     return "";
+  }
+  if (kind == NiftyRegSplineGrid)
+  {
+    return "a NiftyReg control-point grid (NREG_TRANS, intent_p1 2), not a displacement field: "
+           "read it as a transform (--transform FILE)";
   }
   const bool velocity = kind == NiftyRegDeformationVelocityField ||
     kind == NiftyRegDisplacementVelocityField || kind == NiftyRegSplineVelocityGrid;
@@ -156,7 +162,7 @@ VectorConvention ConventionOfFrame(vtkDeformationIO::VectorFrame frame)
 }
 
 bool ChooseNIfTIVectorConvention(const NIfTIVectorHeader& header, vtkImageData* image,
-  vtkDeformationIO::VectorFrame frame, VectorConvention& convention,
+  vtkDeformationIO::VectorFrame frame, bool splineGrid, VectorConvention& convention,
   std::vector<std::string>& warnings, std::string& problem)
 {
   const int intent = header.IntentCode;
@@ -171,14 +177,16 @@ bool ChooseNIfTIVectorConvention(const NIfTIVectorHeader& header, vtkImageData* 
   const bool niftyReg = intent == IntentVector && header.IntentName == "NREG_TRANS";
   if (niftyReg)
   {
-    problem = NiftyRegProblem(header.IntentP1);
+    problem = NiftyRegProblem(header.IntentP1, splineGrid);
     if (!problem.empty())
     {
       return false;
     }
   }
   convention = ConventionOfFrame(Frame::RAS);
-  convention.Positions = (niftyReg && header.IntentP1 == NiftyRegDeformationField) ||
+  convention.Positions = (niftyReg &&
+                           (header.IntentP1 == NiftyRegDeformationField ||
+                             header.IntentP1 == NiftyRegSplineGrid)) ||
     (intent == IntentVector && header.IntentName == "Mapping");
   if (frame != Frame::FromHeader)
   {

@@ -21,7 +21,9 @@
  *
  * NiftyReg's grids and velocity fields (NREG_TRANS, p1 2 to 6) and FSL's
  * coefficient files (2007 to 2009, 2016, 2017) hold no displacements: they
- * are refused with the command that converts them. A named frame replaces
+ * are refused with the command that converts them, but for a cubic
+ * B-spline grid (p1 2) where the caller reads it as one (@a splineGrid):
+ * RAS positions, as a deformation field's. A named frame replaces
  * the component frame (RAS, LPS or FSL's) and keeps positions positions.
  *
  * FSL's scaled-voxel frame is voxel index times |pixdim|, with the x index
@@ -71,11 +73,12 @@ struct NIfTIVectorHeader
 
 /**
  * The convention of a NIfTI file's vectors on @a image's (LPS) grid; false
- * with @a problem set where the file holds no displacements. Assumptions
- * the header leaves open are appended to @a warnings.
+ * with @a problem set where the file holds no displacements (a NiftyReg
+ * cubic B-spline grid does where @a splineGrid). Assumptions the header
+ * leaves open are appended to @a warnings.
  */
 bool ChooseNIfTIVectorConvention(const NIfTIVectorHeader& header, vtkImageData* image,
-  vtkDeformationIO::VectorFrame frame, VectorConvention& convention,
+  vtkDeformationIO::VectorFrame frame, bool splineGrid, VectorConvention& convention,
   std::vector<std::string>& warnings, std::string& problem);
 
 /**

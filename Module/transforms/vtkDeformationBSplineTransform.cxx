@@ -8,6 +8,9 @@
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 
+#include <algorithm>
+#include <cmath>
+
 vtkStandardNewMacro(vtkDeformationBSplineTransform);
 
 //------------------------------------------------------------------------------
@@ -23,6 +26,7 @@ void vtkDeformationBSplineTransform::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Coefficients: " << this->Coefficients.Get() << "\n";
   os << indent << "SplineOrder: " << this->SplineOrder << "\n";
   os << indent << "InclusiveUpperFace: " << (this->InclusiveUpperFace ? "On" : "Off") << "\n";
+  os << indent << "BorderMode: " << (this->BorderMode == CLAMP ? "Clamp" : "Zero") << "\n";
 }
 
 //------------------------------------------------------------------------------
@@ -65,7 +69,17 @@ void vtkDeformationBSplineTransform::InternalUpdate()
   std::fill(this->Size, this->Size + 3, 0);
   vtkDataArray* array =
     this->Coefficients ? deformcast::FindDisplacement(this->Coefficients->GetPointData()) : nullptr;
-  if (!array || !deformcast::DescribeGridProblem(this->Coefficients).empty())
+  int size[3] = { 0, 0, 0 };
+  if (this->Coefficients)
+  {
+    this->Coefficients->GetDimensions(size);
+  }
+  // Without clamping, fewer than order + 1 nodes along an axis leave no
+  // point inside, and bsplineInside would take the upper face of such a
+  // grid for inside.
+  if (!array || !deformcast::DescribeGridProblem(this->Coefficients).empty() ||
+    array->GetNumberOfTuples() != this->Coefficients->GetNumberOfPoints() ||
+    (this->BorderMode == ZERO && *std::min_element(size, size + 3) < this->SplineOrder + 1))
   {
     return;
   }
@@ -74,7 +88,7 @@ void vtkDeformationBSplineTransform::InternalUpdate()
   {
     array->GetTuple(node, this->Values.data() + 3 * node);
   }
-  this->Coefficients->GetDimensions(this->Size);
+  std::copy(size, size + 3, this->Size);
   this->Coefficients->GetOrigin(this->Origin);
   const glm::dmat3 toIndex = glm::inverse(deformcast::IndexToPhysical(this->Coefficients));
   const int* extent = this->Coefficients->GetExtent();
@@ -107,8 +121,13 @@ bool vtkDeformationBSplineTransform::Evaluate(
     const double* row = this->PhysicalToIndex[axis];
     double c = row[0] * (x[0] - this->Origin[0]) + row[1] * (x[1] - this->Origin[1]) +
       row[2] * (x[2] - this->Origin[2]) - this->FirstIndex[axis];
-    if (!deformcast::bsplineInside(c, this->Size[axis], this->SplineOrder,
-          this->InclusiveUpperFace != 0))
+    if (this->BorderMode == CLAMP && std::isfinite(c))
+    {
+      weights[axis] = deformcast::bsplineClampedAxisWeights(c, this->Size[axis], this->SplineOrder);
+      continue;
+    }
+    if (this->BorderMode == CLAMP || !deformcast::bsplineInside(c, this->Size[axis],
+                                       this->SplineOrder, this->InclusiveUpperFace != 0))
     {
       return false;
     }
@@ -165,5 +184,6 @@ void vtkDeformationBSplineTransform::InternalDeepCopy(vtkAbstractTransform* tran
   this->SetCoefficients(source->Coefficients);
   this->SplineOrder = source->SplineOrder;
   this->InclusiveUpperFace = source->InclusiveUpperFace;
+  this->BorderMode = source->BorderMode;
   this->Modified();
 }

@@ -16,10 +16,13 @@
  * unchanged there. InclusiveUpperFace chooses between the two tools'
  * treatment of a point on the grid's upper face: ITK's BSplineTransform
  * counts it inside (on), elastix and ITK's older BSplineDeformableTransform
- * do not (off, the default).
+ * do not (off, the default). BorderMode CLAMP is NiftyReg's rule instead:
+ * a node beyond the grid takes its border node's coefficient, so the
+ * transform is defined everywhere.
  *
  * This is what ITK's BSplineTransform, BSplineDeformableTransform and
- * elastix's BSplineTransform and RecursiveBSplineTransform compute
+ * elastix's BSplineTransform and RecursiveBSplineTransform and NiftyReg's
+ * reg_f3d control-point grids compute
  * (vtkBSplineTransform, VTK's own, is cubic only and knows no direction
  * matrix). The inverse is VTK's Newton iteration (vtkWarpTransform).
  */
@@ -60,6 +63,19 @@ public:
   vtkBooleanMacro(InclusiveUpperFace, vtkTypeBool);
   ///@}
 
+  enum BorderModes
+  {
+    ZERO = 0, ///< the identity where the support leaves the grid (ITK, elastix)
+    CLAMP = 1 ///< nodes beyond the grid take the border's coefficient (NiftyReg)
+  };
+  ///@{
+  /// What the transform is where a point's support leaves the grid (default ZERO).
+  vtkSetClampMacro(BorderMode, int, ZERO, CLAMP);
+  vtkGetMacro(BorderMode, int);
+  void SetBorderModeToZero() { this->SetBorderMode(ZERO); }
+  void SetBorderModeToClamp() { this->SetBorderMode(CLAMP); }
+  ///@}
+
   /**
    * Whether physical point @a x lies where the support is wholly on the
    * grid (elsewhere the transform is the identity).
@@ -92,6 +108,7 @@ private:
   vtkSmartPointer<vtkImageData> Coefficients;
   int SplineOrder = 3;
   vtkTypeBool InclusiveUpperFace = false;
+  int BorderMode = ZERO;
 
   // What InternalUpdate derives from the coefficient image.
   std::vector<double> Values; // interleaved x, y, z per node, x fastest

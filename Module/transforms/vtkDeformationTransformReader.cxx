@@ -1,6 +1,8 @@
 #include "vtkDeformationTransformReader.h"
 
 #include "DeformationTransformFiles.h"
+#include "DeformationNIfTI.h"
+#include "vtkDeformationBSplineTransform.h"
 #include "vtkDeformationIO.h"
 
 #include "vtkGeneralTransform.h"
@@ -12,6 +14,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <filesystem>
 #include <fstream>
 
 vtkStandardNewMacro(vtkDeformationTransformReader);
@@ -25,7 +28,8 @@ enum class TransformFormat
   ItkText,
   ItkHdf5,
   Matlab,
-  DenseField
+  DenseField,
+  NiftyRegGrid
 };
 
 std::string Lower(std::string text)
@@ -65,8 +69,13 @@ TransformFormat FormatOf(const std::string& path)
     return deformcast::LooksLikeItkTextTransform(first) ? TransformFormat::ItkText
                                                         : TransformFormat::Elastix;
   }
-  return vtkDeformationIO::IsSupportedFileName(path) ? TransformFormat::DenseField
-                                                     : TransformFormat::Unknown;
+  if (!vtkDeformationIO::IsSupportedFileName(path))
+  {
+    return TransformFormat::Unknown;
+  }
+  const bool nifti = EndsWith(lower, ".nii") || EndsWith(lower, ".nii.gz");
+  return nifti && deformcast::IsNiftyRegSplineGrid(path) ? TransformFormat::NiftyRegGrid
+                                                          : TransformFormat::DenseField;
 }
 
 /// Why @a path cannot be read at all; empty when it is a non-empty file.
@@ -80,6 +89,11 @@ std::string FileProblem(const std::string& path)
   {
     return "no such file";
   }
+  // A device (/dev/zero) would be read without end.
+  if (!std::filesystem::is_regular_file(path))
+  {
+    return "is not a regular file";
+  }
   return vtksys::SystemTools::FileLength(path) == 0 ? "the file is empty" : "";
 }
 
@@ -91,9 +105,39 @@ bool ReadItkFile(const std::string& path, TransformFormat format,
   std::vector<deformcast::ItkTransformRecord> records;
   const bool read = format == TransformFormat::ItkText
     ? deformcast::ReadItkTextTransformFile(path, records, problem)
-    : format == TransformFormat::ItkHdf5 ? deformcast::ReadItkHdf5TransformFile(path, records, problem)
-                                         : deformcast::ReadMatlabTransformFile(path, records, problem);
+    : format == TransformFormat::ItkHdf5
+    ? deformcast::ReadItkHdf5TransformFile(path, options, records, problem)
+    : deformcast::ReadMatlabTransformFile(path, records, problem);
   return read && deformcast::MakeItkTransformChain(records, options, contents, problem);
+}
+
+/// A NiftyReg control-point grid: a cubic B-spline whose border nodes slide.
+bool ReadNiftyRegGrid(const std::string& path, const deformcast::TransformReadOptions& options,
+  deformcast::TransformFileContents& contents, std::string& problem)
+{
+  std::vector<std::string> warnings;
+  vtkSmartPointer<vtkImageData> nodes = deformcast::ReadNiftyRegSplineGrid(path, warnings, problem);
+  if (!nodes)
+  {
+    problem = problem.empty() ? "cannot be read" : problem;
+    return false;
+  }
+  options.Warnings->insert(options.Warnings->end(), warnings.begin(), warnings.end());
+  auto bspline = vtkSmartPointer<vtkDeformationBSplineTransform>::New();
+  bspline->SetCoefficients(nodes);
+  bspline->SetBorderModeToClamp();
+  bspline->Update();
+  int size[3];
+  nodes->GetDimensions(size);
+  deformcast::TransformPiece piece;
+  piece.Transform = bspline;
+  piece.Description = "NiftyReg cubic B-spline grid (" + std::to_string(size[0]) + " x " +
+    std::to_string(size[1]) + " x " + std::to_string(size[2]) + " nodes)";
+  piece.Bytes = bspline->GetMemorySize();
+  std::vector<vtkSmartPointer<vtkAbstractTransform>> kept;
+  deformcast::AddPiece(piece, options, kept, contents);
+  contents.Transform = kept.front();
+  return true;
 }
 
 bool ReadDenseField(const std::string& path, const deformcast::TransformReadOptions& options,
@@ -174,8 +218,8 @@ bool vtkDeformationTransformReader::ReadFile(const std::string& path, bool inver
   options.MemoryBudget = this->MemoryBudget;
   std::vector<std::string> warnings;
   options.Warnings = &warnings;
-  const TransformFormat format = FormatOf(path);
   std::string problem = FileProblem(path);
+  const TransformFormat format = problem.empty() ? FormatOf(path) : TransformFormat::Unknown;
   if (problem.empty() && format == TransformFormat::Unknown)
   {
     problem = "unknown transform file (elastix .txt, ITK .tfm, .txt, .h5, .mat, or a field: " +
@@ -187,7 +231,9 @@ bool vtkDeformationTransformReader::ReadFile(const std::string& path, bool inver
     const bool read = format == TransformFormat::Elastix
       ? deformcast::ReadElastixTransformFile(path, options, contents, problem)
       : format == TransformFormat::DenseField ? ReadDenseField(path, options, contents, problem)
-                                              : ReadItkFile(path, format, options, contents, problem);
+      : format == TransformFormat::NiftyRegGrid
+      ? ReadNiftyRegGrid(path, options, contents, problem)
+      : ReadItkFile(path, format, options, contents, problem);
     problem = read ? "" : problem;
   }
   const bool linear = std::all_of(contents.Pieces.begin(), contents.Pieces.end(),

@@ -96,3 +96,17 @@ endforeach ()
 deformcast_cli_test(TransformRefusedInvertedWarp EXIT 2 REQUIRES transform_files_itk
   STDERR "^deformcast: probe: '${itk_files}/warp.vti': only a linear transform can be inverted"
   ARGS probe --transform "[${itk_files}/warp.vti,1]" --point 0,0,0)
+
+# NiftyReg's control-point grid: a transform, not a field.
+set(niftyreg "${PROJECT_SOURCE_DIR}/Testing/Data/Transforms/niftyreg")
+deformcast_cli_test(MeasuresNiftyRegGrid EXIT 0
+  STDERR "^deformcast: measures: on the B-spline's domain, [0-9]+ x [0-9]+ x [0-9]+ points 1.25 x 1.25 x 1.25 mm apart \\(a quarter of its node spacing\\); --reference IMAGE chooses another grid\n$"
+  ARGS measures --transform "${niftyreg}/cpp.nii.gz" --array Determinant -o "${cli_dir}/niftyreg-det.mha"
+  OUTPUT "${cli_dir}/niftyreg-det.mha")
+deformcast_cli_test(ProbeNiftyRegGridOnReference EXIT 0
+  STDOUT "voxel: 16 18 14 "
+  ARGS probe --transform "${niftyreg}/cpp.nii.gz" --reference "${niftyreg}/ref.nii.gz"
+    --point 12.408,-55.079,7.482)
+deformcast_cli_test(MeasuresNiftyRegGridAsField EXIT 2
+  STDERR "'${niftyreg}/cpp.nii.gz': a NiftyReg control-point grid \\(NREG_TRANS, intent_p1 2\\), not a displacement field: read it as a transform \\(--transform FILE\\)"
+  ARGS measures --field "${niftyreg}/cpp.nii.gz" -o "${cli_dir}/none.vti")
