@@ -63,6 +63,7 @@ set(nowrap_headers
 # Shared by the implementations, not installed.
 set(private_headers
   core/DeformationGrid.h
+  core/DeformationIsolation.h
   core/DeformationLargeAllocation.h
   io/DeformationMetaImage.h
   io/DeformationNIfTI.h
@@ -86,6 +87,7 @@ set(private_headers
   transforms/DeformationTransformText.h)
 set(private_sources
   core/DeformationGrid.cxx
+  core/DeformationIsolation.cxx
   core/DeformationLargeAllocation.cxx
   io/DeformationMetaImage.cxx
   io/DeformationNIfTI.cxx
@@ -155,6 +157,13 @@ if (CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
     measures/DeformationMeasureWriter.cxx
     measures/DeformationUnitScaleDifferences.cxx
     PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math;-ffp-contract=off")
+endif ()
+
+# A fuzzing build reads in this process what is read in a child elsewhere
+# (DeformationIsolation.h): a child's coverage would not reach the fuzzer.
+if (DEFORMCAST_FUZZ)
+  set_source_files_properties(core/DeformationIsolation.cxx
+    PROPERTIES COMPILE_DEFINITIONS DEFORMCAST_FUZZ_IN_PROCESS)
 endif ()
 
 # Headers include each other by name, whatever their folder (installed

@@ -30,8 +30,8 @@ using namespace vtkmetaio;
 
 /// A header longer than this without ElementDataFile is not a MetaImage header.
 constexpr std::size_t MaxHeaderBytes = 1 << 20;
-/// MetaIO strcpy()s string values (Name, Comment, ObjectType, ...) into
-/// 255-byte members.
+/// MetaIO strcpy()s string values (Name, Comment, ObjectType, ...) and
+/// unknown keys into 255-byte members.
 constexpr std::size_t MaxStringValue = 254;
 /// zlib's largest inflation ratio is about 1032 : 1; a header claiming more
 /// from its compressed bytes is lying, and is not allocated for.
@@ -278,6 +278,14 @@ bool ReadHeaderText(const std::string& path, HeaderText& header, std::string& pr
     }
     const std::string key = Trim(line.substr(0, equals));
     const std::string value = Trim(line.substr(equals + 1));
+    // MetaIO ends a key at '=' or ':' and strcpy()s one it does not know
+    // into 255 bytes too.
+    if (Trim(line.substr(0, line.find_first_of("=:"))).size() > MaxStringValue)
+    {
+      problem = "line " + std::to_string(number) + "'s key is longer than " +
+        std::to_string(MaxStringValue) + " characters";
+      return false;
+    }
     if (NumberCount(key) != 0 && !CheckNumbers(key, value, dimensions, problem))
     {
       return false;

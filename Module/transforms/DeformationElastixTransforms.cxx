@@ -17,6 +17,7 @@
 #include <vtksys/SystemTools.hxx>
 
 #include <algorithm>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <sstream>
@@ -198,10 +199,8 @@ vtkSmartPointer<vtkImageData> BSplineGrid(
   {
     return nullptr;
   }
-  const int first[3] = { static_cast<int>(index[0]), static_cast<int>(index[1]),
-    static_cast<int>(index[2]) };
   return deformcast::MakeImageGrid(size.data(), origin.data(), spacing.data(),
-    RowMajorFromColumnMajor(direction).data(), first, 24.0, options, problem);
+    RowMajorFromColumnMajor(direction).data(), index.data(), 24.0, options, problem);
 }
 
 TransformPiece BSplinePiece(const ElastixFile& file, const std::string& type,
@@ -312,10 +311,8 @@ vtkSmartPointer<vtkImageData> FixedImageGrid(const ElastixFile& file,
   {
     return nullptr;
   }
-  const int first[3] = { static_cast<int>(index[0]), static_cast<int>(index[1]),
-    static_cast<int>(index[2]) };
   vtkSmartPointer<vtkImageData> grid = deformcast::MakeImageGrid(size.data(), origin.data(),
-    spacing.data(), RowMajorFromColumnMajor(direction).data(), first, ReferenceBytesPerPoint,
+    spacing.data(), RowMajorFromColumnMajor(direction).data(), index.data(), ReferenceBytesPerPoint,
     options, problem);
   if (grid)
   {
@@ -326,8 +323,16 @@ vtkSmartPointer<vtkImageData> FixedImageGrid(const ElastixFile& file,
 }
 
 /// The file's parameters; false with @a problem set.
-bool ReadParameters(const std::string& path, ElastixFile& file, std::string& problem)
+bool ReadParameters(const std::string& path, const TransformReadOptions& options,
+  ElastixFile& file, std::string& problem)
 {
+  // An initial file may name anything: a device (/dev/zero) would be read without end.
+  if (!std::filesystem::is_regular_file(path) ||
+    static_cast<double>(vtksys::SystemTools::FileLength(path)) > options.MemoryBudget)
+  {
+    problem = "'" + path + "' is not a regular file of a size the memory budget holds";
+    return false;
+  }
   std::ifstream stream(path, std::ios::binary);
   const std::string text((std::istreambuf_iterator<char>(stream)), std::istreambuf_iterator<char>());
   file.Path = path;
@@ -419,7 +424,8 @@ bool ReadChain(const std::string& path, const TransformReadOptions& options,
   }
   ElastixFile file;
   TransformFileContents initial;
-  if (!ReadParameters(path, file, problem) || !ReadInitial(file, options, chain, initial, problem))
+  if (!ReadParameters(path, options, file, problem) ||
+    !ReadInitial(file, options, chain, initial, problem))
   {
     return false;
   }

@@ -29,6 +29,15 @@ struct ItkTypeName
 bool ParseTypeName(const std::string& type, ItkTypeName& name, std::string& problem)
 {
   static const std::regex pattern("^([A-Za-z0-9]+)_(double|float)_([0-9]+)_([0-9]+)(_([1-3]))?$");
+  // ITK's names are short; std::regex recurses once a character, so a long
+  // line (a damaged file) would overflow the stack before it failed to match.
+  const size_t longest = 128;
+  if (type.size() > longest)
+  {
+    problem = "a transform type of " + std::to_string(type.size()) +
+      " characters is not an ITK transform type (such as AffineTransform_double_3_3)";
+    return false;
+  }
   std::smatch match;
   if (!std::regex_match(type, match, pattern))
   {
@@ -37,7 +46,11 @@ bool ParseTypeName(const std::string& type, ItkTypeName& name, std::string& prob
   }
   if (match[3] != "3" || match[4] != "3")
   {
-    problem = "'" + type + "' is a " + match[3].str() + "-D transform; DeformCast reads 3-D ones";
+    // Input and output dimensions: "_3_2" is not a 3-D transform either.
+    const std::string dimensions = match[3] == match[4]
+      ? match[3].str() + "-D"
+      : match[3].str() + "-D to " + match[4].str() + "-D";
+    problem = "'" + type + "' is a " + dimensions + " transform; DeformCast reads 3-D ones";
     return false;
   }
   name.Class = match[1];
@@ -57,7 +70,7 @@ vtkSmartPointer<vtkImageData> GridOfFixedParameters(const ItkTransformRecord& re
       " fixed parameters; it needs 18 (the grid's size, origin, spacing and direction)";
     return nullptr;
   }
-  const int firstIndex[3] = { 0, 0, 0 };
+  const double firstIndex[3] = { 0, 0, 0 };
   vtkSmartPointer<vtkImageData> grid = deformcast::MakeImageGrid(fixed.data(), fixed.data() + 3,
     fixed.data() + 6, fixed.data() + 9, firstIndex, bytesPerPoint, options, problem);
   if (!grid)
@@ -70,7 +83,10 @@ vtkSmartPointer<vtkImageData> GridOfFixedParameters(const ItkTransformRecord& re
 TransformPiece MakeDisplacementFieldPiece(
   const ItkTransformRecord& record, const TransformReadOptions& options, std::string& problem)
 {
-  vtkSmartPointer<vtkImageData> field = GridOfFixedParameters(record, 0.0, options, problem);
+  // The budget also keeps the grid's point count (vtkIdType) from
+  // overflowing, which could make it match any count of parameters.
+  vtkSmartPointer<vtkImageData> field =
+    GridOfFixedParameters(record, 3.0 * sizeof(double), options, problem);
   if (!field)
   {
     return TransformPiece();

@@ -187,6 +187,12 @@ vtkSmartPointer<vtkTransform> MakeLinearTransform(const std::string& type,
   }
   const LinearPart part = rule->second.Make(parameters, fixedParameters);
   const double determinant = glm::determinant(part.Matrix);
+  // Finite parameters of some 1e300 still overflow the determinant.
+  if (!std::isfinite(determinant))
+  {
+    problem = type + "'s matrix is too large: its determinant is not a finite number";
+    return nullptr;
+  }
   if (!(std::abs(determinant) > 1e-12))
   {
     std::ostringstream text;

@@ -62,9 +62,10 @@ struct ItkTransformRecord
 /// ITK's text format (.tfm, .txt: "#Insight Transform File V1.0").
 bool ReadItkTextTransformFile(
   const std::string& path, std::vector<ItkTransformRecord>& records, std::string& problem);
-/// ITK's HDF5 format (.h5: /TransformGroup/N/{TransformType, TransformParameters, ...}).
-bool ReadItkHdf5TransformFile(
-  const std::string& path, std::vector<ItkTransformRecord>& records, std::string& problem);
+/// ITK's HDF5 format (.h5: /TransformGroup/N/{TransformType, TransformParameters, ...});
+/// @a options' memory budget bounds the parameters it declares.
+bool ReadItkHdf5TransformFile(const std::string& path, const TransformReadOptions& options,
+  std::vector<ItkTransformRecord>& records, std::string& problem);
 /// ITK's MATLAB v4 format (.mat, as antsRegistration writes its affines).
 bool ReadMatlabTransformFile(
   const std::string& path, std::vector<ItkTransformRecord>& records, std::string& problem);
@@ -100,12 +101,13 @@ vtkSmartPointer<vtkAbstractTransform> ComposeInPointOrder(
 
 /**
  * A grid of @a size points (whole, positive), @a origin, @a spacing and
- * row-major @a direction, geometry only, whose first index is @a firstIndex;
- * null with @a problem set where these are not a grid or where @a points
- * times @a bytesPerPoint exceeds @a options' memory budget.
+ * row-major @a direction, geometry only, whose first index is @a firstIndex
+ * (whole, its last index within int's range too); null with @a problem set
+ * where these are not a grid or where @a points times @a bytesPerPoint
+ * exceeds @a options' memory budget.
  */
 vtkSmartPointer<vtkImageData> MakeImageGrid(const double size[3], const double origin[3],
-  const double spacing[3], const double direction[9], const int firstIndex[3],
+  const double spacing[3], const double direction[9], const double firstIndex[3],
   double bytesPerPoint, const TransformReadOptions& options, std::string& problem);
 
 /**

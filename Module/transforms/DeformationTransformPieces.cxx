@@ -53,10 +53,10 @@ vtkSmartPointer<vtkAbstractTransform> ComposeInPointOrder(
 }
 
 vtkSmartPointer<vtkImageData> MakeImageGrid(const double size[3], const double origin[3],
-  const double spacing[3], const double direction[9], const int firstIndex[3],
+  const double spacing[3], const double direction[9], const double firstIndex[3],
   double bytesPerPoint, const TransformReadOptions& options, std::string& problem)
 {
-  int points[3];
+  int points[3], first[3];
   for (int axis = 0; axis < 3; ++axis)
   {
     if (!(size[axis] >= 1.0 && size[axis] <= INT_MAX && std::floor(size[axis]) == size[axis]))
@@ -67,7 +67,18 @@ vtkSmartPointer<vtkImageData> MakeImageGrid(const double size[3], const double o
       problem = text.str();
       return nullptr;
     }
+    // The extent is int: its first and last index both must fit.
+    if (!(firstIndex[axis] >= INT_MIN && firstIndex[axis] + size[axis] - 1.0 <= INT_MAX &&
+          std::floor(firstIndex[axis]) == firstIndex[axis]))
+    {
+      std::ostringstream text;
+      text << "the grid's first index along axis " << axis << " is " << std::setprecision(15)
+           << firstIndex[axis] << "; it must be a whole number, its last index at most " << INT_MAX;
+      problem = text.str();
+      return nullptr;
+    }
     points[axis] = static_cast<int>(size[axis]);
+    first[axis] = static_cast<int>(firstIndex[axis]);
   }
   const double bytes = bytesPerPoint * points[0] * static_cast<double>(points[1]) * points[2];
   if (bytes > options.MemoryBudget)
@@ -77,8 +88,8 @@ vtkSmartPointer<vtkImageData> MakeImageGrid(const double size[3], const double o
     return nullptr;
   }
   auto grid = vtkSmartPointer<vtkImageData>::New();
-  grid->SetExtent(firstIndex[0], firstIndex[0] + points[0] - 1, firstIndex[1],
-    firstIndex[1] + points[1] - 1, firstIndex[2], firstIndex[2] + points[2] - 1);
+  grid->SetExtent(first[0], first[0] + points[0] - 1, first[1], first[1] + points[1] - 1, first[2],
+    first[2] + points[2] - 1);
   grid->SetOrigin(origin);
   grid->SetSpacing(spacing);
   grid->SetDirectionMatrix(direction);
@@ -94,11 +105,20 @@ TransformPiece MakeBSplinePiece(vtkImageData* grid, const std::vector<double>& p
   int order, bool inclusiveUpperFace, const std::string& what, std::string& problem)
 {
   TransformPiece piece;
+  int size[3];
+  grid->GetDimensions(size);
+  // A point's support spans order + 1 nodes along each axis: a smaller
+  // grid has no inside (ITK's mesh size is at least 1).
+  if (*std::min_element(size, size + 3) < order + 1)
+  {
+    problem = what + "'s grid of " + Dimensions(size) + " nodes has no inside: order " +
+      std::to_string(order) + " needs at least " + std::to_string(order + 1) +
+      " nodes along each axis";
+    return piece;
+  }
   const vtkIdType nodes = grid->GetNumberOfPoints();
   if (static_cast<double>(parameters.size()) != 3.0 * nodes)
   {
-    int size[3];
-    grid->GetDimensions(size);
     problem = what + " has " + std::to_string(parameters.size()) + " parameters; its grid of " +
       Dimensions(size) + " nodes needs 3 x " + std::to_string(nodes) + " = " +
       std::to_string(3 * nodes);
@@ -132,8 +152,6 @@ TransformPiece MakeBSplinePiece(vtkImageData* grid, const std::vector<double>& p
   bspline->SetSplineOrder(order);
   bspline->SetInclusiveUpperFace(inclusiveUpperFace);
   bspline->Update();
-  int size[3];
-  grid->GetDimensions(size);
   piece.Transform = bspline;
   piece.Description = what + " (order " + std::to_string(order) + ", " + Dimensions(size) +
     " nodes)";

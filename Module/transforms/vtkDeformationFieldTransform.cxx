@@ -102,37 +102,73 @@ void vtkDeformationFieldTransform::InternalUpdate()
 }
 
 //------------------------------------------------------------------------------
-void vtkDeformationFieldTransform::PointValue(
-  const int index[3], double u[3], double indexGradient[3][3]) const
+void vtkDeformationFieldTransform::AddPointValue(
+  const int index[3], double weight, double u[3], double indexGradient[3][3]) const
 {
   const auto read = [this](const int at[3], double value[3])
   {
-    const vtkIdType id = at[0] + static_cast<vtkIdType>(this->Size[0]) * (at[1] + static_cast<vtkIdType>(this->Size[1]) * at[2]);
+    const vtkIdType id = at[0] +
+      static_cast<vtkIdType>(this->Size[0]) *
+        (at[1] + static_cast<vtkIdType>(this->Size[1]) * at[2]);
     for (int component = 0; component < 3; ++component)
     {
       value[component] = this->FloatValues ? this->FloatValues[3 * id + component]
                                            : this->DoubleValues[3 * id + component];
     }
   };
-  read(index, u);
-  for (int axis = 0; axis < 3; ++axis)
+  double value[3];
+  read(index, value);
+  for (int component = 0; component < 3; ++component)
+  {
+    u[component] += weight * value[component];
+  }
+  for (int axis = 0; indexGradient && axis < 3; ++axis)
   {
     int plus[3] = { index[0], index[1], index[2] };
     int minus[3] = { index[0], index[1], index[2] };
     plus[axis] = std::min(index[axis] + 1, this->Size[axis] - 1);
     minus[axis] = std::max(index[axis] - 1, 0);
     const int span = plus[axis] - minus[axis];
-    double after[3] = { 0, 0, 0 }, before[3] = { 0, 0, 0 };
-    if (span > 0)
+    if (span == 0)
     {
-      read(plus, after);
-      read(minus, before);
+      continue; // an axis one point thick has no derivative
     }
+    double after[3], before[3];
+    read(plus, after);
+    read(minus, before);
     for (int component = 0; component < 3; ++component)
     {
-      indexGradient[component][axis] = span > 0 ? (after[component] - before[component]) / span : 0.0;
+      indexGradient[component][axis] += weight * (after[component] - before[component]) / span;
     }
   }
+}
+
+//------------------------------------------------------------------------------
+bool vtkDeformationFieldTransform::Locate(const double x[3], int base[3], double weight[3]) const
+{
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    const double* row = this->PhysicalToIndex[axis];
+    const double c = row[0] * (x[0] - this->Origin[0]) + row[1] * (x[1] - this->Origin[1]) +
+      row[2] * (x[2] - this->Origin[2]) - this->FirstIndex[axis];
+    // ITK's IsInsideBuffer: half a voxel beyond the outermost points (NaN is outside).
+    if (!this->Values || !(c >= -0.5 && c < this->Size[axis] - 0.5))
+    {
+      return false;
+    }
+    if (this->Interpolation == NEAREST)
+    {
+      base[axis] = std::clamp(static_cast<int>(std::floor(c + 0.5)), 0, this->Size[axis] - 1);
+      weight[axis] = 0.0;
+    }
+    else
+    {
+      base[axis] =
+        std::clamp(static_cast<int>(std::floor(c)), 0, std::max(0, this->Size[axis] - 2));
+      weight[axis] = std::clamp(c - base[axis], 0.0, 1.0);
+    }
+  }
+  return true;
 }
 
 //------------------------------------------------------------------------------
@@ -140,39 +176,17 @@ void vtkDeformationFieldTransform::EvaluateDisplacement(
   const double x[3], double u[3], double gradient[3][3])
 {
   std::fill(u, u + 3, 0.0);
-  double indexGradient[3][3] = { { 0 } };
-  double c[3];
-  for (int axis = 0; axis < 3; ++axis)
+  if (gradient)
   {
-    const double* row = this->PhysicalToIndex[axis];
-    c[axis] = row[0] * (x[0] - this->Origin[0]) + row[1] * (x[1] - this->Origin[1]) +
-      row[2] * (x[2] - this->Origin[2]) - this->FirstIndex[axis];
-    // ITK's IsInsideBuffer: half a voxel beyond the outermost points (NaN is outside).
-    if (!this->Values || !(c[axis] >= -0.5 && c[axis] < this->Size[axis] - 0.5))
-    {
-      if (gradient)
-      {
-        std::fill(&gradient[0][0], &gradient[0][0] + 9, 0.0);
-      }
-      return;
-    }
+    std::fill(&gradient[0][0], &gradient[0][0] + 9, 0.0);
   }
   int base[3];
   double weight[3];
-  for (int axis = 0; axis < 3; ++axis)
+  if (!this->Locate(x, base, weight))
   {
-    if (this->Interpolation == NEAREST)
-    {
-      base[axis] = std::clamp(static_cast<int>(std::floor(c[axis] + 0.5)), 0, this->Size[axis] - 1);
-      weight[axis] = 0.0;
-    }
-    else
-    {
-      base[axis] = std::clamp(
-        static_cast<int>(std::floor(c[axis])), 0, std::max(0, this->Size[axis] - 2));
-      weight[axis] = std::clamp(c[axis] - base[axis], 0.0, 1.0);
-    }
+    return;
   }
+  double indexGradient[3][3] = { { 0 } };
   for (int corner = 0; corner < 8; ++corner)
   {
     int index[3];
@@ -183,30 +197,15 @@ void vtkDeformationFieldTransform::EvaluateDisplacement(
       index[axis] = std::min(base[axis] + step, this->Size[axis] - 1);
       w *= step ? weight[axis] : 1.0 - weight[axis];
     }
-    if (w == 0.0)
+    if (w != 0.0)
     {
-      continue;
-    }
-    double value[3], cornerGradient[3][3];
-    this->PointValue(index, value, cornerGradient);
-    for (int component = 0; component < 3; ++component)
-    {
-      u[component] += w * value[component];
-      for (int axis = 0; axis < 3; ++axis)
-      {
-        indexGradient[component][axis] += w * cornerGradient[component][axis];
-      }
+      this->AddPointValue(index, w, u, gradient ? indexGradient : nullptr);
     }
   }
-  if (!gradient)
-  {
-    return;
-  }
-  for (int component = 0; component < 3; ++component)
+  for (int component = 0; gradient && component < 3; ++component)
   {
     for (int column = 0; column < 3; ++column)
     {
-      gradient[component][column] = 0.0;
       for (int axis = 0; axis < 3; ++axis)
       {
         gradient[component][column] +=

@@ -25,7 +25,7 @@
 
 #include "DeformCastModule.h" // For export macro
 #include "vtkDeformationDisplacementTransform.h"
-#include "vtkSmartPointer.h"  // For the field
+#include "vtkSmartPointer.h" // For the field
 
 class vtkDataArray;
 class vtkImageData;
@@ -66,13 +66,17 @@ protected:
   void InternalUpdate() override;
   void InternalDeepCopy(vtkAbstractTransform* transform) override;
 
-
 private:
   vtkDeformationFieldTransform(const vtkDeformationFieldTransform&) = delete;
   void operator=(const vtkDeformationFieldTransform&) = delete;
 
-  /// u at grid point (i, j, k), and its central-difference index gradient.
-  void PointValue(const int index[3], double u[3], double indexGradient[3][3]) const;
+  /// The cell of the grid that holds @a x, and the weights in it; false
+  /// where @a x lies beyond half a voxel past the outermost points.
+  bool Locate(const double x[3], int base[3], double weight[3]) const;
+  /// @a weight times u at grid point @a index into @a u, and times its
+  /// central-difference index gradient into @a indexGradient where it is not null.
+  void AddPointValue(
+    const int index[3], double weight, double u[3], double indexGradient[3][3]) const;
 
   vtkSmartPointer<vtkImageData> Field;
   int Interpolation = LINEAR;

@@ -32,7 +32,8 @@ std::string Header(const std::string& transform, const std::string& initial,
 {
   return "// written by a test\n(Transform \"" + transform + "\")\n" +
     "(InitialTransformParameterFileName \"" + initial + "\")\n(HowToCombineTransforms \"" +
-    combine + "\")\n(FixedImageDimension 3)\n(MovingImageDimension 3)\n"
+    combine +
+    "\")\n(FixedImageDimension 3)\n(MovingImageDimension 3)\n"
     "(Size 10 12 8)\n(Index 0 0 0)\n(Spacing 2.0 1.5 3.0)\n(Origin -10 -12 -9)\n"
     "(Direction 0 1 0 -1 0 0 0 0 1)\n(UseDirectionCosines \"true\")\n(TransformParameters " +
     parameters + ")\n";
@@ -60,13 +61,11 @@ const double Origin[3] = { 0, 0, 0 };
 
 void CheckChains(const std::string& dir)
 {
-  const std::string affine =
-    Write(dir + "/affine.txt", Header("AffineTransform", "NoInitialTransform", "Compose",
-                                 AffineParameters()) + CentreLine());
+  const std::string affine = Write(dir + "/affine.txt",
+    Header("AffineTransform", "NoInitialTransform", "Compose", AffineParameters()) + CentreLine());
   const double shift[3] = { 3.0, 4.0, -5.0 };
   // A relative initial file, found beside the naming file (not in the working directory).
-  Write(dir + "/composed.txt",
-    Header("TranslationTransform", "affine.txt", "Compose", "3 4 -5"));
+  Write(dir + "/composed.txt", Header("TranslationTransform", "affine.txt", "Compose", "3 4 -5"));
   Write(dir + "/added.txt", Header("TranslationTransform", "affine.txt", "Add", "3 4 -5"));
   const Formula affineFormula = Affine(Matrix, Centre, Translation);
   const Formula translation = Affine(Identity, Origin, shift);
@@ -86,8 +85,10 @@ void CheckChains(const std::string& dir)
     CheckAgainst(reader->GetTransform(), Then(affineFormula, translation));
   }
   // The older name of the initial file's parameter, and an addition of two affines.
-  std::string older = Header("AffineTransform", "affine.txt", "Add", AffineParameters()) + CentreLine();
-  older.replace(older.find("InitialTransformParameterFileName"), 33, "InitialTransformParametersFileName");
+  std::string older =
+    Header("AffineTransform", "affine.txt", "Add", AffineParameters()) + CentreLine();
+  older.replace(
+    older.find("InitialTransformParameterFileName"), 33, "InitialTransformParametersFileName");
   if (auto reader = Read({ Write(dir + "/older.txt", older) }))
   {
     double twice[3][3], twiceShift[3];
@@ -140,7 +141,8 @@ void CheckRigidTypes(const std::string& dir)
   }
   // Similarity: versor (0.1, 0.2, 0.3), w = sqrt(1 - 0.14), then scale 1.3.
   const std::string similarity = Write(dir + "/similarity.txt",
-    Header("SimilarityTransform", "NoInitialTransform", "Compose", "0.1 0.2 0.3 1.5 -2.5 0.75 1.3") +
+    Header(
+      "SimilarityTransform", "NoInitialTransform", "Compose", "0.1 0.2 0.3 1.5 -2.5 0.75 1.3") +
       CentreLine());
   const double w = std::sqrt(1.0 - 0.14);
   const double quaternion[4] = { w, 0.1, 0.2, 0.3 };
@@ -225,7 +227,8 @@ void CheckBSpline(const std::string& dir)
   // A count the grid does not take, and a grid beyond the memory budget.
   text.replace(text.find("(GridSize 8 9 7)"), 16, "(GridSize 8 9 6)");
   CheckRefused({ Write(dir + "/bspline-count.txt", text) },
-    { "bspline-count.txt", "has 1512 parameters; its grid of 8 x 9 x 6 nodes needs 3 x 432 = 1296" });
+    { "bspline-count.txt",
+      "has 1512 parameters; its grid of 8 x 9 x 6 nodes needs 3 x 432 = 1296" });
 }
 
 void CheckRefusals(const std::string& dir)
@@ -241,16 +244,18 @@ void CheckRefusals(const std::string& dir)
   Write(dir + "/loop-b.txt", Header("TranslationTransform", "loop-a.txt", "Compose", "1 2 3"));
   CheckRefused({ dir + "/loop-a.txt" },
     { "the chain of initial transforms loops:", "loop-a.txt' -> '", "loop-b.txt' -> '" });
-  CheckRefused({ Write(dir + "/short.txt",
-                 Header("AffineTransform", "NoInitialTransform", "Compose", "1 0 0 0 1 0 0 0 1 0 0") +
-                   CentreLine()) },
+  CheckRefused(
+    { Write(dir + "/short.txt",
+      Header("AffineTransform", "NoInitialTransform", "Compose", "1 0 0 0 1 0 0 0 1 0 0") +
+        CentreLine()) },
     { "short.txt", "AffineTransform has 11 parameters; it needs 12" });
   CheckRefused({ Write(dir + "/nan.txt",
                  Header("TranslationTransform", "NoInitialTransform", "Compose", "1 nan 3")) },
     { "nan.txt", "TransformParameters's value 2, 'nan', is not a finite number" });
-  CheckRefused({ Write(dir + "/singular.txt",
-                 Header("AffineTransform", "NoInitialTransform", "Compose", "1 0 0 2 0 0 0 0 1 0 0 0") +
-                   CentreLine()) },
+  CheckRefused(
+    { Write(dir + "/singular.txt",
+      Header("AffineTransform", "NoInitialTransform", "Compose", "1 0 0 2 0 0 0 0 1 0 0 0") +
+        CentreLine()) },
     { "singular.txt", "AffineTransform's matrix is singular (determinant 0)" });
   std::string huge = Header("TranslationTransform", "NoInitialTransform", "Compose", "1 2 3");
   huge.replace(huge.find("(Size 10 12 8)"), 14, "(Size 100000 100000 100000)");
@@ -266,6 +271,18 @@ void CheckRefusals(const std::string& dir)
     { "brackets.txt", "line 1 is not between brackets" });
   CheckRefused({ Write(dir + "/twice.txt", "(Transform \"A\")\n(Transform \"B\")\n") },
     { "twice.txt", "line 2: Transform is given more than once" });
+  const std::string tinyGrid = Header("BSplineTransform", "NoInitialTransform", "Compose",
+                                 "0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0") +
+    "(GridSize 2 2 2)\n";
+  CheckRefused({ Write(dir + "/tiny-grid.txt", tinyGrid) },
+    { "tiny-grid.txt", "grid of 2 x 2 x 2 nodes has no inside: order 3 needs at least 4" });
+  std::string fraction = tinyGrid;
+  fraction.replace(fraction.find("(GridSize 2 2 2)"), 16, "(GridSize 2 2 2)\n(GridIndex 0 1.5 0)");
+  CheckRefused({ Write(dir + "/grid-index.txt", fraction) },
+    { "grid-index.txt", "the grid's first index along axis 1 is 1.5; it must be a whole number" });
+  CheckRefused(
+    { Write(dir + "/device.txt", Header("TranslationTransform", "/dev/zero", "Compose", "1 2 3")) },
+    { "device.txt", "'/dev/zero' is not a regular file" });
   CheckRefused({ Write(dir + "/centreless.txt",
                  Header("EulerTransform", "NoInitialTransform", "Compose", "0 0 0 0 0 0")) },
     { "centreless.txt", "it has no CenterOfRotationPoint" });

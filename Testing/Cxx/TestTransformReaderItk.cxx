@@ -83,19 +83,21 @@ void CheckText(const std::string& dir)
   {
     CheckAgainst(reader->GetTransform(), translation, 1e-9);
   }
-  // A float type reads as the same transform, to float's rounding of its values.
+  // A float type's parameters are the floats ITK wrote: the same transform,
+  // to float's rounding of its values.
   if (auto reader = Read({ Write(dir + "/affine-float.tfm",
         Banner + TextTransform("AffineTransform_float_3_3", AffineParameters(), centre)) }))
   {
-    CheckAgainst(reader->GetTransform(), affine, 1e-9);
+    CheckAgainst(reader->GetTransform(), affine, 1e-5);
   }
   // Euler3DTransform with ComputeZYX in its fourth fixed parameter.
   const double angle = 0.3;
   const double aboutX[3][3] = { { 1, 0, 0 }, { 0, std::cos(angle), -std::sin(angle) },
     { 0, std::sin(angle), std::cos(angle) } };
   if (auto reader = Read({ Write(dir + "/euler.tfm",
-        Banner + TextTransform("Euler3DTransform_double_3_3", { angle, 0, 0, 1.5, -2.5, 0.75 },
-                   { 10, -20, 5, 1 })) }))
+        Banner +
+          TextTransform(
+            "Euler3DTransform_double_3_3", { angle, 0, 0, 1.5, -2.5, 0.75 }, { 10, -20, 5, 1 })) }))
   {
     CheckAgainst(reader->GetTransform(), Affine(aboutX, Centre, Shift));
   }
@@ -103,8 +105,8 @@ void CheckText(const std::string& dir)
 
 /// One variable as vnl_matlab_write writes it: header, name, column of values.
 template <typename Real>
-void AppendVariable(std::string& bytes, const std::string& name, const std::vector<double>& values,
-  bool bigEndian)
+void AppendVariable(
+  std::string& bytes, const std::string& name, const std::vector<double>& values, bool bigEndian)
 {
   const std::int32_t header[5] = { (bigEndian ? 1000 : 0) + (sizeof(Real) == 4 ? 10 : 0),
     static_cast<std::int32_t>(values.size()), 1, 0, static_cast<std::int32_t>(name.size() + 1) };
@@ -171,7 +173,8 @@ void WriteString(hid_t file, const std::string& path, const std::string& value)
   const hid_t type = H5Tcopy(H5T_C_S1);
   H5Tset_size(type, H5T_VARIABLE);
   const hid_t space = H5Screate(H5S_SCALAR);
-  const hid_t set = H5Dcreate2(file, path.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  const hid_t set =
+    H5Dcreate2(file, path.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
   const char* text = value.c_str();
   H5Dwrite(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, &text);
   H5Dclose(set);
@@ -220,7 +223,8 @@ void CheckHdf5(const std::string& dir)
   }
   CheckRefused({ WriteHdf5Composite(dir + "/other.h5", "/SomethingElse") },
     { "other.h5", "without /TransformGroup: not a transform file ITK wrote" });
-  CheckRefused({ Write(dir + "/fake.h5", "plain text, not HDF5") }, { "fake.h5", "not an HDF5 file" });
+  CheckRefused(
+    { Write(dir + "/fake.h5", "plain text, not HDF5") }, { "fake.h5", "not an HDF5 file" });
 }
 
 /// A dense field u = (1, 2, 3) mm on a small grid, as a piece of a chain.
@@ -244,8 +248,9 @@ void CheckDenseField(const std::string& dir)
   writer->SetFileName((dir + "/warp.vti").c_str());
   writer->Write();
   const std::string affine = Write(dir + "/for-warp.tfm",
-    Banner + TextTransform("AffineTransform_double_3_3", AffineParameters(),
-               { Centre[0], Centre[1], Centre[2] }));
+    Banner +
+      TextTransform(
+        "AffineTransform_double_3_3", AffineParameters(), { Centre[0], Centre[1], Centre[2] }));
   // As antsApplyTransforms -t warp.vti -t affine: the warp first.
   auto reader = Read({ dir + "/warp.vti", affine });
   if (!reader)
@@ -262,7 +267,8 @@ void CheckDenseField(const std::string& dir)
     DC_CHECK_NEAR(out[i], expected[i], 1e-12);
   }
   DC_CHECK(reader->GetReferenceGrid() && reader->GetReferenceGrid()->GetNumberOfPoints() == 210);
-  CheckRefused({ "!" + dir + "/warp.vti" }, { "warp.vti", "only a linear transform can be inverted" });
+  CheckRefused(
+    { "!" + dir + "/warp.vti" }, { "warp.vti", "only a linear transform can be inverted" });
 }
 
 void CheckRefusals(const std::string& dir)
@@ -273,9 +279,10 @@ void CheckRefusals(const std::string& dir)
   CheckRefused({ Write(dir + "/flat.tfm",
                  Banner + TextTransform("AffineTransform_double_2_2", { 1, 0, 0, 1, 0, 0 }, {})) },
     { "flat.tfm", "is a 2-D transform; DeformCast reads 3-D ones" });
-  CheckRefused(
-    { Write(dir + "/nan.tfm", Banner + "Transform: TranslationTransform_double_3_3\n"
-                                       "Parameters: 1 nan 3\nFixedParameters: \n") },
+  CheckRefused({ Write(dir + "/nan.tfm",
+                 Banner +
+                   "Transform: TranslationTransform_double_3_3\n"
+                   "Parameters: 1 nan 3\nFixedParameters: \n") },
     { "nan.tfm", "line 3", "value 2, 'nan', is not a finite number" });
   CheckRefused({ Write(dir + "/two.tfm",
                  Banner + TextTransform("TranslationTransform_double_3_3", { 1, 2, 3 }, {}) +
@@ -284,16 +291,27 @@ void CheckRefusals(const std::string& dir)
   CheckRefused({ Write(dir + "/early.tfm", Banner + "Parameters: 1 2 3\n") },
     { "early.tfm", "line 2: Parameters before any Transform line" });
   CheckRefused({ Write(dir + "/nested.tfm",
-                 Banner + "Transform: CompositeTransform_double_3_3\n"
-                          "Transform: CompositeTransform_double_3_3\n") },
+                 Banner +
+                   "Transform: CompositeTransform_double_3_3\n"
+                   "Transform: CompositeTransform_double_3_3\n") },
     { "nested.tfm", "a CompositeTransform within a CompositeTransform is not supported" });
   CheckRefused({ Write(dir + "/singular.tfm",
-                 Banner + TextTransform("MatrixOffsetTransformBase_double_3_3",
-                            { 0, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0 }, {})) },
+                 Banner +
+                   TextTransform("MatrixOffsetTransformBase_double_3_3",
+                     { 0, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0 }, {})) },
     { "singular.tfm", "MatrixOffsetTransformBase's matrix is singular" });
+  CheckRefused({ Write(dir + "/long-type.tfm",
+                 Banner + TextTransform(std::string(200, 'A') + "_double_3_3", { 1 }, {})) },
+    { "long-type.tfm", "a transform type of 211 characters is not an ITK transform type" });
+  CheckRefused({ Write(dir + "/huge-field.tfm",
+                 Banner +
+                   TextTransform("DisplacementFieldTransform_double_3_3", {},
+                     { 4194304, 2097152, 2097152, 0, 0, 0, 1, 1, 1, 1, 0, 0, 0, 1, 0, 0, 0, 1 })) },
+    { "huge-field.tfm", "the grid of 4194304 x 2097152 x 2097152 points needs", "memory budget" });
   CheckRefused({ dir + "/absent.tfm" }, { "absent.tfm", "no such file" });
   CheckRefused({ Write(dir + "/empty.tfm", "") }, { "empty.tfm", "the file is empty" });
-  CheckRefused({ Write(dir + "/transform.png", "x") }, { "transform.png", "unknown transform file" });
+  CheckRefused(
+    { Write(dir + "/transform.png", "x") }, { "transform.png", "unknown transform file" });
 }
 }
 
