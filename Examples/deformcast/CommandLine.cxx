@@ -177,20 +177,21 @@ DerivativeOptions DerivativeOptions::Parse(
   }
   else if (options.Get("--method") == "analytic")
   {
-    throw UsageError(command + ": --method analytic needs --transform (a field has no "
-                               "derivatives of its own)");
+    throw UsageError(command +
+      ": --method analytic needs --transform (a field has no "
+      "derivatives of its own)");
   }
   DerivativeOptions parsed;
   parsed.Method = options.GetChoice("--method", methods);
   const std::string method = Measures::GetDerivativeMethodName(parsed.Method);
   for (const char* option : { "--scale", "--sigma" })
   {
-    const bool applies = std::string(option) == "--scale" ? parsed.Method == Measures::CENTRAL_DIFFERENCES
-                                                         : parsed.Method == Measures::GAUSSIAN;
+    const bool applies = std::string(option) == "--scale"
+      ? parsed.Method == Measures::CENTRAL_DIFFERENCES
+      : parsed.Method == Measures::GAUSSIAN;
     if (options.Has(option) && !applies)
     {
-      throw UsageError(
-        command + ": option " + option + " does not apply to --method " + method);
+      throw UsageError(command + ": option " + option + " does not apply to --method " + method);
     }
   }
   parsed.Scale = options.GetNumber("--scale", 1.0);

@@ -78,6 +78,7 @@ void Configure(const ParsedOptions& options, const std::vector<std::string>& arr
   {
     return;
   }
+  measures->ComputeDisplacementOff();
   measures->SetComputeGrowth(asked(vtkDeformationMeasures::GrowthArrayName()));
   measures->SetComputeDeterminant(asked(vtkDeformationMeasures::DeterminantArrayName()));
   measures->SetComputeMagnitude(asked(vtkDeformationMeasures::MagnitudeArrayName()));
@@ -125,8 +126,9 @@ int RunMeasures(const std::vector<std::string>& arguments)
   const ParsedOptions options("measures", MeasuresOptions, arguments);
   if (options.Has("--help"))
   {
-    std::cout << "usage: deformcast measures (--field FILE | --transform FILE...) [options] -o OUT\n\n"
-              << DescribeOptions(MeasuresOptions);
+    std::cout
+      << "usage: deformcast measures (--field FILE | --transform FILE...) [options] -o OUT\n\n"
+      << DescribeOptions(MeasuresOptions);
     return 0;
   }
   if (!options.Has("--field") && !options.Has("--transform"))

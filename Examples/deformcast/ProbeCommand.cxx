@@ -7,13 +7,13 @@
 #include <DeformationMath.h>
 #include <vtkAbstractTransform.h>
 #include <vtkDataArray.h>
-#include <vtkDeformationTransformSampler.h>
 #include <vtkDeformationMeasures.h>
 #include <vtkDeformationMessageCapture.h>
+#include <vtkDeformationTransformSampler.h>
 #include <vtkExtractVOI.h>
 #include <vtkImageData.h>
-#include <vtkNew.h>
 #include <vtkMath.h>
+#include <vtkNew.h>
 #include <vtkPointData.h>
 
 #include <algorithm>
@@ -83,8 +83,8 @@ void Locate(vtkImageData* grid, const double point[3], const std::string& blame,
           continuous[axis] <= extent[2 * axis + 1] + 0.5))
     {
       std::ostringstream text;
-      text << "probe: " << blame << ": the point (" << Join(point, 3)
-           << ") lies outside the " << gridName;
+      text << "probe: " << blame << ": the point (" << Join(point, 3) << ") lies outside the "
+           << gridName;
       throw UsageError(text.str());
     }
   }
@@ -136,6 +136,50 @@ std::string JacobianAtPoint(vtkAbstractTransform* transform, const double point[
   text << std::setprecision(9) << "J_at_point: " << Join(jacobian[0], 3) << "; "
        << Join(jacobian[1], 3) << "; " << Join(jacobian[2], 3) << "\n"
        << "det_J_at_point: " << vtkMath::Determinant3x3(jacobian) << "\n";
+  return text.str();
+}
+
+/// u at the point itself: the transform's, else trilinear within the cell that holds it.
+void DisplacementAtPoint(vtkImageData* field, const TransformInput& transform,
+  const double point[3], const double continuous[3], double u[3])
+{
+  if (transform)
+  {
+    transform.Transform()->TransformPoint(point, u);
+    vtkMath::Subtract(u, point, u);
+    return;
+  }
+  vtkDeformationMeasures::InterpolateDisplacement(
+    field, field->GetPointData()->GetVectors(), continuous, u);
+}
+
+/// The lines from "point" to "fold": the measures of the voxel nearest the
+/// point, @a alsoAtPoint after u at the point itself.
+std::string Readout(vtkImageData* result, vtkImageData* field, const double point[3],
+  const int nearest[3], const double atPoint[3], const std::string& alsoAtPoint)
+{
+  vtkPointData* values = result->GetPointData();
+  const vtkIdType id = result->ComputePointId(const_cast<int*>(nearest));
+  double voxel[3], u[3], jacobian[9];
+  result->TransformIndexToPhysicalPoint(nearest[0], nearest[1], nearest[2], voxel);
+  // From the field itself: where its displacement array is also its
+  // scalars, the cropped copy carries it as scalars only, not as vectors.
+  field->GetPointData()->GetVectors()->GetTuple(
+    field->ComputePointId(const_cast<int*>(nearest)), u);
+  values->GetArray(vtkDeformationMeasures::JacobianArrayName())->GetTuple(id, jacobian);
+  const auto value = [&](const char* name) { return values->GetArray(name)->GetTuple1(id); };
+  std::ostringstream text;
+  text << std::setprecision(9) << "point: " << Join(point, 3) << "\n"
+       << "voxel: " << nearest[0] << " " << nearest[1] << " " << nearest[2] << " (at "
+       << Join(voxel, 3) << ", "
+       << std::hypot(point[0] - voxel[0], point[1] - voxel[1], point[2] - voxel[2]) << " away)\n"
+       << "u_at_point: " << Join(atPoint, 3) << "\n"
+       << alsoAtPoint << "u: " << Join(u, 3) << "\n"
+       << "J: " << Join(jacobian, 3) << "; " << Join(jacobian + 3, 3) << "; "
+       << Join(jacobian + 6, 3) << "\n"
+       << "det_J: " << value(vtkDeformationMeasures::DeterminantArrayName()) << "\n"
+       << "growth: " << value(vtkDeformationMeasures::GrowthArrayName()) << "\n"
+       << "fold: " << value(vtkDeformationMeasures::FoldMaskArrayName()) << "\n";
   return text.str();
 }
 
@@ -205,12 +249,10 @@ int RunProbe(const std::vector<std::string>& arguments)
   double continuous[3];
   int nearest[3];
   Locate(field, point, blame, transform ? "reference grid" : "field's grid", continuous, nearest);
-  if (transform)
-  {
-    field = Block(field, transform, measures, nearest);
-  }
-  vtkDataArray* displacement = field->GetPointData()->GetVectors();
-  measures->SetInputData(transform ? field : Block(field, transform, measures, nearest));
+  // With a transform, the block sampled around the voxel stands for the field.
+  vtkSmartPointer<vtkImageData> block = Block(field, transform, measures, nearest);
+  field = transform ? block : field;
+  measures->SetInputData(block);
   {
     vtkDeformationMessageCapture capture;
     measures->Update();
@@ -219,46 +261,11 @@ int RunProbe(const std::vector<std::string>& arguments)
       throw UsageError("probe: " + blame + ": " + capture.GetFirstMessage());
     }
   }
-  vtkImageData* result = measures->GetOutput();
-  vtkPointData* values = result->GetPointData();
-  const vtkIdType id = result->ComputePointId(nearest);
-  double voxel[3];
-  result->TransformIndexToPhysicalPoint(nearest[0], nearest[1], nearest[2], voxel);
-  double u[3], jacobian[9];
-  // From the field itself: where its displacement array is also its
-  // scalars, the cropped copy carries it as scalars only, not as vectors.
-  displacement->GetTuple(field->ComputePointId(nearest), u);
-  values->GetArray(vtkDeformationMeasures::JacobianArrayName())->GetTuple(id, jacobian);
-  const double distance = std::hypot(point[0] - voxel[0], point[1] - voxel[1], point[2] - voxel[2]);
-
-  // u at the point itself: the transform's, else trilinear within the cell that holds it.
   double atPoint[3];
-  if (transform)
-  {
-    transform.Transform()->TransformPoint(point, atPoint);
-    vtkMath::Subtract(atPoint, point, atPoint);
-  }
-  else
-  {
-    vtkDeformationMeasures::InterpolateDisplacement(field, displacement, continuous, atPoint);
-  }
-
-  std::cout << std::setprecision(9) << "point: " << Join(point, 3) << "\n"
-            << "voxel: " << nearest[0] << " " << nearest[1] << " " << nearest[2] << " (at "
-            << Join(voxel, 3) << ", " << distance << " away)\n"
-            << "u_at_point: " << Join(atPoint, 3) << "\n"
-            << (transform ? JacobianAtPoint(transform.Transform(), point) : std::string())
-            << "u: " << Join(u, 3) << "\n"
-            << "J: " << Join(jacobian, 3) << "; " << Join(jacobian + 3, 3) << "; "
-            << Join(jacobian + 6, 3) << "\n"
-            << "det_J: "
-            << values->GetArray(vtkDeformationMeasures::DeterminantArrayName())->GetTuple1(id)
-            << "\n"
-            << "growth: "
-            << values->GetArray(vtkDeformationMeasures::GrowthArrayName())->GetTuple1(id) << "\n"
-            << "fold: "
-            << values->GetArray(vtkDeformationMeasures::FoldMaskArrayName())->GetTuple1(id) << "\n"
-            << DigitalLines(field, displacement, nearest);
+  DisplacementAtPoint(field, transform, point, continuous, atPoint);
+  std::cout << Readout(measures->GetOutput(), field, point, nearest, atPoint,
+                 transform ? JacobianAtPoint(transform.Transform(), point) : std::string())
+            << DigitalLines(field, field->GetPointData()->GetVectors(), nearest);
   transform.NoteGrid("probe");
   return 0;
 }

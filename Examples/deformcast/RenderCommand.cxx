@@ -6,8 +6,8 @@
 #include "OutputSequence.h"
 #include "ProgressBar.h"
 #include "SceneInputs.h"
-#include "TransformInputs.h"
 #include "TissueMask.h"
+#include "TransformInputs.h"
 
 #include "vtkDeformationHeadlessRendering.h"
 #include "vtkDeformationMeasures.h"
@@ -20,11 +20,11 @@
 #include <vtkColorTransferFunction.h>
 #include <vtkDataArray.h>
 #include <vtkImageData.h>
+#include <vtkLight.h>
 #include <vtkNew.h>
 #include <vtkPiecewiseFunction.h>
 #include <vtkPointData.h>
 #include <vtkRenderWindow.h>
-#include <vtkLight.h>
 #include <vtkRenderer.h>
 #include <vtkVolume.h>
 #include <vtkVolumeProperty.h>
@@ -261,8 +261,8 @@ void ConfigureSmear(const ParsedOptions& options, vtkDeformationVolumeProperty* 
 void ConfigureSurfaces(const ParsedOptions& options, vtkDeformationVolumeProperty* property)
 {
   property->SetStripes(options.Has("--stripes"));
-  property->SetStripeWidth(GetBounded(
-    options, "--stripe-width", property->GetStripeWidth(), 1.0e-6, 1.0e6, "W > 0"));
+  property->SetStripeWidth(
+    GetBounded(options, "--stripe-width", property->GetStripeWidth(), 1.0e-6, 1.0e6, "W > 0"));
   const std::string coloring = options.Get("--stripe-color", "");
   if (coloring == "angle")
   {

@@ -177,8 +177,8 @@ vtkSmartPointer<vtkImageData> LoadSliceField(
   if (transform)
   {
     name = transform.Files;
-    return SampleTransform(transform, "slice",
-      "for the grid and the arrows (the measures are the transform's own)");
+    return SampleTransform(
+      transform, "slice", "for the grid and the arrows (the measures are the transform's own)");
   }
   if (options.Has("--field"))
   {

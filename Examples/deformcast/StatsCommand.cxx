@@ -157,7 +157,8 @@ int RunStats(const std::vector<std::string>& arguments)
   const ParsedOptions options("stats", StatsOptions, arguments);
   if (options.Has("--help"))
   {
-    std::cout << "usage: deformcast stats (--field FILE | --transform FILE...) [--mask FILE] [--labels FILE] "
+    std::cout << "usage: deformcast stats (--field FILE | --transform FILE...) [--mask FILE] "
+                 "[--labels FILE] "
                  "[--format json|csv] [-o OUT]\n\n"
               << Help << DescribeOptions(StatsOptions);
     return 0;

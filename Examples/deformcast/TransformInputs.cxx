@@ -16,18 +16,22 @@ namespace deformcast
 namespace
 {
 /// antsApplyTransforms' "[FILE,1]" (or ",true"): the file, inverted.
-std::pair<std::string, bool> ParseTransformFile(const std::string& value, const std::string& command)
+std::pair<std::string, bool> ParseTransformFile(
+  const std::string& value, const std::string& command)
 {
   if (value.size() < 2 || value.front() != '[' || value.back() != ']')
   {
     return { value, false };
   }
   const size_t comma = value.rfind(',');
-  const std::string flag = comma == std::string::npos ? "" : value.substr(comma + 1, value.size() - comma - 2);
+  const std::string flag =
+    comma == std::string::npos ? "" : value.substr(comma + 1, value.size() - comma - 2);
   if (flag != "0" && flag != "1" && flag != "true" && flag != "false")
   {
-    throw UsageError(command + ": option --transform needs FILE or [FILE,1] (antsApplyTransforms' "
-                               "inverse), not '" + value + "'");
+    throw UsageError(command +
+      ": option --transform needs FILE or [FILE,1] (antsApplyTransforms' "
+      "inverse), not '" +
+      value + "'");
   }
   return { value.substr(1, comma - 1), flag == "1" || flag == "true" };
 }
@@ -47,7 +51,8 @@ std::vector<OptionSpec> TransformSpecs()
 {
   return {
     { "--transform", "FILE",
-      "a transform a registration tool wrote, instead of --field: elastix TransformParameters.N.txt, "
+      "a transform a registration tool wrote, instead of --field: elastix "
+      "TransformParameters.N.txt, "
       "ITK .tfm/.txt/.h5, ANTs .mat, a warp field; repeat it for a chain, taken as "
       "antsApplyTransforms takes its -t list (a point goes through them in the order given); "
       "[FILE,1] inverts a linear one (default none)" },

@@ -6,8 +6,8 @@
 #include "CommandLine.h"
 
 #include "vtkDeformationTransformReader.h" // For the chain
-#include "vtkImageData.h"                   // For its grid
-#include "vtkSmartPointer.h"                // For both
+#include "vtkImageData.h"                  // For its grid
+#include "vtkSmartPointer.h"               // For both
 
 #include <string>
 #include <vector>
@@ -23,10 +23,10 @@ std::vector<OptionSpec> TransformSpecs();
 struct TransformInput
 {
   vtkSmartPointer<vtkDeformationTransformReader> Reader; ///< null without --transform
-  vtkSmartPointer<vtkImageData> Grid;                   ///< --reference's, else the files'
-  std::string Files;                                    ///< "'a' then 'b'", for messages
-  std::string GridName;                                 ///< which grid Grid is
-  bool GridFromFiles = false;                           ///< no --reference
+  vtkSmartPointer<vtkImageData> Grid;                    ///< --reference's, else the files'
+  std::string Files;                                     ///< "'a' then 'b'", for messages
+  std::string GridName;                                  ///< which grid Grid is
+  bool GridFromFiles = false;                            ///< no --reference
 
   explicit operator bool() const { return this->Reader != nullptr; }
   vtkAbstractTransform* Transform() const;

@@ -30,7 +30,10 @@ void ComputeInto(vtkAbstractTransform* transform, vtkImageData* grid, Value* dis
         for (int component = 0; component < 3; ++component)
         {
           row.Displacement[component][i] = u[component];
-          displacement[3 * (first + i) + component] = static_cast<Value>(u[component]);
+          if (displacement)
+          {
+            displacement[3 * (first + i) + component] = static_cast<Value>(u[component]);
+          }
           for (int axis = 0; axis < 3; ++axis)
           {
             row.IndexGradient[axis][component][i] = indexGradient[axis][component];
@@ -53,8 +56,8 @@ void ComputeTransformDerivatives(vtkAbstractTransform* transform, vtkImageData* 
   }
   else
   {
-    ComputeInto(transform, grid, vtkFloatArray::FastDownCast(displacement)->GetPointer(0), writer,
-      algorithm);
+    auto* floats = vtkFloatArray::FastDownCast(displacement);
+    ComputeInto(transform, grid, floats ? floats->GetPointer(0) : nullptr, writer, algorithm);
   }
 }
 }

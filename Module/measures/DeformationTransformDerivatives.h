@@ -19,7 +19,7 @@ class MeasureWriter;
 /**
  * The measures of every point of @a grid from @a transform's derivatives,
  * and u = T(x) - x into @a displacement (3 components, float or double,
- * one tuple per point).
+ * one tuple per point) where it is not null.
  */
 void ComputeTransformDerivatives(vtkAbstractTransform* transform, vtkImageData* grid,
   vtkDataArray* displacement, const MeasureWriter& writer, vtkAlgorithm* algorithm);

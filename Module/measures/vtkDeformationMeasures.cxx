@@ -209,6 +209,7 @@ void vtkDeformationMeasures::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "FoldCriterion: " << GetFoldCriterionName(this->FoldCriterion) << "\n";
   os << indent << "ComputeLogDeterminant: " << onOff(this->ComputeLogDeterminant) << "\n";
   os << indent << "ComputeJacobian: " << onOff(this->ComputeJacobian) << "\n";
+  os << indent << "ComputeDisplacement: " << onOff(this->ComputeDisplacement) << "\n";
   os << indent
      << "OutputPrecision: " << (this->OutputPrecision == DOUBLE_PRECISION ? "Double" : "Single")
      << "\n";
@@ -478,6 +479,11 @@ vtkSmartPointer<vtkDataArray> vtkDeformationMeasures::DisplacementToMeasure(
   }
   const bool asDouble = this->OutputPrecision == DOUBLE_PRECISION;
   vtkSmartPointer<vtkDataArray> displacement;
+  const bool digital = this->FoldCriterion == FOLD_DIGITAL && this->ComputeFoldMask;
+  if (this->DerivativeMethod == ANALYTIC && !this->ComputeDisplacement && !digital)
+  {
+    return nullptr; // the derivative stage needs no array
+  }
   if (this->DerivativeMethod == ANALYTIC)
   {
     // Filled as the derivatives are taken.
@@ -522,7 +528,7 @@ int vtkDeformationMeasures::RequestData(
   }
   vtkSmartPointer<vtkDataArray> displacement =
     problem.empty() ? this->DisplacementToMeasure(inputVector, input, problem) : nullptr;
-  if (!displacement)
+  if (!problem.empty())
   {
     vtkErrorMacro(<< problem);
     return 0;
@@ -562,7 +568,7 @@ int vtkDeformationMeasures::RequestData(
   }
   output->ShallowCopy(input);
   outputs.AddTo(output->GetPointData());
-  if (this->Transform)
+  if (this->Transform && this->ComputeDisplacement)
   {
     output->GetPointData()->SetVectors(displacement);
   }

@@ -34,8 +34,9 @@
  * A transform (SetTransform: the chains vtkDeformationTransformReader reads
  * from registration tools' files) takes the place of the input's array:
  * the input then gives the grid alone (a reference image), u(x) = T(x) - x
- * is sampled at its points and output as Displacement (the active vectors;
- * an input array of that name is replaced), and the derivatives are the
+ * is sampled at its points and output as Displacement (the active vectors,
+ * where ComputeDisplacement is on; an input array of that name is
+ * replaced), and the derivatives are the
  * transform's own (ANALYTIC, the default with a transform) or those of the
  * sampled field (CENTRAL_DIFFERENCES, GAUSSIAN), for comparison with the
  * dense route.
@@ -226,6 +227,14 @@ public:
   ///@}
 
   ///@{
+  /// With a transform, output its u as Displacement (default on; off, u is
+  /// still sampled where the DIGITAL fold criterion needs it, but not output).
+  vtkSetMacro(ComputeDisplacement, vtkTypeBool);
+  vtkGetMacro(ComputeDisplacement, vtkTypeBool);
+  vtkBooleanMacro(ComputeDisplacement, vtkTypeBool);
+  ///@}
+
+  ///@{
   /// Output the 9-component Jacobian (default off).
   vtkSetMacro(ComputeJacobian, vtkTypeBool);
   vtkGetMacro(ComputeJacobian, vtkTypeBool);
@@ -299,6 +308,7 @@ protected:
   vtkTypeBool ComputeFoldMask = true;
   vtkTypeBool ComputeLogDeterminant = false;
   vtkTypeBool ComputeJacobian = false;
+  vtkTypeBool ComputeDisplacement = true;
   int OutputPrecision = SINGLE_PRECISION;
   int FoldCriterion = FOLD_CENTRAL;
 

@@ -72,10 +72,12 @@ set(render_tests
 
 # Tests with arguments of their own.
 set(harness_tests
+  TestFuzzCorpus.cxx
   TestSliceViewGeometry.cxx
   TestTransformsAgainstAnts.cxx
   TestTransformsAgainstElastix.cxx
   TestTransformsAgainstItk.cxx
+  TestTransformsAgainstNiftyReg.cxx
   TestDeformationNIfTIThroughITK.cxx
   TestGLSLAgreement.cxx
   TestGLSLContourness.cxx
@@ -151,6 +153,18 @@ add_test(NAME TestTransformsAgainstAnts
     "${PROJECT_SOURCE_DIR}/Testing/Data/Transforms/ants" "${deformcast_test_output_dir}"
     $<$<BOOL:${DEFORMCAST_ANTS_APPLY}>:${DEFORMCAST_ANTS_APPLY}>)
 set_tests_properties(TestTransformsAgainstAnts PROPERTIES LABELS "unit")
+
+# The fuzzers' corpus through the readers: read, or refused in one line.
+add_test(NAME TestFuzzCorpus
+  COMMAND DeformCastCxxTests TestFuzzCorpus "${PROJECT_SOURCE_DIR}/Testing/Fuzz")
+set_tests_properties(TestFuzzCorpus PROPERTIES LABELS "unit")
+
+# DeformCast's reading of NiftyReg's control-point grids against NiftyReg's
+# own reg_transform and reg_jacobian.
+add_test(NAME TestTransformsAgainstNiftyReg
+  COMMAND DeformCastCxxTests TestTransformsAgainstNiftyReg
+    "${PROJECT_SOURCE_DIR}/Testing/Data/Transforms/niftyreg")
+set_tests_properties(TestTransformsAgainstNiftyReg PROPERTIES LABELS "unit")
 
 # DeformCast's reading of ITK's transform files against ITK's own points,
 # the files written by OutsideBuilds/ItkTransforms with this machine's ITK.

@@ -181,8 +181,7 @@ void CheckOutside(int order)
   vtkSmartPointer<vtkImageData> grid = MakeCoefficients(LinearFunction, true);
   for (const bool inclusive : { false, true })
   {
-    vtkSmartPointer<vtkDeformationBSplineTransform> bspline =
-      MakeBSpline(grid, order, inclusive);
+    vtkSmartPointer<vtkDeformationBSplineTransform> bspline = MakeBSpline(grid, order, inclusive);
     const double lower = 0.5 * (order - 1);
     const double below[3] = { lower - 1e-9, 3.0, 2.5 };
     const double face[3] = { 3.0, 7.0 - lower, 2.5 };

@@ -44,8 +44,8 @@ Vec3d Wave(const Vec3d& x)
     0.1 * x.x - 0.01 * x.y * x.y);
 }
 
-void Evaluate(vtkDeformationFieldTransform* transform, const double x[3], double u[3],
-  double jacobian[3][3])
+void Evaluate(
+  vtkDeformationFieldTransform* transform, const double x[3], double u[3], double jacobian[3][3])
 {
   double out[3];
   transform->InternalTransformDerivative(x, out, jacobian);

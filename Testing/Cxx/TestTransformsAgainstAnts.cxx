@@ -27,9 +27,9 @@
 
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
+#include "vtkImageData.h"
 #include "vtkMath.h"
 #include "vtkMatrix3x3.h"
-#include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
 
@@ -58,7 +58,8 @@ vtkSmartPointer<vtkImageData> ReadImage(const std::string& path)
 
 /// The measures of the chain of @a files (antsApplyTransforms' -t order; a
 /// "!"-prefixed one inverted) on the fixed image's grid.
-vtkSmartPointer<vtkImageData> Measure(const std::vector<std::string>& files, bool nonlinearOnly = false)
+vtkSmartPointer<vtkImageData> Measure(
+  const std::vector<std::string>& files, bool nonlinearOnly = false)
 {
   vtkNew<vtkDeformationTransformReader> reader;
   for (const std::string& file : files)
@@ -87,7 +88,8 @@ vtkSmartPointer<vtkImageData> Measure(const std::vector<std::string>& files, boo
 }
 
 /// The largest difference over the voxels at least @a margin from every face.
-double LargestDifference(vtkImageData* grid, vtkDataArray* a, vtkDataArray* b, int margin, bool relative)
+double LargestDifference(
+  vtkImageData* grid, vtkDataArray* a, vtkDataArray* b, int margin, bool relative)
 {
   int size[3];
   grid->GetDimensions(size);
@@ -244,8 +246,8 @@ int TestTransformsAgainstAnts(int argc, char* argv[])
   Compare({ chain[0], chain[1] }, Data + "/warp_only_field.nii.gz",
     Data + "/warp_only_jacobian.nii.gz", "the chain with NonlinearOnly", true);
   Compare({ chain[1] }, Data + "/affine_only_field.nii.gz", "", "-t reg_0GenericAffine.mat");
-  Compare({ "!" + chain[1] }, Data + "/inverse_affine_field.nii.gz", "",
-    "-t [reg_0GenericAffine.mat,1]");
+  Compare(
+    { "!" + chain[1] }, Data + "/inverse_affine_field.nii.gz", "", "-t [reg_0GenericAffine.mat,1]");
   Compare({ "reg_Composite.h5" }, Data + "/composite_field.nii.gz", "", "-t reg_Composite.h5");
   // The affine's share of det J: the chain's over the warp's, voxel by voxel.
   vtkSmartPointer<vtkImageData> whole = Measure({ chain[0], chain[1] });
@@ -259,7 +261,7 @@ int TestTransformsAgainstAnts(int argc, char* argv[])
       DC_CHECK_NEAR(a->GetComponent(id, 0) / b->GetComponent(id, 0), 1.278982, 5e-6);
     }
   }
-  if (argc > 3)
+  if (argc > 3 && argv[3][0] != '\0')
   {
     const std::string out = std::string(argv[2]) + "/ants-composed.nii.gz";
     const std::string command = std::string(argv[3]) + " -d 3 --float 0 -r " + Data +

@@ -39,7 +39,8 @@ double Phantom(const double p[3])
   for (int blob = 0; blob < 4; ++blob)
   {
     value += weights[blob] *
-      std::exp(-vtkMath::Distance2BetweenPoints(p, centres[blob]) / (2 * radii[blob] * radii[blob]));
+      std::exp(
+        -vtkMath::Distance2BetweenPoints(p, centres[blob]) / (2 * radii[blob] * radii[blob]));
   }
   return 100.0 * value;
 }
@@ -94,8 +95,9 @@ std::string Parameters(const std::string& transform)
          "(MovingImagePyramid \"MovingSmoothingImagePyramid\")\n"
          "(Optimizer \"AdaptiveStochasticGradientDescent\")\n(Transform \"" +
     transform + "\")\n(Metric \"AdvancedMeanSquares\")\n" +
-    (bspline ? "(FinalGridSpacingInPhysicalUnits 12)\n"
-             : "(AutomaticScalesEstimation \"true\")\n(AutomaticTransformInitialization \"true\")\n") +
+    (bspline
+        ? "(FinalGridSpacingInPhysicalUnits 12)\n"
+        : "(AutomaticScalesEstimation \"true\")\n(AutomaticTransformInitialization \"true\")\n") +
     "(HowToCombineTransforms \"Compose\")\n(NumberOfResolutions 1)\n"
     "(MaximumNumberOfIterations 100)\n(NumberOfSpatialSamples 2000)\n"
     "(NewSamplesEveryIteration \"true\")\n(ImageSampler \"Random\")\n"
@@ -181,8 +183,8 @@ void Compare(const std::string& transformix, const std::string& reference, const
   }
   vtkPointData* values = ours->GetPointData();
   const double u = LargestDifference(values->GetVectors(), field->GetPointData()->GetArray(0));
-  const double det = LargestDifference(values->GetArray("Determinant"),
-    determinant->GetPointData()->GetArray(0), true);
+  const double det = LargestDifference(
+    values->GetArray("Determinant"), determinant->GetPointData()->GetArray(0), true);
   const double j =
     LargestDifference(values->GetArray("Jacobian"), jacobian->GetPointData()->GetArray(0));
   std::cout << what << ": largest |u - transformix's| " << u << " mm, det J relative " << det
@@ -223,7 +225,8 @@ int TestTransformsAgainstElastix(int argc, char* argv[])
     std::cerr << "usage: TestTransformsAgainstElastix ELASTIX TRANSFORMIX OUTDIR\n";
     return EXIT_FAILURE;
   }
-  const std::string elastix = argv[1], transformix = argv[2], dir = std::string(argv[3]) + "/elastix";
+  const std::string elastix = argv[1], transformix = argv[2],
+                    dir = std::string(argv[3]) + "/elastix";
   std::string error;
   std::system(("mkdir -p " + dir + "/affine " + dir + "/euler").c_str());
   if (!vtkDeformationIO::Write(Image(false), dir + "/fixed.mha", error) ||

@@ -127,7 +127,8 @@ int TestTransformsAgainstItk(int argc, char* argv[])
   {
     const std::string name = listing.GetFile(i);
     const std::string suffix = ".reference.txt";
-    if (name.size() <= suffix.size() || name.compare(name.size() - suffix.size(), suffix.size(), suffix))
+    if (name.size() <= suffix.size() ||
+      name.compare(name.size() - suffix.size(), suffix.size(), suffix))
     {
       continue;
     }

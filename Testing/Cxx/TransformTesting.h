@@ -71,8 +71,8 @@ inline void CheckAgainst(
   transform->Update();
   for (int sample = 0; sample < 27; ++sample)
   {
-    const double x[3] = { -60.0 + 60.0 * (sample % 3) + 0.37, -60.0 + 60.0 * ((sample / 3) % 3) - 1.3,
-      -60.0 + 60.0 * (sample / 9) + 2.9 };
+    const double x[3] = { -60.0 + 60.0 * (sample % 3) + 0.37,
+      -60.0 + 60.0 * ((sample / 3) % 3) - 1.3, -60.0 + 60.0 * (sample / 9) + 2.9 };
     double out[3], jacobian[3][3], expected[3], expectedJacobian[3][3];
     transform->InternalTransformDerivative(x, out, jacobian);
     formula(x, expected, expectedJacobian);
