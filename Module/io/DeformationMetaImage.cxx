@@ -44,11 +44,12 @@ struct ElementType
 };
 
 // MetaIO's MET_LONG is four bytes; VTK's long is eight on LP64, so it maps to int.
-const ElementType ElementTypes[] = { { MET_CHAR, VTK_SIGNED_CHAR }, { MET_UCHAR, VTK_UNSIGNED_CHAR },
-  { MET_SHORT, VTK_SHORT }, { MET_USHORT, VTK_UNSIGNED_SHORT }, { MET_INT, VTK_INT },
-  { MET_UINT, VTK_UNSIGNED_INT }, { MET_LONG, VTK_INT }, { MET_ULONG, VTK_UNSIGNED_INT },
-  { MET_LONG_LONG, VTK_LONG_LONG }, { MET_ULONG_LONG, VTK_UNSIGNED_LONG_LONG },
-  { MET_FLOAT, VTK_FLOAT }, { MET_DOUBLE, VTK_DOUBLE } };
+const ElementType ElementTypes[] = { { MET_CHAR, VTK_SIGNED_CHAR },
+  { MET_UCHAR, VTK_UNSIGNED_CHAR }, { MET_SHORT, VTK_SHORT }, { MET_USHORT, VTK_UNSIGNED_SHORT },
+  { MET_INT, VTK_INT }, { MET_UINT, VTK_UNSIGNED_INT }, { MET_LONG, VTK_INT },
+  { MET_ULONG, VTK_UNSIGNED_INT }, { MET_LONG_LONG, VTK_LONG_LONG },
+  { MET_ULONG_LONG, VTK_UNSIGNED_LONG_LONG }, { MET_FLOAT, VTK_FLOAT },
+  { MET_DOUBLE, VTK_DOUBLE } };
 
 /// The MetaIO type of an array's values: by size and signedness, so that
 /// char, long and vtkIdType find their fixed-width twin.
@@ -158,14 +159,14 @@ struct HeaderText
 /// -2 for NDims x NDims; 0 for keys read as text.
 int NumberCount(const std::string& key)
 {
-  static const std::map<std::string, int> counts = { { "NDims", 1 }, { "ID", 1 },
-    { "ParentID", 1 }, { "CompressedDataSize", 1 }, { "HeaderSize", 1 }, { "ElementMin", 1 },
-    { "ElementMax", 1 }, { "ElementNumberOfChannels", 1 }, { "ElementNBits", 1 },
+  static const std::map<std::string, int> counts = { { "NDims", 1 }, { "ID", 1 }, { "ParentID", 1 },
+    { "CompressedDataSize", 1 }, { "HeaderSize", 1 }, { "ElementMin", 1 }, { "ElementMax", 1 },
+    { "ElementNumberOfChannels", 1 }, { "ElementNBits", 1 },
     { "ElementToIntensityFunctionSlope", 1 }, { "ElementToIntensityFunctionOffset", 1 },
     { "Color", 4 }, { "DimSize", -1 }, { "ElementSpacing", -1 }, { "ElementSize", -1 },
     { "Offset", -1 }, { "Position", -1 }, { "Origin", -1 }, { "ImagePosition", -1 },
-    { "CenterOfRotation", -1 }, { "SequenceID", -1 }, { "TransformMatrix", -2 },
-    { "Rotation", -2 }, { "Orientation", -2 } };
+    { "CenterOfRotation", -1 }, { "SequenceID", -1 }, { "TransformMatrix", -2 }, { "Rotation", -2 },
+    { "Orientation", -2 } };
   const auto found = counts.find(key);
   return found == counts.end() ? 0 : found->second;
 }
@@ -210,7 +211,7 @@ bool CheckNumbers(
   }
   std::vector<double> numbers;
   if (!ParseNumbers(key, value,
-        count == -1      ? dimensions
+        count == -1     ? dimensions
           : count == -2 ? dimensions * dimensions
                         : count,
         numbers, problem))
@@ -301,7 +302,7 @@ bool ReadHeaderText(const std::string& path, HeaderText& header, std::string& pr
       header.DataStart = stream.tellg();
       if (dimensions == 0 || !header.Find("DimSize") || !header.Find("ElementType"))
       {
-        problem = dimensions == 0 ? "the header has no NDims"
+        problem = dimensions == 0  ? "the header has no NDims"
           : header.Find("DimSize") ? "the header has no ElementType"
                                    : "the header has no DimSize";
         return false;
@@ -536,16 +537,16 @@ bool DataFits(const std::string& path, const vtkmetaio::MetaImage& meta, const H
     problem = "compressed LOCAL data needs CompressedDataSize";
     return false;
   }
-  const std::uint64_t compressedBytes =
-    compressedSize ? static_cast<std::uint64_t>(std::strtod(compressedSize->c_str(), nullptr))
-                   : available;
+  const std::uint64_t compressedBytes = compressedSize
+    ? static_cast<std::uint64_t>(std::strtod(compressedSize->c_str(), nullptr))
+    : available;
   if (compressedBytes > available || info.Bytes > MaxInflation * compressedBytes + 64)
   {
     problem = truncated;
     return false;
   }
-  const std::int64_t inflated = InflatedLength(
-    dataPath, local ? static_cast<std::uint64_t>(header.DataStart) : 0, compressedBytes, info.Bytes);
+  const std::int64_t inflated = InflatedLength(dataPath,
+    local ? static_cast<std::uint64_t>(header.DataStart) : 0, compressedBytes, info.Bytes);
   if (inflated < 0 || static_cast<std::uint64_t>(inflated) < info.Bytes)
   {
     problem = "the compressed data does not inflate to the " + std::to_string(info.Bytes) +
@@ -582,8 +583,7 @@ vtkSmartPointer<vtkImageData> ReadMetaImage(const std::string& path, std::string
     problem = "MetaIO cannot read the header: " + messages.FirstLine();
     return nullptr;
   }
-  if (!InterpretHeader(meta, header, info, problem) ||
-    !DataFits(path, meta, header, info, problem))
+  if (!InterpretHeader(meta, header, info, problem) || !DataFits(path, meta, header, info, problem))
   {
     return nullptr;
   }
@@ -668,8 +668,7 @@ bool WriteMetaImage(
   // to a lower-case .mha or .mhd.
   MetaIOMessages messages;
   std::ofstream stream(path, std::ios::binary);
-  if (!stream || !meta.WriteStream(&stream) || !messages.FirstLine().empty() ||
-    !stream.flush())
+  if (!stream || !meta.WriteStream(&stream) || !messages.FirstLine().empty() || !stream.flush())
   {
     problem = "cannot write the file";
     return false;

@@ -109,9 +109,10 @@ std::string Summarize(const std::string& path, HeaderSummary& summary)
   summary.Datatype = Field<std::int16_t>(header, version1 ? 70 : 12, swapped);
   summary.VoxOffset = version1 ? Field<float>(header, 108, swapped)
                                : static_cast<double>(Field<std::int64_t>(header, 168, swapped));
-  summary.IntentCode = version1 ? Field<std::int16_t>(header, 68, swapped)
-                                : Field<std::int32_t>(header, 504, swapped);
-  summary.IntentP1 = version1 ? Field<float>(header, 56, swapped) : Field<double>(header, 176, swapped);
+  summary.IntentCode =
+    version1 ? Field<std::int16_t>(header, 68, swapped) : Field<std::int32_t>(header, 504, swapped);
+  summary.IntentP1 =
+    version1 ? Field<float>(header, 56, swapped) : Field<double>(header, 176, swapped);
   const char* name = reinterpret_cast<const char*>(header + (version1 ? 328 : 508));
   summary.IntentName.assign(name, std::find(name, name + 16, '\0'));
   return "";

@@ -184,9 +184,9 @@ bool ChooseNIfTIVectorConvention(const NIfTIVectorHeader& header, vtkImageData* 
     }
   }
   convention = ConventionOfFrame(Frame::RAS);
-  convention.Positions = (niftyReg &&
-                           (header.IntentP1 == NiftyRegDeformationField ||
-                             header.IntentP1 == NiftyRegSplineGrid)) ||
+  convention.Positions =
+    (niftyReg &&
+      (header.IntentP1 == NiftyRegDeformationField || header.IntentP1 == NiftyRegSplineGrid)) ||
     (intent == IntentVector && header.IntentName == "Mapping");
   if (frame != Frame::FromHeader)
   {

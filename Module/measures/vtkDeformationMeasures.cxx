@@ -262,7 +262,7 @@ void vtkDeformationMeasures::SetTransform(vtkAbstractTransform* transform)
   if (this->Transform != transform)
   {
     this->Transform = transform;
-    this->DerivativeMethod = transform ? ANALYTIC
+    this->DerivativeMethod = transform     ? ANALYTIC
       : this->DerivativeMethod == ANALYTIC ? CENTRAL_DIFFERENCES
                                            : this->DerivativeMethod;
     this->Modified();
@@ -491,8 +491,7 @@ vtkSmartPointer<vtkDataArray> vtkDeformationMeasures::DisplacementToMeasure(
       vtkDataArray::CreateDataArray(asDouble ? VTK_DOUBLE : VTK_FLOAT));
     displacement->SetName("Displacement");
     displacement->SetNumberOfComponents(3);
-    displacement =
-      displacement->Allocate(3 * input->GetNumberOfPoints()) ? displacement : nullptr;
+    displacement = displacement->Allocate(3 * input->GetNumberOfPoints()) ? displacement : nullptr;
     if (displacement)
     {
       displacement->SetNumberOfTuples(input->GetNumberOfPoints());

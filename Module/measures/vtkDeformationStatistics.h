@@ -68,7 +68,7 @@
 #define vtkDeformationStatistics_h
 
 #include "DeformCastModule.h" // For export macro
-#include "vtkSmartPointer.h" // For Transform
+#include "vtkSmartPointer.h"  // For Transform
 #include "vtkTableAlgorithm.h"
 
 class vtkAbstractTransform;

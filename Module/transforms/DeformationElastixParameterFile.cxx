@@ -37,8 +37,8 @@ std::vector<std::string> SplitWords(const std::string& inside)
 }
 
 /// One line's parameter into @a parameters; false with @a problem set.
-bool ParseLine(std::string line, int number, deformcast::ElastixParameterMap& parameters,
-  std::string& problem)
+bool ParseLine(
+  std::string line, int number, deformcast::ElastixParameterMap& parameters, std::string& problem)
 {
   for (char& c : line)
   {

@@ -274,8 +274,8 @@ TransformPiece OwnPiece(
     problem = "it has no Transform: not a transform parameter file elastix wrote";
     return TransformPiece();
   }
-  if (type == "TranslationTransform" || type == "EulerTransform" ||
-    type == "SimilarityTransform" || type == "AffineTransform")
+  if (type == "TranslationTransform" || type == "EulerTransform" || type == "SimilarityTransform" ||
+    type == "AffineTransform")
   {
     return LinearPiece(file, type, problem);
   }
@@ -317,14 +317,15 @@ vtkSmartPointer<vtkImageData> FixedImageGrid(const ElastixFile& file,
   if (grid)
   {
     ApplyDirectionCosines(file, grid);
-    description = "the fixed image grid of '" + file.Path + "' (its Size, Index, Spacing, Origin, Direction)";
+    description =
+      "the fixed image grid of '" + file.Path + "' (its Size, Index, Spacing, Origin, Direction)";
   }
   return grid;
 }
 
 /// The file's parameters; false with @a problem set.
-bool ReadParameters(const std::string& path, const TransformReadOptions& options,
-  ElastixFile& file, std::string& problem)
+bool ReadParameters(const std::string& path, const TransformReadOptions& options, ElastixFile& file,
+  std::string& problem)
 {
   // An initial file may name anything: a device (/dev/zero) would be read without end.
   if (!std::filesystem::is_regular_file(path) ||
@@ -334,7 +335,8 @@ bool ReadParameters(const std::string& path, const TransformReadOptions& options
     return false;
   }
   std::ifstream stream(path, std::ios::binary);
-  const std::string text((std::istreambuf_iterator<char>(stream)), std::istreambuf_iterator<char>());
+  const std::string text(
+    (std::istreambuf_iterator<char>(stream)), std::istreambuf_iterator<char>());
   file.Path = path;
   if (!deformcast::ParseElastixParameters(text, file.Map, problem))
   {
@@ -344,7 +346,8 @@ bool ReadParameters(const std::string& path, const TransformReadOptions& options
   {
     if (file.Word(dimension, "3") != "3")
     {
-      problem = std::string(dimension) + " is " + file.Word(dimension) + "; DeformCast reads 3-D transforms";
+      problem = std::string(dimension) + " is " + file.Word(dimension) +
+        "; DeformCast reads 3-D transforms";
       return false;
     }
   }
@@ -390,8 +393,8 @@ bool ReadInitial(const ElastixFile& file, const TransformReadOptions& options,
 
 /// The file's own transform after its initial ones: composed, or added
 /// (elastix takes every word but "Compose" as addition).
-vtkSmartPointer<vtkAbstractTransform> Combine(const ElastixFile& file,
-  const TransformFileContents& initial, const TransformPiece& own)
+vtkSmartPointer<vtkAbstractTransform> Combine(
+  const ElastixFile& file, const TransformFileContents& initial, const TransformPiece& own)
 {
   vtkSmartPointer<vtkAbstractTransform> current = own.Dropped ? nullptr : own.Transform;
   if (!initial.Transform || !current)

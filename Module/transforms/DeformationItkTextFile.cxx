@@ -55,7 +55,8 @@ bool ReadItkTextTransformFile(
     }
     if (name == "ComponentTransformFile")
     {
-      problem = where + ": a composite of transform files (ComponentTransformFile) is not supported";
+      problem =
+        where + ": a composite of transform files (ComponentTransformFile) is not supported";
       return false;
     }
     if (name != "Parameters" && name != "FixedParameters")

@@ -55,8 +55,8 @@ glm::dmat3 VersorMatrix(const double* vector)
   const double xx = v.x * v.x, yy = v.y * v.y, zz = v.z * v.z;
   const double xy = v.x * v.y, xz = v.x * v.z, yz = v.y * v.z;
   const double xw = v.x * w, yw = v.y * w, zw = v.z * w;
-  const double rows[9] = { 1.0 - 2.0 * (yy + zz), 2.0 * (xy - zw), 2.0 * (xz + yw),
-    2.0 * (xy + zw), 1.0 - 2.0 * (xx + zz), 2.0 * (yz - xw), 2.0 * (xz - yw), 2.0 * (yz + xw),
+  const double rows[9] = { 1.0 - 2.0 * (yy + zz), 2.0 * (xy - zw), 2.0 * (xz + yw), 2.0 * (xy + zw),
+    1.0 - 2.0 * (xx + zz), 2.0 * (yz - xw), 2.0 * (xz - yw), 2.0 * (yz + xw),
     1.0 - 2.0 * (xx + yy) };
   return RowMajor(rows);
 }
@@ -92,35 +92,54 @@ struct TypeRule
 const std::map<std::string, TypeRule>& Rules()
 {
   static const std::map<std::string, TypeRule> rules = {
-    { "IdentityTransform", { 0, [](const Parameters&, const Parameters&) { return LinearPart(); } } },
+    { "IdentityTransform",
+      { 0, [](const Parameters&, const Parameters&) { return LinearPart(); } } },
     { "TranslationTransform",
-      { 3, [](const Parameters& p, const Parameters&)
-        { return LinearPart{ glm::dmat3(1.0), Vector(p.data()) }; } } },
+      { 3,
+        [](const Parameters& p, const Parameters&) {
+          return LinearPart{ glm::dmat3(1.0), Vector(p.data()) };
+        } } },
     { "AffineTransform",
-      { 12, [](const Parameters& p, const Parameters&)
-        { return LinearPart{ RowMajor(p.data()), Vector(p.data() + 9) }; } } },
+      { 12,
+        [](const Parameters& p, const Parameters&) {
+          return LinearPart{ RowMajor(p.data()), Vector(p.data() + 9) };
+        } } },
     { "MatrixOffsetTransformBase",
-      { 12, [](const Parameters& p, const Parameters&)
-        { return LinearPart{ RowMajor(p.data()), Vector(p.data() + 9) }; } } },
+      { 12,
+        [](const Parameters& p, const Parameters&) {
+          return LinearPart{ RowMajor(p.data()), Vector(p.data() + 9) };
+        } } },
     { "Euler3DTransform",
-      { 6, [](const Parameters& p, const Parameters& fixed)
-        { return LinearPart{ EulerMatrix(p.data(), fixed.size() > 3 && fixed[3] != 0.0),
-            Vector(p.data() + 3) }; } } },
+      { 6,
+        [](const Parameters& p, const Parameters& fixed)
+        {
+          return LinearPart{ EulerMatrix(p.data(), fixed.size() > 3 && fixed[3] != 0.0),
+            Vector(p.data() + 3) };
+        } } },
     { "VersorTransform",
-      { 3, [](const Parameters& p, const Parameters&)
-        { return LinearPart{ VersorMatrix(p.data()), glm::dvec3(0.0) }; } } },
+      { 3,
+        [](const Parameters& p, const Parameters&) {
+          return LinearPart{ VersorMatrix(p.data()), glm::dvec3(0.0) };
+        } } },
     { "VersorRigid3DTransform",
-      { 6, [](const Parameters& p, const Parameters&)
-        { return LinearPart{ VersorMatrix(p.data()), Vector(p.data() + 3) }; } } },
+      { 6,
+        [](const Parameters& p, const Parameters&) {
+          return LinearPart{ VersorMatrix(p.data()), Vector(p.data() + 3) };
+        } } },
     { "Similarity3DTransform",
-      { 7, [](const Parameters& p, const Parameters&)
-        { return LinearPart{ p[6] * VersorMatrix(p.data()), Vector(p.data() + 3) }; } } },
+      { 7,
+        [](const Parameters& p, const Parameters&) {
+          return LinearPart{ p[6] * VersorMatrix(p.data()), Vector(p.data() + 3) };
+        } } },
     { "ScaleVersor3DTransform",
-      { 9, [](const Parameters& p, const Parameters&)
-        { return LinearPart{ AddScales(VersorMatrix(p.data()), p.data() + 6),
-            Vector(p.data() + 3) }; } } },
+      { 9,
+        [](const Parameters& p, const Parameters&) {
+          return LinearPart{ AddScales(VersorMatrix(p.data()), p.data() + 6),
+            Vector(p.data() + 3) };
+        } } },
     { "ScaleSkewVersor3DTransform",
-      { 15, [](const Parameters& p, const Parameters&)
+      { 15,
+        [](const Parameters& p, const Parameters&)
         {
           glm::dmat3 matrix = AddScales(VersorMatrix(p.data()), p.data() + 6);
           const double* k = p.data() + 9;
@@ -201,7 +220,8 @@ vtkSmartPointer<vtkTransform> MakeLinearTransform(const std::string& type,
     problem = text.str();
     return nullptr;
   }
-  const glm::dvec3 centre = fixedParameters.size() >= 3 ? Vector(fixedParameters.data()) : glm::dvec3(0.0);
+  const glm::dvec3 centre =
+    fixedParameters.size() >= 3 ? Vector(fixedParameters.data()) : glm::dvec3(0.0);
   const glm::dvec3 offset = part.Translation + centre - part.Matrix * centre;
   vtkNew<vtkMatrix4x4> matrix;
   for (int row = 0; row < 3; ++row)

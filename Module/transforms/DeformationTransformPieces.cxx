@@ -94,7 +94,8 @@ vtkSmartPointer<vtkImageData> MakeImageGrid(const double size[3], const double o
   grid->SetSpacing(spacing);
   grid->SetDirectionMatrix(direction);
   problem = DescribeGridProblem(grid);
-  if (problem.empty() && !std::all_of(origin, origin + 3, [](double v) { return std::isfinite(v); }))
+  if (problem.empty() &&
+    !std::all_of(origin, origin + 3, [](double v) { return std::isfinite(v); }))
   {
     problem = "the grid's origin is not finite";
   }
@@ -153,8 +154,8 @@ TransformPiece MakeBSplinePiece(vtkImageData* grid, const std::vector<double>& p
   bspline->SetInclusiveUpperFace(inclusiveUpperFace);
   bspline->Update();
   piece.Transform = bspline;
-  piece.Description = what + " (order " + std::to_string(order) + ", " + Dimensions(size) +
-    " nodes)";
+  piece.Description =
+    what + " (order " + std::to_string(order) + ", " + Dimensions(size) + " nodes)";
   piece.Bytes = bspline->GetMemorySize();
   return piece;
 }
@@ -186,7 +187,8 @@ vtkSmartPointer<vtkImageData> PieceGrid(vtkAbstractTransform* transform, std::st
     // The valid region, [(n - 1) / 2, size - 1 - (n - 1) / 2), its upper face
     // only where the transform counts it inside.
     first[axis] = extent[2 * axis] + 0.5 * (order - 1);
-    samples[axis] = std::max(1, 4 * (size[axis] - order) + (bspline->GetInclusiveUpperFace() ? 1 : 0));
+    samples[axis] =
+      std::max(1, 4 * (size[axis] - order) + (bspline->GetInclusiveUpperFace() ? 1 : 0));
     spacing[axis] = nodes->GetSpacing()[axis] / 4.0;
   }
   double origin[3];
@@ -214,8 +216,8 @@ TransformPiece MakeFieldPiece(vtkImageData* field, bool nearest, const std::stri
   field->GetDimensions(size);
   TransformPiece piece;
   piece.Transform = transform;
-  piece.Description = what + " (" + Dimensions(size) + " points, " +
-    (nearest ? "nearest" : "trilinear") + ")";
+  piece.Description =
+    what + " (" + Dimensions(size) + " points, " + (nearest ? "nearest" : "trilinear") + ")";
   vtkDataArray* displacement = FindDisplacement(field->GetPointData());
   piece.Bytes = displacement ? static_cast<size_t>(displacement->GetActualMemorySize()) * 1024 : 0;
   return piece;

@@ -38,20 +38,22 @@ void ForEachGridRow(vtkImageData* grid, vtkAlgorithm* algorithm, const Visit& vi
   const int* extent = grid->GetExtent();
   const vtkIdType rows = static_cast<vtkIdType>(sizes.Size[1]) * sizes.Size[2];
   ProgressReporter progress(algorithm, rows);
-  vtkSMPTools::For(0, rows, [&](vtkIdType begin, vtkIdType end) {
-    std::vector<glm::dvec3> points(sizes.Size[0]);
-    for (vtkIdType row = begin; row < end; ++row)
+  vtkSMPTools::For(0, rows,
+    [&](vtkIdType begin, vtkIdType end)
     {
-      const int j = static_cast<int>(row % sizes.Size[1]);
-      const int k = static_cast<int>(row / sizes.Size[1]);
-      for (int i = 0; i < sizes.Size[0]; ++i)
+      std::vector<glm::dvec3> points(sizes.Size[0]);
+      for (vtkIdType row = begin; row < end; ++row)
       {
-        points[i] = toPhysical(glm::dvec3(extent[0] + i, extent[2] + j, extent[4] + k));
+        const int j = static_cast<int>(row % sizes.Size[1]);
+        const int k = static_cast<int>(row / sizes.Size[1]);
+        for (int i = 0; i < sizes.Size[0]; ++i)
+        {
+          points[i] = toPhysical(glm::dvec3(extent[0] + i, extent[2] + j, extent[4] + k));
+        }
+        visit(sizes.Tuple(0, j, k), points);
       }
-      visit(sizes.Tuple(0, j, k), points);
-    }
-    progress.Advance(end - begin);
-  });
+      progress.Advance(end - begin);
+    });
 }
 
 /**

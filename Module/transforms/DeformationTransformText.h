@@ -38,8 +38,8 @@ inline bool ParseFiniteNumbers(
     double value = 0.0;
     if (!ParseFiniteNumber(word, value))
     {
-      problem = "value " + std::to_string(values.size() + 1) + ", '" + word +
-        "', is not a finite number";
+      problem =
+        "value " + std::to_string(values.size() + 1) + ", '" + word + "', is not a finite number";
       return false;
     }
     values.push_back(value);

@@ -126,8 +126,9 @@ bool vtkDeformationBSplineTransform::Evaluate(
       weights[axis] = deformcast::bsplineClampedAxisWeights(c, this->Size[axis], this->SplineOrder);
       continue;
     }
-    if (this->BorderMode == CLAMP || !deformcast::bsplineInside(c, this->Size[axis],
-                                       this->SplineOrder, this->InclusiveUpperFace != 0))
+    if (this->BorderMode == CLAMP ||
+      !deformcast::bsplineInside(
+        c, this->Size[axis], this->SplineOrder, this->InclusiveUpperFace != 0))
     {
       return false;
     }

@@ -31,7 +31,7 @@
 
 #include "DeformCastModule.h" // For export macro
 #include "vtkDeformationDisplacementTransform.h"
-#include "vtkSmartPointer.h"  // For the coefficients
+#include "vtkSmartPointer.h" // For the coefficients
 
 #include <vector> // For the coefficients
 
@@ -96,7 +96,6 @@ protected:
 
   void InternalUpdate() override;
   void InternalDeepCopy(vtkAbstractTransform* transform) override;
-
 
 private:
   vtkDeformationBSplineTransform(const vtkDeformationBSplineTransform&) = delete;

@@ -104,7 +104,8 @@ void vtkDeformationSumTransform::InternalDeepCopy(vtkAbstractTransform* transfor
   this->Terms.clear();
   for (const auto& term : source->Terms)
   {
-    vtkSmartPointer<vtkAbstractTransform> copy = vtkSmartPointer<vtkAbstractTransform>::Take(term->MakeTransform());
+    vtkSmartPointer<vtkAbstractTransform> copy =
+      vtkSmartPointer<vtkAbstractTransform>::Take(term->MakeTransform());
     copy->DeepCopy(term);
     this->Terms.push_back(copy);
   }

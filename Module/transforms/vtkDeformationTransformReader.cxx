@@ -1,7 +1,7 @@
 #include "vtkDeformationTransformReader.h"
 
-#include "DeformationTransformFiles.h"
 #include "DeformationNIfTI.h"
+#include "DeformationTransformFiles.h"
 #include "vtkDeformationBSplineTransform.h"
 #include "vtkDeformationIO.h"
 
@@ -75,7 +75,7 @@ TransformFormat FormatOf(const std::string& path)
   }
   const bool nifti = EndsWith(lower, ".nii") || EndsWith(lower, ".nii.gz");
   return nifti && deformcast::IsNiftyRegSplineGrid(path) ? TransformFormat::NiftyRegGrid
-                                                          : TransformFormat::DenseField;
+                                                         : TransformFormat::DenseField;
 }
 
 /// Why @a path cannot be read at all; empty when it is a non-empty file.
@@ -144,8 +144,8 @@ bool ReadDenseField(const std::string& path, const deformcast::TransformReadOpti
   deformcast::TransformFileContents& contents, std::string& problem)
 {
   std::string error;
-  vtkSmartPointer<vtkImageData> field =
-    vtkDeformationIO::Read(path, error, vtkDeformationIO::VectorFrame::FromHeader, options.Warnings);
+  vtkSmartPointer<vtkImageData> field = vtkDeformationIO::Read(
+    path, error, vtkDeformationIO::VectorFrame::FromHeader, options.Warnings);
   if (!field)
   {
     // vtkDeformationIO names the file itself; the reader names it once.
@@ -154,8 +154,8 @@ bool ReadDenseField(const std::string& path, const deformcast::TransformReadOpti
     return false;
   }
   std::vector<vtkSmartPointer<vtkAbstractTransform>> kept;
-  deformcast::AddPiece(deformcast::MakeFieldPiece(field, false, "dense field"), options, kept,
-    contents);
+  deformcast::AddPiece(
+    deformcast::MakeFieldPiece(field, false, "dense field"), options, kept, contents);
   contents.Transform = kept.front();
   return true;
 }
@@ -210,8 +210,8 @@ const char* vtkDeformationTransformReader::GetFileName(int index) const
 }
 
 //------------------------------------------------------------------------------
-bool vtkDeformationTransformReader::ReadFile(const std::string& path, bool invert,
-  std::vector<vtkSmartPointer<vtkAbstractTransform>>& chain)
+bool vtkDeformationTransformReader::ReadFile(
+  const std::string& path, bool invert, std::vector<vtkSmartPointer<vtkAbstractTransform>>& chain)
 {
   deformcast::TransformReadOptions options;
   options.NonlinearOnly = this->NonlinearOnly;

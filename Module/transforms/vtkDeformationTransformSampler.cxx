@@ -60,7 +60,8 @@ int vtkDeformationTransformSampler::RequestData(
   vtkImageData* output = vtkImageData::GetData(outputVector);
   if (!input || !output || !this->Transform)
   {
-    vtkErrorMacro(<< (this->Transform ? "the input must be a vtkImageData" : "no transform to sample"));
+    vtkErrorMacro(<< (this->Transform ? "the input must be a vtkImageData"
+                                      : "no transform to sample"));
     return 0;
   }
   output->CopyStructure(input);

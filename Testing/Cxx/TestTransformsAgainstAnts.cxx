@@ -21,6 +21,7 @@
 // composed field again from the same files, checked the same way.
 //   DeformCastCxxTests TestTransformsAgainstAnts DATA_DIR OUTDIR [antsApplyTransforms]
 #include "DeformCastTesting.h"
+#include "ToolAgreementTesting.h"
 #include "vtkDeformationIO.h"
 #include "vtkDeformationMeasures.h"
 #include "vtkDeformationTransformReader.h"
@@ -42,19 +43,10 @@
 
 namespace
 {
-std::string Data;
+using tool_agreement::LargestDifferenceInside;
+using tool_agreement::ReadImage;
 
-vtkSmartPointer<vtkImageData> ReadImage(const std::string& path)
-{
-  std::string error;
-  vtkSmartPointer<vtkImageData> image = vtkDeformationIO::Read(path, error);
-  if (!image)
-  {
-    std::cerr << error << "\n";
-    ++deformcast_testing::FailureCount();
-  }
-  return image;
-}
+std::string Data;
 
 /// The measures of the chain of @a files (antsApplyTransforms' -t order; a
 /// "!"-prefixed one inverted) on the fixed image's grid.
@@ -85,32 +77,6 @@ vtkSmartPointer<vtkImageData> Measure(
   auto output = vtkSmartPointer<vtkImageData>::New();
   output->ShallowCopy(measures->GetOutput());
   return output;
-}
-
-/// The largest difference over the voxels at least @a margin from every face.
-double LargestDifference(
-  vtkImageData* grid, vtkDataArray* a, vtkDataArray* b, int margin, bool relative)
-{
-  int size[3];
-  grid->GetDimensions(size);
-  double largest = 0.0;
-  for (int k = margin; k < size[2] - margin; ++k)
-  {
-    for (int j = margin; j < size[1] - margin; ++j)
-    {
-      for (int i = margin; i < size[0] - margin; ++i)
-      {
-        const vtkIdType id = i + size[0] * (j + static_cast<vtkIdType>(size[1]) * k);
-        for (int c = 0; c < a->GetNumberOfComponents(); ++c)
-        {
-          const double expected = b->GetComponent(id, c);
-          const double difference = std::abs(a->GetComponent(id, c) - expected);
-          largest = std::max(largest, relative ? difference / std::abs(expected) : difference);
-        }
-      }
-    }
-  }
-  return largest;
 }
 
 double Mean(vtkDataArray* values)
@@ -193,7 +159,7 @@ void Compare(const std::vector<std::string>& files, const std::string& field,
   {
     return;
   }
-  const double u = LargestDifference(
+  const double u = LargestDifferenceInside(
     ours, ours->GetPointData()->GetVectors(), theirs->GetPointData()->GetArray(0), 0, false);
   std::cout << what << ": largest |u - ANTs'| " << u << " mm";
   DC_CHECK(u <= 1e-4);
@@ -209,13 +175,13 @@ void Compare(const std::vector<std::string>& files, const std::string& field,
       dense->SetInputData(theirs);
       dense->SetOutputPrecision(vtkDeformationMeasures::DOUBLE_PRECISION);
       dense->Update();
-      const double chain = LargestDifference(
+      const double chain = LargestDifferenceInside(
         ours, det, dense->GetOutput()->GetPointData()->GetArray("Determinant"), 1, true);
       // ITK's fourth-order stencil, on ANTs' field and on ours.
       vtkSmartPointer<vtkDataArray> fourthOfTheirs = FourthOrderDeterminant(theirs);
       vtkSmartPointer<vtkDataArray> fourthOfOurs = FourthOrderDeterminant(ours);
-      const double stencilTheirs = LargestDifference(ours, fourthOfTheirs, antsDet, 0, true);
-      const double stencilOurs = LargestDifference(ours, fourthOfOurs, antsDet, 0, true);
+      const double stencilTheirs = LargestDifferenceInside(ours, fourthOfTheirs, antsDet, 0, true);
+      const double stencilOurs = LargestDifferenceInside(ours, fourthOfOurs, antsDet, 0, true);
       std::cout << ", det J relative to DeformCast's differences of ANTs' field " << chain
                 << "; ITK's fourth-order stencil relative to CreateJacobianDeterminantImage's, on "
                    "ANTs' field "

@@ -10,6 +10,7 @@
 // transformix's field) is from transformix's own det J.
 //   DeformCastCxxTests TestTransformsAgainstElastix ELASTIX TRANSFORMIX OUTDIR
 #include "DeformCastTesting.h"
+#include "ToolAgreementTesting.h"
 #include "vtkDeformationIO.h"
 #include "vtkDeformationMeasures.h"
 #include "vtkDeformationTransformReader.h"
@@ -29,6 +30,9 @@
 
 namespace
 {
+using tool_agreement::LargestDifference;
+using tool_agreement::ReadImage;
+
 /// A smooth phantom: four Gaussian blobs.
 double Phantom(const double p[3])
 {
@@ -116,18 +120,6 @@ bool Run(const std::string& command)
   return true;
 }
 
-vtkSmartPointer<vtkImageData> ReadImage(const std::string& path)
-{
-  std::string error;
-  vtkSmartPointer<vtkImageData> image = vtkDeformationIO::Read(path, error);
-  if (!image)
-  {
-    std::cerr << error << "\n";
-    ++deformcast_testing::FailureCount();
-  }
-  return image;
-}
-
 /// The measures of the chain in @a file, on the grid it names.
 vtkSmartPointer<vtkImageData> Measure(const std::string& file, bool nonlinearOnly)
 {
@@ -149,19 +141,6 @@ vtkSmartPointer<vtkImageData> Measure(const std::string& file, bool nonlinearOnl
   auto output = vtkSmartPointer<vtkImageData>::New();
   output->ShallowCopy(measures->GetOutput());
   return output;
-}
-
-/// The largest difference of two arrays' components (relative to |b| with @a relative).
-double LargestDifference(vtkDataArray* a, vtkDataArray* b, bool relative = false)
-{
-  double largest = 0.0;
-  for (vtkIdType value = 0; value < a->GetNumberOfValues(); ++value)
-  {
-    const double expected = b->GetVariantValue(value).ToDouble();
-    const double difference = std::abs(a->GetVariantValue(value).ToDouble() - expected);
-    largest = std::max(largest, relative ? difference / std::abs(expected) : difference);
-  }
-  return largest;
 }
 
 /// transformix on @a reference against the reader on @a ours (NonlinearOnly

@@ -11,6 +11,7 @@
 // - a grid made with reg_f3d -aff holds the affine in its nodes.
 //   DeformCastCxxTests TestTransformsAgainstNiftyReg DATA_DIR
 #include "DeformCastTesting.h"
+#include "ToolAgreementTesting.h"
 #include "vtkDeformationIO.h"
 #include "vtkDeformationMeasures.h"
 #include "vtkDeformationTransformReader.h"
@@ -26,29 +27,8 @@
 
 namespace
 {
-vtkSmartPointer<vtkImageData> ReadImage(const std::string& path)
-{
-  std::string error;
-  vtkSmartPointer<vtkImageData> image = vtkDeformationIO::Read(path, error);
-  if (!image)
-  {
-    std::cerr << error << "\n";
-    ++deformcast_testing::FailureCount();
-  }
-  return image;
-}
-
-double LargestDifference(vtkDataArray* a, vtkDataArray* b, bool relative)
-{
-  double largest = 0.0;
-  for (vtkIdType value = 0; value < a->GetNumberOfValues(); ++value)
-  {
-    const double expected = b->GetVariantValue(value).ToDouble();
-    const double difference = std::abs(a->GetVariantValue(value).ToDouble() - expected);
-    largest = std::max(largest, relative ? difference / std::abs(expected) : difference);
-  }
-  return largest;
-}
+using tool_agreement::LargestDifference;
+using tool_agreement::ReadImage;
 
 /// The grid @a cpp on @a grid's points against NiftyReg's displacement (and det J, given).
 void Compare(const std::string& data, const std::string& cpp, const std::string& grid,

@@ -5,45 +5,22 @@
 // every input either reads (and its transform evaluates) or is refused with
 // a message: a crash, a sanitizer report, or a read that gives neither is a
 // finding. scripts/fuzz.sh builds and runs it.
+#include "FuzzInput.h"
 #include "vtkDeformationTransformReader.h"
 
 #include <vtkAbstractTransform.h>
-#include <vtkImageData.h>
 #include <vtkNew.h>
-#include <vtkObject.h>
-
-#include <cstdint>
-#include <cstdio>
-#include <cstdlib>
-#include <string>
-#include <unistd.h>
-
-namespace
-{
-std::string InputPath()
-{
-  const char* directory = std::getenv("DEFORMCAST_FUZZ_DIR");
-  return std::string(directory ? directory : "/tmp") + "/deformcast-fuzz-" +
-    std::to_string(getpid()) + DEFORMCAST_FUZZ_EXTENSION;
-}
-}
 
 extern "C" int LLVMFuzzerInitialize(int*, char***)
 {
-  vtkObject::GlobalWarningDisplayOff();
+  fuzz_input::Initialize();
   return 0;
 }
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
 {
-  static const std::string path = InputPath();
-  if (std::FILE* file = std::fopen(path.c_str(), "wb"))
-  {
-    std::fwrite(data, 1, size, file);
-    std::fclose(file);
-  }
   vtkNew<vtkDeformationTransformReader> reader;
-  reader->AddFileName(path.c_str());
+  reader->AddFileName(fuzz_input::Write(data, size).c_str());
   // A grid is only described, never allocated, while reading: a small
   // budget keeps the fuzzer's grids cheap all the same.
   reader->SetMemoryBudget(1 << 26);
