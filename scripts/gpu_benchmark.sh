@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# DeformCast on a real GPU (issue 11, item 7; issue 21, item 6): frames per
+# DeformCast on a real GPU: frames per
 # second at 1024 x 1024 for the brain scene (Colin27 and its synthetic
 # registration field), BenchmarkRendering's default rows beside plain VTK
 # volume rendering of the same volume (the growth storages: half texture,

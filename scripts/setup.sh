@@ -19,6 +19,7 @@ packages=(
   mricron-data                    # the Colin27 brain (ch2.nii.gz)
   elastix                         # registration; transformix reads fields as ITK does
   libinsighttoolkit5-dev          # ITK, for the program that writes ITK's own transform files
+  libfftw3-dev                    # ... whose CMake config (ITK 5.4) links FFTW, which it does not pull in
   imagemagick                     # deformcast render --orbit/--morph-frames: animated GIF
   ffmpeg                          # ... and MP4
 )

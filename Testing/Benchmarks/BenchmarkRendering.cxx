@@ -1,5 +1,5 @@
 // BenchmarkRendering: DeformCast's frame time against plain VTK, and image
-// error against run time (issue 11, items 3 and 4).
+// error against run time.
 //
 // 1. For each mode combination, the median frame time of an orbiting camera
 //    as a ratio to vtkOpenGLGPUVolumeRayCastMapper on the same scalar
@@ -545,7 +545,7 @@ void Judge(const std::string& scene, const std::map<std::string, Ratios>& r)
 {
   auto verdict = [](bool met) { return met ? "met" : "MISSED"; };
   auto has = [&r](const char* name) { return r.count(name) > 0; };
-  std::printf("\n-- %s: issue 21's targets (ratios of one interleaved run)\n", scene.c_str());
+  std::printf("\n-- %s: the frame-cost targets (ratios of one interleaved run)\n", scene.c_str());
   const struct
   {
     const char* Row;

@@ -1,6 +1,6 @@
 // BenchmarkScaleChange: the time from a change of h or sigma to the next
-// finished frame on the brain's 181 x 217 x 181 grid (issue 11, item 2;
-// target 150 ms), per growth storage, split into compute (CPU), upload and
+// finished frame on the brain's 181 x 217 x 181 grid (target
+// 150 ms), per growth storage, split into compute (CPU), upload and
 // frame, with the upload rate measured and what 10 GB/s (a PCIe GPU's
 // upload) would make of the upload. Then a drag: Interacting on, h changed
 // frame by frame (the live path), and the texture once it settles.

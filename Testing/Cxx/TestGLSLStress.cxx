@@ -1,4 +1,4 @@
-// GPU growth under numerical stress (issue 11, item 6): the Shaders/ code
+// GPU growth under numerical stress: the Shaders/ code
 // (central differences, det J - 1, growth, the fold flag, run at every
 // voxel by the GLSL harness in float) against its CPU twin
 // (vtkDeformationMeasures in double on the same float field), on linear

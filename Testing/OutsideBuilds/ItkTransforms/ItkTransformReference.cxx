@@ -355,10 +355,12 @@ void CheckBSplineRegion(
 
 // ---------------------------------------------------------------- cases
 
+constexpr unsigned int kLinearSamples = 300, kInsideSamples = 280, kOutsideSamples = 20;
+
 struct Case
 {
   std::string name;
-  const itk::Object* transform = nullptr; // what gets written
+  itk::Object::ConstPointer transform; // what gets written
   bool isFloat = false;
   bool writeMat = false;
   bool jacobian = true;
@@ -367,7 +369,7 @@ struct Case
   // Exact expected T for samples marked outside (nullptr: T(x) = x).
   std::function<PointType(const PointType&)> outsideMap;
   // In-memory original, for the original-vs-file comparison (double only).
-  const TransformType* original = nullptr;
+  TransformType::ConstPointer original;
 };
 
 Case MakeCase(const std::string& name, const itk::Object* transform, bool isFloat = false)
@@ -410,6 +412,11 @@ std::string ArrayNote(const char* label, const TArray& a, unsigned int n = Dim)
   return s;
 }
 
+std::string FixedParametersNote(const TransformType* t)
+{
+  return ArrayNote("fixed parameters", t->GetFixedParameters(), t->GetFixedParameters().Size());
+}
+
 struct Summary
 {
   double maxOriginalDiff = 0.0;
@@ -419,14 +426,20 @@ struct Summary
   double maxJacobianStepDiff = 0.0; // |J(h) - J(h/2)|, inside points
 };
 
-Summary ProcessCase(const Case& c, const std::string& outDir)
+// ---------------------------------------------------------------- reference files
+
+std::vector<std::string> CaseFileNames(const Case& c, const std::string& base)
 {
-  const std::string base = outDir + "/" + c.name;
   std::vector<std::string> files = { base + ".tfm", base + ".h5" };
   if (c.writeMat)
   {
     files.push_back(base + ".mat");
   }
+  return files;
+}
+
+void WriteCaseFiles(const Case& c, const std::vector<std::string>& files)
+{
   for (const auto& f : files)
   {
     if (c.isFloat)
@@ -438,64 +451,96 @@ Summary ProcessCase(const Case& c, const std::string& outDir)
       WriteTransformFile<double>(c.transform, f);
     }
   }
+}
 
-  // Read every file back; parameters must agree exactly with the original
-  // (float parameters widened to double) and between files.
-  std::vector<double> params, fixedParams;
+// What was written, float parameters widened to double.
+struct WrittenParameters
+{
+  std::vector<double> parameters;
+  std::vector<double> fixedParameters;
   std::string typeName;
-  if (c.isFloat)
-  {
-    const auto* t = dynamic_cast<const itk::Transform<float, Dim, Dim>*>(c.transform);
-    params = ToVector(t->GetParameters());
-    fixedParams = ToVector(t->GetFixedParameters());
-    typeName = t->GetTransformTypeAsString();
-  }
-  else
-  {
-    const auto* t = dynamic_cast<const TransformType*>(c.transform);
-    params = ToVector(t->GetParameters());
-    fixedParams = ToVector(t->GetFixedParameters());
-    typeName = t->GetTransformTypeAsString();
-  }
-  // Float files: ITK's float reader must reproduce the float parameters in
-  // every format.  ITK's double reader reproduces them exactly only from the
-  // binary formats; the text file holds the shortest decimal that round-trips
-  // in float, which a double parse does not widen exactly (reported below).
-  std::vector<TransformType::Pointer> readBack;
-  std::vector<bool> exactInDouble;
+};
+
+template <typename TScalar>
+WrittenParameters ParametersOf(const itk::Object* transform)
+{
+  const auto* t = dynamic_cast<const itk::Transform<TScalar, Dim, Dim>*>(transform);
+  return { ToVector(t->GetParameters()), ToVector(t->GetFixedParameters()),
+    t->GetTransformTypeAsString() };
+}
+
+// Read-back parameters must agree exactly with the original and between files.
+template <typename TTransform>
+void RequireWrittenParameters(const TTransform* t, const WrittenParameters& written,
+  const std::string& file, const std::string& what)
+{
+  Require(SameArray(t->GetParameters(), written.parameters),
+    file + ": " + what + " differ after read-back");
+  Require(SameArray(t->GetFixedParameters(), written.fixedParameters),
+    file + ": fixed parameters differ after read-back");
+}
+
+struct ReadBackFile
+{
+  std::string name;
+  TransformType::Pointer transform; // read as double
+  bool exactInDouble;               // parameters as written, see ReadBackFiles
+};
+
+// Float files: ITK's float reader must reproduce the float parameters in
+// every format.  ITK's double reader reproduces them exactly only from the
+// binary formats; the text file holds the shortest decimal that round-trips
+// in float, which a double parse does not widen exactly (see CompareFiles).
+std::vector<ReadBackFile> ReadBackFiles(
+  const Case& c, const std::vector<std::string>& files, const WrittenParameters& written)
+{
+  std::vector<ReadBackFile> readBack;
   for (const auto& f : files)
   {
     if (c.isFloat)
     {
-      const auto t = ReadTransformFile<float>(f);
-      Require(
-        SameArray(t->GetParameters(), params), f + ": float parameters differ after read-back");
-      Require(SameArray(t->GetFixedParameters(), fixedParams),
-        f + ": fixed parameters differ after read-back");
+      RequireWrittenParameters(
+        ReadTransformFile<float>(f).GetPointer(), written, f, "float parameters");
     }
     const bool exact = !c.isFloat || f.substr(f.size() - 4) != ".tfm";
     TransformType::Pointer t = ReadTransformFile<double>(f);
     if (exact)
     {
-      Require(SameArray(t->GetParameters(), params), f + ": parameters differ after read-back");
-      Require(SameArray(t->GetFixedParameters(), fixedParams),
-        f + ": fixed parameters differ after read-back");
+      RequireWrittenParameters(t.GetPointer(), written, f, "parameters");
     }
-    readBack.push_back(t);
-    exactInDouble.push_back(exact);
+    readBack.push_back({ f, t, exact });
   }
-  const TransformType* reference = readBack[1]; // NAME.h5 read as double
+  return readBack;
+}
 
-  Summary summary;
-  FILE* out = std::fopen((base + ".reference.txt").c_str(), "w");
-  Require(out != nullptr, "cannot write " + base + ".reference.txt");
+void WritePointCount(FILE* out, const std::vector<Sample>& samples)
+{
+  unsigned int nOutside = 0;
+  for (const auto& s : samples)
+  {
+    nOutside += s.outside ? 1 : 0;
+  }
+  if (nOutside > 0)
+  {
+    std::fprintf(out, "# points: %zu (first %zu inside, last %u outside)\n", samples.size(),
+      samples.size() - nOutside, nOutside);
+  }
+  else
+  {
+    std::fprintf(out, "# points: %zu\n", samples.size());
+  }
+}
+
+void WriteReferenceHeader(
+  FILE* out, const Case& c, const std::string& typeName, const std::vector<ReadBackFile>& files)
+{
   std::fprintf(out, "# %s %s\n", c.name.c_str(), typeName.c_str());
   std::fprintf(
     out, "# written by ItkTransformReference with ITK %s\n", itk::Version::GetITKVersion());
   std::fprintf(out, "# files:");
   for (const auto& f : files)
   {
-    std::fprintf(out, " %s", std::filesystem::path(f).filename().string().c_str());
+    std::fprintf(out, " %s", std::filesystem::path(f.name).filename().string().c_str());
   }
   std::fprintf(
     out, "\n# columns: x y z Tx Ty Tz J00 J01 J02 J10 J11 J12 J20 J21 J22 (J_ij = dT_i/dx_j)\n");
@@ -510,91 +555,126 @@ Summary ProcessCase(const Case& c, const std::string& outDir)
   {
     std::fprintf(out, "# J: nan (trilinear field, not differentiable across grid planes)\n");
   }
-  unsigned int nOutside = 0;
-  for (const auto& s : c.samples)
-  {
-    nOutside += s.outside ? 1 : 0;
-  }
-  if (nOutside > 0)
-  {
-    std::fprintf(out, "# points: %zu (first %zu inside, last %u outside)\n", c.samples.size(),
-      c.samples.size() - nOutside, nOutside);
-  }
-  else
-  {
-    std::fprintf(out, "# points: %zu\n", c.samples.size());
-  }
+  WritePointCount(out, c.samples);
   for (const auto& note : c.notes)
   {
     std::fprintf(out, "%s\n", note.c_str());
   }
+}
 
-  for (const auto& s : c.samples)
+void TrackMaxDifference(double& maxDiff, const PointType& a, const PointType& b)
+{
+  for (unsigned int d = 0; d < Dim; ++d)
   {
-    const PointType y = reference->TransformPoint(s.x);
-    for (std::size_t k = 0; k < readBack.size(); ++k)
+    maxDiff = std::max(maxDiff, std::abs(a[d] - b[d]));
+  }
+}
+
+// Every file must map x to y = T_reference(x) exactly, except a float case's
+// text read as double, whose deviation is only measured.
+void CompareFiles(
+  const std::vector<ReadBackFile>& files, const PointType& x, const PointType& y, Summary& summary)
+{
+  for (const auto& f : files)
+  {
+    const PointType yf = f.transform->TransformPoint(x);
+    if (f.exactInDouble)
     {
-      const PointType yk = readBack[k]->TransformPoint(s.x);
-      if (exactInDouble[k])
-      {
-        Require(yk == y, files[k] + ": TransformPoint differs between files");
-      }
-      else
-      {
-        for (unsigned int d = 0; d < Dim; ++d)
-        {
-          summary.maxTextDoubleDiff = std::max(summary.maxTextDoubleDiff, std::abs(yk[d] - y[d]));
-        }
-      }
-    }
-    if (c.original)
-    {
-      const PointType yo = c.original->TransformPoint(s.x);
-      for (unsigned int d = 0; d < Dim; ++d)
-      {
-        summary.maxOriginalDiff = std::max(summary.maxOriginalDiff, std::abs(yo[d] - y[d]));
-      }
-    }
-    if (s.outside)
-    {
-      const PointType expected = c.outsideMap ? c.outsideMap(s.x) : s.x;
-      Require(y == expected, c.name + ": outside point not mapped as expected");
-    }
-    JacobianType jac;
-    if (c.jacobian)
-    {
-      jac = CentralDifferenceJacobian(reference, s.x, kStep);
-      const double det = Determinant(jac);
-      summary.detMin = std::min(summary.detMin, det);
-      summary.detMax = std::max(summary.detMax, det);
-      if (!s.outside)
-      {
-        const JacobianType half = CentralDifferenceJacobian(reference, s.x, 0.5 * kStep);
-        for (unsigned int k = 0; k < Dim * Dim; ++k)
-        {
-          summary.maxJacobianStepDiff =
-            std::max(summary.maxJacobianStepDiff, std::abs(jac[k] - half[k]));
-        }
-      }
+      Require(yf == y, f.name + ": TransformPoint differs between files");
     }
     else
     {
-      jac.fill(std::numeric_limits<double>::quiet_NaN());
+      TrackMaxDifference(summary.maxTextDoubleDiff, yf, y);
     }
-    std::string line = Format17(s.x[0]) + " " + Format17(s.x[1]) + " " + Format17(s.x[2]);
-    for (unsigned int d = 0; d < Dim; ++d)
-    {
-      line += " " + Format17(y[d]);
-    }
-    for (double v : jac)
-    {
-      line += " " + Format17(v);
-    }
-    std::fprintf(out, "%s\n", line.c_str());
   }
-  Require(std::fclose(out) == 0, "error writing " + base + ".reference.txt");
+}
+
+// Records det J, and for inside points how much J changes when h is halved.
+JacobianType SampleJacobian(
+  const Case& c, const TransformType* reference, const Sample& s, Summary& summary)
+{
+  if (!c.jacobian)
+  {
+    JacobianType undefined;
+    undefined.fill(std::numeric_limits<double>::quiet_NaN());
+    return undefined;
+  }
+  const JacobianType jac = CentralDifferenceJacobian(reference, s.x, kStep);
+  const double det = Determinant(jac);
+  summary.detMin = std::min(summary.detMin, det);
+  summary.detMax = std::max(summary.detMax, det);
+  if (!s.outside)
+  {
+    const JacobianType half = CentralDifferenceJacobian(reference, s.x, 0.5 * kStep);
+    for (unsigned int k = 0; k < Dim * Dim; ++k)
+    {
+      summary.maxJacobianStepDiff =
+        std::max(summary.maxJacobianStepDiff, std::abs(jac[k] - half[k]));
+    }
+  }
+  return jac;
+}
+
+std::string ReferenceLine(const PointType& x, const PointType& y, const JacobianType& jac)
+{
+  std::string line = Format17(x[0]) + " " + Format17(x[1]) + " " + Format17(x[2]);
+  for (unsigned int d = 0; d < Dim; ++d)
+  {
+    line += " " + Format17(y[d]);
+  }
+  for (double v : jac)
+  {
+    line += " " + Format17(v);
+  }
+  return line;
+}
+
+void WriteSampleLine(FILE* out, const Case& c, const std::vector<ReadBackFile>& files,
+  const Sample& s, Summary& summary)
+{
+  const TransformType* reference = files[1].transform; // NAME.h5 read as double
+  const PointType y = reference->TransformPoint(s.x);
+  CompareFiles(files, s.x, y, summary);
+  if (c.original)
+  {
+    TrackMaxDifference(summary.maxOriginalDiff, c.original->TransformPoint(s.x), y);
+  }
+  if (s.outside)
+  {
+    const PointType expected = c.outsideMap ? c.outsideMap(s.x) : s.x;
+    Require(y == expected, c.name + ": outside point not mapped as expected");
+  }
+  const JacobianType jac = SampleJacobian(c, reference, s, summary);
+  std::fprintf(out, "%s\n", ReferenceLine(s.x, y, jac).c_str());
+}
+
+Summary WriteReferenceFile(const Case& c, const std::string& typeName,
+  const std::vector<ReadBackFile>& files, const std::string& fileName)
+{
+  Summary summary;
+  FILE* out = std::fopen(fileName.c_str(), "w");
+  Require(out != nullptr, "cannot write " + fileName);
+  WriteReferenceHeader(out, c, typeName, files);
+  for (const auto& s : c.samples)
+  {
+    WriteSampleLine(out, c, files, s, summary);
+  }
+  Require(std::fclose(out) == 0, "error writing " + fileName);
   return summary;
 }
+
+Summary ProcessCase(const Case& c, const std::string& outDir)
+{
+  const std::string base = outDir + "/" + c.name;
+  const std::vector<std::string> files = CaseFileNames(c, base);
+  WriteCaseFiles(c, files);
+  const WrittenParameters written =
+    c.isFloat ? ParametersOf<float>(c.transform) : ParametersOf<double>(c.transform);
+  const std::vector<ReadBackFile> readBack = ReadBackFiles(c, files, written);
+  return WriteReferenceFile(c, written.typeName, readBack, base + ".reference.txt");
+}
+
+// ---------------------------------------------------------------- smooth fields
 
 // Smooth pseudo-random field: a few random plane waves per component.
 class SmoothField
@@ -669,6 +749,489 @@ TransformType::ParametersType BSplineCoefficients(
   return p;
 }
 
+// ---------------------------------------------------------------- reused transforms
+
+using AffineType = itk::AffineTransform<double, 3>;
+using EulerType = itk::Euler3DTransform<double>;
+using TranslationType = itk::TranslationTransform<double, 3>;
+using BSplineType = itk::BSplineTransform<double, 3, 3>;
+using BSplineDeformableType = itk::BSplineDeformableTransform<double, 3, 3>;
+
+// Transforms that the composite cases and the closing checks use again.
+struct ReusedTransforms
+{
+  AffineType::Pointer affine;
+  EulerType::Pointer euler;
+  TranslationType::Pointer translation;
+  BSplineType::Pointer bspline;
+  OrientedBox bsplineDomain;
+  BSplineDeformableType::Pointer bsplineDeformable;
+  OrientedBox bsplineDeformableDomain; // its valid region
+};
+
+// ---------------------------------------------------------------- linear cases
+
+// General non-symmetric matrix, det ~ 1.2, off-origin centre.
+AffineType::Pointer MakeAffine()
+{
+  auto affine = AffineType::New();
+  affine->SetCenter(MakePoint(12.5, -20.0, 35.0));
+  affine->SetMatrix(Rotation(25.0, -15.0, 20.0) *
+    MakeMatrix({ 1.10, 0.12, -0.05, 0.08, 1.05, 0.10, -0.06, 0.04, 1.04 }));
+  affine->SetTranslation(MakeVector(5.5, -3.25, 8.0));
+  return affine;
+}
+
+itk::AffineTransform<float, 3>::Pointer SinglePrecision(const AffineType* affine)
+{
+  itk::Matrix<float, 3, 3> mf;
+  itk::Point<float, 3> cf;
+  itk::Vector<float, 3> tf;
+  for (unsigned int i = 0; i < Dim; ++i)
+  {
+    for (unsigned int j = 0; j < Dim; ++j)
+    {
+      mf(i, j) = static_cast<float>(affine->GetMatrix()(i, j));
+    }
+    cf[i] = static_cast<float>(affine->GetCenter()[i]);
+    tf[i] = static_cast<float>(affine->GetTranslation()[i]);
+  }
+  auto affineFloat = itk::AffineTransform<float, 3>::New();
+  affineFloat->SetCenter(cf);
+  affineFloat->SetMatrix(mf);
+  affineFloat->SetTranslation(tf);
+  return affineFloat;
+}
+
+itk::MatrixOffsetTransformBase<double, 3, 3>::Pointer MakeMatrixOffset()
+{
+  auto matrixOffset = itk::MatrixOffsetTransformBase<double, 3, 3>::New();
+  matrixOffset->SetCenter(MakePoint(-30.0, 15.0, 22.0));
+  matrixOffset->SetMatrix(Rotation(-12.0, 18.0, -28.0) *
+    MakeMatrix({ 0.92, -0.07, 0.11, 0.05, 1.18, -0.09, 0.13, 0.06, 0.97 }));
+  matrixOffset->SetTranslation(MakeVector(-6.0, 9.5, -4.25));
+  return matrixOffset;
+}
+
+// Same angles for both rotation orders.
+EulerType::Pointer MakeEuler(bool computeZYX)
+{
+  auto euler = EulerType::New();
+  euler->SetComputeZYX(computeZYX);
+  euler->SetCenter(MakePoint(-15.0, 30.0, 22.0));
+  euler->SetRotation(Deg(17.0), Deg(-12.0), Deg(26.0));
+  euler->SetTranslation(MakeVector(4.0, -6.0, 2.5));
+  return euler;
+}
+
+itk::VersorRigid3DTransform<double>::Pointer MakeVersorRigid()
+{
+  auto versorRigid = itk::VersorRigid3DTransform<double>::New();
+  versorRigid->SetCenter(MakePoint(10.0, -5.0, 40.0));
+  versorRigid->SetRotation(MakeVector(1.0, 2.0, -0.5), Deg(22.0));
+  versorRigid->SetTranslation(MakeVector(-7.0, 3.0, 5.0));
+  return versorRigid;
+}
+
+itk::Similarity3DTransform<double>::Pointer MakeSimilarity()
+{
+  auto similarity = itk::Similarity3DTransform<double>::New();
+  similarity->SetCenter(MakePoint(-20.0, 10.0, 15.0));
+  similarity->SetRotation(MakeVector(-0.3, 1.0, 0.6), Deg(18.0));
+  similarity->SetScale(1.15);
+  similarity->SetTranslation(MakeVector(6.0, 2.0, -4.0));
+  return similarity;
+}
+
+itk::ScaleVersor3DTransform<double>::Pointer MakeScaleVersor()
+{
+  auto scaleVersor = itk::ScaleVersor3DTransform<double>::New();
+  scaleVersor->SetCenter(MakePoint(25.0, 18.0, -12.0));
+  scaleVersor->SetRotation(MakeVector(0.5, -1.0, 1.5), Deg(27.0));
+  scaleVersor->SetScale(MakeVector(0.85, 1.2, 1.05));
+  scaleVersor->SetTranslation(MakeVector(-3.5, 7.0, 4.5));
+  return scaleVersor;
+}
+
+itk::ScaleSkewVersor3DTransform<double>::Pointer MakeScaleSkewVersor()
+{
+  auto scaleSkew = itk::ScaleSkewVersor3DTransform<double>::New();
+  scaleSkew->SetCenter(MakePoint(-8.0, 33.0, 19.0));
+  scaleSkew->SetRotation(MakeVector(1.0, -0.4, 0.7), Deg(14.0));
+  scaleSkew->SetScale(MakeVector(1.1, 0.9, 1.25));
+  itk::ScaleSkewVersor3DTransform<double>::SkewVectorType skew;
+  const double s[6] = { 0.05, -0.08, 0.10, 0.03, -0.06, 0.07 };
+  for (unsigned int i = 0; i < 6; ++i)
+  {
+    skew[i] = s[i];
+  }
+  scaleSkew->SetSkew(skew);
+  scaleSkew->SetTranslation(MakeVector(8.0, -2.5, -6.0));
+  return scaleSkew;
+}
+
+TranslationType::Pointer MakeTranslation()
+{
+  auto translation = TranslationType::New();
+  translation->SetOffset(MakeVector(12.5, -7.25, 3.125));
+  return translation;
+}
+
+// Linear transforms are also written as .mat, and sampled in a 200 mm box.
+Case LinearCase(const std::string& name, const TransformType* transform, const PointType& centre,
+  std::uint64_t seed)
+{
+  Case c = MakeCase(name, transform);
+  c.writeMat = true;
+  c.samples = BoxSamples(centre, 200.0, kLinearSamples, seed);
+  c.original = transform;
+  return c;
+}
+
+Case AffineCase(const AffineType* affine)
+{
+  Case c = LinearCase("affine", affine, affine->GetCenter(), 101);
+  c.notes.push_back("# det(matrix) = " + Format17(MatrixDeterminant(affine->GetMatrix())));
+  return c;
+}
+
+// As LinearCase, less the in-memory original: that comparison is double only.
+Case AffineFloatCase(const AffineType* affine)
+{
+  Case c = MakeCase("affine_float", SinglePrecision(affine), true);
+  c.writeMat = true;
+  c.samples = BoxSamples(affine->GetCenter(), 200.0, kLinearSamples, 102);
+  c.notes.push_back("# T evaluated in double from the float parameters widened exactly (as "
+                    "read from .h5/.mat)");
+  c.notes.push_back(
+    "# .tfm holds each float as its shortest float decimal: parse as float, then widen");
+  c.notes.push_back(
+    "# (ITK's double reader parses them as double; T then differs by up to ~3e-6 mm)");
+  return c;
+}
+
+void AddLinearCases(std::vector<Case>& cases, ReusedTransforms& reused)
+{
+  reused.affine = MakeAffine();
+  cases.push_back(AffineCase(reused.affine));
+  cases.push_back(AffineFloatCase(reused.affine));
+  const auto matrixOffset = MakeMatrixOffset();
+  cases.push_back(LinearCase("matrixoffset", matrixOffset, matrixOffset->GetCenter(), 103));
+  reused.euler = MakeEuler(false);
+  cases.push_back(LinearCase("euler", reused.euler, reused.euler->GetCenter(), 104));
+  const auto eulerZYX = MakeEuler(true);
+  cases.push_back(LinearCase("euler_zyx", eulerZYX, eulerZYX->GetCenter(), 105));
+  const auto versorRigid = MakeVersorRigid();
+  cases.push_back(LinearCase("versorrigid", versorRigid, versorRigid->GetCenter(), 106));
+  const auto similarity = MakeSimilarity();
+  cases.push_back(LinearCase("similarity", similarity, similarity->GetCenter(), 107));
+  const auto scaleVersor = MakeScaleVersor();
+  cases.push_back(LinearCase("scaleversor", scaleVersor, scaleVersor->GetCenter(), 108));
+  const auto scaleSkew = MakeScaleSkewVersor();
+  cases.push_back(LinearCase("scaleskewversor", scaleSkew, scaleSkew->GetCenter(), 109));
+  reused.translation = MakeTranslation();
+  cases.push_back(LinearCase("translation", reused.translation, MakePoint(5.0, -10.0, 20.0), 110));
+}
+
+// ---------------------------------------------------------------- B-spline cases
+
+BSplineType::MeshSizeType BSplineMeshSize()
+{
+  BSplineType::MeshSizeType meshSize;
+  meshSize[0] = 5;
+  meshSize[1] = 6;
+  meshSize[2] = 4;
+  return meshSize;
+}
+
+// Oblique and anisotropic.
+OrientedBox BSplineDomain(const BSplineType::MeshSizeType& meshSize)
+{
+  OrientedBox domain;
+  domain.origin = MakePoint(-55.0, -40.0, -25.0);
+  domain.direction = Rotation(12.0, -18.0, 25.0);
+  domain.extent = { 120.0, 96.0, 80.0 };
+  for (unsigned int d = 0; d < Dim; ++d)
+  {
+    domain.spacing[d] = domain.extent[d] / meshSize[d];
+  }
+  return domain;
+}
+
+BSplineType::Pointer MakeBSpline(
+  const OrientedBox& domain, const BSplineType::MeshSizeType& meshSize)
+{
+  BSplineType::PhysicalDimensionsType physical;
+  for (unsigned int d = 0; d < Dim; ++d)
+  {
+    physical[d] = domain.extent[d];
+  }
+  auto bspline = BSplineType::New();
+  bspline->SetTransformDomainOrigin(domain.origin);
+  bspline->SetTransformDomainPhysicalDimensions(physical);
+  bspline->SetTransformDomainDirection(domain.direction);
+  bspline->SetTransformDomainMeshSize(meshSize);
+  const auto gridSize = bspline->GetCoefficientImages()[0]->GetLargestPossibleRegion().GetSize();
+  bspline->SetParametersByValue(BSplineCoefficients(gridSize, SmoothField(201, 3.6, 0.08, 0.22)));
+  return bspline;
+}
+
+Case BSplineCase(ReusedTransforms& reused)
+{
+  const BSplineType::MeshSizeType meshSize = BSplineMeshSize();
+  reused.bsplineDomain = BSplineDomain(meshSize);
+  reused.bspline = MakeBSpline(reused.bsplineDomain, meshSize);
+  const OrientedBox& domain = reused.bsplineDomain;
+  Case c = MakeCase("bspline", reused.bspline);
+  c.samples = DomainSamples(domain, kInsideSamples, kOutsideSamples, 111);
+  CheckBSplineRegion(reused.bspline.GetPointer(), c.samples, c.name);
+  c.notes.push_back(ArrayNote("domain origin", domain.origin));
+  c.notes.push_back(ArrayNote("domain physical dimensions", domain.extent));
+  c.notes.push_back(ArrayNote("domain mesh size", meshSize));
+  c.notes.push_back(MatrixNote("domain direction", domain.direction));
+  c.notes.push_back(FixedParametersNote(reused.bspline));
+  c.original = reused.bspline;
+  return c;
+}
+
+// The legacy transform, on a grid of its own.
+BSplineDeformableType::Pointer MakeBSplineDeformable()
+{
+  BSplineDeformableType::RegionType::SizeType size;
+  size[0] = 9;
+  size[1] = 8;
+  size[2] = 7;
+  BSplineDeformableType::RegionType region;
+  region.SetSize(size); // index 0
+  BSplineDeformableType::SpacingType spacing;
+  spacing[0] = 18.0;
+  spacing[1] = 20.0;
+  spacing[2] = 22.0;
+  auto bsplineDeformable = BSplineDeformableType::New();
+  bsplineDeformable->SetGridSpacing(spacing);
+  bsplineDeformable->SetGridOrigin(MakePoint(-70.0, -60.0, -45.0));
+  bsplineDeformable->SetGridDirection(Rotation(-20.0, 14.0, -30.0));
+  bsplineDeformable->SetGridRegion(region);
+  bsplineDeformable->SetParametersByValue(
+    BSplineCoefficients(size, SmoothField(202, 4.2, 0.08, 0.22)));
+  return bsplineDeformable;
+}
+
+// Valid region: continuous grid index in [1, size - 2).
+OrientedBox ValidDomain(const BSplineDeformableType* bsplineDeformable)
+{
+  const auto size = bsplineDeformable->GetGridRegion().GetSize();
+  const auto spacing = bsplineDeformable->GetGridSpacing();
+  OrientedBox domain;
+  VectorType oneCell;
+  for (unsigned int d = 0; d < Dim; ++d)
+  {
+    oneCell[d] = spacing[d];
+    domain.extent[d] = spacing[d] * (static_cast<double>(size[d]) - 3.0);
+    domain.spacing[d] = spacing[d];
+  }
+  domain.origin =
+    bsplineDeformable->GetGridOrigin() + bsplineDeformable->GetGridDirection() * oneCell;
+  domain.direction = bsplineDeformable->GetGridDirection();
+  return domain;
+}
+
+Case BSplineDeformableCase(ReusedTransforms& reused)
+{
+  reused.bsplineDeformable = MakeBSplineDeformable();
+  reused.bsplineDeformableDomain = ValidDomain(reused.bsplineDeformable);
+  const BSplineDeformableType* t = reused.bsplineDeformable;
+  Case c = MakeCase("bspline_deformable", t);
+  c.samples = DomainSamples(reused.bsplineDeformableDomain, kInsideSamples, kOutsideSamples, 112);
+  CheckBSplineRegion(t, c.samples, c.name);
+  c.notes.push_back(ArrayNote("grid size", t->GetGridRegion().GetSize()));
+  c.notes.push_back(ArrayNote("grid origin", t->GetGridOrigin()));
+  c.notes.push_back(ArrayNote("grid spacing", t->GetGridSpacing()));
+  c.notes.push_back(MatrixNote("grid direction", t->GetGridDirection()));
+  c.notes.push_back(
+    ArrayNote("valid domain origin (grid index 1)", reused.bsplineDeformableDomain.origin));
+  c.notes.push_back(FixedParametersNote(t));
+  c.original = t;
+  return c;
+}
+
+// ---------------------------------------------------------------- displacement field case
+
+using DisplacementType = itk::DisplacementFieldTransform<double, 3>;
+using FieldType = DisplacementType::DisplacementFieldType;
+
+// A small oblique grid.
+FieldType::Pointer MakeDisplacementField()
+{
+  FieldType::SizeType size;
+  size[0] = 12;
+  size[1] = 10;
+  size[2] = 8;
+  FieldType::SpacingType spacing;
+  spacing[0] = 9.0;
+  spacing[1] = 11.0;
+  spacing[2] = 13.5;
+  auto field = FieldType::New();
+  field->SetRegions(FieldType::RegionType(size));
+  field->SetSpacing(spacing);
+  field->SetOrigin(MakePoint(-50.0, -40.0, -45.0));
+  field->SetDirection(Rotation(15.0, 22.0, -10.0));
+  field->Allocate();
+  const SmoothField wave(203, 1.6, 1.0 / 150.0, 1.0 / 60.0); // in mm
+  itk::ImageRegionIteratorWithIndex<FieldType> it(field, field->GetLargestPossibleRegion());
+  for (; !it.IsAtEnd(); ++it)
+  {
+    PointType p;
+    field->TransformIndexToPhysicalPoint(it.GetIndex(), p);
+    it.Set(wave({ p[0], p[1], p[2] }));
+  }
+  return field;
+}
+
+// `inside` points within the outermost grid points, then `outside` points
+// with one axis at least one voxel beyond them.
+std::vector<Sample> FieldSamples(
+  const FieldType* field, unsigned int inside, unsigned int outside, std::uint64_t seed)
+{
+  const auto size = field->GetLargestPossibleRegion().GetSize();
+  Rng rng(seed);
+  std::vector<Sample> samples;
+  for (unsigned int n = 0; n < inside + outside; ++n)
+  {
+    const bool isOutside = n >= inside;
+    VectorType local;
+    for (unsigned int d = 0; d < Dim; ++d)
+    {
+      const double last = static_cast<double>(size[d]) - 1.0;
+      local[d] = isOutside ? rng.Uniform(-1.0, last + 1.0) : rng.Uniform(0.0, last);
+    }
+    if (isOutside)
+    {
+      const unsigned int axis = rng.Index(Dim);
+      const double last = static_cast<double>(size[axis]) - 1.0;
+      local[axis] =
+        (rng.Uniform() < 0.5) ? rng.Uniform(-3.0, -1.0) : rng.Uniform(last + 1.0, last + 3.0);
+    }
+    for (unsigned int d = 0; d < Dim; ++d)
+    {
+      local[d] *= field->GetSpacing()[d];
+    }
+    samples.push_back({ field->GetOrigin() + field->GetDirection() * local, isOutside });
+  }
+  return samples;
+}
+
+Case DisplacementCase()
+{
+  const FieldType::Pointer field = MakeDisplacementField();
+  auto displacement = DisplacementType::New();
+  displacement->SetDisplacementField(field);
+  Case c = MakeCase("displacement", displacement);
+  c.jacobian = false;
+  c.samples = FieldSamples(field, kInsideSamples, kOutsideSamples, 113);
+  c.notes.push_back(ArrayNote("field size", field->GetLargestPossibleRegion().GetSize()));
+  c.notes.push_back(ArrayNote("field origin", field->GetOrigin()));
+  c.notes.push_back(ArrayNote("field spacing", field->GetSpacing()));
+  c.notes.push_back(MatrixNote("field direction", field->GetDirection()));
+  c.original = displacement;
+  return c;
+}
+
+// ---------------------------------------------------------------- composite cases
+
+// T(x) = affine(bspline(x)) (last added is applied first).
+Case CompositeCase(const ReusedTransforms& reused)
+{
+  auto composite = itk::CompositeTransform<double, 3>::New();
+  composite->AddTransform(reused.affine);
+  composite->AddTransform(reused.bspline);
+  Case c = MakeCase("composite", composite);
+  c.samples = DomainSamples(reused.bsplineDomain, kInsideSamples, kOutsideSamples, 114);
+  CheckBSplineRegion(reused.bspline.GetPointer(), c.samples, c.name);
+  c.outsideMap = [affine = reused.affine](const PointType& x) { return affine->TransformPoint(x); };
+  c.notes.push_back("# T(x) = affine(bspline(x)); same affine and bspline as those cases");
+  c.notes.push_back("# outside points: outside the B-spline domain, T = affine(x)");
+  c.original = composite;
+  return c;
+}
+
+// Points x with translation(x) in the B-spline domain: x = y - offset.
+std::vector<Sample> SamplesBeforeTranslation(
+  const ReusedTransforms& reused, const std::string& name, std::uint64_t seed)
+{
+  std::vector<Sample> samples =
+    DomainSamples(reused.bsplineDomain, kInsideSamples, kOutsideSamples, seed);
+  for (auto& s : samples)
+  {
+    s.x = s.x - reused.translation->GetOffset();
+  }
+  // Check the B-spline input points (x + offset), including x +- h e_j.
+  std::vector<Sample> shifted = samples;
+  for (auto& s : shifted)
+  {
+    s.x = reused.translation->TransformPoint(s.x);
+  }
+  CheckBSplineRegion(reused.bspline.GetPointer(), shifted, name);
+  return samples;
+}
+
+// T(x) = euler(bspline(translation(x))).
+Case Composite3Case(const ReusedTransforms& reused)
+{
+  auto composite3 = itk::CompositeTransform<double, 3>::New();
+  composite3->AddTransform(reused.euler);
+  composite3->AddTransform(reused.bspline);
+  composite3->AddTransform(reused.translation);
+  Case c = MakeCase("composite3", composite3);
+  c.samples = SamplesBeforeTranslation(reused, c.name, 115);
+  c.outsideMap = [euler = reused.euler, translation = reused.translation](const PointType& x)
+  { return euler->TransformPoint(translation->TransformPoint(x)); };
+  c.notes.push_back(
+    "# T(x) = euler(bspline(translation(x))); same euler, bspline, translation as those cases");
+  c.notes.push_back(
+    "# outside points: translation(x) outside the B-spline domain, T = euler(translation(x))");
+  c.original = composite3;
+  return c;
+}
+
+std::vector<Case> MakeCases(ReusedTransforms& reused)
+{
+  std::vector<Case> cases;
+  AddLinearCases(cases, reused);
+  cases.push_back(BSplineCase(reused));
+  cases.push_back(BSplineDeformableCase(reused));
+  cases.push_back(DisplacementCase());
+  cases.push_back(CompositeCase(reused));
+  cases.push_back(Composite3Case(reused));
+  return cases;
+}
+
+// ---------------------------------------------------------------- running
+
+// Read-back needs these in the transform factory (not all are defaults).
+void RegisterReadBackTransforms()
+{
+  itk::TransformFactory<itk::MatrixOffsetTransformBase<double, 3, 3>>::RegisterTransform();
+  itk::TransformFactory<itk::BSplineDeformableTransform<double, 3, 3>>::RegisterTransform();
+  itk::TransformFactory<itk::DisplacementFieldTransform<double, 3>>::RegisterTransform();
+}
+
+void PrintSummary(const Case& c, const Summary& s)
+{
+  std::cout << c.name << ": " << c.samples.size()
+            << " points, max |T_file - T_memory| = " << s.maxOriginalDiff;
+  if (c.jacobian)
+  {
+    std::cout << ", det J in [" << s.detMin << ", " << s.detMax << "]"
+              << ", max |J(h) - J(h/2)| = " << s.maxJacobianStepDiff;
+  }
+  if (c.isFloat)
+  {
+    std::cout << ", max |T(.tfm read as double) - T(.h5)| = " << s.maxTextDoubleDiff;
+  }
+  std::cout << "\n";
+}
+
 // Min / max of det J over a dense lattice inside the domain (fold check).
 std::pair<double, double> DenseDeterminantRange(
   const TransformType* t, const OrientedBox& box, unsigned int n)
@@ -693,6 +1256,25 @@ std::pair<double, double> DenseDeterminantRange(
   return { lo, hi };
 }
 
+// Dense fold check of the two B-spline transforms.
+void CheckBSplineFolds(const ReusedTransforms& reused)
+{
+  const auto r1 = DenseDeterminantRange(reused.bspline, reused.bsplineDomain, 40);
+  const auto r2 =
+    DenseDeterminantRange(reused.bsplineDeformable, reused.bsplineDeformableDomain, 40);
+  std::cout << "dense 40^3 det J: bspline [" << r1.first << ", " << r1.second
+            << "], bspline_deformable [" << r2.first << ", " << r2.second << "]\n";
+  Require(r1.first > 0.2 && r2.first > 0.2, "B-spline field folds or nearly folds");
+}
+
+void WriteAffineTxt(const AffineType* affine, const std::string& outDir)
+{
+  WriteTransformFile<double>(affine, outDir + "/affine.txt");
+  Require(
+    ReadTransformFile<double>(outDir + "/affine.txt")->GetParameters() == affine->GetParameters(),
+    "affine.txt read-back differs");
+}
+
 } // namespace
 
 int main(int argc, char* argv[])
@@ -706,413 +1288,16 @@ int main(int argc, char* argv[])
   try
   {
     std::filesystem::create_directories(outDir);
-
-    // Read-back needs these in the transform factory (not all are defaults).
-    itk::TransformFactory<itk::MatrixOffsetTransformBase<double, 3, 3>>::RegisterTransform();
-    itk::TransformFactory<itk::BSplineDeformableTransform<double, 3, 3>>::RegisterTransform();
-    itk::TransformFactory<itk::DisplacementFieldTransform<double, 3>>::RegisterTransform();
-
-    std::vector<Case> cases;
-    const unsigned int nLinear = 300, nInside = 280, nOutside = 20;
-
-    // ---- affine: general non-symmetric matrix, det ~ 1.2, off-origin centre.
-    const MatrixType affineMatrix = Rotation(25.0, -15.0, 20.0) *
-      MakeMatrix({ 1.10, 0.12, -0.05, 0.08, 1.05, 0.10, -0.06, 0.04, 1.04 });
-    const PointType affineCentre = MakePoint(12.5, -20.0, 35.0);
-    const VectorType affineTranslation = MakeVector(5.5, -3.25, 8.0);
-    auto affine = itk::AffineTransform<double, 3>::New();
-    affine->SetCenter(affineCentre);
-    affine->SetMatrix(affineMatrix);
-    affine->SetTranslation(affineTranslation);
-    {
-      Case c = MakeCase("affine", affine);
-      c.samples = BoxSamples(affineCentre, 200.0, nLinear, 101);
-      c.notes.push_back("# det(matrix) = " + Format17(MatrixDeterminant(affineMatrix)));
-      c.original = affine;
-      cases.push_back(c);
-    }
-
-    // ---- affine_float: the same, single precision.
-    auto affineFloat = itk::AffineTransform<float, 3>::New();
-    {
-      itk::Matrix<float, 3, 3> mf;
-      itk::Point<float, 3> cf;
-      itk::Vector<float, 3> tf;
-      for (unsigned int i = 0; i < Dim; ++i)
-      {
-        for (unsigned int j = 0; j < Dim; ++j)
-        {
-          mf(i, j) = static_cast<float>(affineMatrix(i, j));
-        }
-        cf[i] = static_cast<float>(affineCentre[i]);
-        tf[i] = static_cast<float>(affineTranslation[i]);
-      }
-      affineFloat->SetCenter(cf);
-      affineFloat->SetMatrix(mf);
-      affineFloat->SetTranslation(tf);
-      Case c = MakeCase("affine_float", affineFloat, true);
-      c.samples = BoxSamples(affineCentre, 200.0, nLinear, 102);
-      c.notes.push_back("# T evaluated in double from the float parameters widened exactly (as "
-                        "read from .h5/.mat)");
-      c.notes.push_back(
-        "# .tfm holds each float as its shortest float decimal: parse as float, then widen");
-      c.notes.push_back(
-        "# (ITK's double reader parses them as double; T then differs by up to ~3e-6 mm)");
-      cases.push_back(c);
-    }
-
-    // ---- matrixoffset: MatrixOffsetTransformBase<double,3,3>.
-    auto matrixOffset = itk::MatrixOffsetTransformBase<double, 3, 3>::New();
-    const PointType matrixOffsetCentre = MakePoint(-30.0, 15.0, 22.0);
-    matrixOffset->SetCenter(matrixOffsetCentre);
-    matrixOffset->SetMatrix(Rotation(-12.0, 18.0, -28.0) *
-      MakeMatrix({ 0.92, -0.07, 0.11, 0.05, 1.18, -0.09, 0.13, 0.06, 0.97 }));
-    matrixOffset->SetTranslation(MakeVector(-6.0, 9.5, -4.25));
-    {
-      Case c = MakeCase("matrixoffset", matrixOffset);
-      c.samples = BoxSamples(matrixOffsetCentre, 200.0, nLinear, 103);
-      c.original = matrixOffset;
-      cases.push_back(c);
-    }
-
-    // ---- euler / euler_zyx: same angles, both rotation orders.
-    const PointType eulerCentre = MakePoint(-15.0, 30.0, 22.0);
-    auto euler = itk::Euler3DTransform<double>::New();
-    euler->SetComputeZYX(false);
-    euler->SetCenter(eulerCentre);
-    euler->SetRotation(Deg(17.0), Deg(-12.0), Deg(26.0));
-    euler->SetTranslation(MakeVector(4.0, -6.0, 2.5));
-    auto eulerZYX = itk::Euler3DTransform<double>::New();
-    eulerZYX->SetComputeZYX(true);
-    eulerZYX->SetCenter(eulerCentre);
-    eulerZYX->SetRotation(Deg(17.0), Deg(-12.0), Deg(26.0));
-    eulerZYX->SetTranslation(MakeVector(4.0, -6.0, 2.5));
-    {
-      Case c = MakeCase("euler", euler);
-      c.samples = BoxSamples(eulerCentre, 200.0, nLinear, 104);
-      c.original = euler;
-      cases.push_back(c);
-      Case z = MakeCase("euler_zyx", eulerZYX);
-      z.samples = BoxSamples(eulerCentre, 200.0, nLinear, 105);
-      z.original = eulerZYX;
-      cases.push_back(z);
-    }
-
-    // ---- versorrigid.
-    const PointType versorCentre = MakePoint(10.0, -5.0, 40.0);
-    auto versorRigid = itk::VersorRigid3DTransform<double>::New();
-    versorRigid->SetCenter(versorCentre);
-    versorRigid->SetRotation(MakeVector(1.0, 2.0, -0.5), Deg(22.0));
-    versorRigid->SetTranslation(MakeVector(-7.0, 3.0, 5.0));
-    {
-      Case c = MakeCase("versorrigid", versorRigid);
-      c.samples = BoxSamples(versorCentre, 200.0, nLinear, 106);
-      c.original = versorRigid;
-      cases.push_back(c);
-    }
-
-    // ---- similarity.
-    const PointType similarityCentre = MakePoint(-20.0, 10.0, 15.0);
-    auto similarity = itk::Similarity3DTransform<double>::New();
-    similarity->SetCenter(similarityCentre);
-    similarity->SetRotation(MakeVector(-0.3, 1.0, 0.6), Deg(18.0));
-    similarity->SetScale(1.15);
-    similarity->SetTranslation(MakeVector(6.0, 2.0, -4.0));
-    {
-      Case c = MakeCase("similarity", similarity);
-      c.samples = BoxSamples(similarityCentre, 200.0, nLinear, 107);
-      c.original = similarity;
-      cases.push_back(c);
-    }
-
-    // ---- scaleversor.
-    const PointType scaleVersorCentre = MakePoint(25.0, 18.0, -12.0);
-    auto scaleVersor = itk::ScaleVersor3DTransform<double>::New();
-    scaleVersor->SetCenter(scaleVersorCentre);
-    scaleVersor->SetRotation(MakeVector(0.5, -1.0, 1.5), Deg(27.0));
-    scaleVersor->SetScale(MakeVector(0.85, 1.2, 1.05));
-    scaleVersor->SetTranslation(MakeVector(-3.5, 7.0, 4.5));
-    {
-      Case c = MakeCase("scaleversor", scaleVersor);
-      c.samples = BoxSamples(scaleVersorCentre, 200.0, nLinear, 108);
-      c.original = scaleVersor;
-      cases.push_back(c);
-    }
-
-    // ---- scaleskewversor.
-    const PointType scaleSkewCentre = MakePoint(-8.0, 33.0, 19.0);
-    auto scaleSkew = itk::ScaleSkewVersor3DTransform<double>::New();
-    scaleSkew->SetCenter(scaleSkewCentre);
-    scaleSkew->SetRotation(MakeVector(1.0, -0.4, 0.7), Deg(14.0));
-    scaleSkew->SetScale(MakeVector(1.1, 0.9, 1.25));
-    {
-      itk::ScaleSkewVersor3DTransform<double>::SkewVectorType skew;
-      const double s[6] = { 0.05, -0.08, 0.10, 0.03, -0.06, 0.07 };
-      for (unsigned int i = 0; i < 6; ++i)
-      {
-        skew[i] = s[i];
-      }
-      scaleSkew->SetSkew(skew);
-    }
-    scaleSkew->SetTranslation(MakeVector(8.0, -2.5, -6.0));
-    {
-      Case c = MakeCase("scaleskewversor", scaleSkew);
-      c.samples = BoxSamples(scaleSkewCentre, 200.0, nLinear, 109);
-      c.original = scaleSkew;
-      cases.push_back(c);
-    }
-
-    // ---- translation.
-    auto translation = itk::TranslationTransform<double, 3>::New();
-    translation->SetOffset(MakeVector(12.5, -7.25, 3.125));
-    {
-      Case c = MakeCase("translation", translation);
-      c.samples = BoxSamples(MakePoint(5.0, -10.0, 20.0), 200.0, nLinear, 110);
-      c.original = translation;
-      cases.push_back(c);
-    }
-
-    // ---- bspline: BSplineTransform over an oblique, anisotropic domain.
-    using BSplineType = itk::BSplineTransform<double, 3, 3>;
-    auto bspline = BSplineType::New();
-    OrientedBox bsplineBox;
-    BSplineType::MeshSizeType meshSize;
-    BSplineType::PhysicalDimensionsType physical;
-    meshSize[0] = 5;
-    meshSize[1] = 6;
-    meshSize[2] = 4;
-    physical[0] = 120.0;
-    physical[1] = 96.0;
-    physical[2] = 80.0;
-    bsplineBox.origin = MakePoint(-55.0, -40.0, -25.0);
-    bsplineBox.direction = Rotation(12.0, -18.0, 25.0);
-    for (unsigned int d = 0; d < Dim; ++d)
-    {
-      bsplineBox.extent[d] = physical[d];
-      bsplineBox.spacing[d] = physical[d] / meshSize[d];
-    }
-    bspline->SetTransformDomainOrigin(bsplineBox.origin);
-    bspline->SetTransformDomainPhysicalDimensions(physical);
-    bspline->SetTransformDomainDirection(bsplineBox.direction);
-    bspline->SetTransformDomainMeshSize(meshSize);
-    {
-      const auto gridSize =
-        bspline->GetCoefficientImages()[0]->GetLargestPossibleRegion().GetSize();
-      bspline->SetParametersByValue(
-        BSplineCoefficients(gridSize, SmoothField(201, 3.6, 0.08, 0.22)));
-    }
-    {
-      Case c = MakeCase("bspline", bspline);
-      c.samples = DomainSamples(bsplineBox, nInside, nOutside, 111);
-      CheckBSplineRegion(bspline.GetPointer(), c.samples, c.name);
-      c.notes.push_back(ArrayNote("domain origin", bsplineBox.origin));
-      c.notes.push_back(ArrayNote("domain physical dimensions", physical));
-      c.notes.push_back(ArrayNote("domain mesh size", meshSize));
-      c.notes.push_back(MatrixNote("domain direction", bsplineBox.direction));
-      c.notes.push_back(ArrayNote(
-        "fixed parameters", bspline->GetFixedParameters(), bspline->GetFixedParameters().Size()));
-      c.original = bspline;
-      cases.push_back(c);
-    }
-
-    // ---- bspline_deformable: legacy BSplineDeformableTransform, own grid.
-    using BSplineDeformableType = itk::BSplineDeformableTransform<double, 3, 3>;
-    auto bsplineDeformable = BSplineDeformableType::New();
-    OrientedBox deformableBox;
-    BSplineDeformableType::RegionType gridRegion;
-    BSplineDeformableType::SpacingType gridSpacing;
-    BSplineDeformableType::OriginType gridOrigin;
-    const MatrixType gridDirection = Rotation(-20.0, 14.0, -30.0);
-    {
-      BSplineDeformableType::RegionType::SizeType size;
-      size[0] = 9;
-      size[1] = 8;
-      size[2] = 7;
-      gridRegion.SetSize(size); // index 0
-      gridSpacing[0] = 18.0;
-      gridSpacing[1] = 20.0;
-      gridSpacing[2] = 22.0;
-      gridOrigin = MakePoint(-70.0, -60.0, -45.0);
-      // Valid region: continuous grid index in [1, size - 2).
-      VectorType oneCell;
-      for (unsigned int d = 0; d < Dim; ++d)
-      {
-        oneCell[d] = gridSpacing[d];
-        deformableBox.extent[d] = gridSpacing[d] * (static_cast<double>(size[d]) - 3.0);
-        deformableBox.spacing[d] = gridSpacing[d];
-      }
-      deformableBox.origin = gridOrigin + gridDirection * oneCell;
-      deformableBox.direction = gridDirection;
-    }
-    bsplineDeformable->SetGridSpacing(gridSpacing);
-    bsplineDeformable->SetGridOrigin(gridOrigin);
-    bsplineDeformable->SetGridDirection(gridDirection);
-    bsplineDeformable->SetGridRegion(gridRegion);
-    bsplineDeformable->SetParametersByValue(
-      BSplineCoefficients(gridRegion.GetSize(), SmoothField(202, 4.2, 0.08, 0.22)));
-    {
-      Case c = MakeCase("bspline_deformable", bsplineDeformable);
-      c.samples = DomainSamples(deformableBox, nInside, nOutside, 112);
-      CheckBSplineRegion(bsplineDeformable.GetPointer(), c.samples, c.name);
-      c.notes.push_back(ArrayNote("grid size", gridRegion.GetSize()));
-      c.notes.push_back(ArrayNote("grid origin", gridOrigin));
-      c.notes.push_back(ArrayNote("grid spacing", gridSpacing));
-      c.notes.push_back(MatrixNote("grid direction", gridDirection));
-      c.notes.push_back(ArrayNote("valid domain origin (grid index 1)", deformableBox.origin));
-      c.notes.push_back(ArrayNote("fixed parameters", bsplineDeformable->GetFixedParameters(),
-        bsplineDeformable->GetFixedParameters().Size()));
-      c.original = bsplineDeformable;
-      cases.push_back(c);
-    }
-
-    // ---- displacement: DisplacementFieldTransform over a small oblique grid.
-    using FieldType = itk::DisplacementFieldTransform<double, 3>::DisplacementFieldType;
-    auto field = FieldType::New();
-    FieldType::SizeType fieldSize;
-    FieldType::SpacingType fieldSpacing;
-    fieldSize[0] = 12;
-    fieldSize[1] = 10;
-    fieldSize[2] = 8;
-    fieldSpacing[0] = 9.0;
-    fieldSpacing[1] = 11.0;
-    fieldSpacing[2] = 13.5;
-    const PointType fieldOrigin = MakePoint(-50.0, -40.0, -45.0);
-    const MatrixType fieldDirection = Rotation(15.0, 22.0, -10.0);
-    field->SetRegions(FieldType::RegionType(fieldSize));
-    field->SetSpacing(fieldSpacing);
-    field->SetOrigin(fieldOrigin);
-    field->SetDirection(fieldDirection);
-    field->Allocate();
-    {
-      const SmoothField wave(203, 1.6, 1.0 / 150.0, 1.0 / 60.0); // in mm
-      itk::ImageRegionIteratorWithIndex<FieldType> it(field, field->GetLargestPossibleRegion());
-      for (; !it.IsAtEnd(); ++it)
-      {
-        PointType p;
-        field->TransformIndexToPhysicalPoint(it.GetIndex(), p);
-        it.Set(wave({ p[0], p[1], p[2] }));
-      }
-    }
-    auto displacement = itk::DisplacementFieldTransform<double, 3>::New();
-    displacement->SetDisplacementField(field);
-    {
-      Case c = MakeCase("displacement", displacement);
-      c.jacobian = false;
-      Rng rng(113);
-      for (unsigned int n = 0; n < nInside + nOutside; ++n)
-      {
-        const bool outside = n >= nInside;
-        VectorType local;
-        for (unsigned int d = 0; d < Dim; ++d)
-        {
-          const double last = static_cast<double>(fieldSize[d]) - 1.0;
-          local[d] = outside ? rng.Uniform(-1.0, last + 1.0) : rng.Uniform(0.0, last);
-        }
-        if (outside) // one axis at least one voxel beyond the outermost points
-        {
-          const unsigned int axis = rng.Index(Dim);
-          const double last = static_cast<double>(fieldSize[axis]) - 1.0;
-          local[axis] =
-            (rng.Uniform() < 0.5) ? rng.Uniform(-3.0, -1.0) : rng.Uniform(last + 1.0, last + 3.0);
-        }
-        for (unsigned int d = 0; d < Dim; ++d)
-        {
-          local[d] *= fieldSpacing[d];
-        }
-        c.samples.push_back({ fieldOrigin + fieldDirection * local, outside });
-      }
-      c.notes.push_back(ArrayNote("field size", fieldSize));
-      c.notes.push_back(ArrayNote("field origin", fieldOrigin));
-      c.notes.push_back(ArrayNote("field spacing", fieldSpacing));
-      c.notes.push_back(MatrixNote("field direction", fieldDirection));
-      c.original = displacement;
-      cases.push_back(c);
-    }
-
-    // ---- composite: T(x) = affine(bspline(x)) (last added is applied first).
-    auto composite = itk::CompositeTransform<double, 3>::New();
-    composite->AddTransform(affine);
-    composite->AddTransform(bspline);
-    {
-      Case c = MakeCase("composite", composite);
-      c.samples = DomainSamples(bsplineBox, nInside, nOutside, 114);
-      CheckBSplineRegion(bspline.GetPointer(), c.samples, c.name);
-      c.outsideMap = [affine](const PointType& x) { return affine->TransformPoint(x); };
-      c.notes.push_back("# T(x) = affine(bspline(x)); same affine and bspline as those cases");
-      c.notes.push_back("# outside points: outside the B-spline domain, T = affine(x)");
-      c.original = composite;
-      cases.push_back(c);
-    }
-
-    // ---- composite3: T(x) = euler(bspline(translation(x))).
-    auto composite3 = itk::CompositeTransform<double, 3>::New();
-    composite3->AddTransform(euler);
-    composite3->AddTransform(bspline);
-    composite3->AddTransform(translation);
-    {
-      Case c = MakeCase("composite3", composite3);
-      // Sample translation(x) in the B-spline domain: x = y - offset.
-      std::vector<Sample> inDomain = DomainSamples(bsplineBox, nInside, nOutside, 115);
-      for (auto& s : inDomain)
-      {
-        s.x = s.x - translation->GetOffset();
-      }
-      // Check the B-spline input points (x + offset), including x +- h e_j.
-      std::vector<Sample> shifted = inDomain;
-      for (auto& s : shifted)
-      {
-        s.x = translation->TransformPoint(s.x);
-      }
-      CheckBSplineRegion(bspline.GetPointer(), shifted, c.name);
-      c.samples = inDomain;
-      c.outsideMap = [euler, translation](const PointType& x)
-      { return euler->TransformPoint(translation->TransformPoint(x)); };
-      c.notes.push_back(
-        "# T(x) = euler(bspline(translation(x))); same euler, bspline, translation as those cases");
-      c.notes.push_back(
-        "# outside points: translation(x) outside the B-spline domain, T = euler(translation(x))");
-      c.original = composite3;
-      cases.push_back(c);
-    }
-
-    // Mark the linear cases that get .mat files and a Jacobian.
-    for (auto& c : cases)
-    {
-      const bool nonlinear = c.name.rfind("bspline", 0) == 0 || c.name.rfind("composite", 0) == 0 ||
-        c.name == "displacement";
-      c.writeMat = !nonlinear;
-      c.jacobian = c.name != "displacement";
-    }
-
+    RegisterReadBackTransforms();
+    ReusedTransforms reused;
+    const std::vector<Case> cases = MakeCases(reused);
     std::cout << "ITK " << itk::Version::GetITKVersion() << ", h = " << kStep << " mm\n";
     for (const auto& c : cases)
     {
-      const Summary s = ProcessCase(c, outDir);
-      std::cout << c.name << ": " << c.samples.size()
-                << " points, max |T_file - T_memory| = " << s.maxOriginalDiff;
-      if (c.jacobian)
-      {
-        std::cout << ", det J in [" << s.detMin << ", " << s.detMax << "]"
-                  << ", max |J(h) - J(h/2)| = " << s.maxJacobianStepDiff;
-      }
-      if (c.isFloat)
-      {
-        std::cout << ", max |T(.tfm read as double) - T(.h5)| = " << s.maxTextDoubleDiff;
-      }
-      std::cout << "\n";
+      PrintSummary(c, ProcessCase(c, outDir));
     }
-
-    // Dense fold check of the two B-spline transforms.
-    const auto r1 = DenseDeterminantRange(bspline, bsplineBox, 40);
-    const auto r2 = DenseDeterminantRange(bsplineDeformable, deformableBox, 40);
-    std::cout << "dense 40^3 det J: bspline [" << r1.first << ", " << r1.second
-              << "], bspline_deformable [" << r2.first << ", " << r2.second << "]\n";
-    Require(r1.first > 0.2 && r2.first > 0.2, "B-spline field folds or nearly folds");
-
-    WriteTransformFile<double>(affine, outDir + "/affine.txt");
-    Require(
-      ReadTransformFile<double>(outDir + "/affine.txt")->GetParameters() == affine->GetParameters(),
-      "affine.txt read-back differs");
+    CheckBSplineFolds(reused);
+    WriteAffineTxt(reused.affine, outDir);
   }
   catch (const std::exception& e)
   {
