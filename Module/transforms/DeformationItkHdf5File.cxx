@@ -407,6 +407,10 @@ private:
     {
       return false;
     }
+    if (count == 0)
+    {
+      return true; // an empty vector's data() may be null, which memcpy may not take
+    }
     std::memcpy(target, this->Bytes.data() + this->Offset, count);
     this->Offset += count;
     return true;

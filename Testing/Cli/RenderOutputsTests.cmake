@@ -164,7 +164,7 @@ deformcast_cli_test(RenderMaskNeedsScalar EXIT 2 STDERR "--mask-threshold needs 
 deformcast_cli_test(RenderMaskAndThreshold EXIT 2 STDERR "not both"
   ARGS render --preset knee --mask-threshold 1 --mask "${cli_dir}/folds.mha" -o "${cli_dir}/none.png")
 string(REPEAT "A" 512 mask_voxels)
-deformcast_cli_test(RenderMaskOtherGrid EXIT 2 REQUIRES "fig2_vti;growth_mhd"
+deformcast_cli_test(RenderMaskOtherGrid EXIT 2 REQUIRES fig2_vti growth_mhd
   STDERR "'${cli_dir}/small-mask.mha': the mask's grid \\(8 x 8 x 8\\) is not the scalar's \\(64 x 64 x 64\\)"
   MAKE_FILE "${cli_dir}/small-mask.mha"
   MAKE_CONTENT "NDims = 3\nDimSize = 8 8 8\nElementType = MET_UCHAR\nElementDataFile = LOCAL\n${mask_voxels}"

@@ -16,7 +16,7 @@ deformcast_cli_test(MeasuresTransformChain EXIT 0 REQUIRES elastix_registration
   OUTPUT "${cli_dir}/chain-measures.vti"
   CONTAINS "WholeExtent=\"0 39 0 35 0 23\"" "Name=\"Displacement\"" "Name=\"Determinant\""
     "Name=\"Growth\"" "Name=\"FoldMask\"")
-deformcast_cli_test(MeasuresTransformOnReference EXIT 0 REQUIRES "elastix_registration;fig2_mhd"
+deformcast_cli_test(MeasuresTransformOnReference EXIT 0 REQUIRES elastix_registration fig2_mhd
   STDERR "^$"
   ARGS measures --transform "${chain}" --reference "${cli_dir}/fig2.mhd" --array Determinant
     -o "${cli_dir}/chain-on-fig2.mha"
@@ -41,7 +41,7 @@ deformcast_render_test(SliceTransform EXIT 0 REQUIRES elastix_registration
   OUTPUT "${cli_dir}/chain-slice.png")
 
 # Bad usage.
-deformcast_cli_test(MeasuresFieldAndTransform EXIT 2 REQUIRES "fig2_vti;elastix_registration"
+deformcast_cli_test(MeasuresFieldAndTransform EXIT 2 REQUIRES fig2_vti elastix_registration
   STDERR "measures: give --field FILE or --transform FILE, not both"
   ARGS measures --field "${cli_dir}/fig2.vti" --transform "${chain}" -o "${cli_dir}/none.vti")
 deformcast_cli_test(MeasuresAnalyticField EXIT 2 REQUIRES fig2_vti
