@@ -65,7 +65,22 @@ deformcast_cli_test(MeasuresLinearWithoutGrid EXIT 2 REQUIRES transform_files_it
   ARGS measures --transform "${itk_files}/affine.txt" -o "${cli_dir}/none.vti")
 
 # Bad input: the reader's refusals, one line naming the file.
-foreach (case IN ITEMS
+# deformcast_refusal_tests(FIXTURE folder COMMAND command [EXTRA arg...] CASES "file|problem"...)
+function (deformcast_refusal_tests fixture folder)
+  cmake_parse_arguments(PARSE_ARGV 2 refusal "" "COMMAND" "EXTRA;CASES")
+  foreach (case IN LISTS refusal_CASES)
+    string(REPLACE "|" ";" case "${case}")
+    list(GET case 0 file)
+    list(GET case 1 problem)
+    string(REGEX REPLACE "[^A-Za-z0-9]" "" name "${file}")
+    deformcast_cli_test(TransformRefused${name} EXIT 2 REQUIRES ${fixture}
+      STDERR "^deformcast: ${refusal_COMMAND}: '${folder}/${file}': ${problem}"
+      ARGS ${refusal_COMMAND} --transform "${folder}/${file}" ${refusal_EXTRA})
+  endforeach ()
+endfunction ()
+deformcast_refusal_tests(transform_files_elastix "${elastix_files}" COMMAND measures
+  EXTRA -o "${cli_dir}/none.vti"
+  CASES
     "unknown.txt|unknown transform type 'SplineKernelTransform'"
     "orphan.txt|its initial transform file 'gone.txt' does not exist"
     "loop-a.txt|the chain of initial transforms loops:"
@@ -73,26 +88,12 @@ foreach (case IN ITEMS
     "nan.txt|TransformParameters's value 2, 'nan', is not a finite number"
     "singular.txt|AffineTransform's matrix is singular"
     "huge.txt|the grid of 100000 x 100000 x 100000 points needs .* of the memory budget")
-  string(REPLACE "|" ";" case "${case}")
-  list(GET case 0 file)
-  list(GET case 1 problem)
-  string(REGEX REPLACE "[^A-Za-z]" "" name "${file}")
-  deformcast_cli_test(TransformRefused${name} EXIT 2 REQUIRES transform_files_elastix
-    STDERR "^deformcast: measures: '${elastix_files}/${file}': ${problem}"
-    ARGS measures --transform "${elastix_files}/${file}" -o "${cli_dir}/none.vti")
-endforeach ()
-foreach (case IN ITEMS
+deformcast_refusal_tests(transform_files_itk "${itk_files}" COMMAND stats
+  EXTRA --reference "${itk_files}/warp.vti"
+  CASES
     "other.h5|an HDF5 file without /TransformGroup: not a transform file ITK wrote"
     "nine.mat|AffineTransform has 9 parameters; it needs 12"
     "kernel.tfm|unknown transform type 'ThinPlateSplineKernelTransform_double_3_3'")
-  string(REPLACE "|" ";" case "${case}")
-  list(GET case 0 file)
-  list(GET case 1 problem)
-  string(REGEX REPLACE "[^A-Za-z0-9]" "" name "${file}")
-  deformcast_cli_test(TransformRefused${name} EXIT 2 REQUIRES transform_files_itk
-    STDERR "^deformcast: stats: '${itk_files}/${file}': ${problem}"
-    ARGS stats --transform "${itk_files}/${file}" --reference "${itk_files}/warp.vti")
-endforeach ()
 deformcast_cli_test(TransformRefusedInvertedWarp EXIT 2 REQUIRES transform_files_itk
   STDERR "^deformcast: probe: '${itk_files}/warp.vti': only a linear transform can be inverted"
   ARGS probe --transform "[${itk_files}/warp.vti,1]" --point 0,0,0)
