@@ -13,10 +13,12 @@ set(classes
   rendering/vtkDeformationVolumeProperty
   sources/vtkSyntheticDeformationSource
   sources/vtkSyntheticKneeSource
+  transforms/vtkDeformationBSplineChain
   transforms/vtkDeformationBSplineTransform
   transforms/vtkDeformationDisplacementTransform
   transforms/vtkDeformationFieldTransform
   transforms/vtkDeformationSumTransform
+  transforms/vtkDeformationTransformFieldReader
   transforms/vtkDeformationTransformReader
   transforms/vtkDeformationTransformSampler)
 # The slice view needs two modules that the VTKs ParaView bundles (5.11's
@@ -29,6 +31,8 @@ endif ()
 
 # The mapper's parts: not installed, not for embedding.
 set(private_classes
+  rendering/vtkDeformationBSplineBounds
+  rendering/vtkDeformationBSplineTexture
   rendering/vtkDeformationContextMode
   rendering/vtkDeformationDigitalFolds
   rendering/vtkDeformationFieldTexture

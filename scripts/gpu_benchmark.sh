@@ -4,17 +4,22 @@
 # registration field), BenchmarkRendering's default rows beside plain VTK
 # volume rendering of the same volume (the growth storages: half texture,
 # the lit focus's RGBA texture with its gradient, live central differences;
-# the contours through the scalar gradient texture; all modes) with issue
-# 21's targets, and the time from a change of h, sigma or the context range
-# to the next frame (BenchmarkScaleChange, the scalar gradient's rebuild
-# included). Both together take a few minutes of device time.
+# the contours through the scalar gradient texture; all modes) with
+# the frame-cost targets, the time from a change of h, sigma or the context
+# range to the next frame (BenchmarkScaleChange, the scalar gradient's
+# rebuild included), and an elastix chain drawn exactly against its dense
+# field (BenchmarkExactTransform: the B-spline's Jacobian in the shader, 64
+# node reads or 24 filtered ones, whose 8-bit filtering weights a GPU shows)
+# where the bundle holds the brain example's chain. All together take a few
+# minutes of device time.
 #
 # Two steps, because the GPU machine may have nothing installed:
 #   scripts/gpu_benchmark.sh pack [DIR]   here, after scripts/build.sh: copies
 #       the benchmarks, the libraries they load (ldd's closure, without the
 #       OpenGL/EGL/GLX driver libraries, which must be the GPU's own), the
 #       shaders and the brain into DIR (default build/gpu-bundle), with this
-#       script.
+#       script; with the brain example's output (Examples/brain/brain.sh,
+#       out/brain or DEFORMCAST_BRAIN_CHAIN), its fixed image and chain.
 #   DIR/gpu_benchmark.sh run [--size N] [--frames N] [--allow-software]
 #       there: checks that OpenGL is the NVIDIA driver (not llvmpipe) and
 #       runs both benchmarks, printing their tables and frames per second.
@@ -73,6 +78,14 @@ run_benchmarks() {
   echo
   "$bin/BenchmarkScaleChange" --size "$size" --brain "$brain"
   rm -f "$log"
+  local chain="$3"
+  if [ -f "$chain/elastix/TransformParameters.0.txt" ]; then
+    echo
+    "$bin/BenchmarkExactTransform" "$chain" --size "$size" --frames "$frames" \
+      --plot "${OUT:-.}/gpu-benchmark-exact.png"
+  else
+    echo "no elastix chain in $chain: the exact transform's rows are not run"
+  fi
 }
 
 case "$command" in
@@ -80,7 +93,7 @@ case "$command" in
     root="$(cd "$here/.." && pwd)"
     bundle="${1:-$root/build/gpu-bundle}"
     mkdir -p "$bundle/bin" "$bundle/lib"
-    for program in BenchmarkRendering BenchmarkScaleChange; do
+    for program in BenchmarkRendering BenchmarkScaleChange BenchmarkExactTransform; do
       cp "$root/build/bin/$program" "$bundle/bin/"
       ldd "$root/build/bin/$program" | awk '/=> \// { print $3 }' | while read -r library; do
         case "$(basename "$library")" in
@@ -90,15 +103,22 @@ case "$command" in
       done
     done
     cp /usr/share/mricron/templates/ch2.nii.gz "$bundle/"
+    chain="${DEFORMCAST_BRAIN_CHAIN:-$root/out/brain}"
+    if [ -f "$chain/elastix/TransformParameters.0.txt" ]; then
+      mkdir -p "$bundle/brain-chain/elastix"
+      cp "$chain/fixed.mha" "$bundle/brain-chain/"
+      cp "$chain/elastix/TransformParameters.0.txt" "$bundle/brain-chain/elastix/"
+    fi
     cp "$here/gpu_benchmark.sh" "$bundle/"
     echo "bundle: $bundle ($(du -sh "$bundle" | cut -f1)); run there: $bundle/gpu_benchmark.sh run"
     ;;
   run)
     parse_run_options "$@"
     if [ -x "$here/bin/BenchmarkRendering" ]; then
-      run_benchmarks "$here/bin" "$here/ch2.nii.gz"
+      run_benchmarks "$here/bin" "$here/ch2.nii.gz" "$here/brain-chain"
     else
-      run_benchmarks "$here/../build/bin" /usr/share/mricron/templates/ch2.nii.gz
+      run_benchmarks "$here/../build/bin" /usr/share/mricron/templates/ch2.nii.gz \
+        "${DEFORMCAST_BRAIN_CHAIN:-$here/../out/brain}"
     fi
     ;;
   build)
@@ -106,8 +126,10 @@ case "$command" in
     root="$(cd "$here/.." && pwd)"
     cmake -S "$root" -B "$root/build-gpu" -DCMAKE_BUILD_TYPE=Release -DBUILD_TESTING=ON \
       ${VTK_DIR:+-DVTK_DIR="$VTK_DIR"} >/dev/null
-    cmake --build "$root/build-gpu" -j "$(nproc)" --target BenchmarkRendering BenchmarkScaleChange
-    run_benchmarks "$root/build-gpu/bin" /usr/share/mricron/templates/ch2.nii.gz
+    cmake --build "$root/build-gpu" -j "$(nproc)" --target BenchmarkRendering BenchmarkScaleChange \
+      BenchmarkExactTransform
+    run_benchmarks "$root/build-gpu/bin" /usr/share/mricron/templates/ch2.nii.gz \
+      "${DEFORMCAST_BRAIN_CHAIN:-$root/out/brain}"
     ;;
   *)
     echo "usage: gpu_benchmark.sh pack [DIR] | run [--size N] [--frames N] [--allow-software]" \

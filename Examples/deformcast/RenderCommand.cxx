@@ -9,6 +9,7 @@
 #include "TissueMask.h"
 #include "TransformInputs.h"
 
+#include "vtkDeformationBSplineChain.h"
 #include "vtkDeformationHeadlessRendering.h"
 #include "vtkDeformationMeasures.h"
 #include "vtkDeformationMessageCapture.h"
@@ -50,7 +51,7 @@ std::vector<OptionSpec> MakeRenderOptions()
       "--scalar is given)" },
     { "--focus", "growth|magnitude", "what the focus shows (default growth)" },
   };
-  for (const auto& group : { TransformSpecs(), DerivativeOptions::Specs(false) })
+  for (const auto& group : { TransformSpecs(), DerivativeOptions::Specs(true) })
   {
     specs.insert(specs.end(), group.begin(), group.end());
   }
@@ -144,7 +145,44 @@ std::vector<OptionSpec> MakeRenderOptions()
 
 const std::vector<OptionSpec> RenderOptions = MakeRenderOptions();
 
-vtkSmartPointer<vtkImageData> LoadField(const ParsedOptions& options)
+/**
+ * The transform drawn by @a mapper: exactly where it is a linear + B-spline
+ * chain, and sampled once onto the reference grid for what reads u; that
+ * field, for the legend and the mask.
+ */
+vtkSmartPointer<vtkImageData> DrawTransform(
+  const TransformInput& input, vtkDeformationVolumeMapper* mapper)
+{
+  // --method (analytic by default with --transform) as Configure set it.
+  vtkDeformationVolumeProperty* property = mapper->GetDeformationProperty();
+  const int method = property->GetDerivativeMethod();
+  mapper->SetFieldInputData(input.Grid);
+  mapper->SetFieldTransform(input.Transform());
+  property->SetDerivativeMethod(method);
+  vtkNew<vtkDeformationBSplineChain> chain;
+  int size[3];
+  input.Grid->GetDimensions(size);
+  std::cerr << "deformcast: render: " << input.Files << " sampled once onto a dense field on "
+            << input.GridName << ", " << size[0] << " x " << size[1] << " x " << size[2]
+            << " points"
+            << (chain->SetTransform(input.Transform())
+                   ? "; the ray caster evaluates its Jacobian exactly at every sample, from the "
+                     "B-spline's coefficients (--method analytic)"
+                   : "")
+            << "\n";
+  vtkDeformationMessageCapture capture;
+  ProgressBar progress("sampling the transform");
+  mapper->GetInputAlgorithm(vtkDeformationVolumeMapper::FIELD_PORT, 0)->Update();
+  if (capture.HasError())
+  {
+    throw UsageError("render: " + input.Files + ": " + capture.GetFirstMessage());
+  }
+  return mapper->GetFieldInput();
+}
+
+/// The field the mapper draws (on its field port), or null for the scalar alone.
+vtkSmartPointer<vtkImageData> LoadField(
+  const ParsedOptions& options, vtkDeformationVolumeMapper* mapper)
 {
   for (const char* source : { "--field", "--transform" })
   {
@@ -155,22 +193,25 @@ vtkSmartPointer<vtkImageData> LoadField(const ParsedOptions& options)
   }
   if (const TransformInput transform = ReadTransformInput(options, "render"))
   {
-    return SampleTransform(transform, "render",
-      "which the ray caster draws as it draws --field (its derivatives by --method)");
+    return DrawTransform(transform, mapper);
   }
+  vtkSmartPointer<vtkImageData> field;
   if (options.Has("--field"))
   {
     const std::string path = options.Get("--field");
-    vtkSmartPointer<vtkImageData> field = ReadInput(options, path, "render");
+    field = ReadInput(options, path, "render");
     // The mapper draws the active vectors: make them the array chosen here.
     field->GetPointData()->SetVectors(FindDisplacement(field, path, "render"));
-    return field;
   }
-  if (!options.Has("--preset") && options.Has("--scalar"))
+  else if (options.Has("--preset") || !options.Has("--scalar"))
   {
-    return nullptr;
+    field = LoadPresetField(options.Get("--preset", "fig2"), "render");
   }
-  return LoadPresetField(options.Get("--preset", "fig2"), "render");
+  if (field)
+  {
+    mapper->SetFieldInputData(field);
+  }
+  return field;
 }
 
 // The anatomy as VTK draws it: a faint grey ramp over its range.
@@ -366,7 +407,7 @@ void Configure(const ParsedOptions& options, vtkDeformationVolumeProperty* prope
   property->SetFocusMeasure(options.GetChoice("--focus",
     { { "growth", vtkDeformationVolumeProperty::GROWTH },
       { "magnitude", vtkDeformationVolumeProperty::MAGNITUDE } }));
-  DerivativeOptions::Parse(options, "render").ApplyTo(property);
+  DerivativeOptions::Parse(options, "render", options.Has("--transform")).ApplyTo(property);
   property->SetShowFolds(!options.Has("--no-folds"));
   property->SetFoldCriterion(ParseFoldCriterion(options));
   property->SetGrowthStorage(options.GetChoice("--growth-storage",
@@ -477,7 +518,7 @@ int RunRender(const std::vector<std::string>& arguments)
   vtkNew<vtkDeformationVolumeMapper> mapper;
   Configure(options, mapper->GetDeformationProperty());
   vtkSmartPointer<vtkImageData> scalar = LoadAnatomy(options, "render");
-  vtkSmartPointer<vtkImageData> field = LoadField(options);
+  vtkSmartPointer<vtkImageData> field = LoadField(options, mapper);
   const OutputSequence sequence = OutputSequence::Parse(options, scalar != nullptr);
   ApplyMask(options, scalar, field, mapper);
   std::string noDisplay;
@@ -488,10 +529,6 @@ int RunRender(const std::vector<std::string>& arguments)
 
   vtkNew<vtkVolume> volume;
   volume->SetMapper(mapper);
-  if (field)
-  {
-    mapper->SetFieldInputData(field);
-  }
   if (scalar)
   {
     mapper->SetInputData(scalar);

@@ -54,6 +54,7 @@ int vtkDeformationFieldReader::RequestInformation(
   outInfo->Set(vtkDataObject::SPACING(), this->Image->GetSpacing(), 3);
   outInfo->Set(vtkDataObject::ORIGIN(), this->Image->GetOrigin(), 3);
   outInfo->Set(vtkDataObject::DIRECTION(), this->Image->GetDirectionMatrix()->GetData(), 9);
+  outInfo->Set(vtkAlgorithm::CAN_PRODUCE_SUB_EXTENT(), 1);
   return 1;
 }
 
@@ -67,6 +68,12 @@ int vtkDeformationFieldReader::RequestData(
     return 0;
   }
   output->ShallowCopy(this->Image);
+  // Distributed, each piece is its update extent of the whole image.
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  if (outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT()))
+  {
+    output->Crop(outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT()));
+  }
   return 1;
 }
 

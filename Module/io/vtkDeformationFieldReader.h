@@ -10,6 +10,8 @@
  * NiftyReg and SPM fields converted, anything else LPS with a warning),
  * RAS and LPS override it for files that say nothing or say it wrong.
  *
+ * Distributed, each piece is the update extent of the whole image.
+ *
  * Assumptions the file leaves open are reported as VTK warnings and kept
  * (GetWarning); a file that cannot be read is a VTK error that names it.
  */

@@ -4,6 +4,7 @@
 #include "DeformationHalfFloat.h"
 #include "DeformationOpenGL.h"
 
+#include "vtkAbstractTransform.h"
 #include "vtkDataArray.h"
 #include "vtkDataArrayRange.h"
 #include "vtkDeformationFieldTexture.h"
@@ -81,16 +82,28 @@ float FloatTexel(float value)
 vtkDeformationGrowthMeasure::vtkDeformationGrowthMeasure() = default;
 vtkDeformationGrowthMeasure::~vtkDeformationGrowthMeasure() = default;
 
-vtkDeformationGrowthMeasure::Parameters vtkDeformationGrowthMeasure::Describe(
-  vtkDeformationVolumeProperty* property, bool withGradient)
+int vtkDeformationGrowthMeasure::MethodInUse(vtkDeformationVolumeProperty* property) const
 {
-  const bool gaussian = property->GetDerivativeMethod() == vtkDeformationMeasures::GAUSSIAN;
+  const int method = property->GetDerivativeMethod();
+  return method == vtkDeformationMeasures::ANALYTIC && !this->Transform
+    ? vtkDeformationMeasures::CENTRAL_DIFFERENCES
+    : method;
+}
+
+vtkDeformationGrowthMeasure::Parameters vtkDeformationGrowthMeasure::Describe(
+  vtkDeformationVolumeProperty* property, bool withGradient) const
+{
+  const int method = this->MethodInUse(property);
+  const bool gaussian = method == vtkDeformationMeasures::GAUSSIAN;
+  const bool central = method == vtkDeformationMeasures::CENTRAL_DIFFERENCES;
   const double* sigma = property->GetSigma();
-  return { gaussian ? 1.0 : 0.0, gaussian ? 0.0 : property->GetScale(), gaussian ? sigma[0] : 0.0,
-    gaussian ? sigma[1] : 0.0, gaussian ? sigma[2] : 0.0,
-    property->GetGrowthStorageInUse() == vtkDeformationVolumeProperty::GROWTH_HALF_TEXTURE ? 1.0
-                                                                                           : 0.0,
-    withGradient ? 1.0 : 0.0 };
+  const bool half =
+    property->GetGrowthStorageInUse() == vtkDeformationVolumeProperty::GROWTH_HALF_TEXTURE;
+  const double transformTime =
+    method == vtkDeformationMeasures::ANALYTIC ? double(this->Transform->GetMTime()) : 0.0;
+  return { double(method), central ? property->GetScale() : 0.0, gaussian ? sigma[0] : 0.0,
+    gaussian ? sigma[1] : 0.0, gaussian ? sigma[2] : 0.0, half ? 1.0 : 0.0,
+    withGradient ? 1.0 : 0.0, transformTime };
 }
 
 bool vtkDeformationGrowthMeasure::Prepare(vtkOpenGLRenderWindow* window,
@@ -145,7 +158,9 @@ bool vtkDeformationGrowthMeasure::Compute(
   // fixed -> moving measure whatever that switch says.
   vtkDeformationMeasures* filter = this->Filter;
   filter->SetInputData(field);
-  filter->SetDerivativeMethod(property->GetDerivativeMethod());
+  const int method = this->MethodInUse(property);
+  filter->SetTransform(method == vtkDeformationMeasures::ANALYTIC ? this->Transform : nullptr);
+  filter->SetDerivativeMethod(method);
   filter->SetScale(property->GetScale());
   filter->SetSigma(property->GetSigma());
   filter->ReverseSemanticsOff();

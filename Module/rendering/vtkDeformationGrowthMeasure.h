@@ -25,6 +25,7 @@
 #include <string>  // For errors
 #include <vector>  // For members
 
+class vtkAbstractTransform;
 class vtkDeformationMeasures;
 class vtkDeformationVolumeProperty;
 class vtkImageData;
@@ -36,6 +37,13 @@ class vtkDeformationGrowthMeasure
 public:
   vtkDeformationGrowthMeasure();
   ~vtkDeformationGrowthMeasure();
+
+  /**
+   * The transform whose exact Jacobian ANALYTIC computes at the texels
+   * (vtkDeformationMeasures' ANALYTIC); null: none, and ANALYTIC reads
+   * central differences of the field.
+   */
+  void SetTransform(vtkAbstractTransform* transform) { this->Transform = transform; }
 
   /// Compute and upload the measure texture if the variant reads one.
   bool Prepare(vtkOpenGLRenderWindow* window, const vtkDeformationShaderVariant& variant,
@@ -58,14 +66,18 @@ public:
   float GetDeterminantMinusOne(vtkIdType i) const;
 
 private:
-  /// What a texture was computed from: method, h or sigma, precision, gradient.
-  using Parameters = std::array<double, 7>;
-  static Parameters Describe(vtkDeformationVolumeProperty* property, bool withGradient);
+  /// What a texture was computed from: method, h or sigma, precision,
+  /// gradient, the transform's modification time.
+  using Parameters = std::array<double, 8>;
+  Parameters Describe(vtkDeformationVolumeProperty* property, bool withGradient) const;
+  /// The property's method, central differences for ANALYTIC without a transform.
+  int MethodInUse(vtkDeformationVolumeProperty* property) const;
   bool Compute(
     vtkImageData* field, vtkDeformationVolumeProperty* property, bool half, bool withGradient);
   bool Upload(vtkOpenGLRenderWindow* window, std::string& error);
 
   vtkNew<vtkDeformationMeasures> Filter;
+  vtkAbstractTransform* Transform = nullptr;
   vtkDeformationTexture Texture;
   // Kept for a new context (another window), which needs a new upload.
   std::vector<float> Values;

@@ -1,5 +1,6 @@
 #include "vtkDeformationShaderVariant.h"
 
+#include "vtkDeformationMeasures.h"
 #include "vtkDeformationRaycasterInterface.h"
 #include "vtkDeformationShaderLibrary.h"
 #include "vtkDeformationVolumeProperty.h"
@@ -18,12 +19,25 @@ void Splice(std::string& source, Interface::TagIndex tag, const std::string& cod
 }
 
 vtkDeformationShaderVariant vtkDeformationShaderVariant::FromProperty(
-  vtkDeformationVolumeProperty* property, bool scalarConnected)
+  vtkDeformationVolumeProperty* property, bool scalarConnected, bool transform,
+  int exactSplineOrder)
 {
   vtkDeformationShaderVariant variant;
+  const bool analytic =
+    transform && property->GetDerivativeMethod() == vtkDeformationMeasures::ANALYTIC;
+  const int storage = property->GetGrowthStorage();
+  const bool live = storage == vtkDeformationVolumeProperty::GROWTH_AUTOMATIC ||
+    storage == vtkDeformationVolumeProperty::GROWTH_LIVE;
   if (property->GetFocusMeasure() == vtkDeformationVolumeProperty::MAGNITUDE)
   {
     variant.Focus = FocusKind::Magnitude;
+  }
+  else if (analytic)
+  {
+    variant.Focus =
+      live && exactSplineOrder > 0 ? FocusKind::GrowthBSpline : FocusKind::GrowthMeasureTexture;
+    variant.BSplineFiltered = variant.Focus == FocusKind::GrowthBSpline && exactSplineOrder == 3 &&
+      property->GetBSplineFiltering();
   }
   else
   {
@@ -61,8 +75,8 @@ vtkDeformationShaderVariant vtkDeformationShaderVariant::WithoutFoldFlag() const
 std::vector<vtkDeformationShaderVariant> vtkDeformationShaderVariant::Enumerate()
 {
   std::vector<vtkDeformationShaderVariant> variants;
-  for (FocusKind focus :
-    { FocusKind::GrowthCentralDifferences, FocusKind::GrowthMeasureTexture, FocusKind::Magnitude })
+  for (FocusKind focus : { FocusKind::GrowthCentralDifferences, FocusKind::GrowthMeasureTexture,
+         FocusKind::Magnitude, FocusKind::GrowthBSpline })
   {
     for (bool limbDarkening : { false, true })
     {
@@ -82,14 +96,24 @@ std::vector<vtkDeformationShaderVariant> vtkDeformationShaderVariant::Enumerate(
               {
                 for (bool smear : { false, true })
                 {
-                  variants.push_back({ focus, limbDarkening, foldFlag, scalarContext, true,
-                    overlay, smear, stripes, lighting, false });
+                  variants.push_back({ focus, limbDarkening, foldFlag, scalarContext, true, overlay,
+                    smear, stripes, lighting, false });
                 }
               }
             }
           }
         }
       }
+    }
+  }
+  // How the B-spline's coefficients are read changes nothing else.
+  const size_t nodes = variants.size();
+  for (size_t index = 0; index < nodes; ++index)
+  {
+    if (variants[index].Focus == FocusKind::GrowthBSpline)
+    {
+      variants.push_back(variants[index]);
+      variants.back().BSplineFiltered = true;
     }
   }
   // The digital criterion changes what the focus calls a fold, nothing
@@ -131,6 +155,9 @@ std::string vtkDeformationShaderVariant::GetName() const
     case FocusKind::Magnitude:
       name = "magnitude";
       break;
+    case FocusKind::GrowthBSpline:
+      name = this->BSplineFiltered ? "growth-bspline-filtered" : "growth-bspline";
+      break;
   }
   name += this->LimbDarkening ? "+limb" : "";
   name += this->FoldFlag ? (this->DigitalFolds ? "+digital-folds" : "+folds") : "";
@@ -158,6 +185,11 @@ std::vector<std::string> vtkDeformationShaderVariant::GetShaderFiles() const
       break;
     case FocusKind::Magnitude:
       files = { "focus_magnitude.glsl" };
+      break;
+    case FocusKind::GrowthBSpline:
+      files = { "growth_bspline.glsl",
+        this->BSplineFiltered ? "bspline_sample_filtered.glsl" : "bspline_sample_nodes.glsl",
+        "focus_growth.glsl" };
       break;
   }
   files.push_back(this->LimbDarkening ? "limb_darkening.glsl" : "limb_darkening_off.glsl");
@@ -262,5 +294,6 @@ bool vtkDeformationShaderVariant::operator==(const vtkDeformationShaderVariant& 
     this->Smear == other.Smear && this->Stripes == other.Stripes &&
     this->Lighting == other.Lighting && this->Skipping == other.Skipping &&
     this->DigitalFolds == other.DigitalFolds &&
-    this->ScalarGradientTexture == other.ScalarGradientTexture;
+    this->ScalarGradientTexture == other.ScalarGradientTexture &&
+    this->BSplineFiltered == other.BSplineFiltered;
 }

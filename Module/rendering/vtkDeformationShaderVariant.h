@@ -36,7 +36,9 @@ public:
   {
     GrowthCentralDifferences,
     GrowthMeasureTexture,
-    Magnitude
+    Magnitude,
+    /// The exact Jacobian of a linear + B-spline chain, live (growth_bspline.glsl).
+    GrowthBSpline
   };
 
   FocusKind Focus = FocusKind::GrowthCentralDifferences;
@@ -63,6 +65,9 @@ public:
   /// With the contours, s and grad s from one texture
   /// (vtkDeformationScalarGradient) instead of seven fetches of VTK's scalar.
   bool ScalarGradientTexture = false;
+  /// With the B-spline focus, its coefficients read by trilinear filtering
+  /// (bspline_sample_filtered.glsl, cubic only) instead of node by node.
+  bool BSplineFiltered = false;
 
   /// The focus's surfaces need the gradient of its measure (their normal).
   bool ReadsFocusGradient() const { return this->Stripes || this->Lighting; }
@@ -72,9 +77,16 @@ public:
     return this->Focus == FocusKind::GrowthMeasureTexture && this->ReadsFocusGradient();
   }
 
-  /// The variant a property selects; without a scalar, no context at all.
-  static vtkDeformationShaderVariant FromProperty(
-    vtkDeformationVolumeProperty* property, bool scalarConnected);
+  /**
+   * The variant a property selects; without a scalar, no context at all.
+   * @a transform: whether the mapper draws a field transform, whose own
+   * derivatives ANALYTIC takes (without one ANALYTIC is central
+   * differences); @a exactSplineOrder: the order of its B-spline where it
+   * is a linear + B-spline chain, which ANALYTIC draws live under
+   * AUTOMATIC and LIVE storage, else 0 (it reads the measure texture).
+   */
+  static vtkDeformationShaderVariant FromProperty(vtkDeformationVolumeProperty* property,
+    bool scalarConnected, bool transform = false, int exactSplineOrder = 0);
 
   /**
    * This variant without the fold flag, its criterion and its evidence past

@@ -63,6 +63,91 @@ void AbsoluteRange(double low, double high, double& absLow, double& absHigh)
   absLow = low <= 0.0 && high >= 0.0 ? 0.0 : std::min(std::abs(low), std::abs(high));
 }
 
+/**
+ * The range of |g| over du/dx in the nine intervals @a m: false where det J
+ * may be 0 or less (or not finite), which only a fold flag shows.
+ */
+bool GrowthRange(const Interval m[3][3], double& low, double& high)
+{
+  double largest = 0.0;
+  for (int c = 0; c < 3; ++c)
+  {
+    for (int j = 0; j < 3; ++j)
+    {
+      largest = std::max({ largest, std::abs(m[c][j].Low), std::abs(m[c][j].High) });
+    }
+  }
+  const Interval trace = m[0][0] + m[1][1] + m[2][2];
+  const Interval minors = (m[0][0] * m[1][1] - m[0][1] * m[1][0]) +
+    (m[0][0] * m[2][2] - m[0][2] * m[2][0]) + (m[1][1] * m[2][2] - m[1][2] * m[2][1]);
+  const Interval determinant = m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) -
+    m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
+    m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
+  Interval d = trace + minors + determinant;
+  // Float round-off on the GPU, far beyond its size.
+  const double slack = 1e-4 * (largest + largest * largest + largest * largest * largest) + 1e-7;
+  d = { d.Low - slack, d.High + slack };
+  if (!(d.Low > -1.0) || !std::isfinite(d.High))
+  {
+    return false;
+  }
+  AbsoluteRange(GrowthAbove(d.Low), GrowthAbove(d.High), low, high);
+  return true;
+}
+
+/**
+ * The range of |g| over the positions of block @a block of a field of
+ * @a dimensions, from bounds of du/dx over pieces of it (a fold's
+ * determinant is bounded far tighter over small boxes than over their
+ * union): false where det J may be 0 or less in any piece.
+ */
+bool GrowthRangeOfBlock(const vtkDeformationSkipGrid::GradientBound& bound,
+  const std::array<int, 3>& dimensions, const int block[3], double& low, double& high)
+{
+  constexpr int size = vtkDeformationSkipGrid::BlockSize;
+  constexpr int piece = vtkDeformationSkipGrid::SubBlockSize;
+  low = HUGE_VAL;
+  high = 0.0;
+  int first[3];
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    first[axis] = block[axis] * size;
+  }
+  for (int pz = 0; pz < size / piece; ++pz)
+    for (int py = 0; py < size / piece; ++py)
+      for (int px = 0; px < size / piece; ++px)
+      {
+        // Positions in the piece and up to a voxel beyond it, inside the field.
+        const int offset[3] = { px * piece, py * piece, pz * piece };
+        int from[3], to[3];
+        for (int axis = 0; axis < 3; ++axis)
+        {
+          from[axis] = std::max(first[axis] + offset[axis] - 1, 0);
+          to[axis] = std::min(first[axis] + offset[axis] + piece, dimensions[axis] - 1);
+        }
+        if (from[0] > to[0] || from[1] > to[1] || from[2] > to[2])
+        {
+          continue;
+        }
+        double lowest[9], highest[9];
+        bound(from, to, lowest, highest);
+        Interval m[3][3];
+        for (int i = 0; i < 9; ++i)
+        {
+          m[i / 3][i % 3] = { lowest[i], highest[i] };
+        }
+        double pieceLow, pieceHigh;
+        if (!GrowthRange(m, pieceLow, pieceHigh))
+        {
+          return false;
+        }
+        low = std::min(low, pieceLow);
+        high = std::max(high, pieceHigh);
+      }
+  low = std::min(low, high);
+  return true;
+}
+
 void Include(float value, float& low, float& high)
 {
   low = std::min(low, value);
@@ -91,6 +176,7 @@ std::array<int, 3> vtkDeformationSkipGrid::BlockCounts(const int dimensions[3])
 void vtkDeformationSkipGrid::StartVoxelPass(FocusKind kind, const int dimensions[3])
 {
   this->Kind = kind;
+  std::copy(dimensions, dimensions + 3, this->Dimensions.begin());
   this->Blocks = BlockCounts(dimensions);
   for (int axis = 0; axis < 3; ++axis)
   {
@@ -190,8 +276,8 @@ void vtkDeformationSkipGrid::ComputeFromDeterminants(
               block.Flagged = true;
               continue;
             }
-            Include(deformcast::growthFromDeterminantMinusOne(d), block.Measure.Low,
-              block.Measure.High);
+            Include(
+              deformcast::growthFromDeterminantMinusOne(d), block.Measure.Low, block.Measure.High);
           }
         }
       }
@@ -278,9 +364,8 @@ void vtkDeformationSkipGrid::Classify(
             double low = 0.0, high = 0.0;
             if (this->Kind == FocusKind::GrowthCentralDifferences)
             {
-              // M = A P: entry (c, j) = sum over k of dU_c/di_k di_k/dx_j.
               Interval m[3][3];
-              double largest = 0.0;
+              // M = A P: entry (c, j) = sum over k of dU_c/di_k di_k/dx_j.
               for (int c = 0; c < 3; ++c)
               {
                 for (int j = 0; j < 3; ++j)
@@ -295,25 +380,15 @@ void vtkDeformationSkipGrid::Classify(
                     sum = sum + Scaled(difference, physicalToIndex[3 * j + k]);
                   }
                   m[c][j] = sum;
-                  largest = std::max({ largest, std::abs(sum.Low), std::abs(sum.High) });
                 }
               }
-              const Interval trace = m[0][0] + m[1][1] + m[2][2];
-              const Interval minors = (m[0][0] * m[1][1] - m[0][1] * m[1][0]) +
-                (m[0][0] * m[2][2] - m[0][2] * m[2][0]) + (m[1][1] * m[2][2] - m[1][2] * m[2][1]);
-              const Interval determinant = m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) -
-                m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
-                m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
-              Interval d = trace + minors + determinant;
-              // Float round-off on the GPU, far beyond its size.
-              const double slack =
-                1e-4 * (largest + largest * largest + largest * largest * largest) + 1e-7;
-              d = { d.Low - slack, d.High + slack };
-              flagged = flagged || !(d.Low > -1.0) || !std::isfinite(d.High);
-              if (!flagged)
-              {
-                AbsoluteRange(GrowthAbove(d.Low), GrowthAbove(d.High), low, high);
-              }
+              flagged = !GrowthRange(m, low, high) || flagged;
+            }
+            else if (this->Kind == FocusKind::GrowthBSpline)
+            {
+              flagged =
+                !GrowthRangeOfBlock(this->BoundOfGradient, this->Dimensions, position, low, high) ||
+                flagged;
             }
             else if (block.Measure.Low <= block.Measure.High)
             {
@@ -429,8 +504,7 @@ void vtkDeformationSkipGrid::SetScalarVisibleBlocks(
 bool vtkDeformationSkipGrid::Prepare(vtkOpenGLRenderWindow* window,
   const vtkDeformationShaderVariant& variant, vtkImageData* field, vtkDataArray* displacement,
   const vtkDeformationGrowthMeasure& measures, int measureVersion, const float physicalToIndex[9],
-  double scale,
-  const OpacityTest& canShow, int opacityVersion)
+  double scale, const OpacityTest& canShow, int opacityVersion)
 {
   if (!variant.Skipping && !variant.FoldFlag)
   {
@@ -438,7 +512,8 @@ bool vtkDeformationSkipGrid::Prepare(vtkOpenGLRenderWindow* window,
   }
   const bool fieldCurrent = field == this->BuiltField && field->GetMTime() <= this->VoxelPassTime &&
     displacement->GetMTime() <= this->VoxelPassTime && variant.Focus == this->BuiltKind &&
-    (variant.Focus != FocusKind::GrowthMeasureTexture ||
+    ((variant.Focus != FocusKind::GrowthMeasureTexture &&
+       variant.Focus != FocusKind::GrowthBSpline) ||
       measureVersion == this->BuiltMeasureVersion);
   if (!fieldCurrent)
   {

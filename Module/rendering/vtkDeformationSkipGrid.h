@@ -61,8 +61,19 @@ public:
   /// Whether the opacity table can be non-zero anywhere on [low, high].
   using OpacityTest = std::function<bool(double low, double high)>;
 
+  /**
+   * Bounds of du/dx (row-major, 3 i + j) over the field's voxels low to high
+   * (index, inclusive): what the exact B-spline focus reads there
+   * (vtkDeformationBSplineTexture::BoundGradient).
+   */
+  using GradientBound =
+    std::function<void(const int low[3], const int high[3], double lowest[9], double highest[9])>;
+
   vtkDeformationSkipGrid();
   ~vtkDeformationSkipGrid();
+
+  /// The exact focus's bounds (GrowthBSpline), set before Prepare.
+  void SetGradientBound(const GradientBound& bound) { this->BoundOfGradient = bound; }
 
   ///@{
   /**
@@ -116,12 +127,13 @@ public:
    * Rebuild what the frame's state makes stale and upload it, when the
    * variant skips or flags folds (held rays skip by the fold radius in
    * every variant, contours included). @a measures: the measure texture
-   * (texture focus), @a measureVersion changes whenever it is recomputed.
+   * (texture focus), @a measureVersion changes whenever it is recomputed
+   * (or, for the B-spline focus, whenever its chain changes).
    */
   bool Prepare(vtkOpenGLRenderWindow* window, const vtkDeformationShaderVariant& variant,
     vtkImageData* field, vtkDataArray* displacement, const vtkDeformationGrowthMeasure& measures,
-    int measureVersion,
-    const float physicalToIndex[9], double scale, const OpacityTest& canShow, int opacityVersion);
+    int measureVersion, const float physicalToIndex[9], double scale, const OpacityTest& canShow,
+    int opacityVersion);
   void Bind(vtkShaderProgram* program, const vtkDeformationShaderVariant& variant);
   void Unbind();
   void ReleaseGraphicsResources();
@@ -160,6 +172,7 @@ private:
 
   vtkDeformationShaderVariant::FocusKind Kind =
     vtkDeformationShaderVariant::FocusKind::GrowthCentralDifferences;
+  std::array<int, 3> Dimensions = { 0, 0, 0 };
   std::array<int, 3> Blocks = { 0, 0, 0 };
   std::array<int, 3> SubBlocks = { 0, 0, 0 };
   /// Per sub-block.
@@ -184,6 +197,7 @@ private:
   int ScalarVisibleVersion = -1;
   int BuiltScalarVisibleVersion = -1;
   bool Uploaded = false;
+  GradientBound BoundOfGradient;
 
   int VoxelPasses = 0;
   int Classifications = 0;

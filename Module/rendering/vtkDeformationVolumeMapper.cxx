@@ -2,8 +2,15 @@
 
 #include "DeformationGrid.h"
 
+#include "DeformationTransformFiles.h"
+
+#include "vtkAbstractTransform.h"
+#include "vtkAlgorithmOutput.h"
 #include "vtkCamera.h"
 #include "vtkDataArray.h"
+#include "vtkDeformationBSplineChain.h"
+#include "vtkDeformationBSplineTexture.h"
+#include "vtkDeformationBSplineTransform.h"
 #include "vtkDeformationContextMode.h"
 #include "vtkDeformationDigitalFolds.h"
 #include "vtkDeformationFieldTexture.h"
@@ -11,6 +18,7 @@
 #include "vtkDeformationGPUMemory.h"
 #include "vtkDeformationGrowthMeasure.h"
 #include "vtkDeformationLighting.h"
+#include "vtkDeformationMeasures.h"
 #include "vtkDeformationProxyVolume.h"
 #include "vtkDeformationRayCoverage.h"
 #include "vtkDeformationScalarGradient.h"
@@ -19,8 +27,10 @@
 #include "vtkDeformationSkipGrid.h"
 #include "vtkDeformationSmearMode.h"
 #include "vtkDeformationStripes.h"
+#include "vtkDeformationTransformSampler.h"
 #include "vtkDeformationVolumeProperty.h"
 #include "vtkGarbageCollector.h"
+#include "vtkGeneralTransform.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkObjectFactory.h"
@@ -30,12 +40,14 @@
 #include "vtkRenderer.h"
 #include "vtkShaderProgram.h"
 #include "vtkTextureObject.h"
+#include "vtkTrivialProducer.h"
 #include "vtkVolume.h"
 #include "vtkWeakPointer.h"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <sstream>
 
 vtkStandardNewMacro(vtkDeformationVolumeMapper);
 
@@ -149,6 +161,55 @@ std::string DescribeNonFiniteParameter(
   search.Check("CroppingRegionPlanes", mapper->GetCroppingRegionPlanes(), 6);
   return search.GetFound();
 }
+
+/// How @a variant takes the focus's derivatives, in a panel's words.
+std::string DescribeDerivatives(const vtkDeformationShaderVariant& variant,
+  vtkDeformationVolumeProperty* property, bool transform, int splineOrder)
+{
+  using FocusKind = vtkDeformationShaderVariant::FocusKind;
+  std::ostringstream text;
+  const int method = property->GetDerivativeMethod();
+  switch (variant.Focus)
+  {
+    case FocusKind::Magnitude:
+      text << "none: the focus is |u|";
+      break;
+    case FocusKind::GrowthBSpline:
+      text << "exact: the transform's Jacobian at every sample (B-spline of order " << splineOrder
+           << ", "
+           << (variant.BSplineFiltered
+                  ? std::string("24 filtered reads")
+                  : std::to_string((splineOrder + 1) * (splineOrder + 1) * (splineOrder + 1)) +
+                    " node reads")
+           << ")";
+      break;
+    case FocusKind::GrowthCentralDifferences:
+      text << "central differences at h = " << property->GetScale() << " voxels, live";
+      break;
+    case FocusKind::GrowthMeasureTexture:
+      if (method == vtkDeformationMeasures::ANALYTIC && transform)
+      {
+        text << "exact at the measure texture's texels (the transform's Jacobian), interpolated";
+      }
+      else if (method == vtkDeformationMeasures::GAUSSIAN)
+      {
+        text << "Gaussian derivatives, sigma " << property->GetSigma()[0] << ", "
+             << property->GetSigma()[1] << ", " << property->GetSigma()[2] << " voxels";
+      }
+      else
+      {
+        text << "central differences at h = " << property->GetScale() << " voxels";
+      }
+      text << ", "
+           << (property->GetGrowthStorageInUse() ==
+                    vtkDeformationVolumeProperty::GROWTH_HALF_TEXTURE
+                  ? "half"
+                  : "float")
+           << " measure texture";
+      break;
+  }
+  return text.str();
+}
 }
 
 struct vtkDeformationVolumeMapper::Resources
@@ -163,6 +224,20 @@ struct vtkDeformationVolumeMapper::Resources
   vtkSmartPointer<vtkDeformationRayCoverage> Coverage =
     vtkSmartPointer<vtkDeformationRayCoverage>::New();
   bool ScalarConnected = false;
+  /// What the ports were given; port 1 draws FieldInput, or the transform.
+  vtkSmartPointer<vtkAlgorithmOutput> ScalarInput;
+  vtkSmartPointer<vtkAlgorithmOutput> FieldInput;
+  vtkSmartPointer<vtkAbstractTransform> FieldTransform;
+  vtkNew<vtkDeformationTransformSampler> Sampler;
+  /// The B-spline's domain, where neither port gives a grid.
+  vtkNew<vtkTrivialProducer> Domain;
+  vtkSmartPointer<vtkImageData> DomainGrid;
+  vtkNew<vtkDeformationBSplineChain> Chain;
+  vtkMTimeType ChainTime = 0;
+  bool ChainExact = false;
+  vtkDeformationBSplineTexture BSpline;
+  /// GetDerivativeDescription()'s words for the last frame.
+  std::string DerivativeDescription;
   vtkDeformationFieldTexture Field;
   vtkDeformationGrowthMeasure Growth;
   vtkDeformationDigitalFolds DigitalFolds;
@@ -196,6 +271,10 @@ struct vtkDeformationVolumeMapper::Resources
   {
     const vtkDeformationShaderVariant& variant = this->Pass->GetVariant();
     this->Field.Bind(program);
+    if (variant.Focus == vtkDeformationShaderVariant::FocusKind::GrowthBSpline)
+    {
+      this->BSpline.Bind(program);
+    }
     this->Growth.Bind(program, variant, this->Property);
     this->DigitalFolds.Bind(program, variant);
     this->Focus.Bind(program, variant, this->Property);
@@ -212,6 +291,7 @@ struct vtkDeformationVolumeMapper::Resources
   void Unbind()
   {
     this->Field.Unbind();
+    this->BSpline.Unbind();
     this->Growth.Unbind();
     this->DigitalFolds.Unbind();
     this->Focus.Unbind();
@@ -254,53 +334,130 @@ void vtkDeformationVolumeMapper::SetInputConnection(int port, vtkAlgorithmOutput
 {
   if (port == FIELD_PORT)
   {
-    // Not through the superclass: it would make the field a second volume
-    // for VTK to upload and shade.
-    this->vtkAlgorithm::SetInputConnection(port, input);
-    if (this->Internals->ScalarConnected)
-    {
-      this->Internals->Coverage->SetInputConnection(1, input);
-    }
-    else
-    {
-      this->ConnectProxyVolume();
-    }
+    this->Internals->FieldInput = input;
   }
   else if (port == SCALAR_PORT)
   {
-    this->Internals->ScalarConnected = input != nullptr;
-    if (input)
-    {
-      // The rays cover the union of both boxes (vtkDeformationRayCoverage).
-      this->Internals->Proxy->SetInputConnection(nullptr);
-      this->Internals->Coverage->SetInputConnection(0, input);
-      this->Internals->Coverage->SetInputConnection(1,
-        this->GetNumberOfInputConnections(FIELD_PORT) > 0 ? this->GetInputConnection(FIELD_PORT, 0)
-                                                          : nullptr);
-      this->Superclass::SetInputConnection(SCALAR_PORT, this->Internals->Coverage->GetOutputPort());
-    }
-    else
-    {
-      this->Internals->Coverage->RemoveAllInputConnections(0);
-      this->Internals->Coverage->RemoveAllInputConnections(1);
-      this->ConnectProxyVolume();
-    }
+    this->Internals->ScalarInput = input;
   }
   else
   {
     vtkErrorMacro("Input port " << port << " does not exist: 0 is the scalar volume, 1 the field.");
+    return;
+  }
+  this->ConnectInputs();
+}
+
+void vtkDeformationVolumeMapper::ConnectInputs()
+{
+  Resources& internals = *this->Internals;
+  vtkAlgorithmOutput* field = internals.FieldInput;
+  if (internals.FieldTransform)
+  {
+    vtkAlgorithmOutput* grid = internals.FieldInput ? internals.FieldInput.Get()
+      : internals.ScalarInput                       ? internals.ScalarInput.Get()
+      : internals.DomainGrid                        ? internals.Domain->GetOutputPort()
+                                                    : nullptr;
+    internals.Sampler->SetInputConnection(grid);
+    field = grid ? internals.Sampler->GetOutputPort() : nullptr;
+  }
+  // Not through the superclass: it would make the field a second volume
+  // for VTK to upload and shade.
+  this->vtkAlgorithm::SetInputConnection(FIELD_PORT, field);
+  internals.ScalarConnected = internals.ScalarInput != nullptr;
+  if (internals.ScalarConnected)
+  {
+    // The rays cover the union of both boxes (vtkDeformationRayCoverage).
+    internals.Proxy->SetInputConnection(nullptr);
+    internals.Coverage->SetInputConnection(0, internals.ScalarInput);
+    internals.Coverage->SetInputConnection(1, field);
+    this->Superclass::SetInputConnection(SCALAR_PORT, internals.Coverage->GetOutputPort());
+  }
+  else
+  {
+    // VTK casts rays through whatever is on port 0; without a scalar
+    // volume, that is a proxy spanning the field's grid.
+    internals.Coverage->RemoveAllInputConnections(0);
+    internals.Coverage->RemoveAllInputConnections(1);
+    internals.Proxy->SetInputConnection(field);
+    this->Superclass::SetInputConnection(
+      SCALAR_PORT, field ? internals.Proxy->GetOutputPort() : nullptr);
   }
 }
 
-void vtkDeformationVolumeMapper::ConnectProxyVolume()
+namespace
 {
-  // VTK casts rays through whatever is on port 0; without a scalar volume,
-  // that is a proxy spanning the field's grid.
-  const bool hasField = this->GetNumberOfInputConnections(FIELD_PORT) > 0;
-  this->Internals->Proxy->SetInputConnection(
-    hasField ? this->GetInputConnection(FIELD_PORT, 0) : nullptr);
-  this->Superclass::SetInputConnection(
-    SCALAR_PORT, hasField ? this->Internals->Proxy->GetOutputPort() : nullptr);
+/// The grid the first piece of @a transform that names one names (a
+/// B-spline's domain, a dense field's grid), or null.
+vtkSmartPointer<vtkImageData> TransformGrid(vtkAbstractTransform* transform)
+{
+  if (auto* general = vtkGeneralTransform::SafeDownCast(transform))
+  {
+    for (int i = 0; i < general->GetNumberOfConcatenatedTransforms(); ++i)
+    {
+      if (vtkSmartPointer<vtkImageData> grid = TransformGrid(general->GetConcatenatedTransform(i)))
+      {
+        return grid;
+      }
+    }
+    return nullptr;
+  }
+  std::string description;
+  return deformcast::PieceGrid(transform, description);
+}
+}
+
+void vtkDeformationVolumeMapper::SetFieldTransform(vtkAbstractTransform* transform)
+{
+  Resources& internals = *this->Internals;
+  if (transform == internals.FieldTransform)
+  {
+    return;
+  }
+  internals.FieldTransform = transform;
+  internals.Sampler->SetTransform(transform);
+  internals.ChainTime = 0;
+  internals.DomainGrid = transform ? TransformGrid(transform) : nullptr;
+  if (internals.DomainGrid)
+  {
+    internals.Domain->SetOutput(internals.DomainGrid);
+  }
+  if (transform)
+  {
+    internals.Property->SetDerivativeMethod(vtkDeformationMeasures::ANALYTIC);
+  }
+  this->ConnectInputs();
+  this->Modified();
+}
+
+vtkAbstractTransform* vtkDeformationVolumeMapper::GetFieldTransform()
+{
+  return this->Internals->FieldTransform;
+}
+
+int vtkDeformationVolumeMapper::PrepareFieldTransform()
+{
+  Resources& internals = *this->Internals;
+  vtkAbstractTransform* transform = internals.FieldTransform;
+  internals.Growth.SetTransform(transform);
+  if (!transform)
+  {
+    internals.ChainExact = false;
+    return 0;
+  }
+  if (transform->GetMTime() > internals.ChainTime)
+  {
+    internals.ChainExact = internals.Chain->SetTransform(transform);
+    internals.ChainTime = transform->GetMTime();
+    if (!internals.ChainExact)
+    {
+      vtkWarningMacro("The field transform is not drawn exactly at every sample: "
+        << internals.Chain->GetReason()
+        << ". It is sampled once onto a dense field, its Jacobian computed exactly at the "
+           "measure texture's texels.");
+    }
+  }
+  return internals.ChainExact ? internals.Chain->GetBSpline()->GetSplineOrder() : 0;
 }
 
 void vtkDeformationVolumeMapper::SetFieldInputData(vtkImageData* field)
@@ -412,9 +569,11 @@ bool vtkDeformationVolumeMapper::PrepareResources(
   Resources& internals = *this->Internals;
   const vtkDeformationShaderVariant& variant = internals.Requested;
   std::string error;
+  const bool exact = variant.Focus == vtkDeformationShaderVariant::FocusKind::GrowthBSpline;
   const bool prepared =
     internals.Field.Prepare(window, field, internals.FrameDisplacement, error) &&
-    internals.Growth.Prepare(window, variant, field, internals.Property, error);
+    internals.Growth.Prepare(window, variant, field, internals.Property, error) &&
+    (!exact || internals.BSpline.Prepare(window, internals.Chain, field, error));
   if (!prepared)
   {
     this->ReportOnce(error, field->GetMTime());
@@ -455,10 +614,14 @@ bool vtkDeformationVolumeMapper::PrepareResources(
     internals.Skip.SetScalarVisibleBlocks(nullptr, 0);
   }
   vtkDeformationTransferTable& opacity = internals.Focus.ActiveTable(variant);
+  vtkDeformationBSplineTexture& bspline = internals.BSpline;
+  internals.Skip.SetGradientBound(
+    [&bspline](const int low[3], const int high[3], double lowest[9], double highest[9])
+    { bspline.BoundGradient(low, high, lowest, highest); });
   if (!internals.Skip.Prepare(
         window, variant, field, internals.FrameDisplacement, internals.Growth,
-        internals.Growth.GetNumberOfComputations(), internals.Field.GetPhysicalToIndex(),
-        internals.Property->GetScale(),
+        exact ? bspline.GetVersion() : internals.Growth.GetNumberOfComputations(),
+        internals.Field.GetPhysicalToIndex(), internals.Property->GetScale(),
         [&opacity](double low, double high) { return opacity.CanBeNonZero(low, high); },
         internals.Focus.GetNumberOfTableUploads()))
   {
@@ -479,9 +642,10 @@ bool vtkDeformationVolumeMapper::PrepareResources(
 vtkDataArray* vtkDeformationVolumeMapper::DrawnScalars(vtkImageData* scalar, bool& cellScalars)
 {
   int cellFlag = 0;
-  vtkDataArray* scalars = scalar ? vtkAbstractMapper::GetScalars(scalar, this->ScalarMode,
-                                     this->ArrayAccessMode, this->ArrayId, this->ArrayName, cellFlag)
-                                 : nullptr;
+  vtkDataArray* scalars = scalar
+    ? vtkAbstractMapper::GetScalars(
+        scalar, this->ScalarMode, this->ArrayAccessMode, this->ArrayId, this->ArrayName, cellFlag)
+    : nullptr;
   cellScalars = cellFlag != 0;
   return scalars;
 }
@@ -528,6 +692,7 @@ vtkImageData* vtkDeformationVolumeMapper::FieldWithin(
       ": crop or downsample the field (vtkExtractVOI, vtkImageResample)",
     field->GetMTime());
   internals.Field.ReleaseGraphicsResources();
+  internals.BSpline.ReleaseGraphicsResources();
   internals.Growth.ReleaseGraphicsResources();
   internals.DigitalFolds.ReleaseGraphicsResources();
   return nullptr;
@@ -649,15 +814,22 @@ void vtkDeformationVolumeMapper::GPURender(vtkRenderer* renderer, vtkVolume* vol
   // What this mapper holds counts as free: a new upload replaces it.
   const vtkIdType budget = vtkDeformationGPUMemory::Budget(
     vtkOpenGLRenderWindow::SafeDownCast(renderer->GetRenderWindow()), this->GPUMemoryLimit,
-    internals.Field.GetTextureBytes() + internals.Growth.GetTextureBytes() +
-      internals.DigitalFolds.GetTextureBytes() + internals.ScalarBlockBytes +
-      internals.ScalarGradient.GetTextureBytes());
+    internals.Field.GetTextureBytes() + internals.BSpline.GetTextureBytes() +
+      internals.Growth.GetTextureBytes() + internals.DigitalFolds.GetTextureBytes() +
+      internals.ScalarBlockBytes + internals.ScalarGradient.GetTextureBytes());
   vtkIdType fieldBytes = 0;
   if (field)
   {
-    internals.Requested =
-      vtkDeformationShaderVariant::FromProperty(internals.Property, internals.ScalarConnected);
+    const int exactOrder = this->PrepareFieldTransform();
+    internals.Requested = vtkDeformationShaderVariant::FromProperty(internals.Property,
+      internals.ScalarConnected, internals.FieldTransform != nullptr, exactOrder);
+    const bool exact =
+      internals.Requested.Focus == vtkDeformationShaderVariant::FocusKind::GrowthBSpline;
+    internals.DerivativeDescription = DescribeDerivatives(internals.Requested, internals.Property,
+      internals.FieldTransform != nullptr,
+      exact ? internals.Chain->GetBSpline()->GetSplineOrder() : 0);
     fieldBytes = vtkDeformationFieldTexture::TextureBytes(field) +
+      (exact ? vtkDeformationBSplineTexture::TextureBytes(internals.Chain) : 0) +
       vtkDeformationGrowthMeasure::TextureBytes(internals.Requested, field, internals.Property) +
       vtkDeformationDigitalFolds::TextureBytes(internals.Requested, field);
     field = this->FieldWithin(field, fieldBytes, budget);
@@ -671,8 +843,8 @@ void vtkDeformationVolumeMapper::GPURender(vtkRenderer* renderer, vtkVolume* vol
   {
     fieldBytes += this->ChooseScalarGradientStorage(renderer, budget, fieldBytes);
   }
-  if (!this->SplitScalarVolume(renderer,
-        budget == vtkDeformationGPUMemory::Unknown ? budget : budget - fieldBytes))
+  if (!this->SplitScalarVolume(
+        renderer, budget == vtkDeformationGPUMemory::Unknown ? budget : budget - fieldBytes))
   {
     return;
   }
@@ -711,6 +883,7 @@ void vtkDeformationVolumeMapper::GPURender(vtkRenderer* renderer, vtkVolume* vol
 void vtkDeformationVolumeMapper::ReleaseGraphicsResources(vtkWindow* window)
 {
   this->Internals->Field.ReleaseGraphicsResources();
+  this->Internals->BSpline.ReleaseGraphicsResources();
   this->Internals->Growth.ReleaseGraphicsResources();
   this->Internals->DigitalFolds.ReleaseGraphicsResources();
   this->Internals->Focus.ReleaseGraphicsResources();
@@ -724,6 +897,16 @@ void vtkDeformationVolumeMapper::ReleaseGraphicsResources(vtkWindow* window)
 int vtkDeformationVolumeMapper::GetNumberOfShaderBuilds() const
 {
   return this->Internals->Pass->GetNumberOfShaderBuilds();
+}
+
+int vtkDeformationVolumeMapper::GetNumberOfCoefficientUploads() const
+{
+  return this->Internals->BSpline.GetNumberOfUploads();
+}
+
+const char* vtkDeformationVolumeMapper::GetDerivativeDescription() const
+{
+  return this->Internals->DerivativeDescription.c_str();
 }
 
 int vtkDeformationVolumeMapper::GetNumberOfFieldUploads() const

@@ -45,6 +45,7 @@
 #include <memory> // For the resources
 #include <string> // For errors
 
+class vtkAbstractTransform;
 class vtkDeformationVolumeProperty;
 class vtkImageData;
 
@@ -79,6 +80,33 @@ public:
   void SetFieldInputData(vtkImageData* field);
   vtkImageData* GetFieldInput();
   ///@}
+
+  ///@{
+  /**
+   * A transform to draw instead of the field on port 1, as registration
+   * tools write them (vtkDeformationTransformReader's chains): null (the
+   * default) draws port 1's field. The transform is sampled once onto a
+   * dense field (vtkDeformationTransformSampler) for what reads u (the
+   * context, |u|, the skip grid's reach): on the grid of port 1's image
+   * where one is connected (its arrays unread), else on the scalar's grid,
+   * else on the B-spline's domain at a quarter of its node spacing. Setting
+   * one selects the property's ANALYTIC method: a linear + B-spline chain
+   * (vtkDeformationBSplineChain) is then drawn exactly, its Jacobian
+   * evaluated in the shader at every sample from a texture of its
+   * coefficients; any other chain (a dense field, elastix's addition) has
+   * its Jacobian computed exactly at the measure texture's texels instead,
+   * and a warning says so once.
+   */
+  void SetFieldTransform(vtkAbstractTransform* transform);
+  vtkAbstractTransform* GetFieldTransform();
+  ///@}
+
+  /**
+   * How the last frame took the focus's derivatives, for a panel: e.g.
+   * "exact: the transform's Jacobian at every sample (cubic B-spline, 64
+   * node reads)" or "central differences, live".
+   */
+  const char* GetDerivativeDescription() const;
 
   ///@{
   /// The deformation parameters (one is created by default).
@@ -128,6 +156,8 @@ public:
   int GetNumberOfScalarGradientComputations() const;
   int GetNumberOfTableUploads() const;
   int GetNumberOfNoiseUploads() const;
+  /// Uploads of a field transform's B-spline coefficients.
+  int GetNumberOfCoefficientUploads() const;
   ///@}
 
   /**
@@ -185,7 +215,12 @@ protected:
 private:
   /// The field, or nullptr with an error reported when it cannot be used.
   vtkImageData* ValidatedField();
-  void ConnectProxyVolume();
+  /// Wires the ports: the field drawn (port 1's, or the transform sampled)
+  /// into the ray coverage with the scalar, or into the proxy without one.
+  void ConnectInputs();
+  /// Splits the field transform into an exact chain when it has changed;
+  /// the B-spline's order when it is one, else 0.
+  int PrepareFieldTransform();
   bool PrepareResources(vtkRenderer* renderer, vtkVolume* volume, vtkImageData* field);
   void ReportOnce(const std::string& error, vtkMTimeType fieldTime);
   /**

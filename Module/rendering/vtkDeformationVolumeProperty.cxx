@@ -65,6 +65,8 @@ void vtkDeformationVolumeProperty::SetSigma(double x, double y, double z)
 
 int vtkDeformationVolumeProperty::GetGrowthStorageInUse() const
 {
+  // ANALYTIC's texture is chosen as central differences' is; the mapper
+  // draws a B-spline chain live whatever this says.
   const bool gaussian = this->DerivativeMethod == vtkDeformationMeasures::GAUSSIAN;
   switch (this->GrowthStorage)
   {
@@ -142,10 +144,9 @@ void vtkDeformationVolumeProperty::PrintSelf(ostream& os, vtkIndent indent)
   auto printTriple = [&os](const double* v) { os << v[0] << ", " << v[1] << ", " << v[2] << "\n"; };
   os << indent << "FocusMeasure: " << (this->FocusMeasure == GROWTH ? "GROWTH" : "MAGNITUDE")
      << "\n";
-  os << indent << "DerivativeMethod: "
-     << (this->DerivativeMethod == vtkDeformationMeasures::GAUSSIAN ? "GAUSSIAN"
-                                                                    : "CENTRAL_DIFFERENCES")
-     << "\n";
+  const char* methods[] = { "CENTRAL_DIFFERENCES", "GAUSSIAN", "ANALYTIC" };
+  os << indent << "DerivativeMethod: " << methods[this->DerivativeMethod] << "\n";
+  os << indent << "BSplineFiltering: " << (this->BSplineFiltering ? "On" : "Off") << "\n";
   os << indent << "Scale: " << this->Scale << "\n";
   os << indent << "Sigma: ";
   printTriple(this->Sigma);

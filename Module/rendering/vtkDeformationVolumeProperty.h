@@ -128,10 +128,30 @@ public:
   ///@}
 
   ///@{
-  /// vtkDeformationMeasures::CENTRAL_DIFFERENCES (default) or GAUSSIAN.
+  /**
+   * vtkDeformationMeasures::CENTRAL_DIFFERENCES (default), GAUSSIAN or
+   * ANALYTIC: the Jacobian of the mapper's field transform itself
+   * (vtkDeformationVolumeMapper::SetFieldTransform, which selects it),
+   * evaluated at every sample in the shader where the transform is a linear
+   * + B-spline chain, else exactly at the measure texture's texels. Without
+   * a transform, ANALYTIC is central differences (so it can be every
+   * field's default, as ParaView's representation has it).
+   */
   vtkSetClampMacro(DerivativeMethod, int, vtkDeformationMeasures::CENTRAL_DIFFERENCES,
-    vtkDeformationMeasures::GAUSSIAN);
+    vtkDeformationMeasures::ANALYTIC);
   vtkGetMacro(DerivativeMethod, int);
+  ///@}
+
+  ///@{
+  /**
+   * How the exact focus reads a cubic B-spline's coefficients: off (the
+   * default), node by node (64 exact reads per sample); on, by the GPU's
+   * trilinear filtering (Sigg & Hadwiger: 24 reads for du/dx), whose
+   * weights most GPUs keep to 8 bits (README: the exact transform).
+   */
+  vtkSetMacro(BSplineFiltering, vtkTypeBool);
+  vtkGetMacro(BSplineFiltering, vtkTypeBool);
+  vtkBooleanMacro(BSplineFiltering, vtkTypeBool);
   ///@}
 
   ///@{
@@ -165,7 +185,9 @@ public:
    * (default): the half texture, the cheapest per frame, except while
    * Interacting with central differences, when the live path shows each
    * new Scale at the cost of a frame alone. Gaussian derivatives have no
-   * live path: LIVE reads a float texture for them.
+   * live path: LIVE reads a float texture for them. ANALYTIC chooses as
+   * central differences do, except that the mapper draws a linear +
+   * B-spline chain live (in the shader) under AUTOMATIC and LIVE.
    */
   enum GrowthStorages
   {
@@ -448,6 +470,7 @@ protected:
   double Scale = 1.0;
   double Sigma[3] = { 1.0, 1.0, 1.0 };
   vtkTypeBool ReverseSemantics = false;
+  vtkTypeBool BSplineFiltering = false;
   int GrowthStorage = GROWTH_AUTOMATIC;
   int ScalarGradientStorage = SCALAR_GRADIENT_AUTOMATIC;
   vtkTypeBool Interacting = false;

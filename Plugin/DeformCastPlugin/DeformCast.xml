@@ -40,6 +40,63 @@
         <ShowInMenu category="DeformCast" />
       </Hints>
     </SourceProxy>
+    <SourceProxy name="DeformationFieldReader" class="vtkDeformationFieldReader"
+                 label="DeformCast Field Reader">
+      <Documentation short_help="A displacement field with DeformCast's conventions.">
+        A displacement field as DeformCast reads it: NIfTI (.nii, .nii.gz: its intent codes,
+        vector frames and ANTs' 5-D warps), MetaImage (.mha, .mhd: transformix's fields,
+        with their direction matrix) and .vti, the vectors as physical LPS displacements in
+        the point array Displacement.
+      </Documentation>
+      <StringVectorProperty name="FileName" animateable="0" command="SetFileName"
+                            number_of_elements="1" panel_visibility="never">
+        <FileListDomain name="files" />
+        <Documentation>The field's file.</Documentation>
+      </StringVectorProperty>
+      <IntVectorProperty name="VectorFrame" command="SetVectorFrame" number_of_elements="1"
+                         default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="From Header" />
+          <Entry value="1" text="RAS" />
+          <Entry value="2" text="LPS" />
+        </EnumerationDomain>
+        <Documentation>The frame of the file's vectors: what its header says (NIfTI's intent code; LPS for the others), or RAS or LPS for files that say nothing or say it wrong.</Documentation>
+      </IntVectorProperty>
+      <Hints>
+        <ReaderFactory extensions="nii mha mhd" filename_patterns="*.nii.gz"
+                       file_description="Displacement Field (DeformCast)" />
+      </Hints>
+    </SourceProxy>
+    <SourceProxy name="DeformationTransformFieldReader" class="vtkDeformationTransformFieldReader"
+                 label="DeformCast Transform Reader">
+      <Documentation short_help="A registration's transform, drawn exactly.">
+        The transform a registration tool wrote (elastix TransformParameters.N.txt with its
+        initial transforms, ITK .tfm and .h5, ANTs .mat), sampled as the point array
+        Displacement on the reference image's grid or, without one, on the grid the files
+        name (elastix's fixed image, or the B-spline's domain at a quarter of its node
+        spacing). The Deformation Volume representation draws the transform itself: a linear
+        + B-spline chain with its exact Jacobian at every sample.
+      </Documentation>
+      <StringVectorProperty name="FileName" animateable="0" command="SetFileName"
+                            number_of_elements="1" panel_visibility="never">
+        <FileListDomain name="files" />
+        <Documentation>The transform's file (of an elastix chain, its last).</Documentation>
+      </StringVectorProperty>
+      <StringVectorProperty name="ReferenceFileName" animateable="0" command="SetReferenceFileName"
+                            number_of_elements="1" default_values="">
+        <FileListDomain name="files" />
+        <Documentation>An image whose grid to sample on (empty: the files' own).</Documentation>
+      </StringVectorProperty>
+      <IntVectorProperty name="NonlinearOnly" command="SetNonlinearOnly" number_of_elements="1"
+                         default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>Leave the linear pieces out: the warp's det J without the affine's global scaling.</Documentation>
+      </IntVectorProperty>
+      <Hints>
+        <ReaderFactory extensions="tfm" filename_patterns="TransformParameters*.txt *.h5 *GenericAffine.mat"
+                       file_description="Registration Transform (DeformCast)" />
+      </Hints>
+    </SourceProxy>
   </ProxyGroup>
 
   <ProxyGroup name="filters">
@@ -303,12 +360,13 @@
         </EnumerationDomain>
         <Documentation>What the focus shows: Growth, the growth measure of the Jacobian (paper fig. 2b: shrinkage and growth in their own colours), or Magnitude, the length of the displacement (fig. 2a).</Documentation>
       </IntVectorProperty>
-      <IntVectorProperty name="DerivativeMethod" command="SetDerivativeMethod" number_of_elements="1" default_values="0">
+      <IntVectorProperty name="DerivativeMethod" command="SetDerivativeMethod" number_of_elements="1" default_values="2">
         <EnumerationDomain name="enum">
+          <Entry value="2" text="Analytic (Transforms), Else Central" />
           <Entry value="0" text="Central Differences" />
           <Entry value="1" text="Gaussian" />
         </EnumerationDomain>
-        <Documentation>How the Jacobian is estimated: central differences at the scale DerivativeScale (free to change), or Gaussian derivatives with DerivativeSigma (a measure texture computed once per sigma).</Documentation>
+        <Documentation>How the Jacobian is estimated: central differences at the scale DerivativeScale (free to change), Gaussian derivatives with DerivativeSigma (a measure texture computed once per sigma), or Analytic (the default), a transform's own where the input is one (the DeformCast Transform Reader's: a linear + B-spline chain exact at every sample, other chains at the measure texture's texels) and central differences where it is a field.</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="DerivativeScale" command="SetScale" number_of_elements="1" default_values="1.0">
         <DoubleRangeDomain name="range" min="1" max="1000" />
@@ -318,6 +376,10 @@
         <DoubleRangeDomain name="range" min="0 0 0" max="1000 1000 1000" />
         <Documentation>Gaussian standard deviation per index axis of the field, in voxels (0 along an axis: central differences at h = 1 there); the kernels reach 3 sigma.</Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="BSplineFiltering" command="SetBSplineFiltering" number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>With an exact cubic B-spline, read its coefficients by the GPU's trilinear filtering (24 reads a sample instead of 64); most GPUs keep 8 bits of the filtering weights.</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="ReverseSemantics" command="SetReverseSemantics" number_of_elements="1" default_values="0">
         <BooleanDomain name="bool" />
         <Documentation>Negate growth: read the field as mapping moving to fixed instead of fixed to moving.</Documentation>
@@ -566,6 +628,11 @@
         </ArrayListDomain>
         <Documentation>The displacement field: a 3-component point array in physical units.</Documentation>
       </StringVectorProperty>
+      <StringVectorProperty name="DerivativeInUse" command="GetDerivativeDescription"
+                            information_only="1">
+        <SimpleStringInformationHelper />
+        <Documentation>How the last frame took the focus's derivatives: exact at every sample (a transform's linear + B-spline chain), exact at a measure texture's texels, central differences or Gaussian.</Documentation>
+      </StringVectorProperty>
       <SubProxy command="SetDeformationProperty">
         <Proxy name="DeformationVolumeProperty" proxygroup="deformcast_properties"
                proxyname="DeformationVolumeProperty" />
@@ -574,6 +641,7 @@
         <Property name="DerivativeMethod" />
         <Property name="DerivativeScale" />
         <Property name="DerivativeSigma" />
+        <Property name="BSplineFiltering" />
         <Property name="ReverseSemantics" />
         <Property name="GrowthColor" />
         <Property name="ShrinkageColor" />
@@ -641,6 +709,7 @@
                its properties in DeformationVolumeProperty above. -->
           <PropertyGroup label="Deformation: Field">
             <Property name="DeformationField" />
+            <Property name="DerivativeInUse" />
             <Hints>
               <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Representation" value="Deformation Volume" />
             </Hints>
@@ -650,6 +719,7 @@
               <Property name="DerivativeMethod" />
               <Property name="DerivativeScale" />
               <Property name="DerivativeSigma" panel_visibility="advanced" />
+              <Property name="BSplineFiltering" panel_visibility="advanced" />
               <Property name="ReverseSemantics" />
               <Property name="GrowthColor" />
               <Property name="ShrinkageColor" />

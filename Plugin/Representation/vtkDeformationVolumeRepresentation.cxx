@@ -2,14 +2,18 @@
 
 #include "DeformationGrid.h"
 
+#include "vtkAbstractArray.h"
+#include "vtkAbstractTransform.h"
 #include "vtkCellData.h"
 #include "vtkCommand.h"
 #include "vtkCommunicator.h"
 #include "vtkDataArray.h"
 #include "vtkDataObject.h"
 #include "vtkDeformationMeasures.h"
+#include "vtkDeformationTransformFieldReader.h"
 #include "vtkDeformationVolumeMapper.h"
 #include "vtkDeformationVolumeProperty.h"
+#include "vtkFieldData.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
@@ -22,6 +26,7 @@
 #include "vtkRenderWindow.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkTrivialProducer.h"
+#include "vtkVariant.h"
 
 #include <algorithm>
 #include <cmath>
@@ -95,8 +100,7 @@ vtkDeformationVolumeProperty* vtkDeformationVolumeRepresentation::GetDeformation
   return this->GetDeformationMapper()->GetDeformationProperty();
 }
 
-void vtkDeformationVolumeRepresentation::SetFieldArray(
-  int, int, int, int, const char* name)
+void vtkDeformationVolumeRepresentation::SetFieldArray(int, int, int, int, const char* name)
 {
   const std::string chosen = name ? name : "";
   if (chosen != this->FieldArrayName)
@@ -105,6 +109,38 @@ void vtkDeformationVolumeRepresentation::SetFieldArray(
     // The field is made in RequestData.
     this->MarkModified();
   }
+}
+
+const char* vtkDeformationVolumeRepresentation::GetDerivativeDescription()
+{
+  return this->GetDeformationMapper()->GetDerivativeDescription();
+}
+
+void vtkDeformationVolumeRepresentation::UpdateFieldTransform(vtkImageData* input)
+{
+  // The files and the flag, as the field data names them.
+  std::string source;
+  vtkFieldData* fields = input->GetFieldData();
+  for (const char* name : { vtkDeformationTransformFieldReader::TransformFilesArrayName(),
+         vtkDeformationTransformFieldReader::NonlinearOnlyArrayName() })
+  {
+    vtkAbstractArray* array = fields ? fields->GetAbstractArray(name) : nullptr;
+    for (vtkIdType i = 0; array && i < array->GetNumberOfValues(); ++i)
+    {
+      source += array->GetVariantValue(i).ToString() + "\n";
+    }
+  }
+  if (source != this->FieldTransformSource)
+  {
+    std::string error;
+    this->FieldTransform = vtkDeformationTransformFieldReader::ReadTransform(input, error);
+    if (!error.empty())
+    {
+      vtkErrorMacro("The field's transform cannot be drawn: " << error << ".");
+    }
+    this->FieldTransformSource = source;
+  }
+  this->GetDeformationMapper()->SetFieldTransform(this->FieldTransform);
 }
 
 void vtkDeformationVolumeRepresentation::SetCropping(int crop)
@@ -117,7 +153,12 @@ int vtkDeformationVolumeRepresentation::GetFieldStencilReach()
 {
   vtkDeformationVolumeProperty* property = this->GetDeformationProperty();
   vtkNew<vtkDeformationMeasures> measures;
-  measures->SetDerivativeMethod(property->GetDerivativeMethod());
+  // ANALYTIC is the transform's own, without ghost voxels; without a
+  // transform it is central differences.
+  const int method = property->GetDerivativeMethod();
+  measures->SetDerivativeMethod(method == vtkDeformationMeasures::ANALYTIC && !this->FieldTransform
+      ? vtkDeformationMeasures::CENTRAL_DIFFERENCES
+      : method);
   measures->SetScale(property->GetScale());
   measures->SetSigma(property->GetSigma());
   int reach[3];
@@ -239,9 +280,8 @@ int vtkDeformationVolumeRepresentation::RequestData(
   {
     this->Field->ShallowCopy(input);
     vtkPointData* pointData = this->Field->GetPointData();
-    vtkDataArray* chosen = this->FieldArrayName.empty()
-      ? nullptr
-      : pointData->GetArray(this->FieldArrayName.c_str());
+    vtkDataArray* chosen =
+      this->FieldArrayName.empty() ? nullptr : pointData->GetArray(this->FieldArrayName.c_str());
     if (chosen && chosen->GetNumberOfComponents() == 3)
     {
       pointData->SetActiveVectors(this->FieldArrayName.c_str());
@@ -253,6 +293,7 @@ int vtkDeformationVolumeRepresentation::RequestData(
     }
     this->HasField = true;
     this->GetDeformationMapper()->SetFieldInputData(this->Field);
+    this->UpdateFieldTransform(input);
     if (this->Distributed)
     {
       this->GhostedScalar->ShallowCopy(input);
@@ -263,6 +304,7 @@ int vtkDeformationVolumeRepresentation::RequestData(
   else
   {
     this->GetDeformationMapper()->SetFieldInputData(nullptr);
+    this->GetDeformationMapper()->SetFieldTransform(nullptr);
   }
   // Every rank, with data or without: the reduction is collective.
   this->ReduceOverRanks(input);
@@ -383,7 +425,8 @@ void vtkDeformationVolumeRepresentation::UpdateMapperParameters()
 void vtkDeformationVolumeRepresentation::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "FieldArray: " << (this->FieldArrayName.empty() ? "(default)" : this->FieldArrayName)
+  os << indent
+     << "FieldArray: " << (this->FieldArrayName.empty() ? "(default)" : this->FieldArrayName)
      << "\n";
   os << indent << "HasField: " << (this->HasField ? "yes" : "no") << "\n";
   os << indent << "UserCropping: " << (this->UserCropping ? "On" : "Off") << "\n";

@@ -36,6 +36,11 @@
  * USE_LOD alone is set only when the data is large enough for LOD), the
  * property is Interacting, so automatic growth storage renders live.
  *
+ * An input that names its transform (vtkDeformationTransformFieldReader's
+ * field data) is drawn as the transform itself
+ * (vtkDeformationVolumeMapper::SetFieldTransform): exactly at every sample
+ * where it is a linear + B-spline chain; each rank reads the chain's files.
+ *
  * The deformation parameters are a vtkDeformationVolumeProperty, ParaView's
  * subproxy "DeformationVolumeProperty" (SetDeformationProperty).
  */
@@ -44,11 +49,13 @@
 
 #include "DeformCastParaViewRepresentationModule.h" // For export macro
 #include "vtkImageVolumeRepresentation.h"
-#include "vtkNew.h"         // For the field
-#include "vtkWeakPointer.h" // For the observed property
+#include "vtkNew.h"          // For the field
+#include "vtkSmartPointer.h" // For the transform
+#include "vtkWeakPointer.h"  // For the observed property
 
 #include <string> // For the field array
 
+class vtkAbstractTransform;
 class vtkDeformationVolumeMapper;
 class vtkDeformationVolumeProperty;
 class vtkTrivialProducer;
@@ -74,11 +81,14 @@ public:
    */
   void SetFieldArray(int index, int port, int connection, int association, const char* name);
 
+  /// How the last frame took the focus's derivatives (the mapper's words).
+  const char* GetDerivativeDescription();
+
   /// The user's cropping, combined with the piece's box when distributed.
   void SetCropping(int crop);
 
-  int ProcessViewRequest(vtkInformationRequestKey* request, vtkInformation* inInfo,
-    vtkInformation* outInfo) override;
+  int ProcessViewRequest(
+    vtkInformationRequestKey* request, vtkInformation* inInfo, vtkInformation* outInfo) override;
 
   /**
    * Ghost levels the mapper's reads reach from a sample in the piece: the
@@ -124,6 +134,11 @@ private:
   vtkNew<vtkTrivialProducer> GhostedScalarProducer;
   bool HasField = false;
   std::string FieldArrayName;
+  /// The transform the input names, and the field data it was read from.
+  vtkSmartPointer<vtkAbstractTransform> FieldTransform;
+  std::string FieldTransformSource;
+  /// Reads the transform @a input names when that changed, and gives it to the mapper.
+  void UpdateFieldTransform(vtkImageData* input);
   bool UserCropping = false;
   bool Distributed = false;
   int GrantedGhostLevels = 0;

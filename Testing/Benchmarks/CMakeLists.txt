@@ -19,6 +19,16 @@ target_link_libraries(BenchmarkFocusFrameTime PRIVATE
 vtk_module_autoinit(TARGETS BenchmarkFocusFrameTime MODULES
   VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2)
 
+# A transform drawn exactly against its dense field (the brain example's chain).
+add_executable(BenchmarkExactTransform BenchmarkExactTransform.cxx)
+target_link_libraries(BenchmarkExactTransform PRIVATE
+  DeformCast::DeformCast VTK::CommonCore VTK::CommonDataModel VTK::CommonSystem
+  VTK::ChartsCore VTK::IOImage VTK::RenderingContext2D VTK::RenderingContextOpenGL2
+  VTK::RenderingCore VTK::RenderingFreeType VTK::RenderingOpenGL2 VTK::RenderingVolume
+  VTK::RenderingVolumeOpenGL2 VTK::ViewsContext2D)
+vtk_module_autoinit(TARGETS BenchmarkExactTransform MODULES VTK::RenderingContextOpenGL2
+  VTK::RenderingFreeType VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2)
+
 # The GPU alternative for the Gaussian measure texture links the headless
 # context of the GLSL harness only (OSMesa or EGL).
 add_executable(deformcast-gaussian-gpu GaussianMeasuresGpu.cxx)

@@ -32,7 +32,7 @@ deformcast_cli_test(StatsTransform EXIT 0 REQUIRES elastix_registration
   STDOUT "\"voxels\": 34560,"
   ARGS stats --transform "${chain}")
 deformcast_render_test(RenderTransform EXIT 0 REQUIRES elastix_registration
-  STDERR "^deformcast: render: '${chain}' sampled once onto a dense field on the fixed image grid of '${chain}' [^\n]*, 40 x 36 x 24 points, which the ray caster draws as it draws --field [^\n]*\n$"
+  STDERR "^deformcast: render: '${chain}' sampled once onto a dense field on the fixed image grid of '${chain}' [^\n]*, 40 x 36 x 24 points; the ray caster evaluates its Jacobian exactly at every sample, from the B-spline's coefficients [^\n]*\n$"
   ARGS render --transform "${chain}" --size 64,64 -o "${cli_dir}/chain.png"
   OUTPUT "${cli_dir}/chain.png")
 deformcast_render_test(SliceTransform EXIT 0 REQUIRES elastix_registration

@@ -50,6 +50,7 @@ set(render_tests
   TestContextMorph.cxx
   TestContextOverlay.cxx
   TestContextSmear.cxx
+  TestFieldTransformRendering.cxx
   TestFocusWithGeometry.cxx
   TestFoldCriterionCheckerboard.cxx
   TestFoldBehindShell.cxx
@@ -80,6 +81,7 @@ set(harness_tests
   TestTransformsAgainstNiftyReg.cxx
   TestDeformationNIfTIThroughITK.cxx
   TestGLSLAgreement.cxx
+  TestGLSLBSplineChain.cxx
   TestGLSLContourness.cxx
   TestGLSLStress.cxx
   TestGLSLSurfaces.cxx)
@@ -203,6 +205,10 @@ if (deformcast_glsl_harness_egl)
   set_tests_properties(TestGLSLContourness.EGL PROPERTIES LABELS "shader")
   file(MAKE_DIRECTORY "${deformcast_test_output_dir}/egl")
 endif ()
+add_test(NAME TestGLSLBSplineChain
+  COMMAND DeformCastCxxTests TestGLSLBSplineChain
+    "${deformcast_glsl_harness}" "${deformcast_bspline_kernel}" "${deformcast_test_output_dir}")
+set_tests_properties(TestGLSLBSplineChain PROPERTIES LABELS "shader")
 add_test(NAME TestGLSLSurfaces
   COMMAND DeformCastCxxTests TestGLSLSurfaces
     "${deformcast_glsl_harness}" "${deformcast_surface_kernel}" "${deformcast_test_output_dir}")

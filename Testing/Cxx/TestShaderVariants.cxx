@@ -62,7 +62,8 @@ int TestShaderVariants(int, char*[])
     vtkDeformationShaderVariant::FromProperty(property, true);
   DC_CHECK(smearAndOverlay.Smear && smearAndOverlay.Overlay);
   const std::string smearAndOverlayCode = Composed(smearAndOverlay);
-  DC_CHECK(Has(smearAndOverlayCode, "dc_smearNoise") && Has(smearAndOverlayCode, "dc_overlayMorph"));
+  DC_CHECK(
+    Has(smearAndOverlayCode, "dc_smearNoise") && Has(smearAndOverlayCode, "dc_overlayMorph"));
   property->OverlayOff();
   const vtkDeformationShaderVariant smear =
     vtkDeformationShaderVariant::FromProperty(property, true);
@@ -85,7 +86,8 @@ int TestShaderVariants(int, char*[])
   DC_CHECK(!Has(plainCode, "focusMeasureGradient") && !Has(plainCode, "dc_stripe") &&
     !Has(plainCode, "dc_light"));
   plain->StripesOn();
-  const vtkDeformationShaderVariant striped = vtkDeformationShaderVariant::FromProperty(plain, true);
+  const vtkDeformationShaderVariant striped =
+    vtkDeformationShaderVariant::FromProperty(plain, true);
   DC_CHECK(striped.Stripes && !striped.Lighting);
   const std::string stripedCode = Composed(striped);
   DC_CHECK(Has(stripedCode, "focusMeasureGradient") && Has(stripedCode, "dc_stripeWidth") &&
@@ -106,10 +108,35 @@ int TestShaderVariants(int, char*[])
   }
   std::cout << names.size() << " variants\n";
   DC_CHECK(names.size() == vtkDeformationShaderVariant::Enumerate().size());
-  // Focus, limb, folds (none, central, digital), stripes, lighting, then
-  // with VTK's scalar or without it: none, skipping, or four of contours
-  // (which do not skip), each live or from the scalar gradient's texture.
-  DC_CHECK(names.size() == 3 * 2 * 3 * 2 * 2 * 2 * (2 + 2 * 4));
+  // Focus (three, and the exact B-spline's reads node by node or
+  // filtered), limb, folds (none, central, digital), stripes, lighting,
+  // then with VTK's scalar or without it: none, skipping, or four of
+  // contours (which do not skip), each live or from the scalar gradient's
+  // texture.
+  DC_CHECK(names.size() == (3 + 2) * 2 * 3 * 2 * 2 * 2 * (2 + 2 * 4));
+
+  // ANALYTIC draws a B-spline chain live, read node by node unless
+  // filtering is asked for a cubic; without a chain it reads the texture.
+  vtkNew<vtkDeformationVolumeProperty> analytic;
+  analytic->SetDerivativeMethod(vtkDeformationMeasures::ANALYTIC);
+  using FocusKind = vtkDeformationShaderVariant::FocusKind;
+  DC_CHECK(vtkDeformationShaderVariant::FromProperty(analytic, false, true).Focus ==
+    FocusKind::GrowthMeasureTexture);
+  DC_CHECK(vtkDeformationShaderVariant::FromProperty(analytic, false).Focus ==
+    vtkDeformationShaderVariant::FromProperty(property, false).Focus);
+  const vtkDeformationShaderVariant nodes =
+    vtkDeformationShaderVariant::FromProperty(analytic, false, true, 3);
+  DC_CHECK(nodes.Focus == FocusKind::GrowthBSpline && !nodes.BSplineFiltered);
+  DC_CHECK(Has(Composed(nodes), "texelFetch(dc_bsplineCoefficients") &&
+    !Has(Composed(nodes), "dc_field, fieldTexture + "));
+  analytic->BSplineFilteringOn();
+  DC_CHECK(vtkDeformationShaderVariant::FromProperty(analytic, false, true, 3).BSplineFiltered);
+  DC_CHECK(!vtkDeformationShaderVariant::FromProperty(analytic, false, true, 2).BSplineFiltered);
+  DC_CHECK(Has(Composed(vtkDeformationShaderVariant::FromProperty(analytic, false, true, 3)),
+    "bsplineFilteredSum"));
+  analytic->SetGrowthStorage(vtkDeformationVolumeProperty::GROWTH_HALF_TEXTURE);
+  DC_CHECK(vtkDeformationShaderVariant::FromProperty(analytic, false, true, 3).Focus ==
+    FocusKind::GrowthMeasureTexture);
 
   // The lit focus from a measure texture reads its normal from it; live,
   // from six more samples of the measure.

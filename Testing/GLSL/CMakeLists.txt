@@ -42,6 +42,7 @@ endif ()
 message(STATUS "DeformCast's GLSL harness: ${headless_backends} (the first runs every harness test)")
 set(deformcast_growth_kernel "${CMAKE_CURRENT_SOURCE_DIR}/GrowthKernel.comp" PARENT_SCOPE)
 set(deformcast_surface_kernel "${CMAKE_CURRENT_SOURCE_DIR}/SurfaceKernel.comp" PARENT_SCOPE)
+set(deformcast_bspline_kernel "${CMAKE_CURRENT_SOURCE_DIR}/BSplineKernel.comp" PARENT_SCOPE)
 set(deformcast_contourness_interface "${CMAKE_CURRENT_SOURCE_DIR}/RaycasterStandIn.glsl"
   PARENT_SCOPE)
 set(deformcast_contourness_kernel "${CMAKE_CURRENT_SOURCE_DIR}/ContournessKernel.comp" PARENT_SCOPE)

@@ -9,6 +9,16 @@
 // FIELD.raw float32 xyz per voxel (x fastest), M the column-major
 // physical-to-index matrix, OUT.raw four float32 per voxel.
 //
+// A linear + B-spline chain at points (bspline_chain.glsl): u and du/dx.
+//   deformcast-glsl-harness --bspline SHADER.glsl KERNEL.comp COEFFICIENTS.raw
+//     NX NY NZ ORDER CLAMP UNIFORMS.raw POINTS.raw COUNT OUT.raw
+// COEFFICIENTS.raw float32 xyz per node (x fastest), UNIFORMS.raw the
+// chain's uniforms as float32, column-major, in bspline_chain.glsl's order
+// (dc_fieldTextureToBSplineIndex, dc_bsplineIndexPerPhysical,
+// dc_bsplinePostMatrix, dc_bsplineLinearGradient,
+// dc_bsplineLinearDisplacement), POINTS.raw float32 field texture
+// coordinates, OUT.raw twelve float32 per point: u, then du/dx column by column.
+//
 // Contourness of a scalar, with VTK's ray-caster names declared in SHADER
 // (the stand-in RaycasterStandIn.glsl first, completed as the mapper
 // completes VTK's shader) and set here as VTK sets them:
@@ -99,6 +109,70 @@ bool Dispatch(int nx, int ny, int nz, std::vector<float>& results)
   return true;
 }
 
+template <typename T>
+std::vector<T> ReadRaw(const char* path, size_t count)
+{
+  std::vector<T> values(count);
+  std::ifstream(path, std::ios::binary)
+    .read(reinterpret_cast<char*>(values.data()), values.size() * sizeof(T));
+  return values;
+}
+
+int RunBSpline(int argc, char* argv[])
+{
+  if (argc != 14)
+  {
+    std::cerr << "usage: deformcast-glsl-harness --bspline SHADER KERNEL COEFFICIENTS "
+                 "NX NY NZ ORDER CLAMP UNIFORMS POINTS COUNT OUT\n";
+    return 2;
+  }
+  const int nx = std::atoi(argv[5]), ny = std::atoi(argv[6]), nz = std::atoi(argv[7]);
+  const int count = std::atoi(argv[12]);
+  const std::vector<float> coefficients = ReadRaw<float>(argv[4], 3 * size_t(nx) * ny * nz);
+  const std::vector<float> uniforms = ReadRaw<float>(argv[10], 16 + 9 + 9 + 9 + 16);
+  const std::vector<float> points = ReadRaw<float>(argv[11], 3 * size_t(count));
+
+  HeadlessContext context;
+  GLuint program = 0;
+  if (!context.IsCurrent() ||
+    !Compile("#version 430 core\n" + ReadText(argv[2]) + ReadText(argv[3]), program))
+  {
+    return 1;
+  }
+  glUseProgram(program);
+  Upload3D(GL_RGBA32F, GL_RGB, nx, ny, nz, coefficients.data());
+  glUniform1i(glGetUniformLocation(program, "dc_bsplineCoefficients"), 0);
+  glUniform3f(glGetUniformLocation(program, "dc_bsplineSize"), float(nx), float(ny), float(nz));
+  glUniform1i(glGetUniformLocation(program, "dc_bsplineOrder"), std::atoi(argv[8]));
+  glUniform1i(glGetUniformLocation(program, "dc_bsplineClamp"), std::atoi(argv[9]));
+  const float* u = uniforms.data();
+  glUniformMatrix4fv(
+    glGetUniformLocation(program, "dc_fieldTextureToBSplineIndex"), 1, GL_FALSE, u);
+  glUniformMatrix3fv(
+    glGetUniformLocation(program, "dc_bsplineIndexPerPhysical"), 1, GL_FALSE, u + 16);
+  glUniformMatrix3fv(glGetUniformLocation(program, "dc_bsplinePostMatrix"), 1, GL_FALSE, u + 25);
+  glUniformMatrix3fv(
+    glGetUniformLocation(program, "dc_bsplineLinearGradient"), 1, GL_FALSE, u + 34);
+  glUniformMatrix4fv(
+    glGetUniformLocation(program, "dc_bsplineLinearDisplacement"), 1, GL_FALSE, u + 43);
+  glUniform1i(glGetUniformLocation(program, "dc_harnessPointCount"), count);
+  GLuint pointBuffer = 0;
+  glGenBuffers(1, &pointBuffer);
+  glBindBuffer(GL_SHADER_STORAGE_BUFFER, pointBuffer);
+  glBufferData(
+    GL_SHADER_STORAGE_BUFFER, points.size() * sizeof(float), points.data(), GL_STATIC_DRAW);
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, pointBuffer);
+
+  std::vector<float> results(12 * size_t(count));
+  if (!Dispatch(count, 1, 1, results))
+  {
+    return 1;
+  }
+  std::ofstream(argv[13], std::ios::binary)
+    .write(reinterpret_cast<const char*>(results.data()), results.size() * sizeof(float));
+  return 0;
+}
+
 int RunContourness(int argc, char* argv[])
 {
   if (argc != 37)
@@ -159,6 +233,10 @@ int main(int argc, char* argv[])
   if (argc > 1 && std::string(argv[1]) == "--contourness")
   {
     return RunContourness(argc, argv);
+  }
+  if (argc > 1 && std::string(argv[1]) == "--bspline")
+  {
+    return RunBSpline(argc, argv);
   }
   if (argc != 18)
   {

@@ -57,6 +57,20 @@ deformcast_add_pvbatch_test(PluginRenderContextMPI ${deformcast_mpiexec} "${DEFO
   "${deformcast_baseline_dir}" 40 0.02)
 set_tests_properties(PluginRenderContextMPI PROPERTIES RUN_SERIAL TRUE)
 
+# File > Open of DeformCast's fields and transforms, and a transform drawn
+# exactly, one rank and two.
+set(readers "${CMAKE_CURRENT_SOURCE_DIR}/PluginReaders.py")
+set(readers_data "${PROJECT_SOURCE_DIR}/Testing/Data/Transforms/ants"
+  "${deformcast_test_output_dir}/elastix/affine/TransformParameters.1.txt")
+deformcast_add_pvbatch_test(PluginReaders "${DEFORMCAST_PVBATCH}" "${readers}" ${readers_data}
+  "${deformcast_test_output_dir}/PluginReaders" "${deformcast_baseline_dir}/PluginReaders.png" 10)
+deformcast_add_pvbatch_test(PluginReadersMPI ${deformcast_mpiexec} "${DEFORMCAST_PVBATCH}"
+  "${readers}" ${readers_data} "${deformcast_test_output_dir}/PluginReadersMPI"
+  "${deformcast_baseline_dir}/PluginReaders.png" 40)
+set_tests_properties(PluginReaders PluginReadersMPI PROPERTIES
+  FIXTURES_REQUIRED "deformcast_paraview_plugin;elastix_registration")
+set_tests_properties(PluginReadersMPI PROPERTIES RUN_SERIAL TRUE)
+
 # User cropping, as each ParaView release reads its properties, one rank
 # and two (where the representation crops the rays to the piece itself).
 set(cropping "${CMAKE_CURRENT_SOURCE_DIR}/PluginCropping.py")

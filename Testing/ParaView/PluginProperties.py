@@ -71,6 +71,7 @@ display.FocusMeasure = "Magnitude"
 display.DerivativeMethod = "Gaussian"
 display.DerivativeScale = 2.5
 display.DerivativeSigma = [1.25, 1.5, 1.75]
+display.BSplineFiltering = 1
 display.ReverseSemantics = 1
 display.GrowthColor = [0.25, 0.5, 0.75]
 display.ShrinkageColor = [0.75, 0.5, 0.25]
@@ -128,7 +129,7 @@ field_array = re.search(r"^\s*FieldArray: (.*)$", printed, re.MULTILINE).group(1
 printed = printed[printed.index("DeformationProperty:"):]
 expected = {
     "FocusMeasure": "MAGNITUDE", "DerivativeMethod": "GAUSSIAN", "Scale": "2.5",
-    "Sigma": "1.25 1.5 1.75", "ReverseSemantics": "On", "GrowthColor": "0.25 0.5 0.75",
+    "Sigma": "1.25 1.5 1.75", "BSplineFiltering": "On", "ReverseSemantics": "On", "GrowthColor": "0.25 0.5 0.75",
     "ShrinkageColor": "0.75 0.5 0.25", "MagnitudeColor": "0.125 0.25 0.375",
     "LimbDarkening": "0.25", "ShowFolds": "Off", "FoldColor": "0.5 0.25 0.125",
     "FoldOpacity": "0.375", "FoldCriterion": "digital", "OpacityUnitDistance": "1.5", "StaticContext": "Off",

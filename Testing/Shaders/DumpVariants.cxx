@@ -3,6 +3,7 @@
 // VTK compiled for it to OUTDIR/<variant>.frag, for glslangValidator. Needs
 // X (Xvfb). With SHARD and SHARDS, only the variants whose index is SHARD
 // modulo SHARDS: ctest runs the shards side by side.
+#include "vtkDeformationBSplineTransform.h"
 #include "vtkDeformationShaderVariant.h"
 #include "vtkDeformationVolumeMapper.h"
 #include "vtkDeformationVolumeProperty.h"
@@ -59,6 +60,31 @@ vtkSmartPointer<vtkImageData> MakeImage(int components)
   return image;
 }
 
+/**
+ * A cubic B-spline over the 8^3 grid whose coefficients alternate by 6 mm
+ * along x, 2 mm apart: it folds (du_x/dx reaches -3), so the mapper keeps
+ * the fold variants' code.
+ */
+vtkSmartPointer<vtkDeformationBSplineTransform> MakeFoldingBSpline()
+{
+  vtkNew<vtkImageData> nodes;
+  nodes->SetDimensions(8, 8, 8);
+  nodes->SetSpacing(2.0, 2.0, 2.0);
+  nodes->SetOrigin(-3.0, -3.0, -3.0);
+  vtkNew<vtkFloatArray> values;
+  values->SetNumberOfComponents(3);
+  values->SetNumberOfTuples(nodes->GetNumberOfPoints());
+  values->Fill(0.0);
+  for (vtkIdType node = 0; node < nodes->GetNumberOfPoints(); ++node)
+  {
+    values->SetComponent(node, 0, node % 2 ? 3.0 : -3.0);
+  }
+  nodes->GetPointData()->SetVectors(values);
+  auto bspline = vtkSmartPointer<vtkDeformationBSplineTransform>::New();
+  bspline->SetCoefficients(nodes);
+  return bspline;
+}
+
 void Select(vtkDeformationVolumeProperty* property, const vtkDeformationShaderVariant& variant)
 {
   using FocusKind = vtkDeformationShaderVariant::FocusKind;
@@ -67,7 +93,9 @@ void Select(vtkDeformationVolumeProperty* property, const vtkDeformationShaderVa
       : vtkDeformationVolumeProperty::GROWTH);
   property->SetDerivativeMethod(variant.Focus == FocusKind::GrowthMeasureTexture
       ? vtkDeformationMeasures::GAUSSIAN
-      : vtkDeformationMeasures::CENTRAL_DIFFERENCES);
+      : variant.Focus == FocusKind::GrowthBSpline ? vtkDeformationMeasures::ANALYTIC
+                                                  : vtkDeformationMeasures::CENTRAL_DIFFERENCES);
+  property->SetBSplineFiltering(variant.BSplineFiltered);
   property->SetGrowthStorage(variant.Focus == FocusKind::GrowthCentralDifferences
       ? vtkDeformationVolumeProperty::GROWTH_LIVE
       : vtkDeformationVolumeProperty::GROWTH_AUTOMATIC);
@@ -104,7 +132,8 @@ int main(int argc, char* argv[])
   window->SetSize(32, 32);
   window->AddRenderer(renderer);
   int written = 0;
-  const std::vector<vtkDeformationShaderVariant> variants = vtkDeformationShaderVariant::Enumerate();
+  const std::vector<vtkDeformationShaderVariant> variants =
+    vtkDeformationShaderVariant::Enumerate();
   for (size_t index = shard; index < variants.size(); index += shards)
   {
     const vtkDeformationShaderVariant& variant = variants[index];
@@ -113,6 +142,10 @@ int main(int argc, char* argv[])
     if (variant.ScalarContext || variant.StaticContext)
     {
       mapper->SetInputData(MakeImage(1));
+    }
+    if (variant.Focus == vtkDeformationShaderVariant::FocusKind::GrowthBSpline)
+    {
+      mapper->SetFieldTransform(MakeFoldingBSpline());
     }
     Select(mapper->GetDeformationProperty(), variant);
     std::string source;
