@@ -95,7 +95,16 @@ for proxy, exact in ((composite, "exact at the measure texture's texels"), (elas
     display.SetRepresentationType("Deformation Volume")
     display.ColorArrayName = ["POINTS", ""]
     display.DeformationField = ["POINTS", "Displacement"]
-    view.ResetCamera()
+    if proxy is elastix:
+        # Set, not reset (and after paraview.simple's first render, which
+        # resets it): ParaView's releases reset a camera differently.
+        bounds = numpy.array(proxy.GetDataInformation().GetBounds()).reshape(3, 2)
+        centre = bounds.mean(axis=1)
+        radius = numpy.linalg.norm(bounds[:, 1] - bounds[:, 0]) / 2
+        view.CameraFocalPoint = list(centre)
+        view.CameraPosition = list(centre + radius * numpy.array([0.0, -2.8, 1.4]))
+        view.CameraViewUp = [0.0, 0.0, 1.0]
+        view.CameraViewAngle = 30.0
     Render(view)
     display.UpdatePropertyInformation()
     used = display.GetProperty("DerivativeInUse").GetData()
