@@ -58,17 +58,17 @@ deformcast_add_pvbatch_test(PluginRenderContextMPI ${deformcast_mpiexec} "${DEFO
 set_tests_properties(PluginRenderContextMPI PROPERTIES RUN_SERIAL TRUE)
 
 # File > Open of DeformCast's fields and transforms, and a transform drawn
-# exactly, one rank and two.
+# exactly, one rank and two. The elastix chain is committed (an affine and a
+# B-spline registering the phantom pair of TestTransformsAgainstElastix,
+# with elastix 5.0.1): each release's elastix registers the pair otherwise.
 set(readers "${CMAKE_CURRENT_SOURCE_DIR}/PluginReaders.py")
 set(readers_data "${PROJECT_SOURCE_DIR}/Testing/Data/Transforms/ants"
-  "${deformcast_test_output_dir}/elastix/affine/TransformParameters.1.txt")
+  "${PROJECT_SOURCE_DIR}/Testing/Data/Transforms/elastix/TransformParameters.1.txt")
 deformcast_add_pvbatch_test(PluginReaders "${DEFORMCAST_PVBATCH}" "${readers}" ${readers_data}
   "${deformcast_test_output_dir}/PluginReaders" "${deformcast_baseline_dir}/PluginReaders.png" 10)
 deformcast_add_pvbatch_test(PluginReadersMPI ${deformcast_mpiexec} "${DEFORMCAST_PVBATCH}"
   "${readers}" ${readers_data} "${deformcast_test_output_dir}/PluginReadersMPI"
   "${deformcast_baseline_dir}/PluginReaders.png" 40)
-set_tests_properties(PluginReaders PluginReadersMPI PROPERTIES
-  FIXTURES_REQUIRED "deformcast_paraview_plugin;elastix_registration")
 set_tests_properties(PluginReadersMPI PROPERTIES RUN_SERIAL TRUE)
 
 # User cropping, as each ParaView release reads its properties, one rank
