@@ -93,10 +93,7 @@ bool vtkDeformationBSplineTexture::Prepare(vtkOpenGLRenderWindow* window,
     field->GetMTime() != this->ComposedFieldTime)
   {
     ComposeUniforms(chain, field, this->Uniforms);
-    int dimensions[3];
-    field->GetDimensions(dimensions);
-    this->Bounds.Compute(
-      chain, dimensions, this->Uniforms.Rows, this->Values, this->Size, this->Order, this->Clamp);
+    field->GetDimensions(this->ComposedDimensions);
     this->ComposedChainTime = chainTime;
     this->ComposedField = field;
     this->ComposedFieldTime = field->GetMTime();
@@ -210,6 +207,16 @@ void vtkDeformationBSplineTexture::ReleaseGraphicsResources()
 {
   this->Texture.ReleaseGraphicsResources();
   this->UploadedBSpline = nullptr;
+}
+
+void vtkDeformationBSplineTexture::PrepareBounds(vtkDeformationBSplineChain* chain)
+{
+  if (this->BoundsVersion != this->Version)
+  {
+    this->Bounds.Compute(chain, this->ComposedDimensions, this->Uniforms.Rows, this->Values,
+      this->Size, this->Order, this->Clamp);
+    this->BoundsVersion = this->Version;
+  }
 }
 
 void vtkDeformationBSplineTexture::BoundGradient(

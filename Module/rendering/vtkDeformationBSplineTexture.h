@@ -70,8 +70,15 @@ public:
   int GetSplineOrder() const { return this->Order; }
 
   /**
+   * Compute the bounds below for @a chain as Prepare last composed it, if
+   * they are stale: only where the skip grid reads them, since they
+   * evaluate du/dx at every voxel.
+   */
+  void PrepareBounds(vtkDeformationBSplineChain* chain);
+
+  /**
    * Bounds of du/dx (row-major: 3 i + j is du_i/dx_j) over the field's
-   * voxels @a low to @a high (index, inclusive), valid after Prepare
+   * voxels @a low to @a high (index, inclusive), valid after PrepareBounds
    * (vtkDeformationBSplineBounds).
    */
   void BoundGradient(
@@ -93,6 +100,8 @@ private:
   vtkMTimeType ComposedChainTime = 0;
   vtkImageData* ComposedField = nullptr;
   vtkMTimeType ComposedFieldTime = 0;
+  int ComposedDimensions[3] = { 0, 0, 0 };
+  int BoundsVersion = -1;
   ChainUniforms Uniforms;
   vtkDeformationBSplineBounds Bounds;
 };

@@ -615,6 +615,10 @@ bool vtkDeformationVolumeMapper::PrepareResources(
   }
   vtkDeformationTransferTable& opacity = internals.Focus.ActiveTable(variant);
   vtkDeformationBSplineTexture& bspline = internals.BSpline;
+  if (exact && (variant.Skipping || variant.FoldFlag))
+  {
+    bspline.PrepareBounds(internals.Chain);
+  }
   internals.Skip.SetGradientBound(
     [&bspline](const int low[3], const int high[3], double lowest[9], double highest[9])
     { bspline.BoundGradient(low, high, lowest, highest); });
