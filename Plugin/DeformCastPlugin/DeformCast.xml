@@ -344,6 +344,48 @@
         <View type="SpreadSheetView" />
       </Hints>
     </SourceProxy>
+    <!-- Two inputs: Anatomy (port 0) and Field (port 1); the hints show the
+         pair with the image representations, as Deformation Volume. -->
+    <SourceProxy name="DeformationAnatomyFieldPair" class="vtkDeformationAnatomyFieldPair"
+                 label="DeformCast Anatomy And Field">
+      <Documentation short_help="The anatomy and its deformation field, each on its own grid, drawn together by the Deformation Volume.">
+        Pairs an anatomy image (the scalar context) with a displacement field (a field
+        reader's or a transform reader's output) without resampling either: the output is a
+        multiblock of two images, Anatomy and Field, on their own origins, spacings and
+        direction matrices. Shown as Deformation Volume, colour by the anatomy's array:
+        the rays cover both boxes and each image is read on its own grid. A transform the
+        Field names is drawn exactly where it can be. Distributed, every rank holds both
+        images whole and draws its slab of the boxes' union.
+      </Documentation>
+      <InputProperty name="Anatomy" command="SetInputConnection" port_index="0">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkImageData" />
+        </DataTypeDomain>
+        <InputArrayDomain name="input_scalars" attribute_type="point" />
+        <Documentation>The anatomy: an image whose point array is drawn as the scalar context.</Documentation>
+      </InputProperty>
+      <InputProperty name="Field" command="SetInputConnection" port_index="1">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkImageData" />
+        </DataTypeDomain>
+        <InputArrayDomain name="input_vectors" attribute_type="point" number_of_components="3" />
+        <Documentation>The displacement field: an image with a 3-component point array u(x) in physical units.</Documentation>
+      </InputProperty>
+      <Hints>
+        <ShowInMenu category="DeformCast" />
+        <Visibility replace_input="2" />
+        <Representation view="RenderView" type="UniformGridRepresentation" />
+        <RepresentationType view="RenderView" type="Deformation Volume" />
+      </Hints>
+    </SourceProxy>
   </ProxyGroup>
 
   <ProxyGroup name="deformcast_properties">
@@ -611,13 +653,15 @@
         scalar context.
       </Documentation>
       <!-- The base's Input, redefined (override) with the field's domain. -->
+      <!-- Composite data only as the pair of DeformCast Anatomy And Field:
+           the representation refuses other trees with a message. -->
       <InputProperty name="Input" command="SetInputConnection" override="1">
-        <DataTypeDomain name="input_type" composite_data_supported="0">
+        <DataTypeDomain name="input_type" composite_data_supported="1">
           <DataType value="vtkImageData" />
         </DataTypeDomain>
         <InputArrayDomain name="input_array_any" attribute_type="any" />
         <InputArrayDomain name="input_vectors" attribute_type="point" number_of_components="3" />
-        <Documentation>An image holding the displacement field and optionally the scalar.</Documentation>
+        <Documentation>An image holding the displacement field and optionally the scalar, or the pair of DeformCast Anatomy And Field.</Documentation>
       </InputProperty>
       <StringVectorProperty name="DeformationField" command="SetFieldArray"
                             number_of_elements="5" element_types="0 0 0 0 2">

@@ -1,2 +1,2 @@
 vtk_module_add_module(DeformCast::ParaViewRepresentation
-  CLASSES vtkDeformationVolumeRepresentation)
+  CLASSES vtkDeformationAnatomyFieldPair vtkDeformationVolumeRepresentation)

@@ -9,6 +9,7 @@
 #include "vtkCommunicator.h"
 #include "vtkDataArray.h"
 #include "vtkDataObject.h"
+#include "vtkDeformationAnatomyFieldPair.h"
 #include "vtkDeformationMeasures.h"
 #include "vtkDeformationTransformFieldReader.h"
 #include "vtkDeformationVolumeMapper.h"
@@ -19,6 +20,7 @@
 #include "vtkInformationVector.h"
 #include "vtkMultiProcessController.h"
 #include "vtkObjectFactory.h"
+#include "vtkOutlineSource.h"
 #include "vtkPVLODVolume.h"
 #include "vtkPVRenderView.h"
 #include "vtkPointData.h"
@@ -44,7 +46,7 @@ const double InteractiveUpdateRate = 1.0;
 vtkDeformationVolumeRepresentation::vtkDeformationVolumeRepresentation()
 {
   this->VolumeMapper = vtkSmartPointer<vtkDeformationVolumeMapper>::New();
-  this->GhostedScalarProducer->SetOutput(this->GhostedScalar);
+  this->ContextScalarProducer->SetOutput(this->ContextScalar);
   this->ObserveProperty();
 }
 
@@ -264,47 +266,64 @@ int vtkDeformationVolumeRepresentation::RequestUpdateExtent(
   return 1;
 }
 
-int vtkDeformationVolumeRepresentation::RequestData(
-  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+void vtkDeformationVolumeRepresentation::SetField(vtkImageData* field)
 {
-  // Before the superclass crops the ghost layers away.
-  this->HasField = false;
-  vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
-  vtkImageData* input = inputVector[0]->GetNumberOfInformationObjects() == 1
-    ? vtkImageData::GetData(inputVector[0], 0)
-    : nullptr;
-  this->Distributed =
-    inInfo && inInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES()) > 1;
-  this->GhostedScalar->Initialize();
-  if (input)
-  {
-    this->Field->ShallowCopy(input);
-    vtkPointData* pointData = this->Field->GetPointData();
-    vtkDataArray* chosen =
-      this->FieldArrayName.empty() ? nullptr : pointData->GetArray(this->FieldArrayName.c_str());
-    if (chosen && chosen->GetNumberOfComponents() == 3)
-    {
-      pointData->SetActiveVectors(this->FieldArrayName.c_str());
-    }
-    else if (!this->FieldArrayName.empty())
-    {
-      vtkErrorMacro("The field array '" << this->FieldArrayName
-                                        << "' is not a 3-component point array of the input.");
-    }
-    this->HasField = true;
-    this->GetDeformationMapper()->SetFieldInputData(this->Field);
-    this->UpdateFieldTransform(input);
-    if (this->Distributed)
-    {
-      this->GhostedScalar->ShallowCopy(input);
-      this->GhostedScalar->GetPointData()->RemoveArray(vtkDataSetAttributes::GhostArrayName());
-      this->GhostedScalar->GetCellData()->RemoveArray(vtkDataSetAttributes::GhostArrayName());
-    }
-  }
-  else
+  this->HasField = field != nullptr;
+  if (!field)
   {
     this->GetDeformationMapper()->SetFieldInputData(nullptr);
     this->GetDeformationMapper()->SetFieldTransform(nullptr);
+    return;
+  }
+  this->Field->ShallowCopy(field);
+  vtkPointData* pointData = this->Field->GetPointData();
+  vtkDataArray* chosen =
+    this->FieldArrayName.empty() ? nullptr : pointData->GetArray(this->FieldArrayName.c_str());
+  if (chosen && chosen->GetNumberOfComponents() == 3)
+  {
+    pointData->SetActiveVectors(this->FieldArrayName.c_str());
+  }
+  else if (!this->FieldArrayName.empty())
+  {
+    vtkErrorMacro("The field array '" << this->FieldArrayName
+                                      << "' is not a 3-component point array of the input.");
+  }
+  this->GetDeformationMapper()->SetFieldInputData(this->Field);
+  this->UpdateFieldTransform(field);
+}
+
+int vtkDeformationVolumeRepresentation::RequestData(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
+  vtkDataObject* data =
+    inputVector[0]->GetNumberOfInformationObjects() == 1 ? vtkDataObject::GetData(inInfo) : nullptr;
+  vtkImageData* anatomy = nullptr;
+  vtkImageData* pairedField = nullptr;
+  this->Paired = vtkDeformationAnatomyFieldPair::GetImages(data, anatomy, pairedField);
+  this->Slab = 0;
+  this->SlabCount = 1;
+  if (this->Paired)
+  {
+    return this->RequestPairData(request, inputVector, outputVector, anatomy, pairedField);
+  }
+  // Before the superclass crops the ghost layers away.
+  vtkImageData* input = vtkImageData::SafeDownCast(data);
+  if (data && !input)
+  {
+    vtkErrorMacro("The Deformation Volume draws an image, or the anatomy and field that "
+                  "DeformCast Anatomy And Field pairs; the input is a "
+                  << data->GetClassName() << ".");
+  }
+  this->Distributed =
+    inInfo && inInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES()) > 1;
+  this->ContextScalar->Initialize();
+  this->SetField(input);
+  if (input && this->Distributed)
+  {
+    this->ContextScalar->ShallowCopy(input);
+    this->ContextScalar->GetPointData()->RemoveArray(vtkDataSetAttributes::GhostArrayName());
+    this->ContextScalar->GetCellData()->RemoveArray(vtkDataSetAttributes::GhostArrayName());
   }
   // Every rank, with data or without: the reduction is collective.
   this->ReduceOverRanks(input);
@@ -328,6 +347,41 @@ int vtkDeformationVolumeRepresentation::RequestData(
     request->Remove(vtkStreamingDemandDrivenPipeline::CONTINUE_EXECUTING());
   }
   return this->Superclass::RequestData(request, inputVector, outputVector);
+}
+
+int vtkDeformationVolumeRepresentation::RequestPairData(vtkInformation* request,
+  vtkInformationVector** inputVector, vtkInformationVector* outputVector, vtkImageData* anatomy,
+  vtkImageData* field)
+{
+  // Each rank holds both images whole (vtkDeformationAnatomyFieldPair):
+  // no ghost layers; rank r of N casts through slab r of the boxes' union.
+  vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
+  this->Distributed = false;
+  this->GrantedGhostLevels = 0;
+  request->Remove(vtkStreamingDemandDrivenPipeline::CONTINUE_EXECUTING());
+  this->SetField(field);
+  this->ContextScalar->ShallowCopy(anatomy);
+  this->ReduceOverRanks(anatomy);
+  // The superclass's cache of a tree: both images, their union's bounds.
+  if (!this->Superclass::RequestData(request, inputVector, outputVector))
+  {
+    return 0;
+  }
+  this->SlabCount =
+    std::max(1, inInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES()));
+  this->Slab = inInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER());
+  if (this->SlabCount > 1)
+  {
+    double* bounds = this->DataBounds;
+    const double sides[3] = { bounds[1] - bounds[0], bounds[3] - bounds[2], bounds[5] - bounds[4] };
+    const int axis = static_cast<int>(std::max_element(sides, sides + 3) - sides);
+    const double low = bounds[2 * axis];
+    bounds[2 * axis] = low + sides[axis] * this->Slab / this->SlabCount;
+    bounds[2 * axis + 1] = low + sides[axis] * (this->Slab + 1) / this->SlabCount;
+    this->OutlineSource->SetBounds(bounds);
+    this->OutlineSource->Update();
+  }
+  return 1;
 }
 
 bool vtkDeformationVolumeRepresentation::HasScalarContext()
@@ -364,8 +418,8 @@ int vtkDeformationVolumeRepresentation::ProcessViewRequest(
   vtkAlgorithmOutput* scalar = nullptr;
   if (this->HasScalarContext())
   {
-    scalar = this->Distributed && this->HasField
-      ? this->GhostedScalarProducer->GetOutputPort()
+    scalar = this->Paired || (this->Distributed && this->HasField)
+      ? this->ContextScalarProducer->GetOutputPort()
       : vtkPVRenderView::GetPieceProducer(inInfo, this, 0);
   }
   mapper->SetInputConnection(vtkDeformationVolumeMapper::SCALAR_PORT, scalar);
@@ -392,7 +446,8 @@ void vtkDeformationVolumeRepresentation::UpdateMapperParameters()
   vtkImageData* piece = vtkImageData::SafeDownCast(this->Cache);
   const bool ghosted = this->HasField && piece &&
     !std::equal(piece->GetExtent(), piece->GetExtent() + 6, this->Field->GetExtent());
-  this->VolumeMapper->SetCropping(this->UserCropping || ghosted);
+  const bool inPiece = ghosted || (this->Paired && this->SlabCount > 1);
+  this->VolumeMapper->SetCropping(this->UserCropping || inPiece);
   this->Superclass::UpdateMapperParameters();
   const bool scalarContext = this->HasScalarContext();
   this->Actor->SetVisibility(this->GetVisibility() && (this->HasField || scalarContext));
@@ -403,7 +458,7 @@ void vtkDeformationVolumeRepresentation::UpdateMapperParameters()
     this->VolumeMapper->SetScalarMode(VTK_SCALAR_MODE_DEFAULT);
     this->VolumeMapper->SelectScalarArray(static_cast<const char*>(nullptr));
   }
-  if (!ghosted)
+  if (!inPiece)
   {
     return;
   }
@@ -445,6 +500,8 @@ void vtkDeformationVolumeRepresentation::PrintSelf(ostream& os, vtkIndent indent
     os << " (none)\n";
   }
   os << indent << "Distributed: " << (this->Distributed ? "yes" : "no") << "\n";
+  os << indent << "Paired: " << (this->Paired ? "yes" : "no") << "\n";
+  os << indent << "Slab: " << this->Slab << " of " << this->SlabCount << "\n";
   os << indent << "GrantedGhostLevels: " << this->GrantedGhostLevels << "\n";
   os << indent << "GhostLevelsNeeded: " << this->GetGhostLevelsNeeded() << "\n";
   os << indent << "ScalarContextRange: " << this->ScalarContextRange[0] << ", "

@@ -11,6 +11,13 @@
  * chosen with ColorBy, goes to the mapper's port 0. With no colour array,
  * or the field itself as colour, the field is drawn alone.
  *
+ * The input may instead be vtkDeformationAnatomyFieldPair's output, the
+ * anatomy and the field each on its own grid: the anatomy goes to port 0,
+ * the field to the field setter, and the rays cover both boxes. Each rank
+ * then holds both whole and, of N ranks, rank r casts through slab r of
+ * the boxes' union along its longest side (the piece ordered compositing
+ * sees), so no ghost layers are asked for.
+ *
  * The field reaches the mapper through its field setter, never through
  * VTK's port list. Distributed, the superclass crops the ghost layers away
  * from what ordered compositing sees; the field and the scalar context keep
@@ -126,12 +133,19 @@ private:
   /// The input's spacing and whole extent, from its pipeline information.
   void RememberGrid(vtkInformation* inInfo);
 
+  /// The field of @a field (null: none), its array chosen, to the mapper.
+  void SetField(vtkImageData* field);
+  /// RequestData for a pair: both images whole, the rays in this rank's slab.
+  int RequestPairData(vtkInformation* request, vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector, vtkImageData* anatomy, vtkImageData* field);
+
   /// The input with its ghost layers and the field array active.
   vtkNew<vtkImageData> Field;
-  /// The same, without ghost arrays (VTK would blank those voxels), for
-  /// port 0 when distributed: the context reads across the piece's faces.
-  vtkNew<vtkImageData> GhostedScalar;
-  vtkNew<vtkTrivialProducer> GhostedScalarProducer;
+  /// Port 0's image when the representation holds it itself: the piece
+  /// without ghost arrays (VTK would blank those voxels) when distributed,
+  /// as the context reads across the piece's faces, or a pair's anatomy.
+  vtkNew<vtkImageData> ContextScalar;
+  vtkNew<vtkTrivialProducer> ContextScalarProducer;
   bool HasField = false;
   std::string FieldArrayName;
   /// The transform the input names, and the field data it was read from.
@@ -141,6 +155,10 @@ private:
   void UpdateFieldTransform(vtkImageData* input);
   bool UserCropping = false;
   bool Distributed = false;
+  /// A pair's input, and this rank's slab of the boxes' union.
+  bool Paired = false;
+  int Slab = 0;
+  int SlabCount = 1;
   int GrantedGhostLevels = 0;
   /// Over all ranks; when not distributed, the piece's own.
   double ScalarContextRange[2] = { 0.0, 1.0 };
