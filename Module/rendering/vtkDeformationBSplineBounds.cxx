@@ -1,5 +1,6 @@
 #include "vtkDeformationBSplineBounds.h"
 
+#include "DeformationInterval.h"
 #include "vtkDeformationBSplineChain.h"
 #include "vtkDeformationSkipGrid.h"
 #include "vtkSMPTools.h"
@@ -40,8 +41,8 @@ void vtkDeformationBSplineBounds::Compute(vtkDeformationBSplineChain* chain,
   this->SampledBounds = order >= 2;
   if (this->SampledBounds)
   {
-    this->SampleVoxels(chain);
     this->ComputeMargins();
+    this->SampleVoxels(chain);
   }
 }
 
@@ -62,15 +63,12 @@ bool vtkDeformationBSplineBounds::InsideSupport(const double fieldIndex[3]) cons
 
 void vtkDeformationBSplineBounds::SampleVoxels(vtkDeformationBSplineChain* chain)
 {
-  for (int axis = 0; axis < 3; ++axis)
-  {
-    this->SubBlocks[axis] = (this->Dimensions[axis] + Piece - 1) / Piece;
-  }
-  const size_t count = size_t(this->SubBlocks[0]) * this->SubBlocks[1] * this->SubBlocks[2];
+  const size_t count = this->Margins.size();
   std::array<float, 18> empty;
   std::fill(empty.begin(), empty.begin() + 9, HUGE_VALF);
   std::fill(empty.begin() + 9, empty.end(), -HUGE_VALF);
   this->Ranges.assign(count, empty);
+  this->Determinants.assign(count, { HUGE_VAL, -HUGE_VAL });
   this->Inside.assign(count, 1);
   // One slab of sub-blocks per task: no two tasks touch the same ranges.
   vtkSMPTools::For(0, this->SubBlocks[2],
@@ -94,8 +92,27 @@ void vtkDeformationBSplineBounds::SampleVoxels(vtkDeformationBSplineChain* chain
               range[e] = std::min(range[e], value);
               range[9 + e] = std::max(range[9 + e], value);
             }
+            this->IncludeDeterminant(block, gradient);
           }
     });
+}
+
+void vtkDeformationBSplineBounds::IncludeDeterminant(std::size_t block, const double gradient[3][3])
+{
+  // Within half a voxel of this voxel du/dx stays within its margin (and
+  // the GPU's float round-off): det J - 1 over that box, far tighter than
+  // over the sub-block's du/dx ranges, whose corners no position reaches.
+  deformcast::Interval m[3][3];
+  for (int e = 0; e < 9; ++e)
+  {
+    const double value = gradient[e / 3][e % 3];
+    const double slack = this->Margins[block][e] + 1e-6 + 1e-5 * std::abs(value);
+    m[e / 3][e % 3] = { value - slack, value + slack };
+  }
+  const deformcast::Interval d = deformcast::DeterminantMinusOne(m);
+  std::array<double, 2>& range = this->Determinants[block];
+  range[0] = std::min(range[0], d.Low);
+  range[1] = std::max(range[1], d.High);
 }
 
 void vtkDeformationBSplineBounds::ComputeMargins()
@@ -127,8 +144,12 @@ void vtkDeformationBSplineBounds::ComputeMargins()
               at(i, j, k, c);
           second[27 * ((size_t(k) * n[1] + j) * n[0] + i) + q] = float(std::abs(value));
         }
-  this->Margins.assign(this->Ranges.size(), {});
-  vtkSMPTools::For(0, vtkIdType(this->Ranges.size()),
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    this->SubBlocks[axis] = (this->Dimensions[axis] + Piece - 1) / Piece;
+  }
+  this->Margins.assign(size_t(this->SubBlocks[0]) * this->SubBlocks[1] * this->SubBlocks[2], {});
+  vtkSMPTools::For(0, vtkIdType(this->Margins.size()),
     [&](vtkIdType begin, vtkIdType end)
     {
       for (vtkIdType block = begin; block < end; ++block)
@@ -144,14 +165,15 @@ void vtkDeformationBSplineBounds::ComputeMargin(long long block, const std::vect
     int(block / this->SubBlocks[0] % this->SubBlocks[1]),
     int(block / this->SubBlocks[0] / this->SubBlocks[1]) };
   int low[3], high[3], first[3], last[3];
+  // Its voxels and a voxel beyond: the positions within half a voxel of them.
   for (int axis = 0; axis < 3; ++axis)
   {
-    low[axis] = position[axis] * Piece;
-    high[axis] = std::min(low[axis] + Piece - 1, this->Dimensions[axis] - 1);
+    low[axis] = position[axis] * Piece - 1;
+    high[axis] = std::min(position[axis] * Piece + Piece - 1, this->Dimensions[axis] - 1) + 1;
   }
   this->SupportNodes(low, high, first, last);
-  // The largest second derivative over the sub-block: within the range of
-  // the second differences of its support's nodes.
+  // The largest second derivative there: within the range of the second
+  // differences of its support's nodes.
   double largest[27] = {};
   for (int k = first[2]; k <= last[2]; ++k)
     for (int j = first[1]; j <= last[1]; ++j)
@@ -210,11 +232,13 @@ void vtkDeformationBSplineBounds::SupportNodes(
   }
 }
 
-void vtkDeformationBSplineBounds::BoundGradient(
-  const int low[3], const int high[3], double lowest[9], double highest[9]) const
+void vtkDeformationBSplineBounds::BoundGradient(const int low[3], const int high[3],
+  double lowest[9], double highest[9], double determinantMinusOne[2]) const
 {
   bool inside = this->SampledBounds;
   double margin[9] = {};
+  determinantMinusOne[0] = HUGE_VAL;
+  determinantMinusOne[1] = -HUGE_VAL;
   std::fill(lowest, lowest + 9, HUGE_VAL);
   std::fill(highest, highest + 9, -HUGE_VAL);
   for (int z = low[2] / Piece; inside && z <= high[2] / Piece; ++z)
@@ -229,7 +253,14 @@ void vtkDeformationBSplineBounds::BoundGradient(
           lowest[e] = std::min(lowest[e], double(this->Ranges[block][e]));
           highest[e] = std::max(highest[e], double(this->Ranges[block][9 + e]));
         }
+        determinantMinusOne[0] = std::min(determinantMinusOne[0], this->Determinants[block][0]);
+        determinantMinusOne[1] = std::max(determinantMinusOne[1], this->Determinants[block][1]);
       }
+  if (!inside)
+  {
+    determinantMinusOne[0] = -HUGE_VAL;
+    determinantMinusOne[1] = HUGE_VAL;
+  }
   double coefficientLow[9], coefficientHigh[9];
   this->CoefficientBound(low, high, coefficientLow, coefficientHigh);
   for (int e = 0; e < 9; ++e)

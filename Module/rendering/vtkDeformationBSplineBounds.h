@@ -12,7 +12,10 @@
  * bounded from the second differences of the coefficients (a spline's
  * second derivative lies within their range, B-spline weights being
  * positive and summing to 1), carried through the linear pieces in
- * absolute values. Elsewhere (order 1, whose du/dx jumps at the knots, or
+ * absolute values. There det J - 1 is bounded too, as the union over the
+ * voxels of its interval over each voxel's du/dx widened by that margin:
+ * a fold is excluded where det J stays positive near every voxel, not
+ * only where it does over the corners of the sub-block's du/dx box. Elsewhere (order 1, whose du/dx jumps at the knots, or
  * a box the support leaves) it falls back to the first differences:
  * db/dc_a lies between the smallest and largest difference of neighbouring
  * coefficients along a over the box's support, and 0 joins them where the
@@ -21,8 +24,9 @@
 #ifndef vtkDeformationBSplineBounds_h
 #define vtkDeformationBSplineBounds_h
 
-#include <array>  // For members
-#include <vector> // For members
+#include <array>   // For members
+#include <cstddef> // For size_t
+#include <vector>  // For members
 
 class vtkDeformationBSplineChain;
 
@@ -48,9 +52,13 @@ public:
   void Compute(vtkDeformationBSplineChain* chain, const int dimensions[3], const ChainRows& rows,
     const std::vector<float>& values, const int size[3], int order, bool clamp);
 
-  /// du/dx (row-major, 3 i + j) over the voxels @a low to @a high (inclusive).
-  void BoundGradient(
-    const int low[3], const int high[3], double lowest[9], double highest[9]) const;
+  /**
+   * du/dx (row-major, 3 i + j) over the voxels @a low to @a high
+   * (inclusive), and det(I + du/dx) - 1 there (infinite where only the
+   * coefficients bound it).
+   */
+  void BoundGradient(const int low[3], const int high[3], double lowest[9], double highest[9],
+    double determinantMinusOne[2]) const;
 
 private:
   void CoefficientBound(
@@ -59,6 +67,8 @@ private:
     double& lowest, double& highest) const;
   bool InsideSupport(const double fieldIndex[3]) const;
   void SampleVoxels(vtkDeformationBSplineChain* chain);
+  /// Widens sub-block @a block's det J - 1 by a voxel's du/dx and its margin.
+  void IncludeDeterminant(std::size_t block, const double gradient[3][3]);
   void ComputeMargins();
   /// One sub-block's margins, from the nodes' |second differences| (27 per node).
   void ComputeMargin(long long block, const std::vector<float>& second);
@@ -78,6 +88,8 @@ private:
   std::vector<unsigned char> Inside;
   /// Per sub-block: how far du/dx can move from a voxel within half a voxel.
   std::vector<std::array<float, 9>> Margins;
+  /// Per sub-block: det J - 1 within half a voxel of its voxels.
+  std::vector<std::array<double, 2>> Determinants;
   bool SampledBounds = false;
 };
 

@@ -219,8 +219,8 @@ void vtkDeformationBSplineTexture::PrepareBounds(vtkDeformationBSplineChain* cha
   }
 }
 
-void vtkDeformationBSplineTexture::BoundGradient(
-  const int low[3], const int high[3], double lowest[9], double highest[9]) const
+void vtkDeformationBSplineTexture::BoundGradient(const int low[3], const int high[3],
+  double lowest[9], double highest[9], double determinantMinusOne[2]) const
 {
-  this->Bounds.BoundGradient(low, high, lowest, highest);
+  this->Bounds.BoundGradient(low, high, lowest, highest, determinantMinusOne);
 }

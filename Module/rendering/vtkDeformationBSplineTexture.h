@@ -77,12 +77,12 @@ public:
   void PrepareBounds(vtkDeformationBSplineChain* chain);
 
   /**
-   * Bounds of du/dx (row-major: 3 i + j is du_i/dx_j) over the field's
-   * voxels @a low to @a high (index, inclusive), valid after PrepareBounds
-   * (vtkDeformationBSplineBounds).
+   * Bounds of du/dx (row-major: 3 i + j is du_i/dx_j) and of det J - 1
+   * over the field's voxels @a low to @a high (index, inclusive), valid
+   * after PrepareBounds (vtkDeformationBSplineBounds).
    */
-  void BoundGradient(
-    const int low[3], const int high[3], double lowest[9], double highest[9]) const;
+  void BoundGradient(const int low[3], const int high[3], double lowest[9], double highest[9],
+    double determinantMinusOne[2]) const;
 
 private:
   bool Upload(vtkOpenGLRenderWindow* window, vtkDeformationBSplineChain* chain, std::string& error);

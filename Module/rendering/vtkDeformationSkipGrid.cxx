@@ -1,5 +1,6 @@
 #include "vtkDeformationSkipGrid.h"
 
+#include "DeformationInterval.h"
 #include "DeformationMath.h"
 #include "DeformationOpenGL.h"
 
@@ -18,38 +19,10 @@
 #include <cmath>
 
 using FocusKind = vtkDeformationShaderVariant::FocusKind;
+using deformcast::Interval;
 
 namespace
 {
-// Interval arithmetic on closed ranges, enough for det(I + A) - 1.
-struct Interval
-{
-  double Low;
-  double High;
-};
-
-Interval operator+(Interval a, Interval b)
-{
-  return { a.Low + b.Low, a.High + b.High };
-}
-
-Interval operator-(Interval a, Interval b)
-{
-  return { a.Low - b.High, a.High - b.Low };
-}
-
-Interval operator*(Interval a, Interval b)
-{
-  const double products[4] = { a.Low * b.Low, a.Low * b.High, a.High * b.Low, a.High * b.High };
-  return { *std::min_element(products, products + 4), *std::max_element(products, products + 4) };
-}
-
-Interval Scaled(Interval a, double factor)
-{
-  return factor >= 0.0 ? Interval{ a.Low * factor, a.High * factor }
-                       : Interval{ a.High * factor, a.Low * factor };
-}
-
 // Growth of determinantMinusOne's d above -1, where it increases with d.
 double GrowthAbove(double d)
 {
@@ -64,9 +37,24 @@ void AbsoluteRange(double low, double high, double& absLow, double& absHigh)
 }
 
 /**
- * The range of |g| over du/dx in the nine intervals @a m: false where det J
- * may be 0 or less (or not finite), which only a fold flag shows.
+ * The range of |g| over det J - 1 in @a d, for du/dx whose entries are at
+ * most @a largest in size: false where det J may be 0 or less (or not
+ * finite), which only a fold flag shows.
  */
+bool GrowthRange(Interval d, double largest, double& low, double& high)
+{
+  // Float round-off on the GPU, far beyond its size.
+  const double slack = 1e-4 * (largest + largest * largest + largest * largest * largest) + 1e-7;
+  d = { d.Low - slack, d.High + slack };
+  if (!(d.Low > -1.0) || !std::isfinite(d.High))
+  {
+    return false;
+  }
+  AbsoluteRange(GrowthAbove(d.Low), GrowthAbove(d.High), low, high);
+  return true;
+}
+
+/// GrowthRange over du/dx in the nine intervals @a m.
 bool GrowthRange(const Interval m[3][3], double& low, double& high)
 {
   double largest = 0.0;
@@ -77,22 +65,7 @@ bool GrowthRange(const Interval m[3][3], double& low, double& high)
       largest = std::max({ largest, std::abs(m[c][j].Low), std::abs(m[c][j].High) });
     }
   }
-  const Interval trace = m[0][0] + m[1][1] + m[2][2];
-  const Interval minors = (m[0][0] * m[1][1] - m[0][1] * m[1][0]) +
-    (m[0][0] * m[2][2] - m[0][2] * m[2][0]) + (m[1][1] * m[2][2] - m[1][2] * m[2][1]);
-  const Interval determinant = m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) -
-    m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
-    m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
-  Interval d = trace + minors + determinant;
-  // Float round-off on the GPU, far beyond its size.
-  const double slack = 1e-4 * (largest + largest * largest + largest * largest * largest) + 1e-7;
-  d = { d.Low - slack, d.High + slack };
-  if (!(d.Low > -1.0) || !std::isfinite(d.High))
-  {
-    return false;
-  }
-  AbsoluteRange(GrowthAbove(d.Low), GrowthAbove(d.High), low, high);
-  return true;
+  return GrowthRange(deformcast::DeterminantMinusOne(m), largest, low, high);
 }
 
 /**
@@ -129,15 +102,21 @@ bool GrowthRangeOfBlock(const vtkDeformationSkipGrid::GradientBound& bound,
         {
           continue;
         }
-        double lowest[9], highest[9];
-        bound(from, to, lowest, highest);
+        double lowest[9], highest[9], determinant[2];
+        bound(from, to, lowest, highest, determinant);
         Interval m[3][3];
+        double largest = 0.0;
         for (int i = 0; i < 9; ++i)
         {
           m[i / 3][i % 3] = { lowest[i], highest[i] };
+          largest = std::max({ largest, std::abs(lowest[i]), std::abs(highest[i]) });
         }
+        // Both bound det J - 1 there: the tighter of the two, each side.
+        const Interval fromEntries = deformcast::DeterminantMinusOne(m);
+        const Interval d = { std::max(fromEntries.Low, determinant[0]),
+          std::min(fromEntries.High, determinant[1]) };
         double pieceLow, pieceHigh;
-        if (!GrowthRange(m, pieceLow, pieceHigh))
+        if (!GrowthRange(d, largest, pieceLow, pieceHigh))
         {
           return false;
         }

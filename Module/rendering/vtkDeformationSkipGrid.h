@@ -62,12 +62,12 @@ public:
   using OpacityTest = std::function<bool(double low, double high)>;
 
   /**
-   * Bounds of du/dx (row-major, 3 i + j) over the field's voxels low to high
-   * (index, inclusive): what the exact B-spline focus reads there
-   * (vtkDeformationBSplineTexture::BoundGradient).
+   * Bounds of du/dx (row-major, 3 i + j) and of det(I + du/dx) - 1 over the
+   * field's voxels low to high (index, inclusive): what the exact B-spline
+   * focus reads there (vtkDeformationBSplineTexture::BoundGradient).
    */
-  using GradientBound =
-    std::function<void(const int low[3], const int high[3], double lowest[9], double highest[9])>;
+  using GradientBound = std::function<void(const int low[3], const int high[3],
+    double lowest[9], double highest[9], double determinantMinusOne[2])>;
 
   vtkDeformationSkipGrid();
   ~vtkDeformationSkipGrid();

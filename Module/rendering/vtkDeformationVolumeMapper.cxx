@@ -620,8 +620,9 @@ bool vtkDeformationVolumeMapper::PrepareResources(
     bspline.PrepareBounds(internals.Chain);
   }
   internals.Skip.SetGradientBound(
-    [&bspline](const int low[3], const int high[3], double lowest[9], double highest[9])
-    { bspline.BoundGradient(low, high, lowest, highest); });
+    [&bspline](const int low[3], const int high[3], double lowest[9], double highest[9],
+      double determinantMinusOne[2])
+    { bspline.BoundGradient(low, high, lowest, highest, determinantMinusOne); });
   if (!internals.Skip.Prepare(
         window, variant, field, internals.FrameDisplacement, internals.Growth,
         exact ? bspline.GetVersion() : internals.Growth.GetNumberOfComputations(),

@@ -5,6 +5,7 @@
 # vtkRegressionTestImage and VTK's default threshold.
 
 set(unit_tests
+  TestBSplineBounds.cxx
   TestBSplineTransform.cxx
   TestDeformationContourness.cxx
   TestDeformationIO.cxx
