@@ -18,6 +18,8 @@
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkMath.h"
+#include "vtkMatrix3x3.h"
 #include "vtkMultiProcessController.h"
 #include "vtkObjectFactory.h"
 #include "vtkOutlineSource.h"
@@ -38,6 +40,18 @@ vtkStandardNewMacro(vtkDeformationVolumeRepresentation);
 
 namespace
 {
+bool IsIdentity(vtkMatrix3x3* matrix)
+{
+  for (int i = 0; i < 9; ++i)
+  {
+    if (matrix->GetData()[i] != (i % 4 == 0 ? 1.0 : 0.0))
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
 // vtkSmartVolumeMapper's default InteractiveUpdateRate: ParaView asks 5 of
 // an interactive render and 0.002 of a still one.
 const double InteractiveUpdateRate = 1.0;
@@ -303,6 +317,7 @@ int vtkDeformationVolumeRepresentation::RequestData(
   this->Paired = vtkDeformationAnatomyFieldPair::GetImages(data, anatomy, pairedField);
   this->Slab = 0;
   this->SlabCount = 1;
+  this->PairDrawnHere = true;
   if (this->Paired)
   {
     return this->RequestPairData(request, inputVector, outputVector, anatomy, pairedField);
@@ -370,6 +385,19 @@ int vtkDeformationVolumeRepresentation::RequestPairData(vtkInformation* request,
   this->SlabCount =
     std::max(1, inInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES()));
   this->Slab = inInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER());
+  if (this->SlabCount > 1 && !IsIdentity(anatomy->GetDirectionMatrix()))
+  {
+    // VTK's ray caster crops in the volume's frame only where it has no
+    // direction matrix (it clamps the planes to the unrotated box): the
+    // first rank draws the whole pair, the others nothing.
+    this->PairDrawnHere = this->Slab == 0;
+    this->SlabCount = 1;
+    this->Slab = 0;
+    if (!this->PairDrawnHere)
+    {
+      vtkMath::UninitializeBounds(this->DataBounds);
+    }
+  }
   if (this->SlabCount > 1)
   {
     double* bounds = this->DataBounds;
@@ -450,7 +478,8 @@ void vtkDeformationVolumeRepresentation::UpdateMapperParameters()
   this->VolumeMapper->SetCropping(this->UserCropping || inPiece);
   this->Superclass::UpdateMapperParameters();
   const bool scalarContext = this->HasScalarContext();
-  this->Actor->SetVisibility(this->GetVisibility() && (this->HasField || scalarContext));
+  this->Actor->SetVisibility(
+    this->GetVisibility() && this->PairDrawnHere && (this->HasField || scalarContext));
   if (!scalarContext)
   {
     // The superclass selected the (absent) colour array; the rays go
@@ -501,7 +530,8 @@ void vtkDeformationVolumeRepresentation::PrintSelf(ostream& os, vtkIndent indent
   }
   os << indent << "Distributed: " << (this->Distributed ? "yes" : "no") << "\n";
   os << indent << "Paired: " << (this->Paired ? "yes" : "no") << "\n";
-  os << indent << "Slab: " << this->Slab << " of " << this->SlabCount << "\n";
+  os << indent << "Slab: " << this->Slab << " of " << this->SlabCount
+     << (this->PairDrawnHere ? "" : " (drawn by the first rank)") << "\n";
   os << indent << "GrantedGhostLevels: " << this->GrantedGhostLevels << "\n";
   os << indent << "GhostLevelsNeeded: " << this->GetGhostLevelsNeeded() << "\n";
   os << indent << "ScalarContextRange: " << this->ScalarContextRange[0] << ", "

@@ -16,7 +16,9 @@
  * the field to the field setter, and the rays cover both boxes. Each rank
  * then holds both whole and, of N ranks, rank r casts through slab r of
  * the boxes' union along its longest side (the piece ordered compositing
- * sees), so no ghost layers are asked for.
+ * sees), so no ghost layers are asked for. VTK's ray caster crops only a
+ * volume without a direction matrix, so an anatomy with one (a flip, a
+ * rotation) is drawn whole by the first rank and not by the others.
  *
  * The field reaches the mapper through its field setter, never through
  * VTK's port list. Distributed, the superclass crops the ghost layers away
@@ -155,10 +157,12 @@ private:
   void UpdateFieldTransform(vtkImageData* input);
   bool UserCropping = false;
   bool Distributed = false;
-  /// A pair's input, and this rank's slab of the boxes' union.
+  /// A pair's input, and this rank's slab of the boxes' union; false on
+  /// the ranks that leave a pair with a direction matrix to the first.
   bool Paired = false;
   int Slab = 0;
   int SlabCount = 1;
+  bool PairDrawnHere = true;
   int GrantedGhostLevels = 0;
   /// Over all ranks; when not distributed, the piece's own.
   double ScalarContextRange[2] = { 0.0, 1.0 };

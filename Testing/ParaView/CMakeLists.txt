@@ -73,15 +73,26 @@ set_tests_properties(PluginReadersMPI PROPERTIES RUN_SERIAL TRUE)
 
 # An anatomy and the elastix chain, each on its own grid, drawn together by
 # DeformCast Anatomy And Field without a resampling step: one rank (the
-# baseline) and two, each its slab of the boxes' union.
+# baseline) and two, each its slab of the boxes' union; the anatomy
+# flipped (a direction matrix: the first rank draws it all) gives the
+# same picture at one rank and two. Two ranks' compositing alone moves
+# about 1% of the pixels by more than 8 (the flipped pair, drawn by one
+# rank, differs as much as the split one), hence their looser thresholds.
 set(pair "${CMAKE_CURRENT_SOURCE_DIR}/PluginPair.py")
 set(pair_chain "${PROJECT_SOURCE_DIR}/Testing/Data/Transforms/elastix/TransformParameters.1.txt")
 deformcast_add_pvbatch_test(PluginPair "${DEFORMCAST_PVBATCH}" "${pair}" "${pair_chain}"
-  "${deformcast_test_output_dir}/PluginPair" "${deformcast_baseline_dir}/PluginPair.png" 10 0.005)
+  axis-aligned "${deformcast_test_output_dir}/PluginPair" "${deformcast_baseline_dir}/PluginPair.png"
+  10 0.005)
 deformcast_add_pvbatch_test(PluginPairMPI ${deformcast_mpiexec} "${DEFORMCAST_PVBATCH}" "${pair}"
-  "${pair_chain}" "${deformcast_test_output_dir}/PluginPairMPI"
+  "${pair_chain}" axis-aligned "${deformcast_test_output_dir}/PluginPairMPI"
   "${deformcast_baseline_dir}/PluginPair.png" 40 0.02)
-set_tests_properties(PluginPairMPI PROPERTIES RUN_SERIAL TRUE)
+deformcast_add_pvbatch_test(PluginPairFlipped "${DEFORMCAST_PVBATCH}" "${pair}" "${pair_chain}"
+  flipped "${deformcast_test_output_dir}/PluginPairFlipped"
+  "${deformcast_baseline_dir}/PluginPair.png" 10 0.005)
+deformcast_add_pvbatch_test(PluginPairFlippedMPI ${deformcast_mpiexec} "${DEFORMCAST_PVBATCH}"
+  "${pair}" "${pair_chain}" flipped "${deformcast_test_output_dir}/PluginPairFlippedMPI"
+  "${deformcast_baseline_dir}/PluginPair.png" 40 0.02)
+set_tests_properties(PluginPairMPI PluginPairFlippedMPI PROPERTIES RUN_SERIAL TRUE)
 
 # User cropping, as each ParaView release reads its properties, one rank
 # and two (where the representation crops the rays to the piece itself).

@@ -2,17 +2,21 @@
 DeformCast Anatomy And Field, each on its own grid, without a resampling
 step; one rank and two.
 
-    pvbatch PluginPair.py ELASTIX_CHAIN OUT_DIR BASELINE THRESHOLD SEAM_FRACTION
+    pvbatch PluginPair.py ELASTIX_CHAIN FRAME OUT_DIR BASELINE THRESHOLD SEAM_FRACTION
 
-- the anatomy is an axis-aligned MetaImage on a 2.5 mm grid whose box
-  holds the chain's rotated 2 x 2.5 x 3 mm grid and reaches beyond it;
+- the anatomy is a MetaImage on a 2.5 mm grid whose box holds the chain's
+  rotated 2 x 2.5 x 3 mm grid and reaches beyond it, axis-aligned (FRAME
+  axis-aligned) or the same image flipped in x and y (FRAME flipped: a
+  direction matrix, as NIfTI's RAS files have in LPS), which draws the
+  same picture;
   the field is elastix's chain (affine then B-spline), opened with the
   transform reader;
 - the pair shows as Deformation Volume by itself (its hints), its bounds
   are the union of the two grids' bounds, the representation takes it as
   a pair (PrintSelf: Paired), the chain is exact at every sample
   (DerivativeInUse), and under mpiexec each rank draws its slab of the
-  union ("Slab r of 2");
+  union ("Slab r of 2"), or, flipped, the first rank draws the whole
+  pair (VTK's ray caster crops only a volume without a direction matrix);
 - the image is compared with its baseline, the one-rank image: under
   mpiexec as the seam allows (deformcast_paraview_testing).
 """
@@ -26,7 +30,8 @@ from paraview import servermanager
 from deformcast_paraview_testing import *  # noqa: F401,F403
 
 load_plugin(globals())
-chain, out, baseline, threshold, seam_fraction = sys.argv[1:6]
+chain, frame, out, baseline, threshold, seam_fraction = sys.argv[1:7]
+flipped = {"axis-aligned": False, "flipped": True}[frame]
 os.makedirs(out, exist_ok=True)
 failures = []
 
@@ -41,8 +46,10 @@ def write_anatomy(path):
     """A head-like phantom: a bright shell, a darker inside, two bright
     blobs, on a grid around the chain's."""
     size, spacing, origin = numpy.array([47, 49, 33]), 2.5, numpy.array([-75.0, -40.0, -35.0])
+    axes = numpy.array([-1.0, -1.0, 1.0]) if flipped else numpy.ones(3)
+    origin = numpy.where(axes < 0, origin + spacing * (size - 1), origin)
     k, j, i = numpy.meshgrid(*(numpy.arange(n) for n in size[::-1]), indexing="ij")
-    x, y, z = (origin[a] + spacing * index for a, index in enumerate((i, j, k)))
+    x, y, z = (origin[a] + axes[a] * spacing * index for a, index in enumerate((i, j, k)))
     radius = numpy.sqrt(((x + 18) / 42) ** 2 + ((y - 19) / 44) ** 2 + ((z - 4) / 30) ** 2)
     shell = numpy.exp(-((radius - 0.9) / 0.08) ** 2)
     inside = 0.4 * (radius < 0.85)
@@ -53,6 +60,8 @@ def write_anatomy(path):
         image.write(("ObjectType = Image\nNDims = 3\nDimSize = %d %d %d\n" % tuple(size)).encode())
         image.write(("ElementSpacing = %g %g %g\nOffset = %g %g %g\n"
                      % ((spacing,) * 3 + tuple(origin))).encode())
+        # MetaIO's TransformMatrix lists the direction column by column.
+        image.write(("TransformMatrix = %g 0 0 0 %g 0 0 0 %g\n" % tuple(axes)).encode())
         image.write(b"ElementType = MET_FLOAT\nElementDataFile = LOCAL\n")
         image.write(values.tobytes())
 
@@ -102,7 +111,7 @@ slab = re.search(r"Slab: (\d+) of (\d+)", printed).groups()
 print("paired: %s, slab %s of %s" % (paired, slab[0], slab[1]))
 check(paired == "yes", "the representation did not take the pair")
 ranks = servermanager.vtkProcessModule.GetProcessModule().GetNumberOfLocalPartitions()
-check(int(slab[1]) == ranks, "%s slabs for %d ranks" % (slab[1], ranks))
+check(int(slab[1]) == (1 if flipped else ranks), "%s slabs for %d ranks" % (slab[1], ranks))
 
 image = os.path.join(out, "PluginPair.png")
 SaveScreenshot(image, view, ImageResolution=[320, 320])
