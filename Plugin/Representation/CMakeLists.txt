@@ -1,2 +1,4 @@
 vtk_module_add_module(DeformCast::ParaViewRepresentation
-  CLASSES vtkDeformationAnatomyFieldPair vtkDeformationVolumeRepresentation)
+  CLASSES vtkDeformationAnatomyFieldPair vtkDeformationVolumeRepresentation
+  SOURCES DeformationAxisAlignment.cxx
+  PRIVATE_HEADERS DeformationAxisAlignment.h)

@@ -17,8 +17,8 @@
  * Whatever piece is asked of it, the filter asks for both images whole:
  * with N ranks each rank holds both, and the representation keeps the rays
  * of rank r to slab r of the two boxes' union (vtkDeformationVolumeRepresentation),
- * which ordered compositing puts in order (an anatomy with a direction
- * matrix is drawn by the first rank alone). The field's derivatives and
+ * which ordered compositing puts in order (a rotated anatomy is drawn
+ * by the first rank alone). The field's derivatives and
  * the context's reads then need no ghost layers.
  */
 #ifndef vtkDeformationAnatomyFieldPair_h

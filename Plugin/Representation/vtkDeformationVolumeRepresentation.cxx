@@ -1,5 +1,6 @@
 #include "vtkDeformationVolumeRepresentation.h"
 
+#include "DeformationAxisAlignment.h"
 #include "DeformationGrid.h"
 
 #include "vtkAbstractArray.h"
@@ -19,7 +20,6 @@
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkMath.h"
-#include "vtkMatrix3x3.h"
 #include "vtkMultiProcessController.h"
 #include "vtkObjectFactory.h"
 #include "vtkOutlineSource.h"
@@ -40,18 +40,6 @@ vtkStandardNewMacro(vtkDeformationVolumeRepresentation);
 
 namespace
 {
-bool IsIdentity(vtkMatrix3x3* matrix)
-{
-  for (int i = 0; i < 9; ++i)
-  {
-    if (matrix->GetData()[i] != (i % 4 == 0 ? 1.0 : 0.0))
-    {
-      return false;
-    }
-  }
-  return true;
-}
-
 // vtkSmartVolumeMapper's default InteractiveUpdateRate: ParaView asks 5 of
 // an interactive render and 0.002 of a still one.
 const double InteractiveUpdateRate = 1.0;
@@ -339,6 +327,11 @@ int vtkDeformationVolumeRepresentation::RequestData(
     this->ContextScalar->ShallowCopy(input);
     this->ContextScalar->GetPointData()->RemoveArray(vtkDataSetAttributes::GhostArrayName());
     this->ContextScalar->GetCellData()->RemoveArray(vtkDataSetAttributes::GhostArrayName());
+    // The rays are cropped to the piece, and VTK clamps the planes to the
+    // volume's box without its direction matrix: a flip (NIfTI's RAS in
+    // LPS) would crop everything away, and is undone on the same points.
+    deformcast::AlignFlippedAxes(this->Field);
+    deformcast::AlignFlippedAxes(this->ContextScalar);
   }
   // Every rank, with data or without: the reduction is collective.
   this->ReduceOverRanks(input);
@@ -376,6 +369,9 @@ int vtkDeformationVolumeRepresentation::RequestPairData(vtkInformation* request,
   request->Remove(vtkStreamingDemandDrivenPipeline::CONTINUE_EXECUTING());
   this->SetField(field);
   this->ContextScalar->ShallowCopy(anatomy);
+  // Port 0's frame is the anatomy's (vtkDeformationRayCoverage pads it),
+  // whose slab VTK crops only without a direction matrix (a flip is undone).
+  const bool croppable = deformcast::AlignFlippedAxes(this->ContextScalar);
   this->ReduceOverRanks(anatomy);
   // The superclass's cache of a tree: both images, their union's bounds.
   if (!this->Superclass::RequestData(request, inputVector, outputVector))
@@ -385,11 +381,9 @@ int vtkDeformationVolumeRepresentation::RequestPairData(vtkInformation* request,
   this->SlabCount =
     std::max(1, inInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES()));
   this->Slab = inInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER());
-  if (this->SlabCount > 1 && !IsIdentity(anatomy->GetDirectionMatrix()))
+  if (this->SlabCount > 1 && !croppable)
   {
-    // VTK's ray caster crops in the volume's frame only where it has no
-    // direction matrix (it clamps the planes to the unrotated box): the
-    // first rank draws the whole pair, the others nothing.
+    // A rotated anatomy: the first rank draws the whole pair, the others nothing.
     this->PairDrawnHere = this->Slab == 0;
     this->SlabCount = 1;
     this->Slab = 0;

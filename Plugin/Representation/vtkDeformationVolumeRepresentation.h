@@ -16,9 +16,11 @@
  * the field to the field setter, and the rays cover both boxes. Each rank
  * then holds both whole and, of N ranks, rank r casts through slab r of
  * the boxes' union along its longest side (the piece ordered compositing
- * sees), so no ghost layers are asked for. VTK's ray caster crops only a
- * volume without a direction matrix, so an anatomy with one (a flip, a
- * rotation) is drawn whole by the first rank and not by the others.
+ * sees), so no ghost layers are asked for. VTK's ray caster crops a volume
+ * in its frame only without a direction matrix: a flip of the anatomy's or
+ * a piece's axes (NIfTI's RAS in LPS) is undone on the same points
+ * (DeformationAxisAlignment.h), and a rotated anatomy is drawn whole by
+ * the first rank and not by the others.
  *
  * The field reaches the mapper through its field setter, never through
  * VTK's port list. Distributed, the superclass crops the ghost layers away

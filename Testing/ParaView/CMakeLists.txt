@@ -74,10 +74,10 @@ set_tests_properties(PluginReadersMPI PROPERTIES RUN_SERIAL TRUE)
 # An anatomy and the elastix chain, each on its own grid, drawn together by
 # DeformCast Anatomy And Field without a resampling step: one rank (the
 # baseline) and two, each its slab of the boxes' union; the anatomy
-# flipped (a direction matrix: the first rank draws it all) gives the
-# same picture at one rank and two. Two ranks' compositing alone moves
-# about 1% of the pixels by more than 8 (the flipped pair, drawn by one
-# rank, differs as much as the split one), hence their looser thresholds.
+# flipped (a direction matrix) gives the same picture at one rank and two.
+# Two ranks' compositing alone moves about 1% of the pixels by more than 8
+# (a pair drawn by one rank of two differed as much as the split one),
+# hence their looser thresholds.
 set(pair "${CMAKE_CURRENT_SOURCE_DIR}/PluginPair.py")
 set(pair_chain "${PROJECT_SOURCE_DIR}/Testing/Data/Transforms/elastix/TransformParameters.1.txt")
 deformcast_add_pvbatch_test(PluginPair "${DEFORMCAST_PVBATCH}" "${pair}" "${pair_chain}"
@@ -93,6 +93,21 @@ deformcast_add_pvbatch_test(PluginPairFlippedMPI ${deformcast_mpiexec} "${DEFORM
   "${pair}" "${pair_chain}" flipped "${deformcast_test_output_dir}/PluginPairFlippedMPI"
   "${deformcast_baseline_dir}/PluginPair.png" 40 0.02)
 set_tests_properties(PluginPairMPI PluginPairFlippedMPI PROPERTIES RUN_SERIAL TRUE)
+
+# A field with a flipping direction matrix draws the axis-aligned field's
+# picture (the baseline), at one rank and two: distributed, the
+# representation undoes the flip, which VTK's cropping to the piece cannot
+# take.
+set(flipped "${CMAKE_CURRENT_SOURCE_DIR}/PluginFlippedField.py")
+set(flipped_baseline "${deformcast_baseline_dir}/PluginFlippedField.png")
+deformcast_add_pvbatch_test(PluginFlippedField "${DEFORMCAST_PVBATCH}" "${flipped}" axis-aligned
+  "${deformcast_test_output_dir}/PluginFlippedField" "${flipped_baseline}" 10 0.005)
+deformcast_add_pvbatch_test(PluginFlippedFieldFlipped "${DEFORMCAST_PVBATCH}" "${flipped}" flipped
+  "${deformcast_test_output_dir}/PluginFlippedFieldFlipped" "${flipped_baseline}" 10 0.005)
+deformcast_add_pvbatch_test(PluginFlippedFieldMPI ${deformcast_mpiexec} "${DEFORMCAST_PVBATCH}"
+  "${flipped}" flipped "${deformcast_test_output_dir}/PluginFlippedFieldMPI" "${flipped_baseline}"
+  40 0.02)
+set_tests_properties(PluginFlippedFieldMPI PROPERTIES RUN_SERIAL TRUE)
 
 # User cropping, as each ParaView release reads its properties, one rank
 # and two (where the representation crops the rays to the piece itself).

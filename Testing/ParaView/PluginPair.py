@@ -15,8 +15,9 @@ step; one rank and two.
   are the union of the two grids' bounds, the representation takes it as
   a pair (PrintSelf: Paired), the chain is exact at every sample
   (DerivativeInUse), and under mpiexec each rank draws its slab of the
-  union ("Slab r of 2"), or, flipped, the first rank draws the whole
-  pair (VTK's ray caster crops only a volume without a direction matrix);
+  union ("Slab r of 2"), flipped too (the representation undoes the flip
+  on the same points, as VTK's ray caster crops only a volume without a
+  direction matrix);
 - the image is compared with its baseline, the one-rank image: under
   mpiexec as the seam allows (deformcast_paraview_testing).
 """
@@ -111,7 +112,7 @@ slab = re.search(r"Slab: (\d+) of (\d+)", printed).groups()
 print("paired: %s, slab %s of %s" % (paired, slab[0], slab[1]))
 check(paired == "yes", "the representation did not take the pair")
 ranks = servermanager.vtkProcessModule.GetProcessModule().GetNumberOfLocalPartitions()
-check(int(slab[1]) == (1 if flipped else ranks), "%s slabs for %d ranks" % (slab[1], ranks))
+check(int(slab[1]) == ranks, "%s slabs for %d ranks" % (slab[1], ranks))
 
 image = os.path.join(out, "PluginPair.png")
 SaveScreenshot(image, view, ImageResolution=[320, 320])
