@@ -34,15 +34,6 @@ load_plugin(globals())
 chain, frame, out, baseline, threshold, seam_fraction = sys.argv[1:7]
 flipped = {"axis-aligned": False, "flipped": True}[frame]
 os.makedirs(out, exist_ok=True)
-failures = []
-
-
-def check(condition, message):
-    if not condition:
-        print("ERROR: " + message)
-        failures.append(message)
-
-
 def write_anatomy(path):
     """A head-like phantom: a bright shell, a darker inside, two bright
     blobs, on a grid around the chain's."""

@@ -28,15 +28,6 @@ from deformcast_paraview_testing import *  # noqa: F401,F403
 load_plugin(globals())
 ants, chain, out, baseline, threshold = sys.argv[1:6]
 os.makedirs(out, exist_ok=True)
-failures = []
-
-
-def check(condition, message):
-    if not condition:
-        print("ERROR: " + message)
-        failures.append(message)
-
-
 def offered(path):
     """The readers File > Open offers for path (it asks when more than one can)."""
     factory = servermanager.vtkSMProxyManager.GetProxyManager().GetReaderFactory()

@@ -15,6 +15,16 @@ from paraview.vtk.vtkImagingCore import vtkImageDifference
 from paraview.vtk.util.numpy_support import vtk_to_numpy
 
 
+failures = []
+
+
+def check(condition, message):
+    """Records a failed check in failures (printed as an ERROR) and goes on."""
+    if not condition:
+        print("ERROR: " + message)
+        failures.append(message)
+
+
 def load_plugin(namespace):
     simple.LoadPlugin(os.environ["DEFORMCAST_PLUGIN"], remote=False, ns=namespace)
 
