@@ -54,8 +54,8 @@ bool GrowthRange(Interval d, double largest, double& low, double& high)
   return true;
 }
 
-/// GrowthRange over du/dx in the nine intervals @a m.
-bool GrowthRange(const Interval m[3][3], double& low, double& high)
+/// The largest |entry| over du/dx in the nine intervals @a m.
+double LargestEntry(const Interval m[3][3])
 {
   double largest = 0.0;
   for (int c = 0; c < 3; ++c)
@@ -65,7 +65,13 @@ bool GrowthRange(const Interval m[3][3], double& low, double& high)
       largest = std::max({ largest, std::abs(m[c][j].Low), std::abs(m[c][j].High) });
     }
   }
-  return GrowthRange(deformcast::DeterminantMinusOne(m), largest, low, high);
+  return largest;
+}
+
+/// GrowthRange over du/dx in the nine intervals @a m.
+bool GrowthRange(const Interval m[3][3], double& low, double& high)
+{
+  return GrowthRange(deformcast::DeterminantMinusOne(m), LargestEntry(m), low, high);
 }
 
 /**
@@ -105,18 +111,16 @@ bool GrowthRangeOfBlock(const vtkDeformationSkipGrid::GradientBound& bound,
         double lowest[9], highest[9], determinant[2];
         bound(from, to, lowest, highest, determinant);
         Interval m[3][3];
-        double largest = 0.0;
         for (int i = 0; i < 9; ++i)
         {
           m[i / 3][i % 3] = { lowest[i], highest[i] };
-          largest = std::max({ largest, std::abs(lowest[i]), std::abs(highest[i]) });
         }
         // Both bound det J - 1 there: the tighter of the two, each side.
         const Interval fromEntries = deformcast::DeterminantMinusOne(m);
         const Interval d = { std::max(fromEntries.Low, determinant[0]),
           std::min(fromEntries.High, determinant[1]) };
         double pieceLow, pieceHigh;
-        if (!GrowthRange(d, largest, pieceLow, pieceHigh))
+        if (!GrowthRange(d, LargestEntry(m), pieceLow, pieceHigh))
         {
           return false;
         }

@@ -85,12 +85,7 @@ opacity.Points = [0.0, 0.0, 0.5, 0.0, 140.0, 0.05, 0.5, 0.0]
 display.ScalarTransferFunction = 1
 # Set after paraview.simple's first render, which resets the camera.
 Render(view)
-centre = bounds.reshape(3, 2).mean(axis=1)
-radius = numpy.linalg.norm(bounds[1::2] - bounds[::2]) / 2
-view.CameraFocalPoint = list(centre)
-view.CameraPosition = list(centre + radius * numpy.array([0.0, -2.9, 1.45]))
-view.CameraViewUp = [0.0, 0.0, 1.0]
-view.CameraViewAngle = 30.0
+look_at_bounds(view, bounds, [0.0, -2.9, 1.45])
 Render(view)
 
 display.UpdatePropertyInformation()

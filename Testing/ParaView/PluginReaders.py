@@ -87,15 +87,8 @@ for proxy, exact in ((composite, "exact at the measure texture's texels"), (elas
     display.ColorArrayName = ["POINTS", ""]
     display.DeformationField = ["POINTS", "Displacement"]
     if proxy is elastix:
-        # Set, not reset (and after paraview.simple's first render, which
-        # resets it): ParaView's releases reset a camera differently.
-        bounds = numpy.array(proxy.GetDataInformation().GetBounds()).reshape(3, 2)
-        centre = bounds.mean(axis=1)
-        radius = numpy.linalg.norm(bounds[:, 1] - bounds[:, 0]) / 2
-        view.CameraFocalPoint = list(centre)
-        view.CameraPosition = list(centre + radius * numpy.array([0.0, -2.8, 1.4]))
-        view.CameraViewUp = [0.0, 0.0, 1.0]
-        view.CameraViewAngle = 30.0
+        # After paraview.simple's first render, which resets the camera.
+        look_at_bounds(view, proxy.GetDataInformation().GetBounds(), [0.0, -2.8, 1.4])
     Render(view)
     display.UpdatePropertyInformation()
     used = display.GetProperty("DerivativeInUse").GetData()

@@ -51,6 +51,19 @@ def deformation_view(width=320, height=320):
     return view
 
 
+def look_at_bounds(view, bounds, direction):
+    """Sets (not resets: ParaView's releases reset a camera differently) the
+    camera on the centre of bounds (xmin, xmax, ...), from direction times
+    their half diagonal, z up, 30 degrees."""
+    bounds = numpy.asarray(bounds).reshape(3, 2)
+    centre = bounds.mean(axis=1)
+    radius = numpy.linalg.norm(bounds[:, 1] - bounds[:, 0]) / 2
+    view.CameraFocalPoint = list(centre)
+    view.CameraPosition = list(centre + radius * numpy.asarray(direction))
+    view.CameraViewUp = [0.0, 0.0, 1.0]
+    view.CameraViewAngle = 30.0
+
+
 def compare_with_baseline(image, baseline, threshold):
     """VTK's regression-test difference of two PNGs; fails the script above threshold."""
     if not image_matches_baseline(image, baseline, threshold):
