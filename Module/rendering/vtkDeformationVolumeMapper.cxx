@@ -613,6 +613,24 @@ bool vtkDeformationVolumeMapper::PrepareResources(
   {
     internals.Skip.SetScalarVisibleBlocks(nullptr, 0);
   }
+  if (!this->PrepareSkipGrid(window, field, exact))
+  {
+    return false;
+  }
+  if (!internals.Smear.Prepare(window, variant, internals.Property, field))
+  {
+    this->ReportOnce("the GPU refused the smear's noise texture", field->GetMTime());
+    return false;
+  }
+  internals.ParallelProjection = renderer->GetActiveCamera()->GetParallelProjection() != 0;
+  return true;
+}
+
+bool vtkDeformationVolumeMapper::PrepareSkipGrid(
+  vtkOpenGLRenderWindow* window, vtkImageData* field, bool exact)
+{
+  Resources& internals = *this->Internals;
+  const vtkDeformationShaderVariant& variant = internals.Requested;
   vtkDeformationTransferTable& opacity = internals.Focus.ActiveTable(variant);
   vtkDeformationBSplineTexture& bspline = internals.BSpline;
   if (exact && (variant.Skipping || variant.FoldFlag))
@@ -633,14 +651,9 @@ bool vtkDeformationVolumeMapper::PrepareResources(
     this->ReportOnce("the GPU refused the skip grid", field->GetMTime());
     return false;
   }
+  // Without a block that may fold, the variant drops the fold code.
   internals.Pass->SetVariant(
     internals.Skip.GetFoldsPossible() ? variant : variant.WithoutFoldFlag());
-  if (!internals.Smear.Prepare(window, variant, internals.Property, field))
-  {
-    this->ReportOnce("the GPU refused the smear's noise texture", field->GetMTime());
-    return false;
-  }
-  internals.ParallelProjection = renderer->GetActiveCamera()->GetParallelProjection() != 0;
   return true;
 }
 

@@ -48,6 +48,7 @@
 class vtkAbstractTransform;
 class vtkDeformationVolumeProperty;
 class vtkImageData;
+class vtkOpenGLRenderWindow;
 
 class DEFORMCAST_EXPORT vtkDeformationVolumeMapper : public vtkOpenGLGPUVolumeRayCastMapper
 {
@@ -222,6 +223,8 @@ private:
   /// the B-spline's order when it is one, else 0.
   int PrepareFieldTransform();
   bool PrepareResources(vtkRenderer* renderer, vtkVolume* volume, vtkImageData* field);
+  /// The skip grid for this frame (@a exact: from the exact B-spline's bounds), and the variant.
+  bool PrepareSkipGrid(vtkOpenGLRenderWindow* window, vtkImageData* field, bool exact);
   void ReportOnce(const std::string& error, vtkMTimeType fieldTime);
   /**
    * The field, or nullptr with an error reported when its textures'
