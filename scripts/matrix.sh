@@ -35,7 +35,9 @@ mirror=$({ grep -rhoE '^(deb|URIs:)[[:space:]]+https?://[^[:space:]]+/debian/?' 
   /etc/apt/sources.list /etc/apt/sources.list.d/ 2>/dev/null || true; } | awk 'NR == 1 {print $2}')
 mirror=${mirror:-http://deb.debian.org/debian}
 
-if [ ! -e "$root/.deformcast-ready" ]; then
+# A chroot whose removal was cut short keeps no marker (it goes first), and
+# one without its apt is made again: a run must not start in half a root.
+if [ ! -e "$root/.deformcast-ready" ] || [ ! -x "$root/usr/bin/apt-get" ] || [ ! -d "$root/etc/apt" ]; then
   if ! command -v debootstrap >/dev/null; then
     say "installing debootstrap"
     apt-get update -q >/dev/null
@@ -68,6 +70,7 @@ unmount() {
   done
   if [ "${DEFORMCAST_MATRIX_REMOVE:-0}" = 1 ]; then
     say "removing $root"
+    rm -f "$root/.deformcast-ready"
     rm -rf --one-file-system "$root"
   fi
 }
