@@ -14,8 +14,12 @@
  * function is zero over that range, widened by two thousandths of its width on
  * each side for VTK's own opacity table, which interpolates between its
  * entries. Where that cannot be bounded (no values, cell data, several
- * components, a 2D transfer function, a mask input, a non-finite value)
+ * components, a 2D transfer function, a label map mask, a non-finite value)
  * every block counts as visible.
+ *
+ * With VTK's binary mask (on the scalar's grid), a block whose reach holds
+ * only zeros of the mask is closed: VTK skips every sample there, the
+ * focus's and its folds' too, so that nothing at all can show.
  */
 #ifndef vtkDeformationScalarVisibility_h
 #define vtkDeformationScalarVisibility_h
@@ -27,6 +31,7 @@
 
 class vtkDataArray;
 class vtkImageData;
+class vtkPiecewiseFunction;
 class vtkVolumeProperty;
 
 class vtkDeformationScalarVisibility
@@ -35,25 +40,37 @@ public:
   /**
    * Recompute the mask for blocks of @a blocks over @a field when the
    * field's grid, the scalar, its values or the volume property changed
-   * since the last time. @a boundable: false where the mapper knows of
-   * something the mask cannot bound (a mask input).
+   * since the last time. @a binaryMask: VTK's binary mask, or null.
+   * @a boundable: false where the mapper knows of something the visibility
+   * cannot bound (a label map mask).
    */
   void Prepare(vtkImageData* field, const std::array<int, 3>& blocks, vtkImageData* scalar,
-    vtkDataArray* scalars, bool cellScalars, vtkVolumeProperty* property, bool boundable);
+    vtkDataArray* scalars, bool cellScalars, vtkVolumeProperty* property,
+    vtkImageData* binaryMask, bool boundable);
 
   /// Per block, x fastest: may the scalar show there.
   const std::vector<unsigned char>& GetVisibleBlocks() const { return this->Visible; }
+  /// Per block, x fastest: may the binary mask let a sample through there
+  /// (all 1 without one).
+  const std::vector<unsigned char>& GetMaskOpenBlocks() const { return this->MaskOpen; }
   /// Changes whenever the mask is recomputed.
   int GetNumberOfComputations() const { return this->Computations; }
   double GetComputeSeconds() const { return this->ComputeSeconds; }
 
 private:
+  void ComputeMaskOpen(vtkImageData* field, const std::array<int, 3>& blocks,
+    vtkImageData* scalar, vtkDataArray* maskValues);
+  void ComputeVisible(vtkImageData* field, const std::array<int, 3>& blocks,
+    vtkImageData* scalar, vtkDataArray* scalars, vtkPiecewiseFunction* opacity);
+
   std::vector<unsigned char> Visible;
+  std::vector<unsigned char> MaskOpen;
   std::array<int, 3> Blocks = { 0, 0, 0 };
   vtkImageData* ComputedField = nullptr;
   vtkImageData* ComputedScalar = nullptr;
   vtkDataArray* ComputedScalars = nullptr;
   vtkVolumeProperty* ComputedProperty = nullptr;
+  vtkImageData* ComputedMask = nullptr;
   vtkMTimeType ComputedTime = 0;
   bool ComputedBoundable = false;
   int Computations = 0;

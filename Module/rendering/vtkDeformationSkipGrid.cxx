@@ -331,6 +331,9 @@ void vtkDeformationSkipGrid::Classify(
   const unsigned char* scalarVisible = scalarShown && this->ScalarVisibleBlocks->size() == count
     ? this->ScalarVisibleBlocks->data()
     : nullptr;
+  const unsigned char* maskOpen = this->MaskOpenBlocks && this->MaskOpenBlocks->size() == count
+    ? this->MaskOpenBlocks->data()
+    : nullptr;
   vtkSMPTools::For(0, this->Blocks[2],
     [&](int firstBz, int endBz)
     {
@@ -403,9 +406,11 @@ void vtkDeformationSkipGrid::Classify(
               flagged = flagged || block.Measure.Low > block.Measure.High;
             }
             flagged = flagged || (digitalFolds && digitalFolds[index]);
-            this->MayFold[index] = flagged ? 1 : 0;
+            // Where VTK's binary mask skips every sample, folds too.
+            const bool open = !maskOpen || maskOpen[index];
+            this->MayFold[index] = open && flagged ? 1 : 0;
             const bool scalar = scalarShown && (!scalarVisible || scalarVisible[index]);
-            this->Visible[index] = flagged || scalar || canShow(low, high) ? 1 : 0;
+            this->Visible[index] = open && (flagged || scalar || canShow(low, high)) ? 1 : 0;
           }
         }
       }
@@ -477,11 +482,12 @@ void vtkDeformationSkipGrid::SetDigitalFoldBlocks(
   this->DigitalFoldVersion = blocks ? version : -1;
 }
 
-void vtkDeformationSkipGrid::SetScalarVisibleBlocks(
-  const std::vector<unsigned char>* blocks, int version)
+void vtkDeformationSkipGrid::SetScalarVisibleBlocks(const std::vector<unsigned char>* blocks,
+  const std::vector<unsigned char>* maskOpen, int version)
 {
   this->ScalarVisibleBlocks = blocks;
-  this->ScalarVisibleVersion = blocks ? version : -1;
+  this->MaskOpenBlocks = maskOpen;
+  this->ScalarVisibleVersion = blocks || maskOpen ? version : -1;
 }
 
 bool vtkDeformationSkipGrid::Prepare(vtkOpenGLRenderWindow* window,

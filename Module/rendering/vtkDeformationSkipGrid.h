@@ -25,7 +25,8 @@
  * block within chessboard distance R - 1 is empty, 0 where the block itself
  * may show something. The grid covers the field; outside it the focus has
  * nothing to show. Where VTK also draws the scalar, a block is visible too
- * where the scalar may show (SetScalarVisibleBlocks).
+ * where the scalar may show (SetScalarVisibleBlocks); where VTK's binary
+ * mask is zero over a block's reach, nothing there is.
  *
  * The voxel pass (ranges per block) runs when the field or the measure
  * texture changes; a change of h, of the opacity function or of the fold
@@ -117,9 +118,12 @@ public:
   /**
    * Blocks where VTK's own rendering of the scalar may show
    * (vtkDeformationScalarVisibility), which rays must not skip; null where
-   * the scalar is not drawn. @a version changes with them.
+   * the scalar is not drawn. Blocks where VTK's binary mask skips every
+   * sample (@a maskOpen 0) are empty whatever else may show; null where
+   * there is no such mask. @a version changes with them.
    */
-  void SetScalarVisibleBlocks(const std::vector<unsigned char>* blocks, int version);
+  void SetScalarVisibleBlocks(const std::vector<unsigned char>* blocks,
+    const std::vector<unsigned char>* maskOpen, int version);
   /// The grid's blocks over a field of @a dimensions.
   static std::array<int, 3> BlockCounts(const int dimensions[3]);
 
@@ -194,6 +198,7 @@ private:
   int DigitalFoldVersion = -1;
   int BuiltDigitalFoldVersion = -1;
   const std::vector<unsigned char>* ScalarVisibleBlocks = nullptr;
+  const std::vector<unsigned char>* MaskOpenBlocks = nullptr;
   int ScalarVisibleVersion = -1;
   int BuiltScalarVisibleVersion = -1;
   bool Uploaded = false;

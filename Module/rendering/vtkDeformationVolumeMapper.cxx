@@ -601,17 +601,23 @@ bool vtkDeformationVolumeMapper::PrepareResources(
     this->ReportOnce(error, field->GetMTime());
     return false;
   }
-  if (variant.Skipping && variant.ScalarContext)
+  // A binary mask only skips samples; a label map recolours them.
+  vtkImageData* binaryMask = this->MaskType == vtkGPUVolumeRayCastMapper::BinaryMaskType
+    ? this->MaskInput
+    : nullptr;
+  if (variant.Skipping && (variant.ScalarContext || binaryMask))
   {
     internals.ScalarVisibility.Prepare(field,
       vtkDeformationSkipGrid::BlockCounts(field->GetDimensions()), scalar, scalars, cellScalars,
-      volume->GetProperty(), this->MaskInput == nullptr);
-    internals.Skip.SetScalarVisibleBlocks(&internals.ScalarVisibility.GetVisibleBlocks(),
+      volume->GetProperty(), binaryMask, this->MaskInput == binaryMask);
+    internals.Skip.SetScalarVisibleBlocks(
+      variant.ScalarContext ? &internals.ScalarVisibility.GetVisibleBlocks() : nullptr,
+      binaryMask ? &internals.ScalarVisibility.GetMaskOpenBlocks() : nullptr,
       internals.ScalarVisibility.GetNumberOfComputations());
   }
   else
   {
-    internals.Skip.SetScalarVisibleBlocks(nullptr, 0);
+    internals.Skip.SetScalarVisibleBlocks(nullptr, nullptr, 0);
   }
   if (!this->PrepareSkipGrid(window, field, exact))
   {

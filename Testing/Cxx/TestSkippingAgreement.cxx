@@ -7,15 +7,19 @@
 // clipping plane, in the coverage of a scalar volume on another grid
 // with contours off (the rays then cross both grids), and beside VTK's own
 // rendering of a scalar on a rotated grid, whose background its opacity
-// hides (the skip grid bounds it, vtkDeformationScalarVisibility). Every image shows
-// features, and the mapper compiled what each render asked for.
+// hides (the skip grid bounds it, vtkDeformationScalarVisibility), with and
+// without VTK's binary mask over part of it, and the focus alone within that
+// mask (the blocks the mask closes are skipped). Every image shows features,
+// and the mapper compiled what each render asked for.
 #include "DeformCastTestScene.h"
 #include "DeformCastTesting.h"
 
 #include <vtkActor.h>
 #include <vtkColorTransferFunction.h>
 #include <vtkMath.h>
+#include <vtkImageThreshold.h>
 #include <vtkPiecewiseFunction.h>
+#include <vtkPointData.h>
 #include <vtkPlane.h>
 #include <vtkPlaneCollection.h>
 #include <vtkPlaneSource.h>
@@ -46,6 +50,29 @@ void AddGeometry(vtkRenderer* renderer)
   vtkNew<vtkActor> planeActor;
   planeActor->SetMapper(planeMapper);
   renderer->AddActor(planeActor);
+}
+
+/// VTK's binary mask on @a grid's points: 255 on the side x + y < 60 mm of
+/// a plane through the field's features, 0 beyond it.
+vtkSmartPointer<vtkImageData> HalfSpaceMask(vtkImageData* grid)
+{
+  vtkNew<vtkImageData> distance;
+  distance->CopyStructure(grid);
+  distance->AllocateScalars(VTK_FLOAT, 1);
+  for (vtkIdType i = 0; i < distance->GetNumberOfPoints(); ++i)
+  {
+    double x[3];
+    distance->GetPoint(i, x);
+    distance->GetPointData()->GetScalars()->SetTuple1(i, x[0] + x[1]);
+  }
+  vtkNew<vtkImageThreshold> inside;
+  inside->SetInputData(distance);
+  inside->ThresholdByLower(60.0);
+  inside->SetInValue(255);
+  inside->SetOutValue(0);
+  inside->SetOutputScalarTypeToUnsignedChar();
+  inside->Update();
+  return inside->GetOutput();
 }
 
 int CountFeaturePixels(vtkUnsignedCharArray* pixels)
@@ -151,6 +178,45 @@ int TestSkippingAgreement(int, char*[])
   };
   Compare("fig2 beside VTK's scalar on a rotated grid", "fig2",
     [&](DeformCastTestScene& scene) { besideScalar(scene, 0.5); });
+  // VTK's mask lies on the volume VTK samples: the scalar's own grid where
+  // it covers the field.
+  auto masked = [](DeformCastTestScene& scene)
+  {
+    vtkSmartPointer<vtkImageData> ball = DeformCastBall(20.0, 2.0);
+    scene.Mapper->SetInputData(ball);
+    scene.Mapper->SetMaskInput(HalfSpaceMask(ball));
+    scene.Mapper->SetMaskTypeToBinary();
+  };
+  Compare("fig2 beside VTK's scalar, within a binary mask", "fig2",
+    [&](DeformCastTestScene& scene)
+    {
+      besideScalar(scene, 0.5);
+      masked(scene);
+    });
+  Compare("fig2 within a binary mask, the scalar not drawn", "fig2",
+    [&](DeformCastTestScene& scene)
+    {
+      besideScalar(scene, 0.5);
+      scene.Property()->ScalarTransferFunctionOff();
+      masked(scene);
+    });
+  int maskCounts[2][3];
+  for (int withMask = 0; withMask < 2; ++withMask)
+  {
+    DeformCastTestScene scene("fig2", 64);
+    besideScalar(scene, 0.5);
+    if (withMask)
+    {
+      masked(scene);
+    }
+    scene.ResetCamera();
+    DC_CHECK(scene.RenderErrors().empty());
+    scene.Mapper->GetSkipGridCounts(
+      maskCounts[withMask][0], maskCounts[withMask][1], maskCounts[withMask][2]);
+  }
+  std::cout << "blocks beside the scalar: " << maskCounts[0][1] << " may show, "
+            << maskCounts[1][1] << " within the mask\n";
+  DC_CHECK(maskCounts[1][1] < maskCounts[0][1] && maskCounts[1][1] > 0);
   int counts[2][3];
   for (int hidden = 0; hidden < 2; ++hidden)
   {
