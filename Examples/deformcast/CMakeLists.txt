@@ -3,6 +3,7 @@ add_executable(deformcast
   CameraOptions.cxx
   ColourLegend.cxx
   CommandLine.cxx
+  FocusThreshold.cxx
   MeasuresCommand.cxx
   OutputSequence.cxx
   ProbeCommand.cxx

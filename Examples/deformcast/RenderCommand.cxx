@@ -3,6 +3,7 @@
 
 #include "CameraOptions.h"
 #include "ColourLegend.h"
+#include "FocusThreshold.h"
 #include "OutputSequence.h"
 #include "ProgressBar.h"
 #include "SceneInputs.h"
@@ -58,8 +59,8 @@ std::vector<OptionSpec> MakeRenderOptions()
   specs.insert(specs.end(),
     {
       { "--threshold", "T",
-        "growth |g| (or magnitude) where features start (default 0.1; "
-        "magnitude: 30% of the largest)" },
+        "growth |g| (or magnitude) where features start (default 0.1, or half the field's "
+        "largest |g| over the mask where that is lower; magnitude: 30% of the largest)" },
       { "--opacity", "A", "feature opacity per unit length (default 0.5)" },
       { "--threshold-full", "F",
         "where the opacity reaches --opacity, above --threshold (default 3 x the threshold; "
@@ -449,33 +450,6 @@ void Configure(const ParsedOptions& options, vtkDeformationVolumeProperty* prope
     throw UsageError(
       "render: option --opacity needs A in [0, 1], not '" + options.Get("--opacity") + "'");
   }
-  if (options.Has("--threshold") || options.Has("--opacity") || options.Has("--threshold-full"))
-  {
-    // The opacity ramps up over the threshold's width above it, which also
-    // gives limb darkening its rim.
-    const double threshold = options.GetNumber("--threshold", 0.1);
-    if (threshold < 0.0)
-    {
-      throw UsageError(
-        "render: option --threshold needs T >= 0, not '" + options.Get("--threshold") + "'");
-    }
-    const double full = options.GetNumber("--threshold-full", threshold * 3.0 + 1e-6);
-    if (!(full > threshold))
-    {
-      throw UsageError("render: option --threshold-full needs F above the threshold, not '" +
-        options.Get("--threshold-full") + "'");
-    }
-    if (property->GetFocusMeasure() == vtkDeformationVolumeProperty::GROWTH)
-    {
-      property->SetGrowthOpacity(
-        vtkDeformationVolumeProperty::OpacityRamp(threshold, full, opacity, 1.0));
-    }
-    else if (options.Has("--threshold"))
-    {
-      property->SetMagnitudeOpacity(
-        vtkDeformationVolumeProperty::OpacityRamp(threshold, full, opacity, full));
-    }
-  }
 }
 }
 
@@ -521,6 +495,7 @@ int RunRender(const std::vector<std::string>& arguments)
   vtkSmartPointer<vtkImageData> field = LoadField(options, mapper);
   const OutputSequence sequence = OutputSequence::Parse(options, scalar != nullptr);
   ApplyMask(options, scalar, field, mapper);
+  ApplyFocusThreshold(options, field, mapper->GetMaskInput(), mapper->GetDeformationProperty());
   std::string noDisplay;
   if (!vtkDeformationHeadlessRendering::Prepare(&noDisplay))
   {

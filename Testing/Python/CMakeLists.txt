@@ -30,7 +30,10 @@ add_test(NAME PythonSliceFigure
   COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestPythonExample.py"
     "${PROJECT_SOURCE_DIR}/Examples/Python/slice_figure.py"
     "${deformcast_test_output_dir}/PythonSliceFigure.png" "${deformcast_baseline_dir}/PythonSliceFigure.png")
-set_tests_properties(PythonExample PythonSliceFigure PROPERTIES
+add_test(NAME PythonFocusThreshold
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestFocusThreshold.py"
+    "$<TARGET_FILE:deformcast>" "${deformcast_test_output_dir}/PythonFocusThreshold")
+set_tests_properties(PythonExample PythonSliceFigure PythonFocusThreshold PROPERTIES
   LABELS "render" ENVIRONMENT "${deformcast_python_environment}")
 
 # The install tree alone: InstallConsumer's prefix, nothing of the build.
