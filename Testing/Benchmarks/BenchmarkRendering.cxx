@@ -11,14 +11,21 @@
 //    each image against a render at 1/8 of it (the fine-step reference) of
 //    the same method and of live central differences: run time against
 //    error, per derivative method; plotted as PNG (VTK's charts).
-// 3. Issue 21's targets, judged from the tables, with what the pieces cost.
+// 3. The frame-cost targets, judged from the tables, with what the pieces
+//    cost.
 //
 //   BenchmarkRendering [--full 1] [--frames N] [--size PIXELS]
-//     [--scenes fig2,knee,brain] [--brain PATH] [--plot OUT.png]
+//     [--scenes fig2,knee,brain,elastix,elastix-masked,elastix-exact]
+//     [--brain PATH] [--registration DIR] [--plot OUT.png]
 //     [--errors-only 1 | --frames-only 1]
 //     [--modes TEXT,...]   (part 1's rows whose names contain one; no verdicts)
 //
-// The default run (a few minutes on llvmpipe) draws the brain: part 1's
+// DIR is the brain example's output (Examples/brain/brain.sh --spacing 2
+// --out DIR; default out/brain-2mm): the elastix scenes. With the mask,
+// the rows are against plain VTK without it, as the unmasked ones.
+//
+// The default run (several minutes on llvmpipe) draws the brain, with the
+// synthetic field and with elastix's, masked and not: part 1's
 // headline rows over 8 orbit frames, part 2 at three distances against a
 // reference at 1/4 of the step. --full 1 draws every scene, every row over
 // 24 frames and five distances against 1/8 (about an hour on llvmpipe,
@@ -66,8 +73,9 @@ struct Options
   bool Full = false;
   int Frames = 8;
   int Size = 300;
-  std::vector<std::string> Scenes = { "brain" };
+  std::vector<std::string> Scenes = { "brain", "elastix", "elastix-masked" };
   std::string Brain = "/usr/share/mricron/templates/ch2.nii.gz";
+  std::string Registration = "out/brain-2mm";
   std::string Plot = "benchmark-rendering.png";
   /// Part 2 (run time against error) alone, or parts 1 and 3 alone.
   bool ErrorsOnly = false;
@@ -258,7 +266,7 @@ void AllContexts(vtkDeformationVolumeProperty* p)
   p->SetSmear(true);
 }
 
-/// The morph, as the issue's "all modes" row has it.
+/// The morph, as the "all modes" target's row has it.
 void Morphed(vtkDeformationVolumeProperty* p)
 {
   p->SetMorph(0.5);
@@ -326,6 +334,12 @@ vtkSmartPointer<vtkDeformationVolumeMapper> MakeMapper(
 {
   auto mapper = vtkSmartPointer<vtkDeformationVolumeMapper>::New();
   mapper->SetFieldInputData(scene.Field);
+  mapper->SetFieldTransform(scene.Transform);
+  if (scene.Mask)
+  {
+    mapper->SetMaskInput(scene.Mask);
+    mapper->SetMaskTypeToBinary();
+  }
   if (withScalar)
   {
     mapper->SetInputData(scene.Scalar);
@@ -351,9 +365,10 @@ std::map<std::string, Ratios> FrameTimes(const BenchmarkScene& scene, const Opti
   int dimensions[3];
   scene.Scalar->GetDimensions(dimensions);
   std::printf("\n== %s: scalar %d x %d x %d, %d x %d pixels, sample distance %.2f mm, "
-              "medians of %d orbit frames, interleaved with plain VTK\n",
+              "medians of %d orbit frames, interleaved with plain VTK%s\n",
     scene.Name.c_str(), dimensions[0], dimensions[1], dimensions[2], options.Size, options.Size,
-    scene.SampleDistance, options.Frames);
+    scene.SampleDistance, options.Frames,
+    scene.Mask ? " (without the mask, which DeformCast's rows have)" : "");
   // The skip grid's blocks where anything may show, and where a fold may
   // (held rays sample those past early termination).
   std::printf("%-38s %9s %9s %9s %9s %8s %8s\n", "mode", "ms/frame", "plain ms", "/unshaded",
@@ -647,6 +662,10 @@ Options Parse(int argc, char* argv[])
     {
       options.Brain = value;
     }
+    else if (name == "--registration")
+    {
+      options.Registration = value;
+    }
     else if (name == "--plot")
     {
       options.Plot = value;
@@ -681,7 +700,7 @@ Options Parse(int argc, char* argv[])
     options.Frames = framesGiven ? options.Frames : 24;
     if (!scenesGiven)
     {
-      options.Scenes = { "fig2", "knee", "brain" };
+      options.Scenes = { "fig2", "knee", "brain", "elastix", "elastix-masked", "elastix-exact" };
     }
   }
   return options;
@@ -719,10 +738,13 @@ int main(int argc, char* argv[])
     BenchmarkScene scene = name == "fig2" ? MakeFig2Scene()
       : name == "knee"                    ? MakeKneeScene()
       : name == "brain"                   ? MakeBrainScene(options.Brain)
+      : name.rfind("elastix", 0) == 0     ? MakeRegistrationScene(name, options.Registration)
                                           : BenchmarkScene{};
     if (!scene.Scalar || !scene.Field)
     {
-      std::fprintf(stderr, "scene '%s' left out (fig2, knee or brain)\n", name.c_str());
+      std::fprintf(stderr,
+        "scene '%s' left out (fig2, knee, brain, elastix, elastix-masked or elastix-exact)\n",
+        name.c_str());
       continue;
     }
     if (!options.ErrorsOnly)
@@ -733,7 +755,9 @@ int main(int argc, char* argv[])
         Judge(scene.Name, ratios);
       }
     }
-    if (options.FramesOnly)
+    // Run time against error compares derivative methods, which the
+    // registration's scenes share with the brain's: only a full run draws it.
+    if (options.FramesOnly || (!options.Full && name.rfind("elastix", 0) == 0))
     {
       continue;
     }

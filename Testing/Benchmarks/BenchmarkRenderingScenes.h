@@ -1,17 +1,23 @@
 // The scenes BenchmarkRendering measures, each a scalar volume, a
 // displacement field and a sample distance: the fig. 2 preset (its |u| as
 // the scalar, as BenchmarkFocusFrameTime), the knee preset among its
-// anatomy, and the Colin27 brain with a synthetic registration-like field
-// that is sparse (growth only in three small regions).
+// anatomy, the Colin27 brain with a synthetic registration-like field
+// that is sparse (growth only in three small regions), and the brain
+// example's own elastix registration (Examples/brain/brain.sh): its dense
+// field, with and without the brain mask, and its B-spline transform drawn
+// exactly.
 #ifndef BenchmarkRenderingScenes_h
 #define BenchmarkRenderingScenes_h
 
 #include "vtkDeformationIO.h"
 #include "vtkDeformationMeasures.h"
+#include "vtkDeformationTransformReader.h"
 #include "vtkSyntheticDeformationSource.h"
 #include "vtkSyntheticKneeSource.h"
 
+#include <vtkAbstractTransform.h>
 #include <vtkImageData.h>
+#include <vtkImageThreshold.h>
 #include <vtkMatrix3x3.h>
 #include <vtkPointData.h>
 #include <vtkRenderWindow.h>
@@ -28,6 +34,11 @@ struct BenchmarkScene
   std::string Name;
   vtkSmartPointer<vtkImageData> Scalar;
   vtkSmartPointer<vtkImageData> Field;
+  /// Drawn exactly in the ray caster (SetFieldTransform) on Field's grid;
+  /// null: the field's own vectors.
+  vtkSmartPointer<vtkAbstractTransform> Transform;
+  /// VTK's binary mask on the scalar's grid (SetMaskInput); null: none.
+  vtkSmartPointer<vtkImageData> Mask;
   /// Physical ray step of every mapper in the scene: half the scalar's
   /// finest spacing, or its mean where that is very anisotropic (the knee).
   double SampleDistance = 0.5;
@@ -134,6 +145,77 @@ inline BenchmarkScene MakeBrainScene(const std::string& path)
   source->Update();
   scene.Field = source->GetOutput();
   scene.SampleDistance = 0.5;
+  return scene;
+}
+
+/// 255 where @a image is nonzero, 0 elsewhere, on its grid: VTK's binary mask.
+inline vtkSmartPointer<vtkImageData> BinaryMask(vtkImageData* image)
+{
+  vtkNew<vtkImageThreshold> nonzero;
+  nonzero->SetInputData(image);
+  nonzero->ThresholdBetween(0.0, 0.0);
+  nonzero->SetInValue(0);
+  nonzero->SetOutValue(255);
+  nonzero->SetOutputScalarTypeToUnsignedChar();
+  nonzero->Update();
+  vtkSmartPointer<vtkImageData> mask = nonzero->GetOutput();
+  mask->SetDirectionMatrix(image->GetDirectionMatrix());
+  return mask;
+}
+
+/**
+ * The brain example's registration in @a directory (brain.sh --out): the
+ * fixed scan as the scalar and, as @a name says, "elastix" its dense field
+ * (transformix -def all), "elastix-masked" the same within brain-mask.mha,
+ * "elastix-exact" its B-spline transform on the fixed grid. Null scalar,
+ * saying why, when a file is missing.
+ */
+inline BenchmarkScene MakeRegistrationScene(const std::string& name, const std::string& directory)
+{
+  BenchmarkScene scene;
+  scene.Name = name;
+  std::string error;
+  auto read = [&](const std::string& file)
+  {
+    vtkSmartPointer<vtkImageData> image = vtkDeformationIO::Read(directory + "/" + file, error);
+    if (!image)
+    {
+      std::cerr << name << " scene left out (make it with Examples/brain/brain.sh --spacing 2 "
+                << "--out " << directory << "): " << error << "\n";
+    }
+    return image;
+  };
+  vtkSmartPointer<vtkImageData> scalar = read("fixed.mha");
+  if (!scalar)
+  {
+    return scene;
+  }
+  const double* spacing = scalar->GetSpacing();
+  scene.SampleDistance = 0.5 * std::min({ spacing[0], spacing[1], spacing[2] });
+  if (name == "elastix-exact")
+  {
+    vtkNew<vtkDeformationTransformReader> reader;
+    reader->AddFileName((directory + "/elastix/TransformParameters.0.txt").c_str());
+    if (!reader->Update())
+    {
+      std::cerr << name << " scene left out: " << reader->GetErrorMessage() << "\n";
+      return scene;
+    }
+    scene.Transform = reader->GetTransform();
+    scene.Field = vtkSmartPointer<vtkImageData>::New();
+    scene.Field->CopyStructure(scalar);
+  }
+  else
+  {
+    scene.Field = read("transformix/deformationField.mhd");
+  }
+  if (name == "elastix-masked")
+  {
+    vtkSmartPointer<vtkImageData> mask = read("brain-mask.mha");
+    scene.Mask = mask ? BinaryMask(mask) : nullptr;
+    scene.Field = mask ? scene.Field : nullptr;
+  }
+  scene.Scalar = scene.Field ? scalar : nullptr;
   return scene;
 }
 
