@@ -1,8 +1,10 @@
 cmake_minimum_required(VERSION 3.16)
 
-# C is enabled because Debian's VTK 9.1 config resolves VTK::mpi through
-# FindMPI, which needs MPI::MPI_C.
-project(DeformCast VERSION 0.1.0 LANGUAGES C CXX)
+# The version lives in VERSION alone; the plugin reads it too. C is enabled
+# because Debian's VTK 9.1 config resolves VTK::mpi through FindMPI, which
+# needs MPI::MPI_C.
+file(STRINGS "${CMAKE_CURRENT_SOURCE_DIR}/VERSION" deformcast_version LIMIT_COUNT 1)
+project(DeformCast VERSION ${deformcast_version} LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)

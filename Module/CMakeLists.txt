@@ -5,6 +5,7 @@
 # field and anatomy, from VTK's own filters), transforms/ (the transforms
 # registration tools write: their files, and their exact evaluation).
 set(classes
+  core/vtkDeformationVersion
   measures/vtkDeformationContourness
   measures/vtkDeformationMeasures
   measures/vtkDeformationStatistics
@@ -139,6 +140,9 @@ foreach (shader_file IN LISTS shader_files)
 endforeach ()
 configure_file(rendering/DeformationShaderTable.h.in
   "${CMAKE_CURRENT_BINARY_DIR}/DeformationShaderTable.h" @ONLY)
+# The project's version (VERSION, through project()), for vtkDeformationVersion.
+configure_file(core/DeformationVersionMacros.h.in
+  "${CMAKE_CURRENT_BINARY_DIR}/DeformationVersionMacros.h" @ONLY)
 
 vtk_module_add_module(DeformCast::DeformCast
   CLASSES ${classes}

@@ -3,7 +3,8 @@
 # representation.
 #   cmake -S Plugin -B build-paraview -G Ninja && cmake --build build-paraview
 cmake_minimum_required(VERSION 3.16)
-project(DeformCastParaView VERSION 0.1.0 LANGUAGES C CXX)
+file(STRINGS "${CMAKE_CURRENT_SOURCE_DIR}/../VERSION" deformcast_version LIMIT_COUNT 1)
+project(DeformCastParaView VERSION ${deformcast_version} LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)

@@ -14,7 +14,8 @@ add_executable(deformcast
   StatsCommand.cxx
   SynthCommand.cxx
   TissueMask.cxx
-  TransformInputs.cxx)
+  TransformInputs.cxx
+  VersionCommand.cxx)
 find_package(Threads REQUIRED)
 target_link_libraries(deformcast PRIVATE
   DeformCast::DeformCast

@@ -126,6 +126,8 @@ int RunMeasures(const std::vector<std::string>& arguments);
 int RunProbe(const std::vector<std::string>& arguments);
 int RunSlice(const std::vector<std::string>& arguments);
 int RunStats(const std::vector<std::string>& arguments);
+/// deformcast --version.
+int RunVersion();
 }
 
 #endif

@@ -29,7 +29,8 @@ const char* const Usage =
   "Files: .vti, .mhd/.mha (MetaImage, incl. transformix deformationField.mhd), .nii/.nii.gz.\n"
   "Exit status: 0 on success, 2 on bad usage or bad input (one line on stderr).\n"
   "\n"
-  "'deformcast <command> --help' lists the options of a command.\n";
+  "'deformcast <command> --help' lists the options of a command; 'deformcast --version'\n"
+  "prints the version, the VTK and the OpenGL renderer.\n";
 }
 
 int main(int argc, char* argv[])
@@ -45,6 +46,10 @@ int main(int argc, char* argv[])
   {
     std::cout << Usage;
     return 0;
+  }
+  if (command == "--version")
+  {
+    return deformcast::RunVersion();
   }
   try
   {

@@ -30,6 +30,11 @@ function (deformcast_cli_test name)
   endif ()
 endfunction ()
 
+# ---- the version: the VERSION file's, the VTK, and a renderer line either
+# way (none without a display).
+deformcast_cli_test(Version EXIT 0 ARGS --version
+  STDOUT "^deformcast ${PROJECT_VERSION}\nVTK [0-9.]+[^\n]* \\(built against [0-9.]+\\)\nrenderer: ")
+
 # ---- synth
 deformcast_cli_test(SynthFig2 EXIT 0 SETUP fig2_vti
   ARGS synth --preset fig2 -o "${cli_dir}/fig2.vti"

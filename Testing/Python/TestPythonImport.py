@@ -5,6 +5,7 @@ through the measures filter, in a pipeline of VTK's own classes.
 
 With PREFIX, the package must be imported from there (the install tree).
 """
+import os
 import sys
 
 from vtkmodules.vtkImagingCore import vtkImageShiftScale  # noqa: F401 (a VTK class beside ours)
@@ -20,6 +21,12 @@ expected = {"vtkDeformationMeasures", "vtkDeformationContourness", "vtkDeformati
 missing = sorted(name for name in expected if not hasattr(deformcast, name))
 if missing:
     sys.exit("ERROR: deformcast lacks " + ", ".join(missing))
+
+# One version, from the project's VERSION file.
+with open(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "VERSION")) as file:
+    version = file.read().strip()
+if deformcast.__version__ != version or deformcast.vtkDeformationVersion.GetVersion() != version:
+    sys.exit("ERROR: deformcast.__version__ is %r, VERSION says %r" % (deformcast.__version__, version))
 
 source = deformcast.vtkSyntheticDeformationSource()
 source.SetPreset("fig2")

@@ -10,5 +10,8 @@ CPU reference filters.
 
 The classes are those of the C++ module DeformCast::DeformCast, with the
 same names and methods; they mix with vtkmodules' classes (python3-vtk9).
+deformcast.__version__ is the version `deformcast --version` prints.
 """
 from .DeformCast import *
+
+__version__ = vtkDeformationVersion.GetVersion()
