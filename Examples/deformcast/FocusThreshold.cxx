@@ -97,8 +97,8 @@ void ApplyFocusThreshold(const ParsedOptions& options, vtkImageData* field, vtkI
     const std::string where = mask ? "over the mask" : "over the field";
     if (largest < NoGrowth)
     {
-      std::cerr << "render: the field has no growth to show (largest |g| " << Number(largest)
-                << " " << where << "): the focus is empty\n";
+      std::cerr << "render: the field has no growth to show (largest |g| " << Number(largest) << " "
+                << where << "): the focus is empty\n";
     }
     else if (given && threshold >= largest)
     {

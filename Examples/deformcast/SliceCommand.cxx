@@ -205,6 +205,211 @@ void WriteSlicePng(vtkRenderWindow* window, const std::string& path)
     throw UsageError("slice: '" + path + "': cannot write the image");
   }
 }
+
+/// Every option of slice but the inputs, checked before anything is read.
+struct SliceSettings
+{
+  int Plane = 0;
+  int Overlay = 0;
+  double Opacity = 0.7;
+  double Threshold = 0.0;
+  int Criterion = 0;
+  double Grid = 0.0;
+  double Glyphs = 0.0;
+  double GlyphScale = 0.0;
+  std::vector<double> Levels;
+  int Convention = 0;
+  bool FixedWindow = false;
+  double Window = 1.0;
+  double Level = 0.0;
+  bool Legend = false;
+  int Size[2] = { 400, 400 };
+  std::string Output;
+};
+
+/// The plane, and where it lies: --plane, --position, --index.
+void ParsePlacement(const ParsedOptions& options, SliceSettings& settings)
+{
+  settings.Plane = ParsePlane(options.Get("--plane", "axial"));
+  if (options.Has("--position") && options.Has("--index"))
+  {
+    throw UsageError("slice: give --position MM or --index I, not both");
+  }
+  if (settings.Plane < 0 && (options.Has("--position") || options.Has("--index")))
+  {
+    throw UsageError("slice: --plane all puts each plane through the field's centre: "
+                     "--position and --index need one plane");
+  }
+}
+
+/// What the planes draw: the overlay, its threshold, the lines.
+void ParseLayers(const ParsedOptions& options, SliceSettings& settings)
+{
+  settings.Overlay = ParseOverlay(options.Get("--overlay", "growth"));
+  settings.Opacity = options.GetNumber("--overlay-opacity", 0.7);
+  if (!(settings.Opacity >= 0.0 && settings.Opacity <= 1.0))
+  {
+    throw UsageError("slice: option --overlay-opacity needs A in [0, 1], not '" +
+      options.Get("--overlay-opacity") + "'");
+  }
+  settings.Threshold = options.GetNumber("--threshold", 0.0);
+  if (!(settings.Threshold >= 0.0))
+  {
+    throw UsageError(
+      "slice: option --threshold needs T >= 0, not '" + options.Get("--threshold") + "'");
+  }
+  settings.Criterion = ParseFoldCriterion(options);
+  settings.Grid = options.Has("--grid") ? PositiveLength(options, "--grid") : 0.0;
+  settings.Glyphs = options.Has("--glyphs") ? PositiveLength(options, "--glyphs") : 0.0;
+  settings.GlyphScale =
+    options.Has("--glyph-scale") ? PositiveLength(options, "--glyph-scale") : 0.0;
+  settings.Levels = options.Has("--isolines") ? ParseLevels(options) : std::vector<double>();
+}
+
+/// How the picture looks and where it goes: the anatomy's grey window, the
+/// convention, the legend, the size and -o.
+void ParsePicture(const ParsedOptions& options, SliceSettings& settings)
+{
+  settings.Convention = options.GetChoice("--convention",
+    { { "radiological", vtkDeformationSliceView::RADIOLOGICAL },
+      { "neurological", vtkDeformationSliceView::NEUROLOGICAL } });
+  if (options.Has("--window") != options.Has("--level"))
+  {
+    throw UsageError("slice: give --window W and --level L together");
+  }
+  settings.FixedWindow = options.Has("--window");
+  settings.Window = options.GetNumber("--window", 1.0);
+  settings.Level = options.GetNumber("--level", 0.0);
+  if (settings.FixedWindow && !(settings.Window > 0.0))
+  {
+    throw UsageError("slice: option --window needs W > 0, not '" + options.Get("--window") + "'");
+  }
+  settings.Legend = options.Has("--legend");
+  ParseImageSize(options, "slice", 400, settings.Size);
+  if (!options.Has("-o"))
+  {
+    throw UsageError("slice: missing -o OUT.png");
+  }
+  settings.Output = options.Get("-o");
+  const std::string& output = settings.Output;
+  if (output.size() < 4 || output.compare(output.size() - 4, 4, ".png") != 0)
+  {
+    throw UsageError("slice: '" + output + "': unknown extension (the image is a .png)");
+  }
+}
+
+/// Puts @a view's plane where --position or --index say (the field's centre
+/// by default), inside the field.
+void PlaceView(
+  vtkDeformationSliceView* view, const ParsedOptions& options, const std::string& fieldName)
+{
+  const char* planeName = vtkDeformationSliceView::GetPlaneName(view->GetPlane());
+  view->SetPosition(view->GetCentre());
+  if (options.Has("--position"))
+  {
+    view->SetPosition(options.GetNumber("--position", 0.0));
+  }
+  if (options.Has("--index"))
+  {
+    const std::string text = options.Get("--index");
+    char* end = nullptr;
+    const long index = std::strtol(text.c_str(), &end, 10);
+    double position = 0.0;
+    if (text.empty() || *end != '\0' || !view->GetIndexPosition(static_cast<int>(index), &position))
+    {
+      throw UsageError("slice: '" + fieldName + "': --index " + text + " is not a voxel plane " +
+        "of the field along the " + planeName + " plane's normal");
+    }
+    view->SetPosition(position);
+  }
+  double range[2];
+  view->GetPositionRange(range);
+  if (!(view->GetPosition() >= range[0] && view->GetPosition() <= range[1]))
+  {
+    std::ostringstream text;
+    text << "slice: '" << fieldName << "': the " << planeName << " plane at " << view->GetPosition()
+         << " mm lies outside the field (" << range[0] << " to " << range[1] << " mm along "
+         << "xyz"[vtkDeformationSliceView::GetNormalAxis(view->GetPlane())] << ")";
+    throw UsageError(text.str());
+  }
+}
+
+/// @a view drawing what @a settings ask for; @a legend: this view carries it.
+void ConfigureView(vtkDeformationSliceView* view, const SliceSettings& settings, bool legend)
+{
+  view->SetOverlay(settings.Overlay);
+  view->SetOverlayOpacity(settings.Opacity);
+  view->SetThreshold(settings.Threshold);
+  view->SetFoldCriterion(settings.Criterion);
+  view->SetGridSpacing(settings.Grid);
+  view->SetGlyphSpacing(settings.Glyphs);
+  view->SetGlyphScale(settings.GlyphScale);
+  for (double isoline : settings.Levels)
+  {
+    view->AddIsolineLevel(isoline);
+  }
+  view->SetLegend(legend);
+  view->SetConvention(settings.Convention);
+  if (settings.FixedWindow)
+  {
+    view->AutomaticWindowLevelOff();
+    view->SetWindow(settings.Window);
+    view->SetLevel(settings.Level);
+  }
+}
+
+/// The planes --plane names: one, or the three.
+std::vector<int> SlicePlanes(int plane)
+{
+  if (plane >= 0)
+  {
+    return { plane };
+  }
+  return { vtkDeformationSliceView::AXIAL, vtkDeformationSliceView::CORONAL,
+    vtkDeformationSliceView::SAGITTAL };
+}
+
+/// What the planes cut: the field (sampled from its chain, if a transform),
+/// the anatomy, and the name errors give the field.
+struct SliceInputs
+{
+  vtkSmartPointer<vtkImageData> Field;
+  TransformInput Transform;
+  vtkSmartPointer<vtkImageData> Scalar;
+  std::string FieldName;
+};
+
+/// Plane @a i of @a count, populated in its own viewport of @a window.
+vtkSmartPointer<vtkDeformationSliceView> AddPlaneView(vtkRenderWindow* window, size_t i,
+  size_t count, int plane, const SliceInputs& inputs, const ParsedOptions& options,
+  const SliceSettings& settings)
+{
+  const std::string& fieldName = inputs.FieldName;
+  auto view = vtkSmartPointer<vtkDeformationSliceView>::New();
+  view->SetFieldData(inputs.Field);
+  view->SetFieldTransform(inputs.Transform.Transform());
+  view->SetScalarData(inputs.Scalar);
+  view->SetPlane(plane);
+  PlaceView(view, options, fieldName);
+  // One legend for the three planes: at the right of the last.
+  ConfigureView(view, settings, settings.Legend && i + 1 == count);
+  vtkNew<vtkRenderer> renderer;
+  renderer->SetViewport(
+    static_cast<double>(i) / count, 0.0, static_cast<double>(i + 1) / count, 1.0);
+  renderer->SetBackground(0.0, 0.0, 0.0);
+  window->AddRenderer(renderer);
+  vtkDeformationMessageCapture capture;
+  {
+    ProgressBar progress(
+      std::string("slicing (") + vtkDeformationSliceView::GetPlaneName(plane) + ")");
+    view->Populate(renderer);
+  }
+  if (capture.HasError())
+  {
+    throw UsageError("slice: '" + fieldName + "': " + capture.GetFirstMessage());
+  }
+  return view;
+}
 }
 
 int RunSlice(const std::vector<std::string>& arguments)
@@ -219,160 +424,28 @@ int RunSlice(const std::vector<std::string>& arguments)
     return 0;
   }
   // Options first, so that bad usage costs no reading.
-  const int plane = ParsePlane(options.Get("--plane", "axial"));
-  if (options.Has("--position") && options.Has("--index"))
-  {
-    throw UsageError("slice: give --position MM or --index I, not both");
-  }
-  if (plane < 0 && (options.Has("--position") || options.Has("--index")))
-  {
-    throw UsageError("slice: --plane all puts each plane through the field's centre: "
-                     "--position and --index need one plane");
-  }
-  const int overlay = ParseOverlay(options.Get("--overlay", "growth"));
-  const double opacity = options.GetNumber("--overlay-opacity", 0.7);
-  if (!(opacity >= 0.0 && opacity <= 1.0))
-  {
-    throw UsageError("slice: option --overlay-opacity needs A in [0, 1], not '" +
-      options.Get("--overlay-opacity") + "'");
-  }
-  const double threshold = options.GetNumber("--threshold", 0.0);
-  if (!(threshold >= 0.0))
-  {
-    throw UsageError(
-      "slice: option --threshold needs T >= 0, not '" + options.Get("--threshold") + "'");
-  }
-  const int criterion = ParseFoldCriterion(options);
-  const double grid = options.Has("--grid") ? PositiveLength(options, "--grid") : 0.0;
-  const double glyphs = options.Has("--glyphs") ? PositiveLength(options, "--glyphs") : 0.0;
-  const double glyphScale =
-    options.Has("--glyph-scale") ? PositiveLength(options, "--glyph-scale") : 0.0;
-  const std::vector<double> levels =
-    options.Has("--isolines") ? ParseLevels(options) : std::vector<double>();
-  const int convention = options.GetChoice("--convention",
-    { { "radiological", vtkDeformationSliceView::RADIOLOGICAL },
-      { "neurological", vtkDeformationSliceView::NEUROLOGICAL } });
-  if (options.Has("--window") != options.Has("--level"))
-  {
-    throw UsageError("slice: give --window W and --level L together");
-  }
-  const double window = options.GetNumber("--window", 1.0);
-  const double level = options.GetNumber("--level", 0.0);
-  if (options.Has("--window") && !(window > 0.0))
-  {
-    throw UsageError("slice: option --window needs W > 0, not '" + options.Get("--window") + "'");
-  }
-  int size[2];
-  ParseImageSize(options, "slice", 400, size);
-  if (!options.Has("-o"))
-  {
-    throw UsageError("slice: missing -o OUT.png");
-  }
-  const std::string output = options.Get("-o");
-  if (output.size() < 4 || output.compare(output.size() - 4, 4, ".png") != 0)
-  {
-    throw UsageError("slice: '" + output + "': unknown extension (the image is a .png)");
-  }
+  SliceSettings settings;
+  ParsePlacement(options, settings);
+  ParseLayers(options, settings);
+  ParsePicture(options, settings);
 
-  std::string fieldName;
-  TransformInput transform;
-  vtkSmartPointer<vtkImageData> field = LoadSliceField(options, fieldName, transform);
-  vtkSmartPointer<vtkImageData> scalar = LoadAnatomy(options, "slice");
+  SliceInputs inputs;
+  inputs.Field = LoadSliceField(options, inputs.FieldName, inputs.Transform);
+  inputs.Scalar = LoadAnatomy(options, "slice");
   std::string noDisplay;
   if (!vtkDeformationHeadlessRendering::Prepare(&noDisplay))
   {
     throw UsageError("slice: " + noDisplay);
   }
-
-  std::vector<int> planes;
-  if (plane < 0)
-  {
-    planes = { vtkDeformationSliceView::AXIAL, vtkDeformationSliceView::CORONAL,
-      vtkDeformationSliceView::SAGITTAL };
-  }
-  else
-  {
-    planes = { plane };
-  }
+  const std::vector<int> planes = SlicePlanes(settings.Plane);
   vtkNew<vtkRenderWindow> renderWindow;
   renderWindow->SetOffScreenRendering(1);
-  renderWindow->SetSize(size[0] * static_cast<int>(planes.size()), size[1]);
+  renderWindow->SetSize(settings.Size[0] * static_cast<int>(planes.size()), settings.Size[1]);
   std::vector<vtkSmartPointer<vtkDeformationSliceView>> views;
   for (size_t i = 0; i < planes.size(); ++i)
   {
-    auto view = vtkSmartPointer<vtkDeformationSliceView>::New();
-    view->SetFieldData(field);
-    view->SetFieldTransform(transform.Transform());
-    view->SetScalarData(scalar);
-    view->SetPlane(planes[i]);
-    view->SetPosition(view->GetCentre());
-    if (options.Has("--position"))
-    {
-      view->SetPosition(options.GetNumber("--position", 0.0));
-    }
-    if (options.Has("--index"))
-    {
-      const std::string text = options.Get("--index");
-      char* end = nullptr;
-      const long index = std::strtol(text.c_str(), &end, 10);
-      double position = 0.0;
-      if (text.empty() || *end != '\0' ||
-        !view->GetIndexPosition(static_cast<int>(index), &position))
-      {
-        throw UsageError("slice: '" + fieldName + "': --index " + text + " is not a voxel plane " +
-          "of the field along the " + vtkDeformationSliceView::GetPlaneName(planes[i]) +
-          " plane's normal");
-      }
-      view->SetPosition(position);
-    }
-    double range[2];
-    view->GetPositionRange(range);
-    if (!(view->GetPosition() >= range[0] && view->GetPosition() <= range[1]))
-    {
-      std::ostringstream text;
-      text << "slice: '" << fieldName << "': the "
-           << vtkDeformationSliceView::GetPlaneName(planes[i]) << " plane at "
-           << view->GetPosition() << " mm lies outside the field (" << range[0] << " to "
-           << range[1] << " mm along "
-           << "xyz"[vtkDeformationSliceView::GetNormalAxis(planes[i])] << ")";
-      throw UsageError(text.str());
-    }
-    view->SetOverlay(overlay);
-    view->SetOverlayOpacity(opacity);
-    view->SetThreshold(threshold);
-    view->SetFoldCriterion(criterion);
-    view->SetGridSpacing(grid);
-    view->SetGlyphSpacing(glyphs);
-    view->SetGlyphScale(glyphScale);
-    for (double isoline : levels)
-    {
-      view->AddIsolineLevel(isoline);
-    }
-    // One legend for the three planes: at the right of the last.
-    view->SetLegend(options.Has("--legend") && i + 1 == planes.size());
-    view->SetConvention(convention);
-    if (options.Has("--window"))
-    {
-      view->AutomaticWindowLevelOff();
-      view->SetWindow(window);
-      view->SetLevel(level);
-    }
-    vtkNew<vtkRenderer> renderer;
-    renderer->SetViewport(
-      static_cast<double>(i) / planes.size(), 0.0, static_cast<double>(i + 1) / planes.size(), 1.0);
-    renderer->SetBackground(0.0, 0.0, 0.0);
-    renderWindow->AddRenderer(renderer);
-    vtkDeformationMessageCapture capture;
-    {
-      ProgressBar progress(
-        std::string("slicing (") + vtkDeformationSliceView::GetPlaneName(planes[i]) + ")");
-      view->Populate(renderer);
-    }
-    if (capture.HasError())
-    {
-      throw UsageError("slice: '" + fieldName + "': " + capture.GetFirstMessage());
-    }
-    views.push_back(view);
+    views.push_back(
+      AddPlaneView(renderWindow, i, planes.size(), planes[i], inputs, options, settings));
   }
   {
     vtkDeformationMessageCapture capture;
@@ -383,8 +456,8 @@ int RunSlice(const std::vector<std::string>& arguments)
       throw UsageError("slice: " + capture.GetFirstMessage());
     }
   }
-  WriteSlicePng(renderWindow, output);
-  std::cout << "wrote " << output << "\n";
+  WriteSlicePng(renderWindow, settings.Output);
+  std::cout << "wrote " << settings.Output << "\n";
   return 0;
 }
 }

@@ -72,8 +72,8 @@ struct CellRangeWorker
 
 /// The cells of the scalar's grid that the trilinear reads of block
 /// @a block's sample positions (its field voxels grown by one) reach.
-void ReachedCells(vtkImageData* field, vtkImageData* scalar, const int block[3], int first[3],
-  int last[3])
+void ReachedCells(
+  vtkImageData* field, vtkImageData* scalar, const int block[3], int first[3], int last[3])
 {
   int dimensions[3], fieldExtent[6], scalarExtent[6];
   scalar->GetDimensions(dimensions);
@@ -127,8 +127,8 @@ std::vector<Range> CellRanges(vtkImageData* scalar, vtkDataArray* scalars, int c
 }
 
 /// The range of @a ranges over cells @a first to @a last.
-Range Reached(const std::vector<Range>& ranges, const int cells[3], const int first[3],
-  const int last[3])
+Range Reached(
+  const std::vector<Range>& ranges, const int cells[3], const int first[3], const int last[3])
 {
   Range reached;
   for (int z = first[2]; z <= last[2]; ++z)
@@ -239,9 +239,8 @@ void vtkDeformationScalarVisibility::ComputeMaskOpen(vtkImageData* field,
       ReachedCells(field, scalar, block, first, last);
       const Range reached = Reached(ranges, cells, first, last);
       // VTK skips a sample whose mask reads 0: a convex combination of zeros.
-      this->MaskOpen[id] =
-        reached.NonFinite || !(reached.Low <= reached.High) || reached.Low != 0.0 ||
-          reached.High != 0.0
+      this->MaskOpen[id] = reached.NonFinite || !(reached.Low <= reached.High) ||
+          reached.Low != 0.0 || reached.High != 0.0
         ? 1
         : 0;
     });

@@ -45,8 +45,8 @@ public:
    * cannot bound (a label map mask).
    */
   void Prepare(vtkImageData* field, const std::array<int, 3>& blocks, vtkImageData* scalar,
-    vtkDataArray* scalars, bool cellScalars, vtkVolumeProperty* property,
-    vtkImageData* binaryMask, bool boundable);
+    vtkDataArray* scalars, bool cellScalars, vtkVolumeProperty* property, vtkImageData* binaryMask,
+    bool boundable);
 
   /// Per block, x fastest: may the scalar show there.
   const std::vector<unsigned char>& GetVisibleBlocks() const { return this->Visible; }
@@ -58,10 +58,10 @@ public:
   double GetComputeSeconds() const { return this->ComputeSeconds; }
 
 private:
-  void ComputeMaskOpen(vtkImageData* field, const std::array<int, 3>& blocks,
-    vtkImageData* scalar, vtkDataArray* maskValues);
-  void ComputeVisible(vtkImageData* field, const std::array<int, 3>& blocks,
-    vtkImageData* scalar, vtkDataArray* scalars, vtkPiecewiseFunction* opacity);
+  void ComputeMaskOpen(vtkImageData* field, const std::array<int, 3>& blocks, vtkImageData* scalar,
+    vtkDataArray* maskValues);
+  void ComputeVisible(vtkImageData* field, const std::array<int, 3>& blocks, vtkImageData* scalar,
+    vtkDataArray* scalars, vtkPiecewiseFunction* opacity);
 
   std::vector<unsigned char> Visible;
   std::vector<unsigned char> MaskOpen;

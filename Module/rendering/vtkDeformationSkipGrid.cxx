@@ -482,8 +482,8 @@ void vtkDeformationSkipGrid::SetDigitalFoldBlocks(
   this->DigitalFoldVersion = blocks ? version : -1;
 }
 
-void vtkDeformationSkipGrid::SetScalarVisibleBlocks(const std::vector<unsigned char>* blocks,
-  const std::vector<unsigned char>* maskOpen, int version)
+void vtkDeformationSkipGrid::SetScalarVisibleBlocks(
+  const std::vector<unsigned char>* blocks, const std::vector<unsigned char>* maskOpen, int version)
 {
   this->ScalarVisibleBlocks = blocks;
   this->MaskOpenBlocks = maskOpen;

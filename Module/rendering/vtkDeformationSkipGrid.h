@@ -67,8 +67,8 @@ public:
    * field's voxels low to high (index, inclusive): what the exact B-spline
    * focus reads there (vtkDeformationBSplineTexture::BoundGradient).
    */
-  using GradientBound = std::function<void(const int low[3], const int high[3],
-    double lowest[9], double highest[9], double determinantMinusOne[2])>;
+  using GradientBound = std::function<void(const int low[3], const int high[3], double lowest[9],
+    double highest[9], double determinantMinusOne[2])>;
 
   vtkDeformationSkipGrid();
   ~vtkDeformationSkipGrid();

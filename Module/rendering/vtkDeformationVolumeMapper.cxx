@@ -602,9 +602,8 @@ bool vtkDeformationVolumeMapper::PrepareResources(
     return false;
   }
   // A binary mask only skips samples; a label map recolours them.
-  vtkImageData* binaryMask = this->MaskType == vtkGPUVolumeRayCastMapper::BinaryMaskType
-    ? this->MaskInput
-    : nullptr;
+  vtkImageData* binaryMask =
+    this->MaskType == vtkGPUVolumeRayCastMapper::BinaryMaskType ? this->MaskInput : nullptr;
   if (variant.Skipping && (variant.ScalarContext || binaryMask))
   {
     internals.ScalarVisibility.Prepare(field,
@@ -643,9 +642,8 @@ bool vtkDeformationVolumeMapper::PrepareSkipGrid(
   {
     bspline.PrepareBounds(internals.Chain);
   }
-  internals.Skip.SetGradientBound(
-    [&bspline](const int low[3], const int high[3], double lowest[9], double highest[9],
-      double determinantMinusOne[2])
+  internals.Skip.SetGradientBound([&bspline](const int low[3], const int high[3], double lowest[9],
+                                    double highest[9], double determinantMinusOne[2])
     { bspline.BoundGradient(low, high, lowest, highest, determinantMinusOne); });
   if (!internals.Skip.Prepare(
         window, variant, field, internals.FrameDisplacement, internals.Growth,

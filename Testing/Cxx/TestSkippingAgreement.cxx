@@ -16,13 +16,13 @@
 
 #include <vtkActor.h>
 #include <vtkColorTransferFunction.h>
-#include <vtkMath.h>
 #include <vtkImageThreshold.h>
+#include <vtkMath.h>
 #include <vtkPiecewiseFunction.h>
-#include <vtkPointData.h>
 #include <vtkPlane.h>
 #include <vtkPlaneCollection.h>
 #include <vtkPlaneSource.h>
+#include <vtkPointData.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
 #include <vtkSphereSource.h>
@@ -214,8 +214,8 @@ int TestSkippingAgreement(int, char*[])
     scene.Mapper->GetSkipGridCounts(
       maskCounts[withMask][0], maskCounts[withMask][1], maskCounts[withMask][2]);
   }
-  std::cout << "blocks beside the scalar: " << maskCounts[0][1] << " may show, "
-            << maskCounts[1][1] << " within the mask\n";
+  std::cout << "blocks beside the scalar: " << maskCounts[0][1] << " may show, " << maskCounts[1][1]
+            << " within the mask\n";
   DC_CHECK(maskCounts[1][1] < maskCounts[0][1] && maskCounts[1][1] > 0);
   int counts[2][3];
   for (int hidden = 0; hidden < 2; ++hidden)
