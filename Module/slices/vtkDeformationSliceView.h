@@ -57,10 +57,14 @@
 #include "vtkObject.h"
 #include "vtkSmartPointer.h" // For members
 
+#include <string> // For the overlay's title
 #include <vector> // For isoline levels
 
 class vtkAbstractTransform;
+class vtkDataArray;
 class vtkImageData;
+class vtkImageProperty;
+class vtkLookupTable;
 class vtkPolyData;
 class vtkRenderer;
 
@@ -285,6 +289,33 @@ private:
 
   struct Internals;
   Internals* Internal;
+
+  /// The steps of Populate, in order, each on the state they share.
+  struct Frame;
+  bool CheckInputs(Frame& frame);
+  void SetScreenFrame(Frame& frame);
+  bool ComputeMeasures(Frame& frame);
+  void ResamplePlane(Frame& frame);
+  /// A layer of the plane's image stack showing @a values; its property.
+  vtkImageProperty* AddImageLayer(Frame& frame, vtkDataArray* values);
+  void AddScalarLayer(Frame& frame);
+  /// The overlay's array, title, neutral value and colour range.
+  void OverlayScale(vtkImageData* measured, const char*& arrayName, std::string& title,
+    double& neutral, double& low, double& high) const;
+  vtkSmartPointer<vtkLookupTable> OverlayTable(double neutral, double low, double high) const;
+  void AddOverlayLayer(Frame& frame);
+  void AddFoldLayer(Frame& frame);
+  vtkSmartPointer<vtkPolyData> GridLinesInPlane(const Frame& frame, double step, int perCell) const;
+  void AddDeformedGrid(Frame& frame);
+  /// The arrows' seeds, with their in-plane u (0 outside the field), and
+  /// its largest length.
+  vtkSmartPointer<vtkImageData> GlyphSeeds(const Frame& frame, double step, double& largest) const;
+  void AddGlyphs(Frame& frame);
+  void AddIsolines(Frame& frame);
+  void MeasureViewport(Frame& frame);
+  void AddLegend(Frame& frame);
+  void AddEdgeLetters(Frame& frame);
+  void PlaceCamera(Frame& frame);
 };
 
 #endif
