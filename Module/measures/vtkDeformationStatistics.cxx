@@ -26,6 +26,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <map>
 #include <string>
@@ -227,6 +228,215 @@ std::vector<double> RowOf(Region& region, double voxelVolume)
     sums.Learn2Reg.Deviation(), finite > 0.0 ? change * voxelVolume : NaN,
     finite > 0.0 ? 100.0 * change / finite : NaN, voxels - finite };
 }
+
+/// The table's columns: the region's name, its label, one per statistic.
+struct TableColumns
+{
+  vtkStringArray* Names = nullptr;
+  vtkIntArray* Labels = nullptr;
+  std::vector<vtkDoubleArray*> Values;
+};
+
+TableColumns AddColumns(vtkTable* output)
+{
+  TableColumns columns;
+  vtkNew<vtkStringArray> names;
+  vtkNew<vtkIntArray> labels;
+  names->SetName("region");
+  labels->SetName("label");
+  output->AddColumn(names);
+  output->AddColumn(labels);
+  columns.Names = names;
+  columns.Labels = labels;
+  for (const char* name : Columns)
+  {
+    vtkNew<vtkDoubleArray> column;
+    column->SetName(name);
+    output->AddColumn(column);
+    columns.Values.push_back(column);
+  }
+  return columns;
+}
+
+/// Each voxel's regions: region 0 (the whole field, or the mask) where
+/// InWhole, and its label's region (-1 for none; no labels: empty).
+struct VoxelRegions
+{
+  std::vector<unsigned char> InWhole;
+  std::vector<int> LabelRegion;
+
+  std::array<int, 2> Of(vtkIdType id) const
+  {
+    return { this->InWhole[id] ? 0 : -1, this->LabelRegion.empty() ? -1 : this->LabelRegion[id] };
+  }
+};
+
+/// The regions (the whole field or the mask, then one per label of
+/// @a labelMap in order) and each voxel's. False, with @a problem, for a
+/// mask or label map that cannot be read on the field's grid or a mask that
+/// selects nothing; @a warnings say what was resampled.
+bool AssignRegions(vtkImageData* field, vtkImageData* mask, vtkImageData* labelMap,
+  std::vector<Region>& regions, VoxelRegions& voxels, std::string& problem,
+  std::vector<std::string>& warnings)
+{
+  std::vector<int> inMask, labelOf;
+  for (auto [image, what, values] :
+    { std::make_tuple(mask, "mask", &inMask), std::make_tuple(labelMap, "label map", &labelOf) })
+  {
+    bool resampled = false;
+    if (image && !OnFieldGrid(image, field, what, *values, resampled, problem))
+    {
+      return false;
+    }
+    if (image && resampled)
+    {
+      warnings.push_back(
+        std::string("The ") + what + "'s grid is not the field's: resampled nearest-neighbour.");
+    }
+  }
+  if (mask && std::none_of(inMask.begin(), inMask.end(), [](int value) { return value != 0; }))
+  {
+    problem = "the mask selects no voxel of the field";
+    return false;
+  }
+  regions.assign(1, Region());
+  regions[0].Name = mask ? "mask" : "whole";
+  std::map<int, int> regionOfLabel;
+  for (int label : labelOf)
+  {
+    regionOfLabel.emplace(label, 0);
+  }
+  regionOfLabel.erase(0);
+  for (auto& [label, region] : regionOfLabel)
+  {
+    region = static_cast<int>(regions.size());
+    regions.emplace_back();
+    regions.back().Name = "label " + std::to_string(label);
+    regions.back().Label = label;
+  }
+  const vtkIdType points = field->GetNumberOfPoints();
+  voxels.InWhole.assign(points, 1);
+  for (vtkIdType id = 0; id < points; ++id)
+  {
+    voxels.InWhole[id] = inMask.empty() || inMask[id] != 0;
+    if (!labelOf.empty())
+    {
+      labelOf[id] = labelOf[id] != 0 && voxels.InWhole[id] ? regionOfLabel[labelOf[id]] : -1;
+    }
+  }
+  voxels.LabelRegion.swap(labelOf);
+  return true;
+}
+
+/// Each region's voxel count and the finite values of det J there.
+void GatherDeterminants(
+  vtkDataArray* determinant, const VoxelRegions& voxels, std::vector<Region>& regions)
+{
+  for (vtkIdType id = 0; id < static_cast<vtkIdType>(voxels.InWhole.size()); ++id)
+  {
+    const double value = determinant->GetComponent(id, 0);
+    for (int index : voxels.Of(id))
+    {
+      if (index >= 0)
+      {
+        ++regions[index].Voxels;
+        if (std::isfinite(value))
+        {
+          regions[index].Determinants.push_back(static_cast<float>(value));
+        }
+      }
+    }
+  }
+}
+
+/// The digital stencils and Learn2Reg's det J, voxel by voxel, threaded,
+/// summed into each region's PerVoxel; @a progress(fraction done) from this
+/// thread.
+void GatherPerVoxel(vtkDataArray* displacement, vtkImageData* field, const VoxelRegions& voxels,
+  std::vector<Region>& regions, const std::function<void(double)>& progress)
+{
+  const deformcast::Grid grid = deformcast::MakeGrid(field);
+  const glm::dmat3 toIndex = glm::inverse(deformcast::IndexToPhysical(field));
+  vtkSMPThreadLocal<std::vector<Sums>> local;
+  deformcast::RunOnRawValues(displacement,
+    [&](const auto* values)
+    {
+      const deformcast::DigitalStencils<std::decay_t<decltype(*values)>> stencils(
+        values, grid, toIndex);
+      // In slabs, so that progress is reported from this thread.
+      const vtkIdType rows = static_cast<vtkIdType>(grid.Size[1]) * grid.Size[2];
+      const vtkIdType slab = std::max<vtkIdType>(1, rows / 20);
+      for (vtkIdType firstOfSlab = 0; firstOfSlab < rows; firstOfSlab += slab)
+      {
+        progress(static_cast<double>(firstOfSlab) / rows);
+        vtkSMPTools::For(firstOfSlab, std::min(rows, firstOfSlab + slab),
+          [&](vtkIdType firstRow, vtkIdType endRow)
+          {
+            std::vector<Sums>& sums = local.Local();
+            sums.resize(regions.size());
+            for (vtkIdType row = firstRow; row < endRow; ++row)
+            {
+              const int j = static_cast<int>(row % grid.Size[1]);
+              const int k = static_cast<int>(row / grid.Size[1]);
+              const bool interiorRow =
+                j >= 2 && j < grid.Size[1] - 2 && k >= 2 && k < grid.Size[2] - 2;
+              for (int i = 0; i < grid.Size[0]; ++i)
+              {
+                const std::array<int, 2> in = voxels.Of(grid.Tuple(i, j, k));
+                if (in[0] < 0 && in[1] < 0)
+                {
+                  continue;
+                }
+                const deformcast::DigitalVoxel digital =
+                  deformcast::ClassifyDigital(stencils.At(i, j, k));
+                const bool interior = interiorRow && i >= 2 && i < grid.Size[0] - 2;
+                const double logarithm = interior
+                  ? std::log(std::clamp(
+                      Learn2RegDeterminant(values, grid, toIndex, i, j, k) + 3.0, 1e-9, 1e9))
+                  : 0.0;
+                for (int index : in)
+                {
+                  if (index >= 0)
+                  {
+                    sums[index].DigitalFolds += digital.Folded;
+                    sums[index].NonDiffeomorphicVolume += digital.NonDiffeomorphicVolume;
+                    if (interior)
+                    {
+                      sums[index].Learn2Reg.Add(logarithm);
+                    }
+                  }
+                }
+              }
+            }
+          });
+      }
+    });
+  for (std::vector<Sums>& sums : local)
+  {
+    sums.resize(regions.size());
+    for (size_t index = 0; index < regions.size(); ++index)
+    {
+      regions[index].PerVoxel.Merge(sums[index]);
+    }
+  }
+}
+
+/// One row per region, voxels of @a field's volume.
+void WriteRows(std::vector<Region>& regions, vtkImageData* field, const TableColumns& columns)
+{
+  const double voxelVolume = std::abs(glm::determinant(deformcast::IndexToPhysical(field)));
+  for (Region& region : regions)
+  {
+    columns.Names->InsertNextValue(region.Name);
+    columns.Labels->InsertNextValue(region.Label);
+    const std::vector<double> row = RowOf(region, voxelVolume);
+    for (int column = 0; column < ColumnCount; ++column)
+    {
+      columns.Values[column]->InsertNextValue(row[column]);
+    }
+    std::vector<float>().swap(region.Determinants);
+  }
+}
 }
 
 int vtkDeformationStatistics::GetNumberOfStatisticColumns()
@@ -310,24 +520,6 @@ int vtkDeformationStatistics::RequestData(
   vtkImageData* mask = vtkImageData::GetData(inputVector[1], 0);
   vtkImageData* labelMap = vtkImageData::GetData(inputVector[2], 0);
   vtkTable* output = vtkTable::GetData(outputVector, 0);
-  vtkNew<vtkStringArray> names;
-  vtkNew<vtkIntArray> labels;
-  std::vector<vtkDoubleArray*> columns;
-  const auto addColumns = [&]()
-  {
-    names->SetName("region");
-    labels->SetName("label");
-    output->AddColumn(names);
-    output->AddColumn(labels);
-    for (const char* name : Columns)
-    {
-      vtkNew<vtkDoubleArray> column;
-      column->SetName(name);
-      output->AddColumn(column);
-      columns.push_back(column);
-    }
-  };
-
   // Piece 0 holds the table, any other piece its columns without rows: each
   // piece is given the whole field (RequestUpdateExtent), and ParaView asks
   // each rank for its piece and concatenates the pieces' rows (in the
@@ -336,7 +528,7 @@ int vtkDeformationStatistics::RequestData(
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
   if (outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER()) > 0)
   {
-    addColumns();
+    AddColumns(output);
     return 1;
   }
 
@@ -357,157 +549,25 @@ int vtkDeformationStatistics::RequestData(
     vtkErrorMacro("Cannot compute the statistics: the field is not one the measures take.");
     return 0;
   }
-
   this->UpdateProgress(0.1);
-  // Each voxel's regions: region 0, the whole field or the mask, and its
-  // label's region (or -1).
-  const vtkIdType points = field->GetNumberOfPoints();
-  std::vector<int> inMask, labelOf;
-  for (auto [image, what, values] :
-    { std::make_tuple(mask, "mask", &inMask), std::make_tuple(labelMap, "label map", &labelOf) })
+
+  std::vector<Region> regions;
+  VoxelRegions voxels;
+  std::string problem;
+  std::vector<std::string> warnings;
+  if (!AssignRegions(field, mask, labelMap, regions, voxels, problem, warnings))
   {
-    bool resampled = false;
-    std::string problem;
-    if (image && !OnFieldGrid(image, field, what, *values, resampled, problem))
-    {
-      vtkErrorMacro("Cannot compute the statistics: " << problem << ".");
-      return 0;
-    }
-    if (image && resampled)
-    {
-      vtkWarningMacro("The " << what << "'s grid is not the field's: resampled nearest-neighbour.");
-    }
-  }
-  if (mask && std::none_of(inMask.begin(), inMask.end(), [](int value) { return value != 0; }))
-  {
-    vtkErrorMacro("Cannot compute the statistics: the mask selects no voxel of the field.");
+    vtkErrorMacro("Cannot compute the statistics: " << problem << ".");
     return 0;
   }
-  std::vector<Region> regions(1);
-  regions[0].Name = mask ? "mask" : "whole";
-  std::map<int, int> regionOfLabel;
-  for (int label : labelOf)
+  for (const std::string& warning : warnings)
   {
-    regionOfLabel.emplace(label, 0);
+    vtkWarningMacro(<< warning);
   }
-  regionOfLabel.erase(0);
-  for (auto& [label, region] : regionOfLabel)
-  {
-    region = static_cast<int>(regions.size());
-    regions.emplace_back();
-    regions.back().Name = "label " + std::to_string(label);
-    regions.back().Label = label;
-  }
-  std::vector<unsigned char> inWhole(points, 1);
-  for (vtkIdType id = 0; id < points; ++id)
-  {
-    inWhole[id] = inMask.empty() || inMask[id] != 0;
-    if (!labelOf.empty())
-    {
-      labelOf[id] = labelOf[id] != 0 && inWhole[id] ? regionOfLabel[labelOf[id]] : -1;
-    }
-  }
-  std::vector<int>().swap(inMask);
-  const auto regionsOf = [&](vtkIdType id) {
-    return std::array<int, 2>{ inWhole[id] ? 0 : -1, labelOf.empty() ? -1 : labelOf[id] };
-  };
-
-  // det J's finite values by region.
-  for (vtkIdType id = 0; id < points; ++id)
-  {
-    const double value = determinant->GetComponent(id, 0);
-    for (int index : regionsOf(id))
-    {
-      if (index >= 0)
-      {
-        ++regions[index].Voxels;
-        if (std::isfinite(value))
-        {
-          regions[index].Determinants.push_back(static_cast<float>(value));
-        }
-      }
-    }
-  }
-
-  // The digital stencils and Learn2Reg's det J, voxel by voxel, threaded.
-  const deformcast::Grid grid = deformcast::MakeGrid(field);
-  const glm::dmat3 toIndex = glm::inverse(deformcast::IndexToPhysical(field));
-  vtkSMPThreadLocal<std::vector<Sums>> local;
-  deformcast::RunOnRawValues(displacement,
-    [&](const auto* values)
-    {
-      const deformcast::DigitalStencils<std::decay_t<decltype(*values)>> stencils(
-        values, grid, toIndex);
-      // In slabs, so that progress is reported from this thread.
-      const vtkIdType rows = static_cast<vtkIdType>(grid.Size[1]) * grid.Size[2];
-      const vtkIdType slab = std::max<vtkIdType>(1, rows / 20);
-      for (vtkIdType firstOfSlab = 0; firstOfSlab < rows; firstOfSlab += slab)
-      {
-        this->UpdateProgress(0.2 + 0.8 * static_cast<double>(firstOfSlab) / rows);
-        vtkSMPTools::For(firstOfSlab, std::min(rows, firstOfSlab + slab),
-          [&](vtkIdType firstRow, vtkIdType endRow)
-          {
-            std::vector<Sums>& sums = local.Local();
-            sums.resize(regions.size());
-            for (vtkIdType row = firstRow; row < endRow; ++row)
-            {
-              const int j = static_cast<int>(row % grid.Size[1]);
-              const int k = static_cast<int>(row / grid.Size[1]);
-              const bool interiorRow =
-                j >= 2 && j < grid.Size[1] - 2 && k >= 2 && k < grid.Size[2] - 2;
-              for (int i = 0; i < grid.Size[0]; ++i)
-              {
-                const std::array<int, 2> in = regionsOf(grid.Tuple(i, j, k));
-                if (in[0] < 0 && in[1] < 0)
-                {
-                  continue;
-                }
-                const deformcast::DigitalVoxel digital =
-                  deformcast::ClassifyDigital(stencils.At(i, j, k));
-                const bool interior = interiorRow && i >= 2 && i < grid.Size[0] - 2;
-                const double logarithm = interior
-                  ? std::log(std::clamp(
-                      Learn2RegDeterminant(values, grid, toIndex, i, j, k) + 3.0, 1e-9, 1e9))
-                  : 0.0;
-                for (int index : in)
-                {
-                  if (index >= 0)
-                  {
-                    sums[index].DigitalFolds += digital.Folded;
-                    sums[index].NonDiffeomorphicVolume += digital.NonDiffeomorphicVolume;
-                    if (interior)
-                    {
-                      sums[index].Learn2Reg.Add(logarithm);
-                    }
-                  }
-                }
-              }
-            }
-          });
-      }
-    });
-  for (std::vector<Sums>& sums : local)
-  {
-    sums.resize(regions.size());
-    for (size_t index = 0; index < regions.size(); ++index)
-    {
-      regions[index].PerVoxel.Merge(sums[index]);
-    }
-  }
-
-  addColumns();
-  const double voxelVolume = std::abs(glm::determinant(deformcast::IndexToPhysical(field)));
-  for (Region& region : regions)
-  {
-    names->InsertNextValue(region.Name);
-    labels->InsertNextValue(region.Label);
-    const std::vector<double> row = RowOf(region, voxelVolume);
-    for (int column = 0; column < ColumnCount; ++column)
-    {
-      columns[column]->InsertNextValue(row[column]);
-    }
-    std::vector<float>().swap(region.Determinants);
-  }
+  GatherDeterminants(determinant, voxels, regions);
+  GatherPerVoxel(displacement, field, voxels, regions,
+    [this](double fraction) { this->UpdateProgress(0.2 + 0.8 * fraction); });
+  WriteRows(regions, field, AddColumns(output));
   return 1;
 }
 
