@@ -74,6 +74,35 @@ bool GrowthRange(const Interval m[3][3], double& low, double& high)
   return GrowthRange(deformcast::DeterminantMinusOne(m), LargestEntry(m), low, high);
 }
 
+/// The growth range of live central differences whose nine forward
+/// differences (component c along index axis k at 3 k + c) lie in
+/// @a differences, through the physical-to-index map; false where it has
+/// no bound.
+template <typename Ranges>
+bool CentralDifferenceGrowthRange(
+  const Ranges& differences, const float physicalToIndex[9], double& low, double& high)
+{
+  Interval m[3][3];
+  // M = A P: entry (c, j) = sum over k of dU_c/di_k di_k/dx_j.
+  for (int c = 0; c < 3; ++c)
+  {
+    for (int j = 0; j < 3; ++j)
+    {
+      Interval sum = { 0.0, 0.0 };
+      for (int k = 0; k < 3; ++k)
+      {
+        const auto& d = differences[3 * k + c];
+        // No difference along an axis (one voxel thick): none in the shader either.
+        const Interval difference =
+          d.Low <= d.High ? Interval{ d.Low, d.High } : Interval{ 0.0, 0.0 };
+        sum = sum + Scaled(difference, physicalToIndex[3 * j + k]);
+      }
+      m[c][j] = sum;
+    }
+  }
+  return GrowthRange(m, low, high);
+}
+
 /**
  * The range of |g| over the positions of block @a block of a field of
  * @a dimensions, from bounds of du/dx over pieces of it (a fold's
@@ -345,66 +374,8 @@ void vtkDeformationSkipGrid::Classify(
           {
             const size_t index = (size_t(bz) * this->Blocks[1] + by) * this->Blocks[0] + bx;
             const int position[3] = { bx, by, bz };
-            const BlockRanges block = this->Reached(position, reach);
-            bool flagged = block.Flagged;
             double low = 0.0, high = 0.0;
-            if (this->Kind == FocusKind::GrowthCentralDifferences)
-            {
-              Interval m[3][3];
-              // M = A P: entry (c, j) = sum over k of dU_c/di_k di_k/dx_j.
-              for (int c = 0; c < 3; ++c)
-              {
-                for (int j = 0; j < 3; ++j)
-                {
-                  Interval sum = { 0.0, 0.0 };
-                  for (int k = 0; k < 3; ++k)
-                  {
-                    const Range& d = block.Differences[3 * k + c];
-                    // No difference along an axis (one voxel thick): none in the shader either.
-                    const Interval difference =
-                      d.Low <= d.High ? Interval{ d.Low, d.High } : Interval{ 0.0, 0.0 };
-                    sum = sum + Scaled(difference, physicalToIndex[3 * j + k]);
-                  }
-                  m[c][j] = sum;
-                }
-              }
-              flagged = !GrowthRange(m, low, high) || flagged;
-            }
-            else if (this->Kind == FocusKind::GrowthBSpline)
-            {
-              flagged =
-                !GrowthRangeOfBlock(this->BoundOfGradient, this->Dimensions, position, low, high) ||
-                flagged;
-            }
-            else if (block.Measure.Low <= block.Measure.High)
-            {
-              if (this->Kind == FocusKind::Magnitude)
-              {
-                // |u| of a convex combination: at most the largest |u|, at
-                // least the distance of the components' box from 0.
-                double nearest = 0.0;
-                for (int c = 0; c < 3; ++c)
-                {
-                  const Range& range = block.Components[c];
-                  const double gap = std::max({ 0.0, double(range.Low), -double(range.High) });
-                  nearest += gap * gap;
-                }
-                low = std::sqrt(nearest);
-                high = block.Measure.High;
-              }
-              else
-              {
-                AbsoluteRange(block.Measure.Low, block.Measure.High, low, high);
-              }
-              const double slack = 1e-4 * high + 1e-7;
-              low = std::max(low - slack, 0.0);
-              high += slack;
-            }
-            else
-            {
-              // Every voxel was flagged (or none read): nothing to bound.
-              flagged = flagged || block.Measure.Low > block.Measure.High;
-            }
+            bool flagged = !this->FocusRange(position, reach, physicalToIndex, low, high);
             flagged = flagged || (digitalFolds && digitalFolds[index]);
             // Where VTK's binary mask skips every sample, folds too.
             const bool open = !maskOpen || maskOpen[index];
@@ -415,6 +386,59 @@ void vtkDeformationSkipGrid::Classify(
         }
       }
     });
+  this->StoreRadii();
+  ++this->Classifications;
+  this->ClassifySeconds = Seconds(start);
+}
+
+bool vtkDeformationSkipGrid::FocusRange(
+  const int position[3], int reach, const float physicalToIndex[9], double& low, double& high) const
+{
+  using FocusKind = vtkDeformationShaderVariant::FocusKind;
+  const BlockRanges block = this->Reached(position, reach);
+  low = high = 0.0;
+  if (this->Kind == FocusKind::GrowthCentralDifferences)
+  {
+    return CentralDifferenceGrowthRange(block.Differences, physicalToIndex, low, high) &&
+      !block.Flagged;
+  }
+  if (this->Kind == FocusKind::GrowthBSpline)
+  {
+    return GrowthRangeOfBlock(this->BoundOfGradient, this->Dimensions, position, low, high) &&
+      !block.Flagged;
+  }
+  if (!(block.Measure.Low <= block.Measure.High))
+  {
+    // Every voxel was flagged (or none read): nothing to bound.
+    return false;
+  }
+  if (this->Kind == FocusKind::Magnitude)
+  {
+    // |u| of a convex combination: at most the largest |u|, at least the
+    // distance of the components' box from 0.
+    double nearest = 0.0;
+    for (int c = 0; c < 3; ++c)
+    {
+      const Range& range = block.Components[c];
+      const double gap = std::max({ 0.0, double(range.Low), -double(range.High) });
+      nearest += gap * gap;
+    }
+    low = std::sqrt(nearest);
+    high = block.Measure.High;
+  }
+  else
+  {
+    AbsoluteRange(block.Measure.Low, block.Measure.High, low, high);
+  }
+  const double slack = 1e-4 * high + 1e-7;
+  low = std::max(low - slack, 0.0);
+  high += slack;
+  return !block.Flagged;
+}
+
+void vtkDeformationSkipGrid::StoreRadii()
+{
+  const size_t count = this->Visible.size();
   const std::vector<float> all = EmptyRadii(this->Visible, this->Blocks);
   const std::vector<float> folds = EmptyRadii(this->MayFold, this->Blocks);
   this->FoldsPossible =
@@ -425,8 +449,6 @@ void vtkDeformationSkipGrid::Classify(
     this->Radii[2 * i] = all[i];
     this->Radii[2 * i + 1] = folds[i];
   }
-  ++this->Classifications;
-  this->ClassifySeconds = Seconds(start);
 }
 
 std::vector<float> vtkDeformationSkipGrid::EmptyRadii(

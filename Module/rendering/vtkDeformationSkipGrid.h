@@ -173,6 +173,13 @@ private:
   BlockRanges Reached(const int block[3], int reach) const;
   static std::vector<float> EmptyRadii(
     const std::vector<unsigned char>& visible, const std::array<int, 3>& blocks);
+  /// The focus measure's range over block @a position's reach, as the
+  /// focus kind reads it; false where a fold, a non-finite value or no
+  /// bound is possible there.
+  bool FocusRange(const int position[3], int reach, const float physicalToIndex[9], double& low,
+    double& high) const;
+  /// The radii of Visible and MayFold, for the shader.
+  void StoreRadii();
 
   vtkDeformationShaderVariant::FocusKind Kind =
     vtkDeformationShaderVariant::FocusKind::GrowthCentralDifferences;
