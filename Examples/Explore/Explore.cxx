@@ -178,9 +178,8 @@ struct Parameters
         this->Magnitude = !this->Magnitude;
         return true;
       case 'x':
-        this->Stripes = this->Stripes == vtkDeformationVolumeProperty::STRIPE_MAGNITUDE
-          ? -1
-          : this->Stripes + 1;
+        this->Stripes =
+          this->Stripes == vtkDeformationVolumeProperty::STRIPE_MAGNITUDE ? -1 : this->Stripes + 1;
         return true;
       case 'p':
         this->Lighting = !this->Lighting;
@@ -574,16 +573,21 @@ void OnTimer(vtkObject*, unsigned long, void* clientData, void* callData)
     window->View->Window->Render();
   }
 }
-}
-
-int main(int argc, char* argv[])
+/// The command line: offscreen with -o, keys pressed before the first
+/// frame, keys dragged after it, a pixel to hover.
+struct Options
 {
-  bool offscreen = false;
-  std::string output;
-  std::string keys;
-  std::string drag;
-  int hover[2] = { -1, -1 };
-  bool hovering = false;
+  bool Offscreen = false;
+  std::string Output;
+  std::string Keys;
+  std::string Drag;
+  int Hover[2] = { -1, -1 };
+  bool Hovering = false;
+};
+
+/// False, having said why on stderr, for a bad command line.
+bool ParseOptions(int argc, char* argv[], Options& options)
+{
   const char* const usage =
     "usage: Explore [--offscreen -o OUT.png] [--keys KEYS] [--drag KEYS] [--hover X,Y]\n";
   for (int i = 1; i < argc; ++i)
@@ -591,77 +595,90 @@ int main(int argc, char* argv[])
     const std::string argument = argv[i];
     if (argument == "--offscreen")
     {
-      offscreen = true;
+      options.Offscreen = true;
     }
     else if ((argument == "-o" || argument == "--keys" || argument == "--drag") && i + 1 < argc)
     {
-      (argument == "-o" ? output : argument == "--keys" ? keys : drag) = argv[++i];
+      (argument == "-o"          ? options.Output
+          : argument == "--keys" ? options.Keys
+                                 : options.Drag) = argv[++i];
     }
     else if (argument == "--hover" && i + 1 < argc)
     {
       std::istringstream text(argv[++i]);
       char comma = 0;
+      int* hover = options.Hover;
       if (!(text >> hover[0] >> comma >> hover[1]) || comma != ',' || !text.eof() || hover[0] < 0 ||
         hover[1] < 0)
       {
         std::cerr << "Explore: --hover needs X,Y, a pixel of OUT.png, not '" << argv[i] << "'\n";
-        return 2;
+        return false;
       }
-      hovering = true;
+      options.Hovering = true;
     }
     else
     {
       std::cerr << usage;
-      return 2;
+      return false;
     }
   }
-  if (offscreen && output.empty())
+  const char* problem = options.Offscreen && options.Output.empty() ? "--offscreen needs -o OUT.png"
+    : !options.Drag.empty() && !options.Offscreen                   ? "--drag needs --offscreen"
+    : options.Hovering && !options.Offscreen
+    ? "--hover needs --offscreen (in the window, move the mouse)"
+    : nullptr;
+  if (problem)
   {
-    std::cerr << "Explore: --offscreen needs -o OUT.png\n";
-    return 2;
+    std::cerr << "Explore: " << problem << "\n";
   }
-  if (!drag.empty() && !offscreen)
-  {
-    std::cerr << "Explore: --drag needs --offscreen\n";
-    return 2;
-  }
-  if (hovering && !offscreen)
-  {
-    std::cerr << "Explore: --hover needs --offscreen (in the window, move the mouse)\n";
-    return 2;
-  }
+  return problem == nullptr;
+}
 
-  // The knee at a quarter of its in-plane resolution: interactive on a CPU rasteriser.
-  vtkNew<vtkSyntheticKneeSource> knee;
-  knee->SetDimensions(128, 128, 40);
-  vtkNew<vtkSyntheticDeformationSource> field;
-  field->ApplyPreset("knee");
+/// Everything the example draws, held for its lifetime: the knee and its
+/// field in the volume (left), a slice through them (right).
+struct Objects
+{
+  vtkNew<vtkSyntheticKneeSource> Knee;
+  vtkNew<vtkSyntheticDeformationSource> Field;
+  vtkNew<vtkDeformationVolumeMapper> Mapper;
+  vtkNew<vtkVolume> Volume;
+  vtkNew<vtkRenderer> Renderer;
+  vtkNew<vtkTextActor> Legend;
+  vtkNew<vtkPoints> Outline;
+  vtkNew<vtkImageData> Displacement;
+  vtkNew<vtkDeformationMeasures> Measures;
+  vtkNew<vtkDeformationSliceView> SliceView;
+  vtkNew<vtkRenderer> SliceRenderer;
+  vtkNew<vtkTextActor> Readout;
+  vtkNew<vtkRenderWindow> Window;
+};
 
-  vtkNew<vtkDeformationVolumeMapper> mapper;
-  mapper->SetInputConnection(knee->GetOutputPort());
-  mapper->SetFieldInputConnection(field->GetOutputPort());
-  vtkNew<vtkVolume> volume;
-  volume->SetMapper(mapper);
+/// The volume: the knee at a quarter of its in-plane resolution
+/// (interactive on a CPU rasteriser), its legend, and the slice's plane as
+/// a rectangle across the field.
+void BuildVolume(Objects& objects)
+{
+  objects.Knee->SetDimensions(128, 128, 40);
+  objects.Field->ApplyPreset("knee");
+  objects.Mapper->SetInputConnection(objects.Knee->GetOutputPort());
+  objects.Mapper->SetFieldInputConnection(objects.Field->GetOutputPort());
+  objects.Volume->SetMapper(objects.Mapper);
   // Contours need the scalar's gradient: trilinear, not VTK's nearest default.
-  volume->GetProperty()->SetInterpolationTypeToLinear();
-
-  vtkNew<vtkRenderer> renderer;
-  renderer->AddVolume(volume);
-  renderer->SetBackground(1.0, 1.0, 1.0);
-  vtkNew<vtkTextActor> legend;
+  objects.Volume->GetProperty()->SetInterpolationTypeToLinear();
+  objects.Renderer->AddVolume(objects.Volume);
+  objects.Renderer->SetBackground(1.0, 1.0, 1.0);
+  vtkTextActor* legend = objects.Legend;
   legend->GetTextProperty()->SetColor(0.1, 0.1, 0.1);
   legend->GetTextProperty()->SetFontSize(11);
   legend->SetDisplayPosition(8, 8);
-  renderer->AddActor2D(legend);
+  objects.Renderer->AddActor2D(legend);
 
-  // The slice's plane as a rectangle across the field, in the volume.
-  vtkNew<vtkPoints> outline;
-  outline->SetNumberOfPoints(4);
+  objects.Outline->SetNumberOfPoints(4);
   vtkNew<vtkCellArray> outlineLine;
   const vtkIdType corners[5] = { 0, 1, 2, 3, 0 };
   outlineLine->InsertNextCell(5, corners);
   vtkNew<vtkPolyData> outlinePlane;
-  outlinePlane->SetPoints(outline);
+  outlinePlane->SetPoints(objects.Outline);
   outlinePlane->SetLines(outlineLine);
   vtkNew<vtkPolyDataMapper> outlineMapper;
   outlineMapper->SetInputData(outlinePlane);
@@ -670,66 +687,76 @@ int main(int argc, char* argv[])
   outlineActor->GetProperty()->SetColor(0.0, 0.6, 0.2);
   outlineActor->GetProperty()->SetLineWidth(2.0);
   outlineActor->GetProperty()->LightingOff();
-  renderer->AddActor(outlineActor);
+  objects.Renderer->AddActor(outlineActor);
+}
 
-  // The slice: the knee's scalar and field as the volume has them, growth
-  // over the scalar (scale h = 1: the slice's measures, not the volume's h).
-  knee->Update();
-  field->Update();
-  vtkNew<vtkImageData> displacement;
-  displacement->ShallowCopy(field->GetOutput());
+/// The slice: the knee's scalar and field as the volume has them, growth
+/// over the scalar (scale h = 1: the slice's measures, not the volume's h),
+/// with a readout of the values under the mouse.
+void BuildSlice(Objects& objects)
+{
+  objects.Knee->Update();
+  objects.Field->Update();
+  vtkImageData* displacement = objects.Displacement;
+  displacement->ShallowCopy(objects.Field->GetOutput());
   displacement->GetPointData()->SetVectors(
     displacement->GetPointData()->GetArray(vtkSyntheticDeformationSource::DisplacementArrayName()));
-  vtkNew<vtkDeformationMeasures> measures;
+  vtkDeformationMeasures* measures = objects.Measures;
   measures->SetInputData(displacement);
   measures->SetOutputPrecision(vtkDeformationMeasures::DOUBLE_PRECISION);
   measures->ComputeDeterminantOn();
   measures->ComputeGrowthOn();
   measures->ComputeFoldMaskOn();
   measures->Update();
-  vtkNew<vtkDeformationSliceView> sliceView;
-  sliceView->SetFieldData(displacement);
-  sliceView->SetScalarData(knee->GetOutput());
-  vtkNew<vtkRenderer> sliceRenderer;
-  sliceRenderer->SetBackground(0.0, 0.0, 0.0);
+  objects.SliceView->SetFieldData(displacement);
+  objects.SliceView->SetScalarData(objects.Knee->GetOutput());
+  objects.SliceRenderer->SetBackground(0.0, 0.0, 0.0);
   // The interactor style's camera moves stay with the volume.
-  sliceRenderer->InteractiveOff();
-  vtkNew<vtkTextActor> readout;
+  objects.SliceRenderer->InteractiveOff();
+  vtkTextActor* readout = objects.Readout;
   readout->GetTextProperty()->SetColor(1.0, 1.0, 1.0);
   readout->GetTextProperty()->SetFontSize(11);
   readout->GetTextProperty()->SetBackgroundColor(0.0, 0.0, 0.0);
   readout->GetTextProperty()->SetBackgroundOpacity(0.6);
   readout->SetPosition(6, 6);
+}
 
-  vtkNew<vtkRenderWindow> window;
-  window->SetSize(offscreen ? 600 : 1200, offscreen ? 300 : 600);
-  window->SetOffScreenRendering(offscreen ? 1 : 0);
-  renderer->SetViewport(0.0, 0.0, 0.5, 1.0);
-  sliceRenderer->SetViewport(0.5, 0.0, 1.0, 1.0);
-  window->AddRenderer(renderer);
-  window->AddRenderer(sliceRenderer);
-
-  Scene scene;
-  scene.Mapper = mapper;
-  scene.Property = mapper->GetDeformationProperty();
-  scene.Legend = legend;
-  scene.Window = window;
-  scene.Plane.View = sliceView;
-  scene.Plane.Renderer = sliceRenderer;
-  scene.Plane.Outline = outline;
-  scene.Plane.Readout = readout;
-  scene.Plane.Field = displacement;
-  scene.Plane.Measures = measures->GetOutput();
+/// The window, the volume on the left half and the slice on the right, and
+/// the scene the keys change.
+void BuildScene(Objects& objects, bool offscreen, Scene& scene)
+{
+  objects.Window->SetSize(offscreen ? 600 : 1200, offscreen ? 300 : 600);
+  objects.Window->SetOffScreenRendering(offscreen ? 1 : 0);
+  objects.Renderer->SetViewport(0.0, 0.0, 0.5, 1.0);
+  objects.SliceRenderer->SetViewport(0.5, 0.0, 1.0, 1.0);
+  objects.Window->AddRenderer(objects.Renderer);
+  objects.Window->AddRenderer(objects.SliceRenderer);
+  scene.Mapper = objects.Mapper;
+  scene.Property = objects.Mapper->GetDeformationProperty();
+  scene.Legend = objects.Legend;
+  scene.Window = objects.Window;
+  scene.Plane.View = objects.SliceView;
+  scene.Plane.Renderer = objects.SliceRenderer;
+  scene.Plane.Outline = objects.Outline;
+  scene.Plane.Readout = objects.Readout;
+  scene.Plane.Field = objects.Displacement;
+  scene.Plane.Measures = objects.Measures->GetOutput();
   scene.Plane.Initialize();
-  for (const char key : keys + drag)
+}
+
+/// Presses --keys before the first frame; false, saying so, for a key of
+/// --keys or --drag that the example does not have.
+bool PressKeys(Scene& scene, const Options& options)
+{
+  for (const char key : options.Keys + options.Drag)
   {
     if (!Scene::IsKey(key))
     {
       std::cerr << "Explore: '" << key << "' is not a key of this example\n";
-      return 2;
+      return false;
     }
   }
-  for (const char key : keys)
+  for (const char key : options.Keys)
   {
     if (Slice::IsKey(key))
     {
@@ -742,8 +769,12 @@ int main(int argc, char* argv[])
   }
   scene.Plane.Update(scene.State.DigitalFolds);
   scene.Update();
+  return true;
+}
 
-  // From the side (-y), the leg upright, turned 30 degrees.
+/// From the side (-y), the leg upright, turned 30 degrees.
+void PlaceCamera(vtkRenderer* renderer)
+{
   vtkCamera* camera = renderer->GetActiveCamera();
   camera->SetFocalPoint(76.8, 76.8, 80.0);
   camera->SetPosition(76.8, -400.0, 80.0);
@@ -751,50 +782,66 @@ int main(int argc, char* argv[])
   camera->Azimuth(30.0);
   renderer->ResetCamera();
   camera->Zoom(1.3);
+}
 
-  if (offscreen)
+/// The --drag keys, one frame each, then the settled frame: what each
+/// frame computed on stdout, its time on stderr.
+void Drag(Scene& scene, vtkRenderWindow* window, const std::string& keys)
+{
+  std::cout << "first frame: " << scene.DescribeFrame() << "\n";
+  for (const char key : keys)
   {
+    scene.Press(key);
+    vtkNew<vtkTimerLog> timer;
+    timer->StartTimer();
     window->Render();
-    if (!drag.empty())
-    {
-      std::cout << "first frame: " << scene.DescribeFrame() << "\n";
-      for (const char key : drag)
-      {
-        scene.Press(key);
-        vtkNew<vtkTimerLog> timer;
-        timer->StartTimer();
-        window->Render();
-        timer->StopTimer();
-        std::cout << "drag " << key << ": " << scene.DescribeFrame() << "\n";
-        std::cerr << "drag " << key << ": " << timer->GetElapsedTime() * 1e3 << " ms\n";
-      }
-      scene.Settle();
-      window->Render();
-      std::cout << "settled: " << scene.DescribeFrame() << "\n";
-    }
-    std::string readoutText;
-    if (hovering)
-    {
-      // OUT.png's pixel, from its top; VTK's display from the bottom.
-      const int* size = window->GetSize();
-      scene.Plane.Hover(hover[0], size[1] - 1 - hover[1]);
-      const char* shown = readout->GetInput();
-      readoutText = shown && *shown ? shown : "not over the slice";
-      window->Render();
-    }
-    vtkNew<vtkWindowToImageFilter> capture;
-    capture->SetInput(window);
-    vtkNew<vtkPNGWriter> writer;
-    writer->SetFileName(output.c_str());
-    writer->SetInputConnection(capture->GetOutputPort());
-    writer->Write();
-    std::cout << scene.Describe() << "\n";
-    if (hovering)
-    {
-      std::cout << "hover " << hover[0] << "," << hover[1] << ":\n" << readoutText << "\n";
-    }
-    return writer->GetErrorCode() == 0 ? 0 : 1;
+    timer->StopTimer();
+    std::cout << "drag " << key << ": " << scene.DescribeFrame() << "\n";
+    std::cerr << "drag " << key << ": " << timer->GetElapsedTime() * 1e3 << " ms\n";
   }
+  scene.Settle();
+  window->Render();
+  std::cout << "settled: " << scene.DescribeFrame() << "\n";
+}
+
+/// Renders to OUT.png after the drag and the hover; the scene's state on
+/// stdout.
+int RunOffscreen(
+  Scene& scene, vtkRenderWindow* window, vtkTextActor* readout, const Options& options)
+{
+  window->Render();
+  if (!options.Drag.empty())
+  {
+    Drag(scene, window, options.Drag);
+  }
+  std::string readoutText;
+  if (options.Hovering)
+  {
+    // OUT.png's pixel, from its top; VTK's display from the bottom.
+    const int* size = window->GetSize();
+    scene.Plane.Hover(options.Hover[0], size[1] - 1 - options.Hover[1]);
+    const char* shown = readout->GetInput();
+    readoutText = shown && *shown ? shown : "not over the slice";
+    window->Render();
+  }
+  vtkNew<vtkWindowToImageFilter> capture;
+  capture->SetInput(window);
+  vtkNew<vtkPNGWriter> writer;
+  writer->SetFileName(options.Output.c_str());
+  writer->SetInputConnection(capture->GetOutputPort());
+  writer->Write();
+  std::cout << scene.Describe() << "\n";
+  if (options.Hovering)
+  {
+    std::cout << "hover " << options.Hover[0] << "," << options.Hover[1] << ":\n"
+              << readoutText << "\n";
+  }
+  return writer->GetErrorCode() == 0 ? 0 : 1;
+}
+
+/// The window with its keys, wheel, mouse and the drag's settling timer.
+void RunInteractive(Scene& scene, vtkRenderWindow* window)
+{
   vtkNew<vtkRenderWindowInteractor> interactor;
   interactor->SetRenderWindow(window);
   Window events{ &scene, interactor };
@@ -819,5 +866,30 @@ int main(int argc, char* argv[])
   interactor->AddObserver(vtkCommand::MouseMoveEvent, onMove, 1.0f);
   window->Render();
   interactor->Start();
+}
+}
+
+int main(int argc, char* argv[])
+{
+  Options options;
+  if (!ParseOptions(argc, argv, options))
+  {
+    return 2;
+  }
+  Objects objects;
+  BuildVolume(objects);
+  BuildSlice(objects);
+  Scene scene;
+  BuildScene(objects, options.Offscreen, scene);
+  if (!PressKeys(scene, options))
+  {
+    return 2;
+  }
+  PlaceCamera(objects.Renderer);
+  if (options.Offscreen)
+  {
+    return RunOffscreen(scene, objects.Window, objects.Readout, options);
+  }
+  RunInteractive(scene, objects.Window);
   return 0;
 }
