@@ -434,16 +434,18 @@ std::int64_t InflatedLength(
     : -1;
 }
 
-/**
- * Whether the data the header points to can hold what it claims, checked
- * before anything is allocated for it: raw data by its length, ASCII data
- * by two characters a value, compressed data by inflating it once, into
- * nothing. MetaIO checks none of this (it reads short compressed data
- * silently), and reads LOCAL compressed data from the file's start unless
- * CompressedDataSize says how much there is.
- */
-bool DataFits(const std::string& path, const vtkmetaio::MetaImage& meta, const HeaderText& header,
-  const MetaImageInfo& info, std::string& problem)
+/// The problem of data shorter than DimSize, channels and ElementType need.
+std::string TruncatedProblem(std::uint64_t available, const MetaImageInfo& info)
+{
+  return "truncated: " + std::to_string(available) +
+    " bytes of data where DimSize, channels and ElementType need " + std::to_string(info.Bytes);
+}
+
+/// Where the data of @a path's header lie (@a dataPath), whether they are
+/// compressed (MetaIO's NAME.gz and NAME.Z too), and how many bytes there
+/// are; false, with @a problem, where they cannot be read.
+bool FindData(const std::string& path, const vtkmetaio::MetaImage& meta, const HeaderText& header,
+  std::string& dataPath, bool& compressed, std::uint64_t& available, std::string& problem)
 {
   const std::string dataFile = meta.ElementDataFileName();
   const bool local = Lower(dataFile) == "local";
@@ -452,9 +454,9 @@ bool DataFits(const std::string& path, const vtkmetaio::MetaImage& meta, const H
     problem = "ElementDataFile '" + dataFile + "': file patterns are not supported";
     return false;
   }
-  std::string dataPath = local ? path : Beside(path, dataFile);
-  std::uint64_t available = 0;
-  bool compressed = meta.CompressedData();
+  dataPath = local ? path : Beside(path, dataFile);
+  available = 0;
+  compressed = meta.CompressedData();
   if (dataFile.compare(0, 4, "LIST") == 0)
   {
     // One file name a line after the header.
@@ -473,64 +475,39 @@ bool DataFits(const std::string& path, const vtkmetaio::MetaImage& meta, const H
       problem = "compressed ElementDataFile = LIST data is not supported";
       return false;
     }
+    return true;
   }
-  else if (local)
+  if (local)
   {
     const std::uint64_t length = FileLength(path);
     available = length > static_cast<std::uint64_t>(header.DataStart)
       ? length - static_cast<std::uint64_t>(header.DataStart)
       : 0;
+    return true;
   }
-  else
+  for (const char* extension : { "", ".gz", ".Z" })
   {
-    // MetaIO falls back on NAME.gz and NAME.Z, as compressed data.
-    for (const char* extension : { "", ".gz", ".Z" })
+    if (vtksys::SystemTools::FileExists(dataPath + extension, true))
     {
-      if (vtksys::SystemTools::FileExists(dataPath + extension, true))
-      {
-        dataPath += extension;
-        compressed = compressed || *extension;
-        break;
-      }
+      dataPath += extension;
+      compressed = compressed || *extension;
+      break;
     }
-    if (!vtksys::SystemTools::FileExists(dataPath, true))
-    {
-      problem = "the data file '" + dataPath + "' (ElementDataFile) cannot be opened";
-      return false;
-    }
-    available = FileLength(dataPath);
   }
+  if (!vtksys::SystemTools::FileExists(dataPath, true))
+  {
+    problem = "the data file '" + dataPath + "' (ElementDataFile) cannot be opened";
+    return false;
+  }
+  available = FileLength(dataPath);
+  return true;
+}
 
-  const std::string truncated = "truncated: " + std::to_string(available) +
-    " bytes of data where DimSize, channels and ElementType need " + std::to_string(info.Bytes);
-  if (!meta.BinaryData())
-  {
-    if (info.Channels > 1)
-    {
-      // VTK 9.1's MetaIO reads one ASCII value a voxel, whatever the channels.
-      problem = "ASCII data (BinaryData = False) of more than one channel is not supported";
-      return false;
-    }
-    // Every value takes a digit and a separator at least.
-    const std::uint64_t values = info.Bytes / vtkDataArray::GetDataTypeSize(info.VTKType);
-    if (values > available / 2 + 1)
-    {
-      problem = truncated;
-      return false;
-    }
-    return true;
-  }
-  if (!compressed)
-  {
-    const double headerSize = meta.HeaderSize();
-    const std::uint64_t skip = headerSize > 0 ? static_cast<std::uint64_t>(headerSize) : 0;
-    if ((local ? 0 : skip) + info.Bytes > available)
-    {
-      problem = truncated;
-      return false;
-    }
-    return true;
-  }
+/// Whether @a available bytes of compressed data (at @a dataPath, LOCAL
+/// after the header) inflate to what the header says.
+bool CompressedDataFits(const std::string& dataPath, bool local, const HeaderText& header,
+  const MetaImageInfo& info, std::uint64_t available, std::string& problem)
+{
   const std::string* compressedSize = header.Find("CompressedDataSize");
   if (local && !compressedSize)
   {
@@ -542,7 +519,7 @@ bool DataFits(const std::string& path, const vtkmetaio::MetaImage& meta, const H
     : available;
   if (compressedBytes > available || info.Bytes > MaxInflation * compressedBytes + 64)
   {
-    problem = truncated;
+    problem = TruncatedProblem(available, info);
     return false;
   }
   const std::int64_t inflated = InflatedLength(dataPath,
@@ -554,6 +531,48 @@ bool DataFits(const std::string& path, const vtkmetaio::MetaImage& meta, const H
     return false;
   }
   return true;
+}
+
+/**
+ * Whether the data the header points to can hold what it claims, checked
+ * before anything is allocated for it: raw data by its length, ASCII data
+ * by two characters a value, compressed data by inflating it once, into
+ * nothing. MetaIO checks none of this (it reads short compressed data
+ * silently), and reads LOCAL compressed data from the file's start unless
+ * CompressedDataSize says how much there is.
+ */
+bool DataFits(const std::string& path, const vtkmetaio::MetaImage& meta, const HeaderText& header,
+  const MetaImageInfo& info, std::string& problem)
+{
+  std::string dataPath;
+  bool compressed = false;
+  std::uint64_t available = 0;
+  if (!FindData(path, meta, header, dataPath, compressed, available, problem))
+  {
+    return false;
+  }
+  const bool local = Lower(meta.ElementDataFileName()) == "local";
+  if (!meta.BinaryData())
+  {
+    if (info.Channels > 1)
+    {
+      // VTK 9.1's MetaIO reads one ASCII value a voxel, whatever the channels.
+      problem = "ASCII data (BinaryData = False) of more than one channel is not supported";
+      return false;
+    }
+    // Every value takes a digit and a separator at least.
+    const std::uint64_t values = info.Bytes / vtkDataArray::GetDataTypeSize(info.VTKType);
+    problem = values > available / 2 + 1 ? TruncatedProblem(available, info) : "";
+    return problem.empty();
+  }
+  if (compressed)
+  {
+    return CompressedDataFits(dataPath, local, header, info, available, problem);
+  }
+  const double headerSize = meta.HeaderSize();
+  const std::uint64_t skip = headerSize > 0 ? static_cast<std::uint64_t>(headerSize) : 0;
+  problem = (local ? 0 : skip) + info.Bytes > available ? TruncatedProblem(available, info) : "";
+  return problem.empty();
 }
 
 bool HostIsBigEndian()
