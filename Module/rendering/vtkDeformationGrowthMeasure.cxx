@@ -154,6 +154,28 @@ bool vtkDeformationGrowthMeasure::Compute(
 {
   vtkNew<vtkTimerLog> timer;
   timer->StartTimer();
+  vtkPointData* measures = this->RunFilter(field, property);
+  vtkDataArray* growth =
+    measures ? measures->GetArray(vtkDeformationMeasures::GrowthArrayName()) : nullptr;
+  vtkDataArray* folds =
+    measures ? measures->GetArray(vtkDeformationMeasures::FoldMaskArrayName()) : nullptr;
+  if (!growth || !folds)
+  {
+    return false;
+  }
+  this->Filter->GetOutput()->GetDimensions(this->Dimensions);
+  this->FillTexels(growth, folds, field, half, withGradient);
+  // The filter's output is copied: free it instead of holding it twice.
+  this->Filter->GetOutput()->Initialize();
+  ++this->Computations;
+  timer->StopTimer();
+  this->ComputeSeconds = timer->GetElapsedTime();
+  return true;
+}
+
+vtkPointData* vtkDeformationGrowthMeasure::RunFilter(
+  vtkImageData* field, vtkDeformationVolumeProperty* property)
+{
   // Reverse semantics is a sign in the shader, so the texture holds the
   // fixed -> moving measure whatever that switch says.
   vtkDeformationMeasures* filter = this->Filter;
@@ -171,14 +193,12 @@ bool vtkDeformationGrowthMeasure::Compute(
   filter->ComputeGrowthOn();
   filter->ComputeFoldMaskOn();
   filter->Update();
-  vtkPointData* measures = filter->GetOutput()->GetPointData();
-  vtkDataArray* growth = measures->GetArray(vtkDeformationMeasures::GrowthArrayName());
-  vtkDataArray* folds = measures->GetArray(vtkDeformationMeasures::FoldMaskArrayName());
-  if (!growth || !folds)
-  {
-    return false;
-  }
-  filter->GetOutput()->GetDimensions(this->Dimensions);
+  return filter->GetOutput() ? filter->GetOutput()->GetPointData() : nullptr;
+}
+
+void vtkDeformationGrowthMeasure::FillTexels(
+  vtkDataArray* growth, vtkDataArray* folds, vtkImageData* field, bool half, bool withGradient)
+{
   const auto g = vtk::DataArrayValueRange<1>(growth);
   const auto folded = vtk::DataArrayValueRange<1>(folds);
   const vtkIdType count = growth->GetNumberOfTuples();
@@ -237,12 +257,6 @@ bool vtkDeformationGrowthMeasure::Compute(
         }
       }
     });
-  // The filter's output is copied: free it instead of holding it twice.
-  filter->GetOutput()->Initialize();
-  ++this->Computations;
-  timer->StopTimer();
-  this->ComputeSeconds = timer->GetElapsedTime();
-  return true;
 }
 
 bool vtkDeformationGrowthMeasure::Upload(vtkOpenGLRenderWindow* window, std::string& error)

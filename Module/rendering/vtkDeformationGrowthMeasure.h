@@ -26,10 +26,12 @@
 #include <vector>  // For members
 
 class vtkAbstractTransform;
+class vtkDataArray;
 class vtkDeformationMeasures;
 class vtkDeformationVolumeProperty;
 class vtkImageData;
 class vtkOpenGLRenderWindow;
+class vtkPointData;
 class vtkShaderProgram;
 
 class vtkDeformationGrowthMeasure
@@ -74,6 +76,11 @@ private:
   int MethodInUse(vtkDeformationVolumeProperty* property) const;
   bool Compute(
     vtkImageData* field, vtkDeformationVolumeProperty* property, bool half, bool withGradient);
+  /// The measures filter's growth and fold mask for @a property's method.
+  vtkPointData* RunFilter(vtkImageData* field, vtkDeformationVolumeProperty* property);
+  /// The texels from them: det J - 1, and the gradient of |g| where lit.
+  void FillTexels(
+    vtkDataArray* growth, vtkDataArray* folds, vtkImageData* field, bool half, bool withGradient);
   bool Upload(vtkOpenGLRenderWindow* window, std::string& error);
 
   vtkNew<vtkDeformationMeasures> Filter;
