@@ -471,6 +471,77 @@ std::vector<std::string> WithDefaultScene(const std::vector<std::string>& argume
   return withDefaults;
 }
 
+namespace
+{
+/// The volume: the anatomy (VTK's faint grey ramp) on port 0 where there
+/// is one, jitter and the sample distance.
+void SetUpVolume(const ParsedOptions& options, vtkImageData* scalar,
+  vtkDeformationVolumeMapper* mapper, vtkVolume* volume)
+{
+  volume->SetMapper(mapper);
+  if (scalar)
+  {
+    mapper->SetInputData(scalar);
+    StyleScalar(scalar, options.GetNumber("--scalar-opacity", 0.05), volume->GetProperty());
+  }
+  mapper->SetUseJittering(options.Has("--jitter"));
+  if (options.Has("--sample-distance"))
+  {
+    const double distance = options.GetNumber("--sample-distance", 1.0);
+    if (!(distance > 0.0))
+    {
+      throw UsageError("render: option --sample-distance needs D > 0, not '" +
+        options.Get("--sample-distance") + "'");
+    }
+    mapper->AutoAdjustSampleDistancesOff();
+    mapper->SetSampleDistance(distance);
+  }
+}
+
+/// The renderer and its offscreen window: background, light, size.
+void SetUpWindow(const ParsedOptions& options, vtkVolume* volume, const int size[2],
+  vtkRenderer* renderer, vtkRenderWindow* window)
+{
+  renderer->AddVolume(volume);
+  double background[3] = { 1.0, 1.0, 1.0 };
+  if (options.Has("--background"))
+  {
+    options.GetColor("--background", background);
+  }
+  renderer->SetBackground(background);
+  ConfigureLight(options, renderer);
+  window->SetOffScreenRendering(1);
+  window->SetSize(size[0], size[1]);
+  window->AddRenderer(renderer);
+}
+
+/// The first frame, with the legend and the camera. What the mapper finds
+/// wrong with the data becomes one line and exit 2 (the camera's reset
+/// already runs the mapper's input pipeline); warnings (grids that overlap
+/// only partly) still yield the image.
+void RenderFirstFrame(const ParsedOptions& options, vtkImageData* field,
+  vtkDeformationVolumeMapper* mapper, vtkRenderer* renderer, vtkRenderWindow* window)
+{
+  vtkDeformationMessageCapture capture;
+  AddLegend(options, mapper->GetDeformationProperty(),
+    field ? field->GetPointData()->GetVectors()->GetMaxNorm() : 0.0, renderer);
+  // The leg stands along z: seen from the side, as the paper's fig. 4.
+  ApplyCamera(options, renderer, options.Get("--preset", "") == "knee");
+  {
+    ProgressBar progress("uploading and rendering");
+    window->Render();
+  }
+  if (capture.HasError())
+  {
+    throw UsageError("render: " + capture.GetFirstMessage());
+  }
+  if (!capture.GetFirstMessage().empty())
+  {
+    std::cerr << "render: warning: " << capture.GetFirstMessage() << "\n";
+  }
+}
+}
+
 int RunRender(const std::vector<std::string>& arguments)
 {
   const ParsedOptions options("render", RenderOptions, WithDefaultScene(arguments));
@@ -503,61 +574,11 @@ int RunRender(const std::vector<std::string>& arguments)
   }
 
   vtkNew<vtkVolume> volume;
-  volume->SetMapper(mapper);
-  if (scalar)
-  {
-    mapper->SetInputData(scalar);
-    StyleScalar(scalar, options.GetNumber("--scalar-opacity", 0.05), volume->GetProperty());
-  }
-  mapper->SetUseJittering(options.Has("--jitter"));
-  if (options.Has("--sample-distance"))
-  {
-    const double distance = options.GetNumber("--sample-distance", 1.0);
-    if (!(distance > 0.0))
-    {
-      throw UsageError("render: option --sample-distance needs D > 0, not '" +
-        options.Get("--sample-distance") + "'");
-    }
-    mapper->AutoAdjustSampleDistancesOff();
-    mapper->SetSampleDistance(distance);
-  }
-
+  SetUpVolume(options, scalar, mapper, volume);
   vtkNew<vtkRenderer> renderer;
-  renderer->AddVolume(volume);
-  double background[3] = { 1.0, 1.0, 1.0 };
-  if (options.Has("--background"))
-  {
-    options.GetColor("--background", background);
-  }
-  renderer->SetBackground(background);
-  ConfigureLight(options, renderer);
   vtkNew<vtkRenderWindow> window;
-  window->SetOffScreenRendering(1);
-  window->SetSize(size[0], size[1]);
-  window->AddRenderer(renderer);
-  {
-    // What the mapper finds wrong with the data becomes one line and exit 2;
-    // the camera's reset already runs the mapper's input pipeline.
-    vtkDeformationMessageCapture capture;
-    AddLegend(options, mapper->GetDeformationProperty(),
-      field ? field->GetPointData()->GetVectors()->GetMaxNorm() : 0.0, renderer);
-    // The leg stands along z: seen from the side, as the paper's fig. 4.
-    ApplyCamera(options, renderer, options.Get("--preset", "") == "knee");
-    {
-      ProgressBar progress("uploading and rendering");
-      window->Render();
-    }
-    if (capture.HasError())
-    {
-      throw UsageError("render: " + capture.GetFirstMessage());
-    }
-    // Warnings (grids that overlap only partly) still yield the image.
-    if (!capture.GetFirstMessage().empty())
-    {
-      std::cerr << "render: warning: " << capture.GetFirstMessage() << "\n";
-    }
-  }
-
+  SetUpWindow(options, volume, size, renderer, window);
+  RenderFirstFrame(options, field, mapper, renderer, window);
   for (const std::string& written :
     sequence.Write(options.Get("-o"), window, renderer, mapper->GetDeformationProperty()))
   {
