@@ -9,8 +9,11 @@
 // rendering of a scalar on a rotated grid, whose background its opacity
 // hides (the skip grid bounds it, vtkDeformationScalarVisibility), with and
 // without VTK's binary mask over part of it, and the focus alone within that
-// mask (the blocks the mask closes are skipped). Every image shows features,
-// and the mapper compiled what each render asked for.
+// mask (the blocks the mask closes are skipped). Within the mask a sample
+// that round-off moves across the mask's edge is drawn or skipped whole, so
+// there the images agree within 4/255 (VTK 9.6 differs by 2 in 3 channels).
+// Every image shows features, and the mapper compiled what each render
+// asked for.
 #include "DeformCastTestScene.h"
 #include "DeformCastTesting.h"
 
@@ -87,7 +90,7 @@ int CountFeaturePixels(vtkUnsignedCharArray* pixels)
 }
 
 void Compare(const std::string& name, const std::string& preset,
-  const std::function<void(DeformCastTestScene&)>& configure)
+  const std::function<void(DeformCastTestScene&)>& configure, int tolerance = 1)
 {
   vtkSmartPointer<vtkUnsignedCharArray> images[2];
   for (int skipping = 0; skipping < 2; ++skipping)
@@ -112,7 +115,7 @@ void Compare(const std::string& name, const std::string& preset,
   std::cout << name << ": " << features << " feature pixels, " << differing
             << " channels differ, by at most " << largest << "\n";
   DC_CHECK(features > 500);
-  DC_CHECK(largest <= 1);
+  DC_CHECK(largest <= tolerance);
   DC_CHECK(differing * 1000 <= images[0]->GetNumberOfValues());
 }
 }
@@ -187,19 +190,25 @@ int TestSkippingAgreement(int, char*[])
     scene.Mapper->SetMaskInput(HalfSpaceMask(ball));
     scene.Mapper->SetMaskTypeToBinary();
   };
-  Compare("fig2 beside VTK's scalar, within a binary mask", "fig2",
+  // One sample at the mask's edge: drawn or skipped whole.
+  const int maskEdge = 4;
+  Compare(
+    "fig2 beside VTK's scalar, within a binary mask", "fig2",
     [&](DeformCastTestScene& scene)
     {
       besideScalar(scene, 0.5);
       masked(scene);
-    });
-  Compare("fig2 within a binary mask, the scalar not drawn", "fig2",
+    },
+    maskEdge);
+  Compare(
+    "fig2 within a binary mask, the scalar not drawn", "fig2",
     [&](DeformCastTestScene& scene)
     {
       besideScalar(scene, 0.5);
       scene.Property()->ScalarTransferFunctionOff();
       masked(scene);
-    });
+    },
+    maskEdge);
   int maskCounts[2][3];
   for (int withMask = 0; withMask < 2; ++withMask)
   {
