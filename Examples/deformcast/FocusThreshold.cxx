@@ -28,12 +28,12 @@ bool InTissue(vtkImageData* mask, vtkDataArray* values, const double x[3])
 {
   double index[3];
   mask->TransformPhysicalPointToContinuousIndex(x, index);
-  int dimensions[3], ijk[3];
-  mask->GetDimensions(dimensions);
+  const int* extent = mask->GetExtent();
+  int ijk[3];
   for (int axis = 0; axis < 3; ++axis)
   {
     ijk[axis] = static_cast<int>(std::lround(index[axis]));
-    if (ijk[axis] < 0 || ijk[axis] >= dimensions[axis])
+    if (ijk[axis] < extent[2 * axis] || ijk[axis] > extent[2 * axis + 1])
     {
       return false;
     }
